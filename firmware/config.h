@@ -1,0 +1,83 @@
+/* config.h: every tuning constant of the toy, with its unit and its source.
+ * World units: the original's 1024 x 768 window, y up; time: one 60 Hz frame. */
+#ifndef BS_CONFIG_H
+#define BS_CONFIG_H
+
+#include "scalar.h"
+
+/* World (seed: the window is 1024 x 768, y points up). */
+#define WORLD_W 1024
+#define WORLD_H 768
+
+/* Gravity, units per frame per frame at scale 1 (seed: y -= 0.2). */
+#define SIM_GRAVITY SC(0, 2000)
+/* Verlet "friction": the fraction of last frame's motion kept (seed: 0.99). */
+#define SIM_DAMPING SC(0, 9900)
+/* Gauss-Seidel passes over every link per frame. The seed says "a small fixed
+ * number"; 8 keeps sticks within 1% in every scene (tests/test_physics.c).
+ * Issue "speed against accuracy" measures what other counts buy. */
+#define SIM_ITERATIONS 8
+
+/* Ball radii, units at scale 1 (measured off the seed's pictures: balls about
+ * 40 units across, the ragdoll's head about twice that). */
+#define BALL_RADIUS SC_INT(20)
+#define HEAD_RADIUS SC_INT(36)
+
+/* Restitution r of the relaxation c = r (1 - d / |v|) (seed: sticks are 1,
+ * springs below 1). Chosen by eye: soft enough to squash visibly on impact,
+ * stiff enough to spring back within a second. */
+#define STICK_RESTITUTION SC_INT(1)
+#define SPRING_RESTITUTION SC(0, 1000)
+/* The ragdoll's stance springs: stiffer, so it can stand on them. */
+#define STANCE_RESTITUTION SC(0, 1500)
+
+/* Body sizes, units at scale 1 (measured off initial-layouts.png). */
+#define CHAIN_LINK_LENGTH 150
+#define WHEEL_RADIUS 100
+/* Chains start tilted, rising to the right, by this angle (turn units). */
+#define CHAIN_TILT (Q16_TURN / 12u)
+/* Where bodies start: the spring body at a third of the width, the stick body
+ * at two thirds, the ragdoll in the middle; height of their centres. */
+#define START_LEFT_X 341
+#define START_RIGHT_X 683
+#define START_Y 430
+/* The ragdoll starts standing, his feet this high (scaled) off the ground. */
+#define RAGDOLL_DROP 40
+
+/* The random impulse (seed: a fixed magnitude, angle in [0, pi]): speed given
+ * to every point of a body, units per frame at scale 1. */
+#define IMPULSE_SPEED SC_INT(14)
+
+/* Scale (seed, problem 5.1): factor 4/5 per press, from 1 down to 16/25. */
+#define SCALE_LEVELS 3
+
+/* Ragdoll AI timing, frames (seed: first try after 1.0 s, then every 0.4 to
+ * 0.6 s at random). */
+#define AI_FIRST_WAIT 60
+#define AI_RETRY_MIN 24
+#define AI_RETRY_MAX 36
+
+/* Ragdoll AI. Angles in turn units (65536 a turn), speeds in units per frame
+ * at scale 1 (scaled like everything else). Tuned until tests/test_ragdoll.c
+ * holds: standing near the middle by frame 1260 for 9 of 10 seeds at each
+ * scale. */
+#define AI_UPRIGHT 2560           /* "about vertical": within 14 degrees */
+#define AI_TIP_LIMIT 8192         /* hop only when leaning less than 45 deg */
+#define AI_MAX_TURN 16384         /* one leap turns him at most 90 degrees */
+/* Each leap: lift (upward speed) and turn (spin per radian of lean), the
+ * pair from the flight time T of that lift: turn = 0.01 / (1 - 0.99^T);
+ * lift 7 flies 62 frames (turn 0.0216), 3 flies 28 (0.0408), 2 flies 19
+ * (0.0575), counted with the damped recurrence. */
+#define AI_FLING_LIFT SC_INT(7)
+#define AI_FLING_TURN SC(0, 216)
+#define AI_HOP_LIFT SC_INT(3)
+#define AI_HOP_TURN SC(0, 408)
+#define AI_SHUFFLE_LIFT SC_INT(2)
+#define AI_SHUFFLE_TURN SC(0, 575)
+#define AI_WALK_SPEED SC_INT(3)           /* sideways, at most */
+#define AI_CENTRE_TOLERANCE SC_INT(100)   /* "in the middle": sternum within */
+
+/* A collision faster than this (units per frame, scale 1) makes a sound. */
+#define SOUND_MIN_SPEED SC_INT(2)
+
+#endif

@@ -1,0 +1,152 @@
+/* q16.h: Q16.16 fixed point (16 integer bits, 16 fraction bits) and a PRNG.
+ * Every operation is integer-only and free of signed-overflow UB. */
+#ifndef BS_Q16_H
+#define BS_Q16_H
+
+#include <stdint.h>
+
+typedef int32_t q16;
+
+#define Q16_ONE  ((q16)0x10000)
+#define Q16_HALF ((q16)0x8000)
+#define Q16_MAX  ((q16)INT32_MAX)
+#define Q16_MIN  ((q16)INT32_MIN)
+
+/* Compile-time constant from a decimal literal written as whole part and four
+ * fraction digits: Q16_DEC(0, 9900) is 0.99, Q16_DEC(-1, 5000) is -1.5.
+ * Rounds to nearest; integer arithmetic only, so no float reaches the image. */
+#define Q16_DEC(whole, frac4)                                                  \
+    ((q16)((whole) < 0                                                         \
+               ? -((int32_t)(-(whole)) * 65536 + ((frac4) * 65536 + 5000) / 10000) \
+               : ((int32_t)(whole) * 65536 + ((frac4) * 65536 + 5000) / 10000)))
+
+/* n / d rounded to nearest, for small positive compile-time ratios. */
+#define Q16_RATIO(n, d) ((q16)(((int64_t)(n) * 65536 + (d) / 2) / (d)))
+
+/* Floor of x / 2^n for any sign, without relying on how >> treats negatives
+ * (implementation-defined): complementing makes the operand non-negative. */
+static inline int64_t q16_asr64(int64_t x, unsigned n)
+{
+    return x >= 0 ? x >> n : ~(~x >> n);
+}
+
+static inline q16 q16_sat(int64_t x)
+{
+    if (x > INT32_MAX) return Q16_MAX;
+    if (x < INT32_MIN) return Q16_MIN;
+    return (q16)x;
+}
+
+static inline q16 q16_from_int(int32_t i) { return q16_sat((int64_t)i * 65536); }
+
+/* Floor to an integer: -0.5 becomes -1, as pixel mapping needs. */
+static inline int32_t q16_floor(q16 a) { return (int32_t)q16_asr64(a, 16); }
+
+static inline q16 q16_add(q16 a, q16 b) { return q16_sat((int64_t)a + b); }
+static inline q16 q16_sub(q16 a, q16 b) { return q16_sat((int64_t)a - b); }
+static inline q16 q16_neg(q16 a) { return q16_sat(-(int64_t)a); }
+static inline q16 q16_abs(q16 a) { return a < 0 ? q16_neg(a) : a; }
+
+/* Product rounded to nearest (halves up), saturated. Error <= 0.5 LSB. */
+static inline q16 q16_mul(q16 a, q16 b)
+{
+    return q16_sat(q16_asr64((int64_t)a * b + 0x8000, 16));
+}
+
+/* Product rounded towards zero: |result| <= |exact|, so repeated damping by a
+ * factor below one always reaches exactly zero (no creep at rest). */
+static inline q16 q16_mul_trunc(q16 a, q16 b)
+{
+    int64_t p = (int64_t)a * b;
+    return q16_sat(p >= 0 ? p >> 16 : -((-p) >> 16));
+}
+
+static inline uint64_t q16_mag(int64_t x)
+{
+    return x < 0 ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
+}
+
+/* Rounded quotient of magnitudes, given the sign, saturated to Q16.16. A zero
+ * denominator saturates to the sign (0 / 0 is 0). Error <= 0.5 LSB. */
+static inline q16 q16_quot(uint64_t num, uint64_t den, int neg)
+{
+    uint64_t q;
+    if (den == 0) return num == 0 ? 0 : (neg ? Q16_MIN : Q16_MAX);
+    q = (num + den / 2) / den;
+    if (neg) return q > (uint64_t)INT32_MAX + 1 ? Q16_MIN : (q16)(0 - (int64_t)q);
+    return q > (uint64_t)INT32_MAX ? Q16_MAX : (q16)q;
+}
+
+/* Quotient rounded to nearest (halves away from zero), saturated. Division by
+ * zero saturates to the sign of a. */
+static inline q16 q16_div(q16 a, q16 b)
+{
+    return q16_quot(q16_mag(a) << 16, q16_mag(b), (a < 0) != (b < 0) && a != 0);
+}
+
+/* a * b / c with a 64-bit intermediate: one rounding instead of two, for the
+ * link solve. Same rounding and saturation as q16_div. */
+static inline q16 q16_muldiv(q16 a, q16 b, q16 c)
+{
+    int64_t p = (int64_t)a * b;
+    return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0);
+}
+
+/* Heavy operations, in q16.c. */
+
+/* floor(sqrt(n)) and the correctly rounded sqrt of a 64-bit integer. */
+uint32_t q16_isqrt64(uint64_t n);
+uint32_t q16_isqrt64_round(uint64_t n);
+
+/* Square root, correctly rounded (error <= 0.5 LSB); negative input gives 0. */
+q16 q16_sqrt(q16 a);
+
+/* Length of (dx, dy), correctly rounded. The squares are summed in 64 bits
+ * (Q32.32), so any pair of Q16.16 values works: a 1280-unit diagonal squares
+ * to 1.6 million, far past Q16.16's 32767. Saturates at Q16_MAX. */
+q16 q16_hypot(q16 dx, q16 dy);
+
+/* Angles are binary: 65536 units per full turn, so they wrap for free.
+ * Quarter-wave table of 257 entries with linear interpolation; the maximum
+ * error, measured against double over every angle, is 1 LSB (tests/). */
+#define Q16_TURN 65536u
+q16 q16_sin(uint32_t angle);
+q16 q16_cos(uint32_t angle);
+/* Angle of (x, y) from the x axis in turn units, -32768..32768 (CORDIC, 15
+ * steps: within 4 units, 0.022 degrees, of the exact value; tests/). */
+int32_t q16_atan2(q16 y, q16 x);
+/* Turn units to radians: 2 pi / 65536 per unit. */
+static inline q16 q16_turn_to_rad(int32_t a) { return (q16)(((int64_t)a * 411775 + 32768) / 65536); }
+
+/* xorshift32 (Marsaglia 2003): deterministic on every platform. */
+typedef struct { uint32_t s; } q16_rng;
+
+/* Seeds 1, 2, 3 differ in few bits, and xorshift's first outputs would show
+ * it: a multiply-xorshift finaliser spreads every bit of the seed first. */
+static inline void q16_rng_seed(q16_rng *r, uint32_t seed)
+{
+    uint32_t x = seed + 0x9E3779B9u;
+    x = (x ^ (x >> 16)) * 0x7FEB352Du;
+    x = (x ^ (x >> 15)) * 0x846CA68Bu;
+    x ^= x >> 16;
+    r->s = x ? x : 0x9E3779B9u; /* zero is xorshift's one fixed point */
+}
+
+static inline uint32_t q16_rng_next(q16_rng *r)
+{
+    uint32_t x = r->s;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    r->s = x;
+    return x;
+}
+
+/* Uniform integer in [lo, hi] by multiply-high (no modulo bias to speak of). */
+static inline int32_t q16_rng_range(q16_rng *r, int32_t lo, int32_t hi)
+{
+    uint32_t span = (uint32_t)(hi - lo) + 1u;
+    return lo + (int32_t)(((uint64_t)q16_rng_next(r) * span) >> 32);
+}
+
+#endif

@@ -1,0 +1,169 @@
+/* ragdoll.c: Woody's rule-based AI. It looks at where his limbs touch the
+ * ground and answers with impulses to chosen points, all scaled. */
+#include "ragdoll.h"
+#include "config.h"
+
+static vec2 pos(const sim_world *w, int b, int part)
+{
+    return w->pt[w->body[b].first_point + part].pos;
+}
+
+/* The ball radius R of the predicates (seed): the foot's, which scales. */
+static scalar ball_r(const sim_world *w, int b)
+{
+    return w->pt[w->body[b].first_point + RD_LFOOT].radius;
+}
+
+/* Within one R of the bottom: the ball's underside at most R above y = 0. */
+static int down(const sim_world *w, int b, int part)
+{
+    return sc_sub(pos(w, b, part).y, ball_r(w, b)) <= ball_r(w, b);
+}
+
+/* Underside between 1.5 R and 3 R above the bottom (seed: tipping). */
+static int raised(const sim_world *w, int b, int part)
+{
+    scalar r = ball_r(w, b);
+    scalar h = sc_sub(pos(w, b, part).y, r);
+    return h >= sc_add(r, sc_half(r)) && h <= sc_mul(r, SC_INT(3));
+}
+
+static vec2 mid(vec2 a, vec2 b) { return v2(sc_half(sc_add(a.x, b.x)), sc_half(sc_add(a.y, b.y))); }
+
+/* The lean from vertical of the line from the gut (mid-pelvis) to the
+ * sternum, in turn units, positive with the head to the right; from the
+ * positions now, or (old = 1) a frame ago. */
+static int32_t lean(const sim_world *w, int b, int old)
+{
+    const sim_point *p = &w->pt[w->body[b].first_point];
+    vec2 st = old ? p[RD_STERNUM].old : p[RD_STERNUM].pos;
+    vec2 gut = old ? mid(p[RD_LHIP].old, p[RD_RHIP].old) : mid(p[RD_LHIP].pos, p[RD_RHIP].pos);
+    vec2 u = v2_sub(st, gut);
+    return q16_atan2(sc_to_q16(u.x), sc_to_q16(u.y));
+}
+
+static int within(int32_t a, int32_t limit) { return a <= limit && a >= -limit; }
+
+int ragdoll_standing(const sim_world *w, int b)
+{
+    return within(lean(w, b, 0), AI_UPRIGHT) && down(w, b, RD_LFOOT) && down(w, b, RD_RFOOT);
+}
+
+ragdoll_pose ragdoll_pose_of(const sim_world *w, int b)
+{
+    int lfoot = down(w, b, RD_LFOOT), rfoot = down(w, b, RD_RFOOT);
+    int32_t tilt = lean(w, b, 0);
+    if (ragdoll_standing(w, b)) return POSE_STANDING;
+    if (down(w, b, RD_LHAND) && down(w, b, RD_LELBOW)) return POSE_ON_LEFT_SIDE;
+    if (down(w, b, RD_RHAND) && down(w, b, RD_RELBOW)) return POSE_ON_RIGHT_SIDE;
+    if (lfoot && raised(w, b, RD_RFOOT)) return POSE_TIPPING_LEFT;
+    if (rfoot && raised(w, b, RD_LFOOT)) return POSE_TIPPING_RIGHT;
+    /* Beyond the seed: both feet down but leaning is tipping too, so that he
+     * hops back rather than flinging himself from his feet. */
+    if (lfoot && rfoot && within(tilt, AI_TIP_LIMIT))
+        return tilt < 0 ? POSE_TIPPING_LEFT : POSE_TIPPING_RIGHT;
+    {
+        /* Anything else touching the ground is lying some other way. */
+        const sim_body *body = &w->body[b];
+        int i;
+        for (i = 0; i < body->npoints; i++)
+            if (down(w, b, i)) return POSE_LYING;
+    }
+    return POSE_AIRBORNE;
+}
+
+void ragdoll_ai_reset(ragdoll_ai *ai)
+{
+    ai->wait = AI_FIRST_WAIT;
+    ai->content = 0;
+}
+
+/* Every action is one leap: an impulse to every point that sets the body's
+ * motion to a rigid one, dv_i = v + w x r_i about the centre of mass, with
+ *   v = (drift, lift): the centre's new velocity;
+ *   w = lean * turn: the spin that brings it upright while in the air.
+ * Under the 0.99 damping a spin w turns the body by w (1 - 0.99^T) / 0.01 in
+ * a flight of T frames, so turn = 0.01 / (1 - 0.99^T) for the flight that
+ * lift gives (config.h lists the pairs). The body's present motion (from
+ * pos - old) is subtracted, so the result does not depend on it. */
+static void leap(sim_world *w, int b, scalar lift, scalar turn, scalar drift)
+{
+    const sim_body *body = &w->body[b];
+    sim_point *p = &w->pt[body->first_point];
+    scalar n = SC_INT(body->npoints);
+    vec2 c = v2(0, 0), vel = v2(0, 0);
+    int32_t now = lean(w, b, 0), before = lean(w, b, 1);
+    int32_t target = now > AI_MAX_TURN ? AI_MAX_TURN : now < -AI_MAX_TURN ? -AI_MAX_TURN : now;
+    /* spin, counter-clockwise positive: leaning right wants a CCW turn */
+    scalar spin = sc_sub(sc_mul(sc_from_q16(q16_turn_to_rad(target)), turn),
+                         sc_from_q16(q16_turn_to_rad((int16_t)(before - now))));
+    int i;
+    for (i = 0; i < body->npoints; i++) {
+        c = v2_add(c, p[i].pos);
+        vel = v2_add(vel, v2_sub(p[i].pos, p[i].old));
+    }
+    c = v2(sc_div(c.x, n), sc_div(c.y, n));
+    vel = v2(sc_div(vel.x, n), sc_div(vel.y, n));
+    lift = sc_sub(sc_mul(lift, w->scale), vel.y);
+    drift = sc_sub(drift, vel.x);
+    for (i = 0; i < body->npoints; i++) {
+        vec2 r = v2_sub(p[i].pos, c);
+        world_push(w, body->first_point + i,
+                   v2(sc_sub(drift, sc_mul(spin, r.y)), sc_add(lift, sc_mul(spin, r.x))));
+    }
+}
+
+/* Sideways speed that carries the body to the middle: a push v travels
+ * v / (1 - 0.99) = 100 v before the damping stops it. Capped. */
+static scalar drift_home(const sim_world *w, int b)
+{
+    scalar x = pos(w, b, RD_STERNUM).x;
+    scalar v = sc_div(sc_sub(SC_INT(WORLD_W / 2), x), SC_INT(100));
+    scalar cap = sc_mul(AI_WALK_SPEED, w->scale);
+    return sc_max(sc_neg(cap), sc_min(cap, v));
+}
+
+ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng)
+{
+    scalar off = sc_sub(pos(w, b, RD_STERNUM).x, SC_INT(WORLD_W / 2));
+    scalar reach = sc_mul(AI_CENTRE_TOLERANCE, w->scale);
+    int32_t tilt = lean(w, b, 0);
+    ragdoll_action act = AI_NONE;
+
+    if (ai->wait > 0) {
+        ai->wait--;
+        return AI_NONE;
+    }
+    switch (ragdoll_pose_of(w, b)) {
+    case POSE_AIRBORNE:
+        return AI_NONE; /* look again next frame */
+    case POSE_STANDING:
+        if (sc_sub(off, reach) <= 0 && sc_add(off, reach) >= 0) {
+            if (!ai->content) act = AI_OK;
+            ai->content = 1;
+        } else {
+            /* Shuffle: a small hop towards the middle, staying upright. */
+            leap(w, b, AI_SHUFFLE_LIFT, AI_SHUFFLE_TURN, drift_home(w, b));
+            act = AI_SHUFFLE;
+            ai->content = 0;
+        }
+        break;
+    case POSE_TIPPING_LEFT:
+    case POSE_TIPPING_RIGHT:
+        /* Hop to right itself, unless tipping too far: then let it fall. */
+        if (within(tilt, AI_TIP_LIMIT)) {
+            leap(w, b, AI_HOP_LIFT, AI_HOP_TURN, drift_home(w, b));
+            act = AI_HOP;
+        }
+        ai->content = 0;
+        break;
+    default:
+        /* On a side or lying: fling himself up, turning upright in the air. */
+        leap(w, b, AI_FLING_LIFT, AI_FLING_TURN, drift_home(w, b));
+        act = AI_FLING;
+        ai->content = 0;
+        break;
+    }
+    if (act != AI_NONE || ai->content) ai->wait = (int16_t)q16_rng_range(rng, AI_RETRY_MIN, AI_RETRY_MAX);
+    return act;
+}

@@ -1,0 +1,43 @@
+/* ragdoll.h: Woody's point names and his rule-based AI (seed, FACTS.md):
+ * predicates on where his hands, elbows and feet are; impulses as actions. */
+#ifndef BS_RAGDOLL_H
+#define BS_RAGDOLL_H
+
+#include <stdint.h>
+#include "world.h"
+
+/* Point order of FACTS.md (the trace relies on it). */
+enum {
+    RD_HEAD, RD_STERNUM, RD_LSHLDR, RD_RSHLDR, RD_LELBOW, RD_RELBOW,
+    RD_LHAND, RD_RHAND, RD_LHIP, RD_RHIP, RD_LKNEE, RD_RKNEE,
+    RD_LFOOT, RD_RFOOT
+};
+
+typedef enum {
+    POSE_AIRBORNE,      /* nothing below touches: wait */
+    POSE_STANDING,
+    POSE_ON_LEFT_SIDE, POSE_ON_RIGHT_SIDE,
+    POSE_TIPPING_LEFT, POSE_TIPPING_RIGHT,
+    POSE_LYING          /* down some other way: on its back, head first */
+} ragdoll_pose;
+
+typedef enum {
+    AI_NONE, AI_FLING, AI_HOP, AI_SHUFFLE, AI_OK
+} ragdoll_action;
+
+typedef struct {
+    int16_t wait;       /* frames until the next attempt */
+    uint8_t content;    /* standing in the middle: said Ok already */
+} ragdoll_ai;
+
+/* What Woody (body b of w) is doing now. */
+ragdoll_pose ragdoll_pose_of(const sim_world *w, int b);
+/* True when standing: feet down, gut-to-sternum about vertical. */
+int ragdoll_standing(const sim_world *w, int b);
+
+/* Start (or restart, after an outside impulse) the first-attempt wait. */
+void ragdoll_ai_reset(ragdoll_ai *ai);
+/* One frame of AI: when the wait is over, look and act. Returns what it did. */
+ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng);
+
+#endif

@@ -1,0 +1,11 @@
+/* render.h: draws the world into the HAL's band buffer, band by band, scaled
+ * from 1024 x 768 world units to whatever size the display reports. */
+#ifndef BS_RENDER_H
+#define BS_RENDER_H
+
+#include "world.h"
+
+/* Draws one frame; with help != 0 the help overlay lists the nlines lines. */
+void render_frame(const sim_world *w, const char *const *lines, int nlines);
+
+#endif

@@ -1,0 +1,146 @@
+/* world.c: the physics of the toy, written once against scalar.h so that it
+ * builds as Q16.16, float or double. Every formula is from the seed. */
+#include "world.h"
+#include "config.h"
+
+void world_clear(sim_world *w, scalar scale)
+{
+    w->npoints = 0;
+    w->nlinks = 0;
+    w->nbodies = 0;
+    w->scale = scale;
+}
+
+void world_begin_body(sim_world *w, body_kind kind)
+{
+    sim_body *b = &w->body[w->nbodies++];
+    b->first_point = w->npoints;
+    b->npoints = 0;
+    b->first_link = w->nlinks;
+    b->nlinks = 0;
+    b->kind = (uint8_t)kind;
+    b->hit = 0;
+}
+
+uint8_t world_add_point(sim_world *w, vec2 p, scalar radius)
+{
+    sim_point *q = &w->pt[w->npoints];
+    q->pos = p;
+    q->old = p;
+    q->radius = radius;
+    w->body[w->nbodies - 1].npoints++;
+    return w->npoints++;
+}
+
+void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution)
+{
+    sim_link *l = &w->ln[w->nlinks++];
+    l->a = a;
+    l->b = b;
+    l->rest = v2_len(v2_sub(w->pt[a].pos, w->pt[b].pos));
+    l->restitution = restitution;
+    w->body[w->nbodies - 1].nlinks++;
+}
+
+/* Bounce one coordinate off the edge at `edge` (lo: the point must stay at or
+ * above it; otherwise at or below). Time of impact, as the seed's original
+ * does: put the point where its path met the edge, and reflect the motion by
+ * reflecting the old position. Returns the impact speed, 0 if none. */
+static scalar bounce(scalar *pos, scalar *old, scalar *opos, scalar *oold,
+                     scalar edge, int lo)
+{
+    scalar v = sc_sub(*pos, *old);
+    scalar ov = sc_sub(*opos, *oold);
+    int crossed = lo ? *pos < edge : *pos > edge;
+    if (!crossed) return 0;
+    /* Fraction of the step taken before touching; a point that started
+     * beyond the edge (pushed there by relaxation) is taken as touching now. */
+    if (lo ? *old >= edge : *old <= edge) {
+        scalar t = sc_div(sc_sub(*old, edge), sc_sub(*old, *pos));
+        *opos = sc_add(*oold, sc_mul(ov, t));
+    }
+    *pos = edge;
+    *oold = sc_sub(*opos, ov);   /* the other axis keeps its motion */
+    *old = sc_add(edge, v);      /* reflected: edge - (-v) */
+    return v < 0 ? sc_neg(v) : v;
+}
+
+static scalar collide(sim_point *p)
+{
+    scalar r = p->radius;
+    scalar hx, hy;
+    hy = bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x, r, 1);
+    hy = sc_max(hy, bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x,
+                           sc_sub(SC_INT(WORLD_H), r), 0));
+    hx = bounce(&p->pos.x, &p->old.x, &p->pos.y, &p->old.y, r, 1);
+    hx = sc_max(hx, bounce(&p->pos.x, &p->old.x, &p->pos.y, &p->old.y,
+                           sc_sub(SC_INT(WORLD_W), r), 0));
+    return sc_max(hx, hy);
+}
+
+/* Position-only projection into the window, for use between relaxation
+ * passes: the correction becomes velocity, like a contact impulse. */
+static void clamp_inside(sim_point *p)
+{
+    scalar r = p->radius;
+    p->pos.x = sc_min(sc_max(p->pos.x, r), sc_sub(SC_INT(WORLD_W), r));
+    p->pos.y = sc_min(sc_max(p->pos.y, r), sc_sub(SC_INT(WORLD_H), r));
+}
+
+/* One Gauss-Seidel update of one link (seed, equation 5):
+ * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
+ * c v is computed as v (|v| - d) / |v| with one rounding (sc_muldiv), so
+ * the Q16.16 build keeps sub-LSB precision on short links. */
+static void relax(sim_world *w, const sim_link *l)
+{
+    sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
+    vec2 v = v2_sub(p0->pos, p1->pos);
+    scalar len = v2_len(v);
+    scalar k, cx, cy;
+    if (len == 0) return; /* coincident points: no direction to push along */
+    k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
+    cx = sc_muldiv(v.x, k, len);
+    cy = sc_muldiv(v.y, k, len);
+    p0->pos = v2(sc_sub(p0->pos.x, cx), sc_sub(p0->pos.y, cy));
+    p1->pos = v2(sc_add(p1->pos.x, cx), sc_add(p1->pos.y, cy));
+}
+
+void world_step(sim_world *w, int iterations)
+{
+    scalar g = sc_mul(SIM_GRAVITY, w->scale);
+    int i, b, it;
+
+    for (i = 0; i < w->npoints; i++) {
+        /* Verlet with friction (seed): s' = s + 0.99 (s - s_old) + a. The
+         * damping product rounds towards zero so motion dies out exactly. */
+        sim_point *p = &w->pt[i];
+        vec2 d = v2_sub(p->pos, p->old);
+        p->old = p->pos;
+        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, SIM_DAMPING));
+        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, SIM_DAMPING)), g);
+    }
+    for (b = 0; b < w->nbodies; b++) {
+        sim_body *body = &w->body[b];
+        body->hit = 0;
+        for (i = body->first_point; i < body->first_point + body->npoints; i++)
+            body->hit = sc_max(body->hit, collide(&w->pt[i]));
+    }
+    for (it = 0; it < iterations; it++) {
+        for (i = 0; i < w->nlinks; i++) relax(w, &w->ln[i]);
+        for (i = 0; i < w->npoints; i++) clamp_inside(&w->pt[i]);
+    }
+}
+
+void world_push(sim_world *w, int point, vec2 dv)
+{
+    sim_point *p = &w->pt[point];
+    p->old = v2_sub(p->old, dv);
+}
+
+void world_push_body(sim_world *w, int b, vec2 dv)
+{
+    const sim_body *body = &w->body[b];
+    int i;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++)
+        world_push(w, i, dv);
+}

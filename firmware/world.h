@@ -1,0 +1,55 @@
+/* world.h: points, links and bodies in a static pool, and one physics step:
+ * Verlet integration, edge collision, Gauss-Seidel relaxation. */
+#ifndef BS_WORLD_H
+#define BS_WORLD_H
+
+#include <stdint.h>
+#include "scalar.h"
+#include "scene.h"
+
+typedef enum { BODY_SPRINGS, BODY_STICKS, BODY_RAGDOLL } body_kind;
+
+typedef struct {
+    vec2 pos, old;   /* Verlet keeps the last position instead of a velocity */
+    scalar radius;
+} sim_point;
+
+typedef struct {
+    uint8_t a, b;         /* point indices */
+    scalar rest;          /* rest length d */
+    scalar restitution;   /* r: 1 for a stick, below 1 for a spring */
+} sim_link;
+
+typedef struct {
+    uint8_t first_point, npoints, first_link, nlinks;
+    uint8_t kind;         /* body_kind */
+    scalar hit;           /* fastest edge impact in the last step, units/frame */
+} sim_body;
+
+typedef struct sim_world {
+    sim_point pt[POOL_POINTS];
+    sim_link ln[POOL_LINKS];
+    sim_body body[POOL_BODIES];
+    uint8_t npoints, nlinks, nbodies;
+    scalar scale;         /* 1, 4/5 or 16/25: scales gravity */
+} sim_world;
+
+_Static_assert(POOL_POINTS <= 255 && POOL_LINKS <= 255, "indices are uint8_t");
+
+void world_clear(sim_world *w, scalar scale);
+/* Builders: open a body, add its points and links, and it closes itself as
+ * the next body opens. Links take the current distance as rest length. */
+void world_begin_body(sim_world *w, body_kind kind);
+uint8_t world_add_point(sim_world *w, vec2 p, scalar radius);
+void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution);
+
+/* One frame: move every point, bounce it off the edges, then relax the links
+ * `iterations` times, keeping every ball inside the window after each pass. */
+void world_step(sim_world *w, int iterations);
+
+/* An impulse under Verlet: move the old position against it by dv. */
+void world_push(sim_world *w, int point, vec2 dv);
+/* The same impulse to every point of body b. */
+void world_push_body(sim_world *w, int b, vec2 dv);
+
+#endif

@@ -1,0 +1,572 @@
+/* term.c - PC host terminal front end: raw-mode keyboard to logical buttons and
+ * flicker-free drawing of an RGB565 framebuffer with 24-bit colour half blocks. */
+
+/* termios extras, sigaction and TIOCGWINSZ are POSIX/BSD, not ISO C. */
+#define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE
+
+#include "term.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <unistd.h>
+
+/* Enter: alternate screen so the user's scrollback survives, hidden cursor,
+ * autowrap off so writing the last column (or the bottom-right cell) can never
+ * scroll the screen, then a clean page. */
+static const char SEQ_ENTER[] = "\x1b[?1049h\x1b[?25l\x1b[?7l\x1b[0m\x1b[2J\x1b[H";
+/* Leave: a leading ESC aborts any escape sequence a signal cut in half, end
+ * any synchronized-update block, then undo SEQ_ENTER in reverse. */
+static const char SEQ_LEAVE[] = "\x1b\x1b[?2026l\x1b[0m\x1b[?7h\x1b[?25h\x1b[?1049l";
+
+/* Signals whose default action would kill us with the terminal still raw. */
+static const int EXIT_SIGNALS[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT };
+#define N_EXIT_SIGNALS ((int)(sizeof EXIT_SIGNALS / sizeof EXIT_SIGNALS[0]))
+
+/* Everything below is touched from signal handlers, hence sig_atomic_t for
+ * the flags; the termios and sigaction copies are only written while the
+ * relevant signals are blocked. */
+static volatile sig_atomic_t g_active;    /* terminal is in our mode */
+static volatile sig_atomic_t g_redraw;    /* screen content is unknown: clear before next frame */
+static struct termios g_saved_tio;        /* settings to restore */
+static struct sigaction g_old_exit[N_EXIT_SIGNALS];
+static struct sigaction g_old_winch;
+static struct sigaction g_old_tstp;
+static int g_atexit_done;
+
+/* Input bytes of an escape sequence that was cut off at the end of a read;
+ * kept for one more call in case the rest is still in flight. */
+#define CARRY_MAX 32
+static unsigned char g_carry[CARRY_MAX];
+static int g_carry_len;
+
+/* Frame buffer for term_draw, grown on demand and kept for reuse. It is never
+ * freed in term_close because that must stay async-signal-safe; it remains
+ * reachable, so LeakSanitizer does not report it. */
+static char *g_frame;
+static size_t g_frame_cap;
+static int g_last_cols = -1, g_last_rows = -1, g_last_w = -1, g_last_h = -1;
+
+/* write() the whole buffer, retrying on EINTR (SIGWINCH can interrupt) and
+ * partial writes; gives up silently on real errors such as a hung-up tty. */
+static void write_all(const char *p, size_t n)
+{
+    while (n > 0) {
+        ssize_t r = write(STDOUT_FILENO, p, n);
+        if (r < 0) {
+            if (errno == EINTR)
+                continue;
+            return;
+        }
+        p += r;
+        n -= (size_t)r;
+    }
+}
+
+/* Raw variant of the given settings. ISIG stays on on purpose so Ctrl-C still
+ * raises SIGINT and goes through the restoring handler; ICRNL is off so Enter
+ * arrives as '\r'; IXON is off so Ctrl-S cannot freeze the output; OPOST stays
+ * on so anything printed to stderr still gets sane newlines. VMIN=VTIME=0
+ * makes read() return at once with whatever is there. */
+static struct termios raw_from(const struct termios *orig)
+{
+    struct termios t = *orig;
+    t.c_lflag &= ~(tcflag_t)(ECHO | ICANON | IEXTEN);
+    t.c_iflag &= ~(tcflag_t)(IXON | ICRNL | INLCR | IGNCR | ISTRIP);
+    t.c_cc[VMIN] = 0;
+    t.c_cc[VTIME] = 0;
+    return t;
+}
+
+/* Mask of every signal we handle, so setup and teardown are never
+ * interrupted half-way by one of our own handlers. */
+static void our_signals(sigset_t *set)
+{
+    sigemptyset(set);
+    for (int i = 0; i < N_EXIT_SIGNALS; i++)
+        sigaddset(set, EXIT_SIGNALS[i]);
+    sigaddset(set, SIGWINCH);
+    sigaddset(set, SIGTSTP);
+}
+
+static void on_exit_signal(int sig)
+{
+    term_close();
+    /* exit() is not async-signal-safe (atexit handlers, stdio locks), so
+     * terminate directly; the terminal has already been restored above. */
+    _exit(sig == SIGINT ? 130 : 128 + sig);
+}
+
+static void on_winch(int sig)
+{
+    (void)sig;
+    /* term_size asks the kernel each time, so only the stale screen needs
+     * handling: the next term_draw clears once. */
+    g_redraw = 1;
+}
+
+static void on_tstp(int sig)
+{
+    int saved_errno = errno;
+    struct sigaction dfl, mine;
+    sigset_t set;
+
+    (void)sig;
+    if (!g_active) {
+        errno = saved_errno;
+        return;
+    }
+    /* Hand the shell a normal terminal while we are stopped. */
+    write_all(SEQ_LEAVE, sizeof SEQ_LEAVE - 1);
+    tcsetattr(STDIN_FILENO, TCSADRAIN, &g_saved_tio);
+
+    /* Stop for real: default action, unblock (we are inside its handler),
+     * re-raise. Execution resumes here after SIGCONT. */
+    memset(&dfl, 0, sizeof dfl);
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    sigaction(SIGTSTP, &dfl, &mine);
+    sigemptyset(&set);
+    sigaddset(&set, SIGTSTP);
+    sigprocmask(SIG_UNBLOCK, &set, NULL);
+    raise(SIGTSTP);
+    sigprocmask(SIG_BLOCK, &set, NULL);
+    sigaction(SIGTSTP, &mine, NULL);
+
+    /* The user may have changed settings with stty meanwhile; those become
+     * the ones restored at exit. */
+    tcgetattr(STDIN_FILENO, &g_saved_tio);
+    struct termios raw = raw_from(&g_saved_tio);
+    tcsetattr(STDIN_FILENO, TCSADRAIN, &raw);
+    write_all(SEQ_ENTER, sizeof SEQ_ENTER - 1);
+    g_redraw = 1;
+    errno = saved_errno;
+}
+
+static void set_err(char *err, unsigned long errlen, const char *msg, int e)
+{
+    if (err == NULL || errlen == 0)
+        return;
+    if (e != 0)
+        snprintf(err, (size_t)errlen, "%s: %s", msg, strerror(e));
+    else
+        snprintf(err, (size_t)errlen, "%s", msg);
+}
+
+int term_open(char *err, unsigned long errlen)
+{
+    sigset_t block, prev;
+    struct sigaction sa;
+    struct termios raw;
+
+    if (g_active)
+        return 0;
+    if (!isatty(STDIN_FILENO)) {
+        set_err(err, errlen, "term: stdin is not a terminal", 0);
+        return -1;
+    }
+    if (!isatty(STDOUT_FILENO)) {
+        set_err(err, errlen, "term: stdout is not a terminal", 0);
+        return -1;
+    }
+
+    /* Until everything is in place a signal would find a half-set-up state;
+     * blocked signals are simply delivered once we unblock at the end. */
+    our_signals(&block);
+    sigprocmask(SIG_BLOCK, &block, &prev);
+
+    if (tcgetattr(STDIN_FILENO, &g_saved_tio) != 0) {
+        set_err(err, errlen, "term: tcgetattr", errno);
+        sigprocmask(SIG_SETMASK, &prev, NULL);
+        return -1;
+    }
+    raw = raw_from(&g_saved_tio);
+    if (tcsetattr(STDIN_FILENO, TCSAFLUSH, &raw) != 0) {
+        set_err(err, errlen, "term: tcsetattr", errno);
+        sigprocmask(SIG_SETMASK, &prev, NULL);
+        return -1;
+    }
+
+    memset(&sa, 0, sizeof sa);
+    /* Block all our signals inside any handler so e.g. SIGTERM cannot
+     * interrupt the SIGINT restore. */
+    sa.sa_mask = block;
+    sa.sa_handler = on_exit_signal;
+    for (int i = 0; i < N_EXIT_SIGNALS; i++)
+        sigaction(EXIT_SIGNALS[i], &sa, &g_old_exit[i]);
+    /* SA_RESTART so a resize does not make the caller's read()/write() fail. */
+    sa.sa_flags = SA_RESTART;
+    sa.sa_handler = on_winch;
+    sigaction(SIGWINCH, &sa, &g_old_winch);
+    sa.sa_handler = on_tstp;
+    sigaction(SIGTSTP, &sa, &g_old_tstp);
+
+    if (!g_atexit_done) {
+        /* Covers a normal exit() or return from main without term_close. */
+        atexit(term_close);
+        g_atexit_done = 1;
+    }
+
+    write_all(SEQ_ENTER, sizeof SEQ_ENTER - 1);
+    g_carry_len = 0;
+    g_redraw = 1;
+    g_active = 1;
+    sigprocmask(SIG_SETMASK, &prev, NULL);
+    return 0;
+}
+
+void term_close(void)
+{
+    sigset_t block, prev;
+
+    /* Blocking first makes the check-and-clear of g_active atomic with
+     * respect to our handlers, so restoring never runs twice or half. */
+    our_signals(&block);
+    sigprocmask(SIG_BLOCK, &block, &prev);
+    if (g_active) {
+        g_active = 0;
+        write_all(SEQ_LEAVE, sizeof SEQ_LEAVE - 1);
+        /* TCSAFLUSH drops keys typed but never read, so they do not spill
+         * into the shell after we exit. */
+        tcsetattr(STDIN_FILENO, TCSAFLUSH, &g_saved_tio);
+        for (int i = 0; i < N_EXIT_SIGNALS; i++)
+            sigaction(EXIT_SIGNALS[i], &g_old_exit[i], NULL);
+        sigaction(SIGWINCH, &g_old_winch, NULL);
+        sigaction(SIGTSTP, &g_old_tstp, NULL);
+    }
+    sigprocmask(SIG_SETMASK, &prev, NULL);
+}
+
+void term_size(int *cols, int *rows)
+{
+    struct winsize ws;
+    int c = 80, r = 24;
+
+    /* Asking every time (instead of caching on SIGWINCH) means a resize is
+     * picked up by the very next call with no race against the handler. */
+    if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0 && ws.ws_row > 0) {
+        c = ws.ws_col;
+        r = ws.ws_row;
+    }
+    if (cols)
+        *cols = c;
+    if (rows)
+        *rows = r;
+}
+
+/* First numeric parameter of a CSI sequence, or -1 if it has none. */
+static int csi_first_param(const unsigned char *p, int n)
+{
+    int v = -1;
+    for (int i = 0; i < n && p[i] >= '0' && p[i] <= '9'; i++)
+        v = (v < 0 ? 0 : v) * 10 + (p[i] - '0');
+    return v;
+}
+
+static uint32_t map_csi(const unsigned char *params, int np, unsigned char fin)
+{
+    int p1 = csi_first_param(params, np);
+
+    /* Modifier variants (ESC [ 1 ; 2 A for Shift-Up, ...) map like the plain key. */
+    switch (fin) {
+    case 'A':
+        return HAL_BTN_SCALE_UP;
+    case 'B':
+        return HAL_BTN_SCALE_DOWN;
+    case '~':
+        return p1 == 11 ? HAL_BTN_HELP : 0;
+    case 'P':
+        /* xterm reports modified F1 as ESC [ 1 ; m P. */
+        return (p1 == 1 || p1 < 0) ? HAL_BTN_HELP : 0;
+    default:
+        return 0;
+    }
+}
+
+static uint32_t map_byte(unsigned char c)
+{
+    switch (c) {
+    case 'h': case 'H': case '?':
+        return HAL_BTN_HELP;
+    case 0x7f: case 0x08: case 'r': case 'R':
+        return HAL_BTN_RESTART;
+    case '\r': case '\n': case 'n': case 'N':
+        return HAL_BTN_NEXT;
+    case ' ':
+        return HAL_BTN_IMPULSE;
+    case 'p': case 'P':
+        return HAL_BTN_SCREENSHOT;
+    case 'q': case 'Q':
+        return HAL_BTN_QUIT;
+    default:
+        return 0;
+    }
+}
+
+/* Decodes the escape sequence at b[0] (b[0] == ESC, n >= 2, b[1] is '[' or
+ * 'O'). Returns the bytes consumed, or 0 if the sequence is cut off. */
+static int decode_escape(const unsigned char *b, int n, uint32_t *btn)
+{
+    if (b[1] == 'O') {
+        /* SS3: F1 and the arrows in application-cursor mode. */
+        if (n < 3)
+            return 0;
+        if (b[2] == 'P')
+            *btn |= HAL_BTN_HELP;
+        else if (b[2] == 'A')
+            *btn |= HAL_BTN_SCALE_UP;
+        else if (b[2] == 'B')
+            *btn |= HAL_BTN_SCALE_DOWN;
+        return 3;
+    }
+    /* CSI. The Linux console sends F1..F5 as ESC [ [ A..E, which a plain CSI
+     * parser would misread as final byte '[' followed by a stray 'A'. */
+    if (n >= 3 && b[2] == '[') {
+        if (n < 4)
+            return 0;
+        if (b[3] == 'A')
+            *btn |= HAL_BTN_HELP;
+        return 4;
+    }
+    int j = 2;
+    while (j < n && b[j] >= 0x30 && b[j] <= 0x3f)   /* parameter bytes */
+        j++;
+    int pend = j;
+    while (j < n && b[j] >= 0x20 && b[j] <= 0x2f)   /* intermediate bytes */
+        j++;
+    if (j >= n)
+        return 0;
+    if (b[j] < 0x40 || b[j] > 0x7e)
+        return j;   /* malformed: drop the prefix, re-decode the odd byte */
+    *btn |= map_csi(b + 2, pend - 2, b[j]);
+    return j + 1;
+}
+
+/* Decodes b[0..n); an escape sequence cut off at the end is saved in g_carry. */
+static uint32_t parse_input(const unsigned char *b, int n)
+{
+    uint32_t btn = 0;
+    int i = 0;
+
+    while (i < n) {
+        if (b[i] != 0x1b) {
+            btn |= map_byte(b[i]);
+            i++;
+        } else if (i + 1 >= n || (b[i + 1] != '[' && b[i + 1] != 'O')) {
+            /* A lone Esc, or Esc before an ordinary key (Alt+key): the byte
+             * after it is then decoded on its own. */
+            btn |= HAL_BTN_QUIT;
+            i++;
+        } else {
+            int used = decode_escape(b + i, n - i, &btn);
+            if (used == 0) {
+                if (n - i <= CARRY_MAX) {
+                    memcpy(g_carry, b + i, (size_t)(n - i));
+                    g_carry_len = n - i;
+                }
+                break;
+            }
+            i += used;
+        }
+    }
+    return btn;
+}
+
+uint32_t term_read_buttons(void)
+{
+    unsigned char buf[CARRY_MAX + 4096];
+    int n, got = 0;
+
+    /* Without raw mode read() would block until a whole line is typed. */
+    if (!g_active)
+        return 0;
+
+    n = g_carry_len;
+    memcpy(buf, g_carry, (size_t)n);
+    g_carry_len = 0;
+    while (n < (int)sizeof buf) {
+        ssize_t r = read(STDIN_FILENO, buf + n, sizeof buf - (size_t)n);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r <= 0)
+            break;
+        n += (int)r;
+        got = 1;
+    }
+    /* A partial sequence that gained nothing over a whole poll interval is
+     * not going to complete (e.g. Alt+[ typed by hand): discard it. */
+    if (!got)
+        return 0;
+    return parse_input(buf, n);
+}
+
+static char *put_str(char *p, const char *s)
+{
+    while (*s)
+        *p++ = *s++;
+    return p;
+}
+
+static char *put_uint(char *p, unsigned v)
+{
+    char tmp[12];
+    int n = 0;
+    do {
+        tmp[n++] = (char)('0' + v % 10);
+        v /= 10;
+    } while (v);
+    while (n)
+        *p++ = tmp[--n];
+    return p;
+}
+
+static char *put_rgb(char *p, uint16_t c)
+{
+    /* Replicate the top bits into the low ones so 0x1f/0x3f map to 255. */
+    unsigned r = (c >> 11) & 0x1f, g = (c >> 5) & 0x3f, b = c & 0x1f;
+    p = put_uint(p, (r << 3) | (r >> 2));
+    *p++ = ';';
+    p = put_uint(p, (g << 2) | (g >> 4));
+    *p++ = ';';
+    return put_uint(p, (b << 3) | (b >> 2));
+}
+
+static char *put_goto(char *p, int row)
+{
+    *p++ = '\x1b';
+    *p++ = '[';
+    p = put_uint(p, (unsigned)row);
+    return put_str(p, ";1H");
+}
+
+void term_draw(const uint16_t *rgb565, int w, int h, const char *status)
+{
+    int cols, rows;
+
+    term_size(&cols, &rows);
+    if (w < 0 || h < 0 || rgb565 == NULL)
+        w = h = 0;
+    /* Clip defensively: with autowrap off, cells past the edge would all pile
+     * up in the last column, and rows past the bottom would be lost anyway. */
+    int dw = w < cols ? w : cols;
+    int trows = (h + 1) / 2;
+    if (trows > rows - 1)
+        trows = rows - 1 > 0 ? rows - 1 : 0;
+    size_t slen = status ? strlen(status) : 0;
+
+    /* Worst case per cell: "\x1b[38;2;255;255;255;48;2;255;255;255m" (36) plus
+     * the 3-byte glyph; per row a cursor move; status bytes copied verbatim. */
+    size_t need = (size_t)dw * (size_t)trows * 40 + (size_t)trows * 16 + slen + 128;
+    if (need > g_frame_cap) {
+        char *nb = realloc(g_frame, need);
+        if (nb == NULL)
+            return;
+        g_frame = nb;
+        g_frame_cap = need;
+    }
+
+    char *p = g_frame;
+    /* Terminals that know synchronized output show the frame atomically;
+     * others ignore the unknown private mode. */
+    p = put_str(p, "\x1b[?2026h");
+
+    /* A resize (or a changed image size) leaves old cells where this frame
+     * will not paint, so wipe once; otherwise just overwrite in place. */
+    if (g_redraw || cols != g_last_cols || rows != g_last_rows || w != g_last_w || h != g_last_h) {
+        g_redraw = 0;
+        p = put_str(p, "\x1b[0m\x1b[2J");
+        g_last_cols = cols;
+        g_last_rows = rows;
+        g_last_w = w;
+        g_last_h = h;
+    }
+
+    /* -1 = terminal state unknown/default, forcing the first escape. */
+    long fg = -1, bg = -1;
+    for (int ty = 0; ty < trows; ty++) {
+        const uint16_t *up = rgb565 + (size_t)(2 * ty) * (size_t)w;
+        const uint16_t *lo = (2 * ty + 1 < h) ? up + w : NULL;
+        p = put_goto(p, ty + 1);
+        for (int x = 0; x < dw; x++) {
+            long want_fg = up[x];
+            long want_bg = lo ? lo[x] : -2;   /* -2: odd last row, default background */
+            int cf = want_fg != fg, cb = want_bg != bg;
+            if (cf || cb) {
+                p = put_str(p, "\x1b[");
+                if (cf) {
+                    p = put_str(p, "38;2;");
+                    p = put_rgb(p, (uint16_t)want_fg);
+                }
+                if (cb) {
+                    if (cf)
+                        *p++ = ';';
+                    if (want_bg < 0)
+                        p = put_str(p, "49");
+                    else {
+                        p = put_str(p, "48;2;");
+                        p = put_rgb(p, (uint16_t)want_bg);
+                    }
+                }
+                *p++ = 'm';
+                fg = want_fg;
+                bg = want_bg;
+            }
+            p = put_str(p, "\xe2\x96\x80");   /* U+2580 UPPER HALF BLOCK */
+        }
+    }
+
+    /* Status line: erase first (erasing after a full-width line would wipe
+     * the last character), then the text cut to the width. Control bytes
+     * become '?' so they cannot move the cursor or start escapes; UTF-8 is
+     * passed through, one column per character (wide glyphs are not
+     * special-cased). */
+    p = put_goto(p, trows + 1);
+    p = put_str(p, "\x1b[0m\x1b[K");
+    if (status) {
+        int col = 0;
+        for (size_t i = 0; i < slen; i++) {
+            unsigned char c = (unsigned char)status[i];
+            int cont = (c & 0xc0) == 0x80;
+            if (!cont) {
+                if (col >= cols)
+                    break;
+                col++;
+            }
+            *p++ = (c < 0x20 || c == 0x7f) ? '?' : (char)c;
+        }
+    }
+    p = put_str(p, "\x1b[?2026l");
+    write_all(g_frame, (size_t)(p - g_frame));
+}
+
+void term_fit(int cols, int rows, int aw, int ah, int *w, int *h)
+{
+    long long maxw = cols > 0 ? cols : 0;
+    long long maxh = rows > 1 ? 2LL * (rows - 1) : 0;
+    long long rw = 0, rh = 0;
+
+    if (aw > 0 && ah > 0 && maxw > 0 && maxh > 1) {
+        /* Try using the full width; if that is too tall, use the full
+         * (even) height instead. Rounding down keeps both within bounds. */
+        rw = maxw;
+        rh = maxw * ah / aw;
+        rh &= ~1LL;
+        if (rh > maxh) {
+            rh = maxh & ~1LL;
+            rw = rh * aw / ah;
+            if (rw > maxw)
+                rw = maxw;
+        }
+        if (rw == 0 || rh == 0)
+            rw = rh = 0;
+    }
+    if (w)
+        *w = (int)rw;
+    if (h)
+        *h = (int)rh;
+}

@@ -1,0 +1,39 @@
+/* term.h - PC host terminal front end: raw keyboard input mapped to logical buttons,
+ * and an RGB565 framebuffer drawn with ANSI 24-bit colour half blocks plus a status line. */
+#ifndef BS_TERM_H
+#define BS_TERM_H
+
+#include <stdint.h>
+
+/* Keys map to the logical buttons of hal/hal.h (HAL_BTN_*). */
+#include "../hal/hal.h"
+
+/* Enters raw mode (no echo, non-canonical, non-blocking reads), the alternate
+ * screen, hides the cursor, and installs handlers so that SIGINT/SIGTERM/SIGHUP
+ * restore the terminal and exit (130 for SIGINT, 128+sig otherwise); atexit
+ * restores it too. Returns 0, or -1 with a message in err if stdin/stdout is
+ * not a terminal (err may be NULL). Calling it while already open is a no-op. */
+int term_open(char *err, unsigned long errlen);
+
+/* Restores everything term_open changed. Idempotent and safe to call from a
+ * signal handler (only write(), tcsetattr(), sigaction(), sigprocmask()). */
+void term_close(void);
+
+/* Current terminal size in character cells; falls back to 80x24. */
+void term_size(int *cols, int *rows);
+
+/* Reads all pending input without blocking and returns the logical buttons
+ * pressed since the last call (0 if the terminal is not open). */
+uint32_t term_read_buttons(void);
+
+/* Draws a w x h RGB565 image (row-major, top row first) from the top-left
+ * cell, two pixel rows per text row, then a one-row status line under it
+ * (truncated to the terminal width; status may be NULL). The caller sizes the
+ * image to fit: w <= cols, h <= 2*(rows-1); anything outside is clipped. */
+void term_draw(const uint16_t *rgb565, int w, int h, const char *status);
+
+/* Largest w x h with aspect aw:ah such that w <= cols, h <= 2*(rows-1) and h
+ * is even. Yields 0x0 if nothing fits or the aspect is not positive. */
+void term_fit(int cols, int rows, int aw, int ah, int *w, int *h);
+
+#endif /* HOST_TERM_H */
