@@ -1,0 +1,62 @@
+# Makefile: every entry point of the project.
+#   make          the host toy, build/host/ballspring
+#   make test     from clean: unit tests (ASan + UBSan), float and double
+#                 smoke builds, the program's command line, firmware symbols
+#   make docs     screenshots of every body type into docs/ from headless runs
+
+CC      ?= gcc
+CSTD     = -std=c11 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes
+OPT      = -O2 -g
+SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# -fno-math-errno lets __builtin_sqrt become an instruction in the float builds.
+FLOATOPT = -fno-math-errno -ffp-contract=off
+
+FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
+           firmware/game.c firmware/render.c firmware/font.c
+HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c
+HDRS     = $(wildcard firmware/*.h hal/*.h host/*.h tests/*.h)
+TEST_SRC = tests/test_main.c tests/test_q16.c tests/test_physics.c tests/test_ragdoll.c \
+           tests/test_game.c tests/test_host.c
+
+BIN = build/host/ballspring
+
+.PHONY: all test unit docs clean
+all: $(BIN)
+
+$(BIN): $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) host/main.c host/term.c
+
+# The unit tests and the program under test, both with the sanitizers on.
+build/test/unit: $(FW_SRC) $(HOST_SRC) $(TEST_SRC) $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(TEST_SRC)
+
+build/test/ballspring: $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) host/main.c host/term.c
+
+# The same physics source as float and as double (issue: one source, three scalars).
+build/test/smoke_%: $(FW_SRC) tests/test_smoke.c host/hal_host.c host/png.c $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -DSCALAR=SCALAR_$(shell echo $* | tr a-z A-Z) \
+	    -o $@ $(FW_SRC) tests/test_smoke.c host/hal_host.c host/png.c
+
+# Firmware objects compiled on their own, freestanding, for the symbol check.
+FREE_OBJ = $(patsubst firmware/%.c,build/free/%.o,$(FW_SRC))
+build/free/%.o: firmware/%.c $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) -O2 -ffreestanding -c -o $@ $<
+
+TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/test/smoke_double
+
+test:
+	rm -rf build/test build/free
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FREE_OBJ)
+	tests/run.sh
+
+docs: $(BIN)
+	tests/make_docs.sh $(BIN) docs
+
+clean:
+	rm -rf build

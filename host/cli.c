@@ -1,0 +1,147 @@
+/* cli.c: command-line parsing for the host program. Numbers are checked
+ * digit by digit (no silent wrap-around), and every message says which
+ * argument was wrong. */
+#include "cli.h"
+#include "../firmware/scene.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+static int fail(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* A decimal number in [lo, hi] from s up to the character `stop`; *end set. */
+static int number(const char *s, char stop, uint64_t lo, uint64_t hi, uint64_t *v, const char **end)
+{
+    uint64_t x = 0;
+    const char *p = s;
+    if (*p < '0' || *p > '9') return -1;
+    for (; *p >= '0' && *p <= '9'; p++) {
+        x = x * 10 + (uint64_t)(*p - '0');
+        if (x > hi) return -1;
+    }
+    if (*p != stop || x < lo) return -1;
+    *v = x;
+    if (end) *end = p;
+    return 0;
+}
+
+#define SCENE_NAME(id, label, points, links, bodies) #id,
+static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_NAME) };
+#undef SCENE_NAME
+
+int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
+{
+    int i;
+    o->headless = 0;
+    o->frames = 0;
+    o->scene = SCENE_chain2;
+    o->seed = 1;
+    o->hash = 0;
+    o->trace = NULL;
+    o->out = ".";
+    o->nshots = 0;
+    o->width = 640;
+    o->height = 480;
+    o->script.n = 0;
+    o->script.next = 0;
+
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        uint64_t x;
+        int takes = strcmp(a, "--frames") == 0 || strcmp(a, "--scene") == 0 ||
+                    strcmp(a, "--seed") == 0 || strcmp(a, "--script") == 0 ||
+                    strcmp(a, "--script-file") == 0 || strcmp(a, "--trace") == 0 ||
+                    strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--out") == 0 ||
+                    strcmp(a, "--size") == 0;
+        if (takes && !v) return fail(err, errlen, "argument %d: %s needs a value", i, a);
+        if (strcmp(a, "--headless") == 0) {
+            o->headless = 1;
+            continue;
+        }
+        if (strcmp(a, "--hash") == 0) {
+            o->hash = 1;
+            continue;
+        }
+        if (!takes) return fail(err, errlen, "argument %d: unknown option '%s' (see README)", i, a);
+        i++;
+        if (strcmp(a, "--frames") == 0) {
+            if (number(v, '\0', 1, SCRIPT_MAX_FRAME, &x, NULL) < 0)
+                return fail(err, errlen, "argument %d: --frames '%s' is not a whole number from 1 to %u",
+                            i, v, SCRIPT_MAX_FRAME);
+            o->frames = (uint32_t)x;
+        } else if (strcmp(a, "--seed") == 0) {
+            if (number(v, '\0', 0, UINT32_MAX, &x, NULL) < 0)
+                return fail(err, errlen, "argument %d: --seed '%s' is not a whole number from 0 to %u",
+                            i, v, UINT32_MAX);
+            o->seed = (uint32_t)x;
+        } else if (strcmp(a, "--scene") == 0) {
+            int s;
+            for (s = 0; s < SCENE_COUNT && strcmp(v, scene_names[s]) != 0; s++) {}
+            if (s == SCENE_COUNT)
+                return fail(err, errlen, "argument %d: unknown scene '%s' (expected chain2 chain3 "
+                            "chain4 wheel4 wheel5 wheel6 ragdoll)", i, v);
+            o->scene = s;
+        } else if (strcmp(a, "--script") == 0) {
+            char msg[400];
+            if (script_parse_inline(&o->script, v, msg, sizeof msg) < 0)
+                return fail(err, errlen, "argument %d: %s", i, msg);
+        } else if (strcmp(a, "--script-file") == 0) {
+            char msg[800];
+            if (script_parse_file(&o->script, v, msg, sizeof msg) < 0)
+                return fail(err, errlen, "argument %d: %s", i, msg);
+        } else if (strcmp(a, "--trace") == 0) {
+            o->trace = v;
+        } else if (strcmp(a, "--out") == 0) {
+            o->out = v;
+        } else if (strcmp(a, "--size") == 0) {
+            const char *p;
+            uint64_t w, h;
+            if (number(v, 'x', 1, CLI_MAX_SIZE, &w, &p) < 0 || number(p + 1, '\0', 1, CLI_MAX_SIZE, &h, NULL) < 0)
+                return fail(err, errlen, "argument %d: --size '%s' is not WxH with each side from 1 to %d",
+                            i, v, CLI_MAX_SIZE);
+            o->width = (int)w;
+            o->height = (int)h;
+        } else { /* --screenshot-at F[,F...] */
+            const char *p = v;
+            int item = 1;
+            for (;;) {
+                const char *e;
+                char stop;
+                if (o->nshots == CLI_MAX_SHOTS)
+                    return fail(err, errlen, "argument %d: more than %d screenshot frames", i, CLI_MAX_SHOTS);
+                e = strchr(p, ',');
+                stop = e ? ',' : '\0';
+                if (number(p, stop, 0, SCRIPT_MAX_FRAME, &x, NULL) < 0)
+                    return fail(err, errlen, "argument %d: --screenshot-at item %d '%.*s' is not a frame "
+                                "number from 0 to %u", i, item, e ? (int)(e - p) : (int)strlen(p), p,
+                                SCRIPT_MAX_FRAME);
+                o->shots[o->nshots++] = (uint32_t)x;
+                if (!e) break;
+                p = e + 1;
+                item++;
+            }
+        }
+    }
+    if (o->headless && o->frames == 0)
+        return fail(err, errlen, "--headless needs --frames N");
+    if (!o->headless && (o->frames || o->hash || o->trace || o->nshots))
+        return fail(err, errlen, "--frames, --hash, --trace and --screenshot-at need --headless");
+    if (o->headless) {
+        int k;
+        if (o->script.n > 0 && o->script.ev[o->script.n - 1].frame > o->frames)
+            return fail(err, errlen, "script frame %u is beyond --frames %u",
+                        o->script.ev[o->script.n - 1].frame, o->frames);
+        for (k = 0; k < o->nshots; k++)
+            if (o->shots[k] > o->frames)
+                return fail(err, errlen, "--screenshot-at frame %u is beyond --frames %u", o->shots[k], o->frames);
+    }
+    return 0;
+}

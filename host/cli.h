@@ -1,0 +1,30 @@
+/* cli.h: the host program's command line (the contract in DESIGN.md), parsed
+ * into one struct; every bad argument is named with its position. */
+#ifndef BS_CLI_H
+#define BS_CLI_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "script.h"
+
+#define CLI_MAX_SHOTS 256
+#define CLI_MAX_SIZE 4096
+
+typedef struct {
+    int headless;
+    uint32_t frames;          /* headless run length; 0 = not given */
+    int scene;                /* scene_id */
+    uint32_t seed;
+    int hash;
+    const char *trace;        /* CSV path or NULL */
+    const char *out;          /* screenshot directory */
+    uint32_t shots[CLI_MAX_SHOTS];
+    int nshots;
+    int width, height;
+    script script;
+} cli_options;
+
+/* Fills o from argv. Returns 0, or -1 with a one-line message in err. */
+int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,117 @@
+/* hal_host.c: hal/hal.h on a PC. The core's bands are copied into a whole
+ * frame, which the terminal view and the PNG writer read. */
+#define _POSIX_C_SOURCE 200809L
+#include "hal_host.h"
+#include "png.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#define BAND_LINES 16
+
+static hal_pixel *frame, *band;
+static int fw, fh;
+static uint32_t buttons, seed = 1;
+static int paced;
+static const char *shot_dir = ".";
+static char shot_msg[4800];
+static int shot_failed;
+static hal_sound_id last_sound;
+
+int host_display_size(int w, int h)
+{
+    hal_pixel *f, *b;
+    if (w == fw && h == fh && frame) return 0;
+    f = malloc((size_t)w * (size_t)h * sizeof *f);
+    b = malloc((size_t)w * BAND_LINES * sizeof *b);
+    if (!f || !b) {
+        free(f);
+        free(b);
+        return -1;
+    }
+    free(frame);
+    free(band);
+    frame = f;
+    band = b;
+    fw = w;
+    fh = h;
+    return 0;
+}
+
+const hal_pixel *host_frame(void) { return frame; }
+int host_frame_width(void) { return fw; }
+int host_frame_height(void) { return fh; }
+
+hal_display_info hal_display(void)
+{
+    hal_display_info d = { fw, fh, BAND_LINES, band };
+    return d;
+}
+
+void hal_display_flush(int y0, int lines)
+{
+    memcpy(frame + (size_t)y0 * (size_t)fw, band, (size_t)lines * (size_t)fw * sizeof *band);
+}
+
+void host_set_buttons(uint32_t b) { buttons = b; }
+uint32_t hal_buttons(void) { return buttons; }
+void host_set_seed(uint32_t s) { seed = s; }
+uint32_t hal_seed(void) { return seed; }
+void host_set_paced(int p) { paced = p; }
+
+void hal_wait_frame(void)
+{
+    static struct timespec next;
+    struct timespec now;
+    if (!paced) return;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if (next.tv_sec == 0 || now.tv_sec > next.tv_sec + 1) next = now; /* start, or fell behind */
+    next.tv_nsec += 1000000000L / 60;
+    if (next.tv_nsec >= 1000000000L) {
+        next.tv_nsec -= 1000000000L;
+        next.tv_sec++;
+    }
+    /* A resize signal cuts the sleep short: sleep again to the same deadline. */
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL) == EINTR) {}
+}
+
+void hal_sound(hal_sound_id s)
+{
+    if (s != HAL_SOUND_NONE) last_sound = s;
+}
+
+const char *host_last_sound(void)
+{
+    static const char *const names[] = { "-", "Thump", "Boing", "Umph", "Hop", "Ok", "Ow" };
+    return names[last_sound];
+}
+
+void host_set_screenshot_dir(const char *dir) { shot_dir = dir; }
+const char *host_last_screenshot(void) { return shot_msg; }
+int host_screenshot_failed(void) { return shot_failed; }
+
+void hal_screenshot(void)
+{
+    char path[4096], err[600];
+    struct stat st;
+    int n;
+    for (n = 1; n < 1000; n++) {
+        snprintf(path, sizeof path, "%s/screenshot-%03d.png", shot_dir, n);
+        if (stat(path, &st) != 0 && errno == ENOENT) break;
+    }
+    shot_failed = 1;
+    if (n == 1000) {
+        snprintf(shot_msg, sizeof shot_msg, "no free name screenshot-001..999.png in %s", shot_dir);
+    } else if (png_write(path, frame, fw, fh, err, sizeof err) < 0) {
+        snprintf(shot_msg, sizeof shot_msg, "%s", err);
+    } else {
+        snprintf(shot_msg, sizeof shot_msg, "saved %s", path);
+        shot_failed = 0;
+    }
+}
+
+void hal_log(const char *msg) { fprintf(stderr, "%s\n", msg); }

@@ -1,0 +1,28 @@
+/* hal_host.h: the PC's side of hal/hal.h, plus what only the host needs: a
+ * whole frame assembled from the bands, and the inputs the loop feeds in. */
+#ifndef BS_HAL_HOST_H
+#define BS_HAL_HOST_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "../hal/hal.h"
+
+/* Size the display (and its frame). Returns 0, or -1 if out of memory. */
+int host_display_size(int w, int h);
+const hal_pixel *host_frame(void);
+int host_frame_width(void);
+int host_frame_height(void);
+
+void host_set_buttons(uint32_t buttons);
+void host_set_seed(uint32_t seed);
+/* Live runs pace frames at 60 Hz; headless ones do not wait. */
+void host_set_paced(int paced);
+/* Where hal_screenshot() writes screenshot-NNN.png (never overwriting). */
+void host_set_screenshot_dir(const char *dir);
+/* The last sound's name, and the last screenshot's result line. */
+const char *host_last_sound(void);
+const char *host_last_screenshot(void);
+/* 0 if the last hal_screenshot() wrote its file. */
+int host_screenshot_failed(void);
+
+#endif

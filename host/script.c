@@ -1,0 +1,176 @@
+/* script.c: parses button scripts. Every error names the item or line and
+ * the column, and the script is left as it was before the failed call. */
+#include "script.h"
+#include "../hal/hal.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+static const char *const names[] = {
+    "help", "restart", "next", "impulse", "screenshot", "quit", "scale_up", "scale_down"
+};
+
+uint32_t script_button(const char *name, size_t len)
+{
+    size_t i;
+    for (i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strlen(names[i]) == len && memcmp(names[i], name, len) == 0) return 1u << i;
+    return 0;
+}
+
+const char *script_button_name(uint32_t bit)
+{
+    size_t i;
+    for (i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (bit == 1u << i) return names[i];
+    return "?";
+}
+
+static void fail(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+}
+
+/* Parses "F" then a separator then a button from p (up to end). Returns 0 or
+ * -1 with a message that starts with `where` and gives the column. */
+static int parse_event(script *s, const char *p, const char *end, char sep, const char *where,
+                       const char *line, char *err, size_t errlen)
+{
+    const char *q = p;
+    uint64_t f = 0;
+    uint32_t bit;
+    while (q < end && (*q == ' ' || *q == '\t')) q++;
+    if (q == end || *q < '0' || *q > '9') {
+        fail(err, errlen, "%s, column %d: expected a frame number, found '%.*s'", where,
+             (int)(q - line) + 1, (int)(end - q), q);
+        return -1;
+    }
+    for (; q < end && *q >= '0' && *q <= '9'; q++) {
+        f = f * 10 + (uint64_t)(*q - '0');
+        if (f > SCRIPT_MAX_FRAME) {
+            fail(err, errlen, "%s, column %d: frame number is over the limit %u", where,
+                 (int)(p - line) + 1, SCRIPT_MAX_FRAME);
+            return -1;
+        }
+    }
+    if (f == 0) {
+        fail(err, errlen, "%s, column %d: frame 0 is before the first frame (frames start at 1)",
+             where, (int)(p - line) + 1);
+        return -1;
+    }
+    if (sep == ':') {
+        if (q == end || *q != ':') {
+            fail(err, errlen, "%s, column %d: expected ':' after the frame number", where,
+                 (int)(q - line) + 1);
+            return -1;
+        }
+        q++;
+    } else {
+        if (q == end || (*q != ' ' && *q != '\t')) {
+            fail(err, errlen, "%s, column %d: expected a space after the frame number", where,
+                 (int)(q - line) + 1);
+            return -1;
+        }
+        while (q < end && (*q == ' ' || *q == '\t')) q++;
+    }
+    while (end > q && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\r')) end--;
+    bit = script_button(q, (size_t)(end - q));
+    if (!bit) {
+        fail(err, errlen, "%s, column %d: unknown button '%.*s' (expected one of help restart "
+             "next impulse screenshot quit scale_up scale_down)", where, (int)(q - line) + 1,
+             (int)(end - q), q);
+        return -1;
+    }
+    if (s->n > 0 && f < s->ev[s->n - 1].frame) {
+        fail(err, errlen, "%s, column %d: frame %u comes before frame %u above it (frames must "
+             "not decrease)", where, (int)(p - line) + 1, (unsigned)f,
+             (unsigned)s->ev[s->n - 1].frame);
+        return -1;
+    }
+    if (s->n == SCRIPT_MAX_EVENTS) {
+        fail(err, errlen, "%s: more than %d events", where, SCRIPT_MAX_EVENTS);
+        return -1;
+    }
+    s->ev[s->n].frame = (uint32_t)f;
+    s->ev[s->n].buttons = bit;
+    s->n++;
+    return 0;
+}
+
+int script_parse_inline(script *s, const char *text, char *err, size_t errlen)
+{
+    const char *p = text;
+    int item = 1, n0 = s->n;
+    char where[64];
+    for (;;) {
+        const char *end = strchr(p, ',');
+        if (!end) end = p + strlen(p);
+        snprintf(where, sizeof where, "--script item %d", item);
+        if (parse_event(s, p, end, ':', where, text, err, errlen) < 0) {
+            s->n = n0;
+            return -1;
+        }
+        if (!*end) return 0;
+        p = end + 1;
+        item++;
+    }
+}
+
+int script_parse_file(script *s, const char *path, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "rb");
+    char line[512], where[600];
+    int lineno = 0, n0 = s->n;
+    if (!f) {
+        fail(err, errlen, "cannot read script file %s: %s", path, strerror(errno));
+        return -1;
+    }
+    while (fgets(line, sizeof line, f)) {
+        size_t len = strlen(line);
+        char *p = line, *hash;
+        lineno++;
+        snprintf(where, sizeof where, "%s:%d", path, lineno);
+        if (len + 1 == sizeof line && line[len - 1] != '\n') {
+            fail(err, errlen, "%s: line longer than %d characters", where, (int)sizeof line - 2);
+            goto bad;
+        }
+        if (memchr(line, '\0', len) != NULL || strlen(line) != len) goto binary;
+        {
+            size_t i;
+            for (i = 0; i < len; i++)
+                if ((unsigned char)line[i] < 32 && line[i] != '\n' && line[i] != '\r' && line[i] != '\t')
+                    goto binary;
+        }
+        if (len && line[len - 1] == '\n') line[--len] = '\0';
+        hash = strchr(line, '#');
+        if (hash) *hash = '\0';
+        while (*p == ' ' || *p == '\t' || *p == '\r') p++;
+        if (!*p) continue;
+        if (parse_event(s, line, line + strlen(line), ' ', where, line, err, errlen) < 0) goto bad;
+    }
+    if (ferror(f)) {
+        fail(err, errlen, "cannot read script file %s: %s", path, strerror(errno));
+        goto bad;
+    }
+    fclose(f);
+    return 0;
+binary:
+    fail(err, errlen, "%s: control character in the line: %s is not a text script", where, path);
+bad:
+    fclose(f);
+    s->n = n0;
+    return -1;
+}
+
+uint32_t script_buttons_at(script *s, uint32_t f)
+{
+    uint32_t bits = 0;
+    while (s->next < s->n && s->ev[s->next].frame < f) s->next++;
+    while (s->next < s->n && s->ev[s->next].frame == f) bits |= s->ev[s->next++].buttons;
+    return bits;
+}

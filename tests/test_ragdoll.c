@@ -1,0 +1,70 @@
+/* test_ragdoll.c: Woody's AI. The acceptance of the issue: after an impulse
+ * at frame 60 he is standing near the middle by frame 1260, at every scale. */
+#include "test.h"
+#include "../firmware/game.h"
+#include "../firmware/config.h"
+
+static game g;
+
+static double u(scalar s) { return (double)s / 65536.0; }
+
+static const sim_point *part(int i) { return &g.world.pt[g.world.body[0].first_point + i]; }
+
+/* Standing as the issue defines it, measured here independently of the AI's
+ * own predicates: both feet within one radius of the ground, the head at
+ * least 250 units (times the scale) above them. */
+static int standing_tall(double scale)
+{
+    const sim_point *lf = part(RD_LFOOT), *rf = part(RD_RFOOT), *head = part(RD_HEAD);
+    double r = u(lf->radius);
+    double feet = u(lf->pos.y) > u(rf->pos.y) ? u(lf->pos.y) : u(rf->pos.y);
+    return u(lf->pos.y) - r <= r && u(rf->pos.y) - r <= r && u(head->pos.y) - feet >= 250.0 * scale;
+}
+
+/* Runs the script "1:scale_down[,3:scale_down],60:impulse" to frame 1260. */
+static int accepted(uint32_t seed, int level, double *sternum_off)
+{
+    uint32_t f;
+    game_init(&g, seed, SCENE_ragdoll);
+    for (f = 1; f <= 1260; f++) {
+        uint32_t b = 0;
+        if ((f == 1 && level >= 1) || (f == 3 && level >= 2)) b = HAL_BTN_SCALE_DOWN;
+        if (f == 60) b = HAL_BTN_IMPULSE;
+        game_step(&g, b);
+    }
+    *sternum_off = u(part(RD_STERNUM)->pos.x) - WORLD_W / 2;
+    return g.scale_level == level && standing_tall(u(game_scale(level))) &&
+           *sternum_off <= 200 && *sternum_off >= -200;
+}
+
+static void stands_up_near_the_middle_at_every_scale(void)
+{
+    int level;
+    for (level = 0; level < SCALE_LEVELS; level++) {
+        int ok = 0;
+        uint32_t seed;
+        for (seed = 1; seed <= 10; seed++) {
+            double off;
+            int a = accepted(seed, level, &off);
+            ok += a;
+            if (!a) fprintf(stderr, "    scale level %d seed %u: not standing in the middle (sternum %+.1f)\n",
+                            level, (unsigned)seed, off);
+        }
+        CHECK_MSG(ok >= 9, "scale level %d: %d of 10 seeds stood up near the middle", level, ok);
+    }
+}
+
+static void the_impulse_knocks_him_down_first(void)
+{
+    /* Without this the acceptance could pass by never falling. */
+    uint32_t f;
+    int fell = 0;
+    game_init(&g, 1, SCENE_ragdoll);
+    for (f = 1; f <= 300; f++) {
+        game_step(&g, f == 60 ? HAL_BTN_IMPULSE : 0);
+        if (f > 60 && !standing_tall(1.0)) fell = 1;
+    }
+    CHECK(fell);
+}
+
+TEST_SUITE(ragdoll, TEST(the_impulse_knocks_him_down_first), TEST(stands_up_near_the_middle_at_every_scale));
