@@ -15,8 +15,8 @@ FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
            firmware/game.c firmware/render.c firmware/font.c
 HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c
 HDRS     = $(wildcard firmware/*.h hal/*.h host/*.h tests/*.h)
-TEST_SRC = tests/test_main.c tests/test_q16.c tests/test_physics.c tests/test_ragdoll.c \
-           tests/test_game.c tests/test_host.c
+TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physics.c \
+           tests/test_ragdoll.c tests/test_game.c tests/test_host.c
 
 BIN = build/host/ballspring
 
@@ -30,17 +30,19 @@ $(BIN): $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 # The unit tests and the program under test, both with the sanitizers on.
 build/test/unit: $(FW_SRC) $(HOST_SRC) $(TEST_SRC) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(TEST_SRC)
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(TEST_SRC) -lm
 
 build/test/ballspring: $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) host/main.c host/term.c
 
 # The same physics source as float and as double (issue: one source, three scalars).
-build/test/smoke_%: $(FW_SRC) tests/test_smoke.c host/hal_host.c host/png.c $(HDRS)
+SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c
+build/test/smoke_float: SCALAR_DEF = SCALAR_FLOAT
+build/test/smoke_double: SCALAR_DEF = SCALAR_DOUBLE
+build/test/smoke_%: $(FW_SRC) $(SMOKE_SRC) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -DSCALAR=SCALAR_$(shell echo $* | tr a-z A-Z) \
-	    -o $@ $(FW_SRC) tests/test_smoke.c host/hal_host.c host/png.c
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -DSCALAR=$(SCALAR_DEF) -o $@ $(FW_SRC) $(SMOKE_SRC) -lm
 
 # Firmware objects compiled on their own, freestanding, for the symbol check.
 FREE_OBJ = $(patsubst firmware/%.c,build/free/%.o,$(FW_SRC))

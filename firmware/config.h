@@ -13,10 +13,46 @@
 #define SIM_GRAVITY SC(0, 2000)
 /* Verlet "friction": the fraction of last frame's motion kept (seed: 0.99). */
 #define SIM_DAMPING SC(0, 9900)
+/* Each frame is SIM_SUBSTEPS Verlet steps of 1/SIM_SUBSTEPS frame, each
+ * with the damping 0.99^(1/SIM_SUBSTEPS), so a frame still damps by 0.99. */
+#ifndef SIM_SUBSTEPS
+#define SIM_SUBSTEPS 1
+#endif
+#if SIM_SUBSTEPS == 1
+#define SIM_SUBSTEP_DAMPING SIM_DAMPING
+#elif SIM_SUBSTEPS == 2
+#define SIM_SUBSTEP_DAMPING SC_RATIO(994987, 1000000) /* 0.99^(1/2) */
+#elif SIM_SUBSTEPS == 4
+#define SIM_SUBSTEP_DAMPING SC_RATIO(997491, 1000000) /* 0.99^(1/4) */
+#elif SIM_SUBSTEPS == 8
+#define SIM_SUBSTEP_DAMPING SC_RATIO(998744, 1000000) /* 0.99^(1/8) */
+#else
+#error "SIM_SUBSTEPS must be 1, 2, 4 or 8"
+#endif
 /* Gauss-Seidel passes over every link per frame. The seed says "a small fixed
  * number"; 8 keeps sticks within 1% in every scene (tests/test_physics.c).
  * Issue "speed against accuracy" measures what other counts buy. */
-#define SIM_ITERATIONS 8
+#ifndef SIM_ITERATIONS
+#define SIM_ITERATIONS 12
+#endif
+
+/* Fastest a point may move, units per frame per axis at scale 1. Falling
+ * tops out at 0.2 / (1 - 0.99) = 20 under the damping; impulses in a row
+ * could otherwise add up without bound until a frame's step is several ball
+ * sizes and the relaxation cannot keep up (sticks then stretch by tens of
+ * percent). Measured: see tests/test_physics.c. */
+#ifndef SIM_MAX_SPEED
+#define SIM_MAX_SPEED SC_INT(24)
+#endif
+
+/* Impacts slower than this (units per frame, scale 1) do not bounce: a
+ * ball resting on the floor sinks by one frame's gravity, 0.2, each frame,
+ * and must stay resting. Twice that leaves real bounces alone. */
+#define SIM_BOUNCE_MIN SC(0, 4000)
+
+/* Motion per frame below which a point is held still: one Q16.16 LSB, in
+ * every scalar build so that all three run the same algorithm (world.c). */
+#define SIM_REST SC_RATIO(1, 65536)
 
 /* Ball radii, units at scale 1 (measured off the seed's pictures: balls about
  * 40 units across, the ragdoll's head about twice that). */
@@ -27,7 +63,7 @@
  * springs below 1). Chosen by eye: soft enough to squash visibly on impact,
  * stiff enough to spring back within a second. */
 #define STICK_RESTITUTION SC_INT(1)
-#define SPRING_RESTITUTION SC(0, 1000)
+#define SPRING_RESTITUTION SC(0, 200)
 /* The ragdoll's stance springs: stiffer, so it can stand on them. */
 #define STANCE_RESTITUTION SC(0, 1500)
 
@@ -46,7 +82,7 @@
 
 /* The random impulse (seed: a fixed magnitude, angle in [0, pi]): speed given
  * to every point of a body, units per frame at scale 1. */
-#define IMPULSE_SPEED SC_INT(14)
+#define IMPULSE_SPEED SC_INT(10)
 
 /* Scale (seed, problem 5.1): factor 4/5 per press, from 1 down to 16/25. */
 #define SCALE_LEVELS 3

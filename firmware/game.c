@@ -91,7 +91,7 @@ game_events game_step(game *g, uint32_t buttons)
     return ev;
 }
 
-void game_draw(const game *g)
+void game_draw(const game *g, const hal_display_info *d)
 {
     static const char *help[] = {
         "Ball and Spring Toy",
@@ -104,7 +104,7 @@ void game_draw(const game *g)
         "SCALE DOWN  smaller (to 16/25)",
         "QUIT        leave the toy",
     };
-    render_frame(&g->world, help, g->help ? (int)(sizeof help / sizeof help[0]) : 0);
+    render_frame(&g->world, d, help, g->help ? (int)(sizeof help / sizeof help[0]) : 0);
 }
 
 static uint32_t fnv_word(uint32_t h, uint32_t v)

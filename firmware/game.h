@@ -26,7 +26,7 @@ typedef struct {
 
 void game_init(game *g, uint32_t seed, scene_id first);
 game_events game_step(game *g, uint32_t buttons);
-void game_draw(const game *g);
+void game_draw(const game *g, const hal_display_info *d);
 
 /* The scale factor of a level: 1, 4/5, 16/25. */
 scalar game_scale(int level);

@@ -66,13 +66,14 @@ static inline uint64_t q16_mag(int64_t x)
     return x < 0 ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
 }
 
-/* Rounded quotient of magnitudes, given the sign, saturated to Q16.16. A zero
- * denominator saturates to the sign (0 / 0 is 0). Error <= 0.5 LSB. */
-static inline q16 q16_quot(uint64_t num, uint64_t den, int neg)
+/* Quotient of magnitudes, given the sign, saturated to Q16.16: rounded to
+ * nearest (error <= 0.5 LSB) or towards zero (error < 1 LSB, never larger
+ * than exact). A zero denominator saturates to the sign (0 / 0 is 0). */
+static inline q16 q16_quot(uint64_t num, uint64_t den, int neg, int nearest)
 {
     uint64_t q;
     if (den == 0) return num == 0 ? 0 : (neg ? Q16_MIN : Q16_MAX);
-    q = (num + den / 2) / den;
+    q = (num + (nearest ? den / 2 : 0)) / den;
     if (neg) return q > (uint64_t)INT32_MAX + 1 ? Q16_MIN : (q16)(0 - (int64_t)q);
     return q > (uint64_t)INT32_MAX ? Q16_MAX : (q16)q;
 }
@@ -81,15 +82,24 @@ static inline q16 q16_quot(uint64_t num, uint64_t den, int neg)
  * zero saturates to the sign of a. */
 static inline q16 q16_div(q16 a, q16 b)
 {
-    return q16_quot(q16_mag(a) << 16, q16_mag(b), (a < 0) != (b < 0) && a != 0);
+    return q16_quot(q16_mag(a) << 16, q16_mag(b), (a < 0) != (b < 0) && a != 0, 1);
 }
 
-/* a * b / c with a 64-bit intermediate: one rounding instead of two, for the
- * link solve. Same rounding and saturation as q16_div. */
+/* a * b / c with a 64-bit intermediate: one rounding instead of two. Same
+ * rounding and saturation as q16_div. */
 static inline q16 q16_muldiv(q16 a, q16 b, q16 c)
 {
     int64_t p = (int64_t)a * b;
-    return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0);
+    return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0, 1);
+}
+
+/* The same, rounded towards zero: the link solve uses it so that a link
+ * within a hair of its rest length is left alone rather than nudged back and
+ * forth by rounding (a 1 LSB limit cycle would make bodies at rest creep). */
+static inline q16 q16_muldiv_trunc(q16 a, q16 b, q16 c)
+{
+    int64_t p = (int64_t)a * b;
+    return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0, 0);
 }
 
 /* Heavy operations, in q16.c. */
@@ -107,16 +117,21 @@ q16 q16_sqrt(q16 a);
 q16 q16_hypot(q16 dx, q16 dy);
 
 /* Angles are binary: 65536 units per full turn, so they wrap for free.
- * Quarter-wave table of 257 entries with linear interpolation; the maximum
- * error, measured against double over every angle, is 1 LSB (tests/). */
+ * Quarter-wave table of 257 entries in Q14.18 with linear interpolation;
+ * the error, measured against double over every angle, is under 1 LSB
+ * (0.91 measured: tests/test_q16.c). */
 #define Q16_TURN 65536u
 q16 q16_sin(uint32_t angle);
 q16 q16_cos(uint32_t angle);
 /* Angle of (x, y) from the x axis in turn units, -32768..32768 (CORDIC, 15
  * steps: within 4 units, 0.022 degrees, of the exact value; tests/). */
 int32_t q16_atan2(q16 y, q16 x);
-/* Turn units to radians: 2 pi / 65536 per unit. */
-static inline q16 q16_turn_to_rad(int32_t a) { return (q16)(((int64_t)a * 411775 + 32768) / 65536); }
+/* Turn units to radians, rounded to nearest: 2 pi / 65536 per unit, that is
+ * a * 2 pi in Q16.16, with 2 pi held in Q8.24 (105414358) for precision. */
+static inline q16 q16_turn_to_rad(int32_t a)
+{
+    return q16_sat(q16_asr64((int64_t)a * 105414358 + (1 << 23), 24));
+}
 
 /* xorshift32 (Marsaglia 2003): deterministic on every platform. */
 typedef struct { uint32_t s; } q16_rng;
@@ -142,11 +157,14 @@ static inline uint32_t q16_rng_next(q16_rng *r)
     return x;
 }
 
-/* Uniform integer in [lo, hi] by multiply-high (no modulo bias to speak of). */
+/* Uniform integer in [lo, hi] (lo <= hi) by multiply-high, no modulo bias to
+ * speak of. Unsigned arithmetic: any span, even the full 32 bits, is safe. */
 static inline int32_t q16_rng_range(q16_rng *r, int32_t lo, int32_t hi)
 {
-    uint32_t span = (uint32_t)(hi - lo) + 1u;
-    return lo + (int32_t)(((uint64_t)q16_rng_next(r) * span) >> 32);
+    uint32_t span = (uint32_t)hi - (uint32_t)lo + 1u; /* 0 means 2^32 */
+    uint32_t x = q16_rng_next(r);
+    uint32_t off = span ? (uint32_t)(((uint64_t)x * span) >> 32) : x;
+    return (int32_t)((int64_t)lo + (int64_t)off);
 }
 
 #endif

@@ -96,11 +96,11 @@ static void leap(sim_world *w, int b, scalar lift, scalar turn, scalar drift)
     int32_t target = now > AI_MAX_TURN ? AI_MAX_TURN : now < -AI_MAX_TURN ? -AI_MAX_TURN : now;
     /* spin, counter-clockwise positive: leaning right wants a CCW turn */
     scalar spin = sc_sub(sc_mul(sc_from_q16(q16_turn_to_rad(target)), turn),
-                         sc_from_q16(q16_turn_to_rad((int16_t)(before - now))));
+                         sc_mul(sc_from_q16(q16_turn_to_rad((int16_t)(before - now))), SC_INT(SIM_SUBSTEPS)));
     int i;
     for (i = 0; i < body->npoints; i++) {
         c = v2_add(c, p[i].pos);
-        vel = v2_add(vel, v2_sub(p[i].pos, p[i].old));
+        vel = v2_add(vel, world_velocity(w, body->first_point + i));
     }
     c = v2(sc_div(c.x, n), sc_div(c.y, n));
     vel = v2(sc_div(vel.x, n), sc_div(vel.y, n));

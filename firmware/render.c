@@ -4,7 +4,6 @@
 #include "ragdoll.h"
 #include "font.h"
 #include "config.h"
-#include "../hal/hal.h"
 
 /* Screen coordinates are in 1/16 pixel so that slow motion stays smooth. */
 #define SUB 16
@@ -185,7 +184,7 @@ static void background(const canvas *c)
     int32_t top = c->oy, bottom = c->oy + WORLD_H * (int32_t)((c->s * SUB) >> 16);
     for (x = 0; x < c->d.width; x++) {
         /* ground height in world units: 150 plus a slow wave */
-        int64_t wx = ((int64_t)(x * SUB - c->ox) << 16) / (c->s * SUB);
+        int64_t wx = (int64_t)(x * SUB - c->ox) * 65536 / (c->s * SUB);
         int32_t gh = 150 + (int32_t)((q16_sin((uint32_t)(wx * 96)) * 24) >> 16) +
                      (int32_t)((q16_sin((uint32_t)(wx * 41 + 9000)) * 14) >> 16);
         int32_t gy = (int32_t)(c->oy + (((int64_t)(WORLD_H - gh) * SUB * c->s) >> 16)) / SUB;
@@ -269,12 +268,12 @@ static void overlay(const canvas *c, const char *const *lines, int n)
         text(c, x0 + 4 * k, y0 + 4 * k + i * lh, k, lines[i], i == 0 ? rgb(255, 220, 120) : rgb(235, 235, 235));
 }
 
-void render_frame(const sim_world *w, const char *const *lines, int nlines)
+void render_frame(const sim_world *w, const hal_display_info *d, const char *const *lines, int nlines)
 {
     canvas c;
     int64_t sx, sy;
     int b;
-    c.d = hal_display();
+    c.d = *d;
     sx = ((int64_t)c.d.width << 16) / WORLD_W;
     sy = ((int64_t)c.d.height << 16) / WORLD_H;
     c.s = sx < sy ? sx : sy;
@@ -285,6 +284,6 @@ void render_frame(const sim_world *w, const char *const *lines, int nlines)
         background(&c);
         for (b = 0; b < w->nbodies; b++) body(&c, w, &w->body[b]);
         if (nlines > 0) overlay(&c, lines, nlines);
-        hal_display_flush(c.y0, c.lines);
+        c.d.flush(c.y0, c.lines);
     }
 }

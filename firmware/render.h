@@ -4,8 +4,10 @@
 #define BS_RENDER_H
 
 #include "world.h"
+#include "../hal/hal.h"
 
-/* Draws one frame; with help != 0 the help overlay lists the nlines lines. */
-void render_frame(const sim_world *w, const char *const *lines, int nlines);
+/* Draws one frame on d, band by band; with nlines > 0 the help overlay
+ * lists the lines. */
+void render_frame(const sim_world *w, const hal_display_info *d, const char *const *lines, int nlines);
 
 #endif

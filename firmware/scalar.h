@@ -23,6 +23,9 @@ typedef q16 scalar;
 #define SC_INT(i) ((q16)((int32_t)(i) * 65536))
 #define SC_RATIO(n, d) Q16_RATIO(n, d)
 
+/* Sums saturate; sc_mul, sc_div and sc_muldiv round to nearest; sc_mul_damp
+ * (the damping) rounds towards zero, so that motion dies out to nothing. */
+
 static inline scalar sc_add(scalar a, scalar b) { return q16_add(a, b); }
 static inline scalar sc_sub(scalar a, scalar b) { return q16_sub(a, b); }
 static inline scalar sc_neg(scalar a) { return q16_neg(a); }

@@ -74,16 +74,6 @@ static const int16_t woody_layout[RAGDOLL_POINTS][2] = {
  * Those along the limbs stay for large bends: without them a hard landing
  * could fold his shins up behind him and leave him kneeling for good. */
 static const uint8_t woody_links[RAGDOLL_LINKS][3] = {
-    { RD_HEAD, RD_STERNUM, 1 },
-    { RD_STERNUM, RD_LSHLDR, 1 }, { RD_STERNUM, RD_RSHLDR, 1 },
-    { RD_LSHLDR, RD_RSHLDR, 1 },
-    { RD_LSHLDR, RD_LELBOW, 1 }, { RD_LELBOW, RD_LHAND, 1 },
-    { RD_RSHLDR, RD_RELBOW, 1 }, { RD_RELBOW, RD_RHAND, 1 },
-    { RD_LSHLDR, RD_LHIP, 1 }, { RD_RSHLDR, RD_RHIP, 1 },
-    { RD_LHIP, RD_RHIP, 1 },
-    { RD_LSHLDR, RD_RHIP, 1 }, { RD_RSHLDR, RD_LHIP, 1 }, /* the cross brace */
-    { RD_LHIP, RD_LKNEE, 1 }, { RD_LKNEE, RD_LFOOT, 1 },
-    { RD_RHIP, RD_RKNEE, 1 }, { RD_RKNEE, RD_RFOOT, 1 },
     { RD_HEAD, RD_LSHLDR, 0 }, { RD_HEAD, RD_RSHLDR, 0 },
     { RD_LSHLDR, RD_LHAND, 0 }, { RD_RSHLDR, RD_RHAND, 0 },
     { RD_LHIP, RD_LELBOW, 0 }, { RD_RHIP, RD_RELBOW, 0 },
@@ -92,6 +82,16 @@ static const uint8_t woody_links[RAGDOLL_LINKS][3] = {
     { RD_LHIP, RD_LFOOT, 0 }, { RD_RHIP, RD_RFOOT, 0 },   /* no kneeling */
     { RD_LSHLDR, RD_LKNEE, 0 }, { RD_RSHLDR, RD_RKNEE, 0 },
     { RD_LFOOT, RD_RFOOT, 0 },
+    { RD_LKNEE, RD_LFOOT, 1 }, { RD_RKNEE, RD_RFOOT, 1 },
+    { RD_LHIP, RD_LKNEE, 1 }, { RD_RHIP, RD_RKNEE, 1 },
+    { RD_LELBOW, RD_LHAND, 1 }, { RD_RELBOW, RD_RHAND, 1 },
+    { RD_LSHLDR, RD_LELBOW, 1 }, { RD_RSHLDR, RD_RELBOW, 1 },
+    { RD_HEAD, RD_STERNUM, 1 },
+    { RD_LSHLDR, RD_LHIP, 1 }, { RD_RSHLDR, RD_RHIP, 1 },
+    { RD_LHIP, RD_RHIP, 1 },
+    { RD_LSHLDR, RD_RHIP, 1 }, { RD_RSHLDR, RD_LHIP, 1 }, /* the cross brace */
+    { RD_STERNUM, RD_LSHLDR, 1 }, { RD_STERNUM, RD_RSHLDR, 1 },
+    { RD_LSHLDR, RD_RSHLDR, 1 },
 };
 _Static_assert(sizeof woody_layout / sizeof woody_layout[0] == RAGDOLL_POINTS,
                "scene table and ragdoll layout disagree");

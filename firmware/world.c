@@ -47,7 +47,7 @@ void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution)
  * does: put the point where its path met the edge, and reflect the motion by
  * reflecting the old position. Returns the impact speed, 0 if none. */
 static scalar bounce(scalar *pos, scalar *old, scalar *opos, scalar *oold,
-                     scalar edge, int lo)
+                     scalar edge, int lo, scalar slow)
 {
     scalar v = sc_sub(*pos, *old);
     scalar ov = sc_sub(*opos, *oold);
@@ -61,30 +61,33 @@ static scalar bounce(scalar *pos, scalar *old, scalar *opos, scalar *oold,
     }
     *pos = edge;
     *oold = sc_sub(*opos, ov);   /* the other axis keeps its motion */
-    *old = sc_add(edge, v);      /* reflected: edge - (-v) */
+    /* Reflected: edge - (-v). Slower than `slow` (a resting ball sinking by
+     * one frame's gravity), the impact is inelastic instead, as in most
+     * engines: reflecting it would make a resting ball hop forever by a
+     * hair, and the relaxation turn the hops into creep. */
+    *old = sc_sub(v, slow) < 0 && sc_add(v, slow) > 0 ? edge : sc_add(edge, v);
     return v < 0 ? sc_neg(v) : v;
 }
 
-static scalar collide(sim_point *p)
+static scalar collide(sim_point *p, scalar slow)
 {
     scalar r = p->radius;
     scalar hx, hy;
-    hy = bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x, r, 1);
+    hy = bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x, r, 1, slow);
     hy = sc_max(hy, bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x,
-                           sc_sub(SC_INT(WORLD_H), r), 0));
-    hx = bounce(&p->pos.x, &p->old.x, &p->pos.y, &p->old.y, r, 1);
+                           sc_sub(SC_INT(WORLD_H), r), 0, slow));
+    hx = bounce(&p->pos.x, &p->old.x, &p->pos.y, &p->old.y, r, 1, slow);
     hx = sc_max(hx, bounce(&p->pos.x, &p->old.x, &p->pos.y, &p->old.y,
-                           sc_sub(SC_INT(WORLD_W), r), 0));
+                           sc_sub(SC_INT(WORLD_W), r), 0, slow));
     return sc_max(hx, hy);
 }
 
-/* Position-only projection into the window, for use between relaxation
- * passes: the correction becomes velocity, like a contact impulse. */
-static void clamp_inside(sim_point *p)
+/* The nearest position to q with the ball wholly inside the window. */
+static vec2 inside(const sim_point *p, vec2 q)
 {
     scalar r = p->radius;
-    p->pos.x = sc_min(sc_max(p->pos.x, r), sc_sub(SC_INT(WORLD_W), r));
-    p->pos.y = sc_min(sc_max(p->pos.y, r), sc_sub(SC_INT(WORLD_H), r));
+    return v2(sc_min(sc_max(q.x, r), sc_sub(SC_INT(WORLD_W), r)),
+              sc_min(sc_max(q.y, r), sc_sub(SC_INT(WORLD_H), r)));
 }
 
 /* One Gauss-Seidel update of one link (seed, equation 5):
@@ -97,44 +100,76 @@ static void relax(sim_world *w, const sim_link *l)
     vec2 v = v2_sub(p0->pos, p1->pos);
     scalar len = v2_len(v);
     scalar k, cx, cy;
+    vec2 a, b, held;
     if (len == 0) return; /* coincident points: no direction to push along */
     k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
     cx = sc_muldiv(v.x, k, len);
     cy = sc_muldiv(v.y, k, len);
-    p0->pos = v2(sc_sub(p0->pos.x, cx), sc_sub(p0->pos.y, cy));
-    p1->pos = v2(sc_add(p1->pos.x, cx), sc_add(p1->pos.y, cy));
+    /* The window is a wall of infinite mass: what an end cannot move into
+     * it, the other end moves instead, so a body pressed against an edge
+     * still gets its full correction (and every ball stays inside). */
+    a = v2(sc_sub(p0->pos.x, cx), sc_sub(p0->pos.y, cy));
+    held = v2_sub(inside(p0, a), a);
+    b = v2(sc_add(sc_add(p1->pos.x, cx), held.x), sc_add(sc_add(p1->pos.y, cy), held.y));
+    p1->pos = inside(p1, b);
+    p0->pos = inside(p0, v2_add(v2_add(a, held), v2_sub(p1->pos, b)));
+}
+
+/* A point that moved by no more than SIM_REST in a coordinate this frame
+ * stays where it was. At rest, gravity and the relaxation's rounding can
+ * otherwise settle into a cycle of +-1 LSB that never dies out (creep). The
+ * damping already stops any motion this small, so nothing visible is lost;
+ * a bounced point's old position was reflected, so it is never held. */
+static void settle(sim_point *p)
+{
+    scalar dx = sc_sub(p->pos.x, p->old.x), dy = sc_sub(p->pos.y, p->old.y);
+    if (dx <= SIM_REST && dx >= sc_neg(SIM_REST)) p->pos.x = p->old.x;
+    if (dy <= SIM_REST && dy >= sc_neg(SIM_REST)) p->pos.y = p->old.y;
 }
 
 void world_step(sim_world *w, int iterations)
 {
-    scalar g = sc_mul(SIM_GRAVITY, w->scale);
-    int i, b, it;
+    /* Substeps of 1/k frame: gravity per substep is g / k^2 (the seed's
+     * t = 1 folded into a), the damping 0.99^(1/k), the speed cap v / k. */
+    scalar g = sc_div(sc_mul(SIM_GRAVITY, w->scale), SC_INT(SIM_SUBSTEPS * SIM_SUBSTEPS));
+    scalar vmax = sc_div(sc_mul(SIM_MAX_SPEED, w->scale), SC_INT(SIM_SUBSTEPS));
+    scalar slow = sc_div(sc_mul(SIM_BOUNCE_MIN, w->scale), SC_INT(SIM_SUBSTEPS));
+    int i, b, it, sub;
 
-    for (i = 0; i < w->npoints; i++) {
-        /* Verlet with friction (seed): s' = s + 0.99 (s - s_old) + a. The
-         * damping product rounds towards zero so motion dies out exactly. */
-        sim_point *p = &w->pt[i];
-        vec2 d = v2_sub(p->pos, p->old);
-        p->old = p->pos;
-        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, SIM_DAMPING));
-        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, SIM_DAMPING)), g);
+    for (b = 0; b < w->nbodies; b++) w->body[b].hit = 0;
+    for (sub = 0; sub < SIM_SUBSTEPS; sub++) {
+        for (i = 0; i < w->npoints; i++) {
+            /* Verlet with friction (seed): s' = s + 0.99 (s - s_old) + a. The
+             * damping product rounds towards zero so motion dies out exactly. */
+            sim_point *p = &w->pt[i];
+            vec2 d = v2_sub(p->pos, p->old);
+            d = v2(sc_max(sc_neg(vmax), sc_min(vmax, d.x)), sc_max(sc_neg(vmax), sc_min(vmax, d.y)));
+            p->old = p->pos;
+            p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, SIM_SUBSTEP_DAMPING));
+            p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, SIM_SUBSTEP_DAMPING)), g);
+        }
+        for (b = 0; b < w->nbodies; b++) {
+            sim_body *body = &w->body[b];
+            for (i = body->first_point; i < body->first_point + body->npoints; i++)
+                body->hit = sc_max(body->hit, sc_mul(collide(&w->pt[i], slow), SC_INT(SIM_SUBSTEPS)));
+        }
+        for (it = 0; it < iterations; it++)
+            for (i = 0; i < w->nlinks; i++) relax(w, &w->ln[i]);
+        for (i = 0; i < w->npoints; i++) settle(&w->pt[i]);
     }
-    for (b = 0; b < w->nbodies; b++) {
-        sim_body *body = &w->body[b];
-        body->hit = 0;
-        for (i = body->first_point; i < body->first_point + body->npoints; i++)
-            body->hit = sc_max(body->hit, collide(&w->pt[i]));
-    }
-    for (it = 0; it < iterations; it++) {
-        for (i = 0; i < w->nlinks; i++) relax(w, &w->ln[i]);
-        for (i = 0; i < w->npoints; i++) clamp_inside(&w->pt[i]);
-    }
+}
+
+vec2 world_velocity(const sim_world *w, int point)
+{
+    const sim_point *p = &w->pt[point];
+    vec2 d = v2_sub(p->pos, p->old);
+    return v2(sc_mul(d.x, SC_INT(SIM_SUBSTEPS)), sc_mul(d.y, SC_INT(SIM_SUBSTEPS)));
 }
 
 void world_push(sim_world *w, int point, vec2 dv)
 {
     sim_point *p = &w->pt[point];
-    p->old = v2_sub(p->old, dv);
+    p->old = v2_sub(p->old, v2(sc_div(dv.x, SC_INT(SIM_SUBSTEPS)), sc_div(dv.y, SC_INT(SIM_SUBSTEPS))));
 }
 
 void world_push_body(sim_world *w, int b, vec2 dv)

@@ -44,10 +44,14 @@ uint8_t world_add_point(sim_world *w, vec2 p, scalar radius);
 void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution);
 
 /* One frame: move every point, bounce it off the edges, then relax the links
- * `iterations` times, keeping every ball inside the window after each pass. */
+ * `iterations` times; the relaxation never moves a ball out of the window. */
 void world_step(sim_world *w, int iterations);
 
-/* An impulse under Verlet: move the old position against it by dv. */
+/* A point's velocity in units per frame (whatever the substeps). */
+vec2 world_velocity(const sim_world *w, int point);
+
+/* An impulse under Verlet: move the old position against it, so that the
+ * velocity changes by dv units per frame. */
 void world_push(sim_world *w, int point, vec2 dv);
 /* The same impulse to every point of body b. */
 void world_push_body(sim_world *w, int b, vec2 dv);

@@ -26,16 +26,18 @@ typedef enum {
 /* RGB565: 5 bits red (high), 6 green, 5 blue. */
 typedef uint16_t hal_pixel;
 
-/* The display as the core sees it: its size and a caller-owned band buffer
- * of band_lines full-width rows, so no platform needs a whole frame in RAM. */
+/* The display as the core sees it: its size, a caller-owned band buffer of
+ * band_lines full-width rows (so no platform needs a whole frame in RAM),
+ * and the flush that takes a drawn band: `lines` rows for display rows
+ * y0 .. y0 + lines - 1. The core is handed this and calls nothing by name,
+ * so its objects link against no platform symbol at all. */
 typedef struct {
     int width, height, band_lines;
     hal_pixel *band;
+    void (*flush)(int y0, int lines);
 } hal_display_info;
 
 hal_display_info hal_display(void);
-/* The band holds `lines` rows for display rows y0 .. y0 + lines - 1. */
-void hal_display_flush(int y0, int lines);
 
 uint32_t hal_buttons(void);        /* logical buttons held now */
 uint32_t hal_seed(void);           /* seed for the core's PRNG */

@@ -11,10 +11,8 @@
 #include <sys/stat.h>
 #include <time.h>
 
-#define BAND_LINES 16
-
 static hal_pixel *frame, *band;
-static int fw, fh;
+static int fw, fh, band_lines = 16;
 static uint32_t buttons, seed = 1;
 static int paced;
 static const char *shot_dir = ".";
@@ -27,7 +25,7 @@ int host_display_size(int w, int h)
     hal_pixel *f, *b;
     if (w == fw && h == fh && frame) return 0;
     f = malloc((size_t)w * (size_t)h * sizeof *f);
-    b = malloc((size_t)w * BAND_LINES * sizeof *b);
+    b = malloc((size_t)w * (size_t)band_lines * sizeof *b);
     if (!f || !b) {
         free(f);
         free(b);
@@ -42,19 +40,27 @@ int host_display_size(int w, int h)
     return 0;
 }
 
+int host_band_lines(int lines)
+{
+    int w = fw, h = fh;
+    band_lines = lines;
+    fw = fh = 0; /* force the buffers to be made again */
+    return w ? host_display_size(w, h) : 0;
+}
+
 const hal_pixel *host_frame(void) { return frame; }
 int host_frame_width(void) { return fw; }
 int host_frame_height(void) { return fh; }
 
-hal_display_info hal_display(void)
-{
-    hal_display_info d = { fw, fh, BAND_LINES, band };
-    return d;
-}
-
-void hal_display_flush(int y0, int lines)
+static void flush(int y0, int lines)
 {
     memcpy(frame + (size_t)y0 * (size_t)fw, band, (size_t)lines * (size_t)fw * sizeof *band);
+}
+
+hal_display_info hal_display(void)
+{
+    hal_display_info d = { fw, fh, band_lines, band, flush };
+    return d;
 }
 
 void host_set_buttons(uint32_t b) { buttons = b; }

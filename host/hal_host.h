@@ -9,6 +9,8 @@
 
 /* Size the display (and its frame). Returns 0, or -1 if out of memory. */
 int host_display_size(int w, int h);
+/* Lines per band (16 unless set); the frame must not depend on it. */
+int host_band_lines(int lines);
 const hal_pixel *host_frame(void);
 int host_frame_width(void);
 int host_frame_height(void);

@@ -44,6 +44,13 @@ static int die(const char *fmt, ...)
     return 2;
 }
 
+/* Draws the toy on the host display at its present size. */
+static void draw(void)
+{
+    hal_display_info d = hal_display();
+    game_draw(&g, &d);
+}
+
 static double world_units(scalar s) { return (double)s / 65536.0; }
 
 static void trace_frame(uint32_t f)
@@ -65,7 +72,7 @@ static int shoot(const char *path, char *err, size_t errlen)
         snprintf(err, errlen, "out of memory for a %dx%d frame", opt.width, opt.height);
         return -1;
     }
-    game_draw(&g);
+    draw();
     return png_write(path, host_frame(), opt.width, opt.height, err, errlen);
 }
 
@@ -119,7 +126,7 @@ static int headless(void)
         if (trace_file) trace_frame(f);
         if (ev.screenshot) {
             if (host_display_size(opt.width, opt.height) < 0) return die("out of memory");
-            game_draw(&g);
+            draw();
             hal_screenshot();
             if (host_screenshot_failed()) return die("%s", host_last_screenshot());
         }
@@ -167,7 +174,7 @@ static int live(void)
         if (ev.quit) break;
         if (ev.screenshot) {
             if (host_display_size(opt.width, opt.height) == 0) {
-                game_draw(&g);
+                draw();
                 hal_screenshot();
             }
             shot_shown = 180; /* show the result for three seconds */
@@ -177,7 +184,7 @@ static int live(void)
         if (w < 4 || h < 4 || host_display_size(w, h) < 0) {
             term_draw(NULL, 0, 0, "terminal too small");
         } else {
-            game_draw(&g);
+            draw();
             snprintf(status, sizeof status, "%s  scale %s  %d fps  physics %.1f us  sound %s  %s",
                      scene_label((scene_id)g.scene), scale_names[g.scale_level], fps, phys_us,
                      host_last_sound(), shot_shown > 0 ? host_last_screenshot() : "h: help  q: quit");

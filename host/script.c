@@ -45,6 +45,7 @@ static int parse_event(script *s, const char *p, const char *end, char sep, cons
     uint64_t f = 0;
     uint32_t bit;
     while (q < end && (*q == ' ' || *q == '\t')) q++;
+    p = q; /* columns below point at the frame number itself */
     if (q == end || *q < '0' || *q > '9') {
         fail(err, errlen, "%s, column %d: expected a frame number, found '%.*s'", where,
              (int)(q - line) + 1, (int)(end - q), q);
@@ -121,32 +122,45 @@ int script_parse_inline(script *s, const char *text, char *err, size_t errlen)
     }
 }
 
+/* Reads one line (without its newline) into buf. Returns its length, -1 at
+ * the end of the file, -2 for a line too long, -3 for a NUL or another
+ * control character: that is not a text script. */
+static int read_line(FILE *f, char *buf, int size)
+{
+    int c, n = 0, bad = 0;
+    while ((c = getc(f)) != EOF && c != '\n') {
+        if (c == '\0' || (c < 32 && c != '\t' && c != '\r') || c == 127) bad = 1;
+        if (n < size - 1) buf[n] = (char)c;
+        n++;
+    }
+    if (c == EOF && n == 0) return -1;
+    if (bad) return -3;
+    if (n >= size) return -2;
+    buf[n] = '\0';
+    return n;
+}
+
 int script_parse_file(script *s, const char *path, char *err, size_t errlen)
 {
     FILE *f = fopen(path, "rb");
     char line[512], where[600];
-    int lineno = 0, n0 = s->n;
+    int lineno = 0, n0 = s->n, len;
     if (!f) {
         fail(err, errlen, "cannot read script file %s: %s", path, strerror(errno));
         return -1;
     }
-    while (fgets(line, sizeof line, f)) {
-        size_t len = strlen(line);
+    while ((len = read_line(f, line, (int)sizeof line)) != -1) {
         char *p = line, *hash;
         lineno++;
         snprintf(where, sizeof where, "%s:%d", path, lineno);
-        if (len + 1 == sizeof line && line[len - 1] != '\n') {
-            fail(err, errlen, "%s: line longer than %d characters", where, (int)sizeof line - 2);
+        if (len == -2) {
+            fail(err, errlen, "%s: line longer than %d characters", where, (int)sizeof line - 1);
             goto bad;
         }
-        if (memchr(line, '\0', len) != NULL || strlen(line) != len) goto binary;
-        {
-            size_t i;
-            for (i = 0; i < len; i++)
-                if ((unsigned char)line[i] < 32 && line[i] != '\n' && line[i] != '\r' && line[i] != '\t')
-                    goto binary;
+        if (len == -3) {
+            fail(err, errlen, "%s: NUL or control character: %s is not a text script", where, path);
+            goto bad;
         }
-        if (len && line[len - 1] == '\n') line[--len] = '\0';
         hash = strchr(line, '#');
         if (hash) *hash = '\0';
         while (*p == ' ' || *p == '\t' || *p == '\r') p++;
@@ -159,8 +173,6 @@ int script_parse_file(script *s, const char *path, char *err, size_t errlen)
     }
     fclose(f);
     return 0;
-binary:
-    fail(err, errlen, "%s: control character in the line: %s is not a text script", where, path);
 bad:
     fclose(f);
     s->n = n0;

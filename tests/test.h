@@ -22,6 +22,9 @@ typedef struct {
                                        (int)(sizeof sname##_cases / sizeof sname##_cases[0]) }
 #define TEST(fn) { #fn, fn }
 
+/* Runs the matching cases, prints "N passed, N failed"; 1 if any failed. */
+int test_run(const test_suite *const *suites, int nsuites, const char *filter);
+
 /* Failed assertions in the case now running; the runner resets it. */
 extern int test_failed_checks;
 

@@ -1,0 +1,235 @@
+#!/usr/bin/env bash
+# cli.sh: checks the built program's command line from outside: hashes, error
+# messages and exit status, trace CSV, screenshots. Usage: tests/cli.sh PROGRAM
+set -u
+
+prog=${1:?usage: tests/cli.sh PROGRAM}
+case $prog in /*) ;; *) prog=$PWD/$prog ;; esac
+if [ ! -x "$prog" ]; then
+    echo "cli.sh: $prog is not an executable" >&2
+    exit 2
+fi
+
+tmp=$(mktemp -d) || exit 2
+trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
+
+passed=0
+failed=0
+ok() { echo "ok   $1"; passed=$((passed + 1)); }
+fail() { echo "FAIL $1: $2"; failed=$((failed + 1)); }
+
+# Runs the program; leaves stdout in $tmp/out, stderr in $tmp/err, status in $rc.
+run() {
+    "$prog" "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+}
+
+one_line() { tr -d '\n' <"$tmp/err" | head -c 300; }
+
+# ---- hashes ----
+
+run --headless --frames 600 --scene ragdoll --seed 7 --script 60:impulse --hash
+h1=$(cat "$tmp/out") rc1=$rc
+run --headless --frames 600 --scene ragdoll --seed 7 --script 60:impulse --hash
+h2=$(cat "$tmp/out")
+if [ "$rc1" = 0 ] && [ "$rc" = 0 ] && [ "$h1" = "$h2" ]; then ok "hash_repeatable"
+else fail "hash_repeatable" "status $rc1/$rc, '$h1' vs '$h2'"; fi
+
+run --headless --frames 600 --scene ragdoll --seed 1 --script 60:impulse --hash
+s1=$(cat "$tmp/out")
+run --headless --frames 600 --scene ragdoll --seed 2 --script 60:impulse --hash
+s2=$(cat "$tmp/out")
+if [ -n "$s1" ] && [ -n "$s2" ] && [ "$s1" != "$s2" ]; then ok "hash_depends_on_seed"
+else fail "hash_depends_on_seed" "seed 1 '$s1', seed 2 '$s2'"; fi
+
+# The impulse must change the run, or the script is not being applied.
+run --headless --frames 600 --scene ragdoll --seed 1 --hash
+s3=$(cat "$tmp/out")
+if [ -n "$s1" ] && [ "$s3" != "$s1" ]; then ok "hash_depends_on_script"
+else fail "hash_depends_on_script" "with and without the impulse: '$s1'"; fi
+
+# Each output is one line, "hash" and eight lower-case hex digits (several
+# runs, so a missing zero pad has a fair chance to show).
+bad=
+for s in "$h1" "$s1" "$s2" "$s3"; do
+    if [ "$(printf '%s\n' "$s" | wc -l)" != 1 ] || ! printf '%s\n' "$s" | grep -Eq '^hash [0-9a-f]{8}$'; then
+        bad="$bad '$s'"
+    fi
+done
+for scene in chain2 chain3 chain4 wheel4 wheel5 wheel6; do
+    run --headless --frames 30 --scene $scene --hash
+    if ! grep -Eq '^hash [0-9a-f]{8}$' "$tmp/out" || [ "$(wc -l <"$tmp/out")" != 1 ]; then bad="$bad $scene:'$(cat "$tmp/out")'"; fi
+done
+if [ -z "$bad" ]; then ok "hash_format"; else fail "hash_format" "$bad"; fi
+
+if [ ! -s "$tmp/err" ]; then ok "success_is_quiet"; else fail "success_is_quiet" "stderr: $(one_line)"; fi
+
+# ---- errors: status 2, one "ballspring: " line naming the problem, nothing left behind ----
+
+printf 'x\n' >"$tmp/afile"
+mkdir "$tmp/eshots"
+# A fake ELF header: control bytes and NULs, as in any binary file.
+printf '\177ELF\002\001\001\000\000\000\000\000\000\000\000\000\002\000>\000' >"$tmp/elf.bin"
+# Text, then a line of NUL bytes: binary, though each part alone looks fine.
+printf '10 help\n\000\000\000\000\000\000\n20 next\n' >"$tmp/nul.txt"
+# 200 noise bytes from a fixed LCG (not /dev/urandom: the outcome must not
+# depend on the draw).
+x=12345
+for ((i = 0; i < 200; i++)); do
+    x=$(((x * 1103515245 + 12345) % 2147483648))
+    printf "\\$(printf %03o $(((x >> 16) % 256)))"
+done >"$tmp/random.bin"
+
+# expect_error NAME TEXT ARGS...: TEXT must appear in the message.
+expect_error() {
+    local name=$1 want=$2 lines
+    shift 2
+    rm -f "$tmp/e.csv" "$tmp/e.csv.tmp" "$tmp"/eshots/*
+    run "$@"
+    lines=$(wc -l <"$tmp/err")
+    if [ "$rc" != 2 ]; then fail "$name" "status $rc, want 2; stderr: $(one_line)"
+    elif [ "$lines" != 1 ] || [ "$(tail -c 1 "$tmp/err" | od -An -c | tr -d ' ')" != '\n' ]; then
+        fail "$name" "$lines lines on stderr, want 1: $(one_line)"
+    elif [ "$(head -c 12 "$tmp/err")" != "ballspring: " ]; then fail "$name" "does not start 'ballspring: ': $(one_line)"
+    elif ! grep -qF -- "$want" "$tmp/err"; then fail "$name" "message lacks '$want': $(one_line)"
+    elif [ -s "$tmp/out" ]; then fail "$name" "printed on stdout: $(head -c 100 "$tmp/out")"
+    elif [ -e "$tmp/e.csv" ] || [ -e "$tmp/e.csv.tmp" ]; then fail "$name" "left a trace file behind"
+    elif [ -n "$(ls -A "$tmp/eshots")" ]; then fail "$name" "left files in --out: $(ls -A "$tmp/eshots" | tr '\n' ' ')"
+    else ok "$name"; fi
+}
+
+# Every run also asks for a trace and a screenshot, to see neither is left.
+T=(--trace "$tmp/e.csv" --screenshot-at 0 --out "$tmp/eshots" --hash)
+expect_error "error_unknown_option" "argument 4" --headless --frames 10 --bogus "${T[@]}"
+expect_error "error_unknown_option_named" "'--bogus'" --headless --frames 10 --bogus "${T[@]}"
+expect_error "error_unknown_scene" "'chain9'" --headless --frames 10 --scene chain9 "${T[@]}"
+expect_error "error_unknown_button" "'jump'" --headless --frames 10 --script 5:help,6:jump "${T[@]}"
+expect_error "error_unknown_button_item" "item 2" --headless --frames 10 --script 5:help,6:jump "${T[@]}"
+expect_error "error_bad_frames_value" "'12x'" --headless --frames 12x "${T[@]}"
+expect_error "error_frames_zero" "'0'" --headless --frames 0 "${T[@]}"
+expect_error "error_frames_huge" "argument 3" --headless --frames 99999999999999999999 "${T[@]}"
+expect_error "error_script_frame_zero" "item 1" --headless --frames 10 --script 0:help "${T[@]}"
+expect_error "error_script_frame_word" "item 2" --headless --frames 10 --script 5:help,five:help "${T[@]}"
+expect_error "error_decreasing_frames" "item 2" --headless --frames 100 --script 60:help,30:help "${T[@]}"
+expect_error "error_script_beyond_frames" "60" --headless --frames 50 --script 60:help "${T[@]}"
+expect_error "error_screenshot_beyond_frames" "51" --headless --frames 50 --screenshot-at 51 --trace "$tmp/e.csv"
+expect_error "error_screenshot_bad_item" "item 2" --headless --frames 50 --screenshot-at 0,x --trace "$tmp/e.csv"
+expect_error "error_script_file_missing" "$tmp/nope.txt" --headless --frames 10 --script-file "$tmp/nope.txt" "${T[@]}"
+expect_error "error_script_file_binary" "$tmp/elf.bin" --headless --frames 10 --script-file "$tmp/elf.bin" "${T[@]}"
+expect_error "error_script_file_nul_bytes" "$tmp/nul.txt" --headless --frames 30 --script-file "$tmp/nul.txt" "${T[@]}"
+expect_error "error_script_file_random_bytes" "$tmp/random.bin" --headless --frames 10 --script-file "$tmp/random.bin" "${T[@]}"
+expect_error "error_script_file_is_program" "$prog" --headless --frames 10 --script-file "$prog" "${T[@]}"
+printf '# ok\n10 help\n\n20 jump\n' >"$tmp/badline.txt"
+expect_error "error_script_file_line" "$tmp/badline.txt:4" --headless --frames 30 --script-file "$tmp/badline.txt" "${T[@]}"
+expect_error "error_size_zero" "'0x0'" --headless --frames 10 --size 0x0 "${T[@]}"
+expect_error "error_size_huge" "'9999x9999'" --headless --frames 10 --size 9999x9999 "${T[@]}"
+expect_error "error_size_star" "'640*480'" --headless --frames 10 --size '640*480' "${T[@]}"
+expect_error "error_seed_range" "'4294967296'" --headless --frames 10 --seed 4294967296 "${T[@]}"
+expect_error "error_frames_missing" "--frames" --headless --trace "$tmp/e.csv" --hash
+expect_error "error_frames_value_missing" "argument 2" --headless --frames
+expect_error "error_hash_needs_headless" "--headless" --hash
+expect_error "error_out_missing" "$tmp/nodir" --headless --frames 10 --screenshot-at 5 --out "$tmp/nodir" --trace "$tmp/e.csv"
+expect_error "error_out_is_a_file" "$tmp/afile" --headless --frames 10 --screenshot-at 5 --out "$tmp/afile" --trace "$tmp/e.csv"
+# Root ignores chmod 555, so "cannot write" is a path below a regular file.
+expect_error "error_out_under_a_file" "$tmp/afile/sub" --headless --frames 10 --screenshot-at 5 --out "$tmp/afile/sub" --trace "$tmp/e.csv"
+expect_error "error_trace_dir_missing" "$tmp/nodir/t.csv" --headless --frames 10 --trace "$tmp/nodir/t.csv"
+if [ "$(id -u)" != 0 ]; then
+    mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
+    expect_error "error_out_not_writable" "$tmp/ro" --headless --frames 10 --screenshot-at 0 --out "$tmp/ro" --trace "$tmp/e.csv"
+    if [ -n "$(ls -A "$tmp/ro")" ]; then fail "error_out_not_writable_clean" "left $(ls -A "$tmp/ro")"; fi
+else
+    echo "note: running as root, chmod 555 cannot stop writes; the path-under-a-file case stands in"
+fi
+
+# ---- trace CSV ----
+
+# check_trace NAME FILE FRAMES POINTS: header, row count, every frame with
+# every point once, at least 4 decimals, and every ball inside the window.
+check_trace() {
+    local name=$1 f=$2 frames=$3 points=$4 rows why
+    if [ ! -f "$f" ]; then fail "$name" "no trace file"; return; fi
+    if [ "$(head -n 1 "$f")" != "frame,body,point,x,y,r" ]; then
+        fail "${name}_header" "header '$(head -n 1 "$f")'"
+    else ok "${name}_header"; fi
+    rows=$(($(wc -l <"$f") - 1))
+    if [ "$rows" = $(((frames + 1) * points)) ]; then ok "${name}_rows"
+    else fail "${name}_rows" "$rows rows, want ($frames + 1) * $points = $(((frames + 1) * points))"; fi
+    why=$(awk -F, -v frames="$frames" -v points="$points" '
+        NR == 1 { next }
+        NF != 6 { print "line " NR ": " NF " fields"; exit }
+        $4 !~ /^-?[0-9]+\.[0-9][0-9][0-9][0-9]+$/ || $5 !~ /^-?[0-9]+\.[0-9][0-9][0-9][0-9]+$/ {
+            print "line " NR ": fewer than 4 decimals: " $0; exit }
+        $1 !~ /^[0-9]+$/ || $1 + 0 > frames { print "line " NR ": bad frame " $1; exit }
+        { n[$1 + 0]++; key = $1 "," $2 "," $3; if (key in seen) { print "line " NR ": repeats " key; exit } seen[key] = 1 }
+        { x = $4 + 0; y = $5 + 0; r = $6 + 0
+          if (r <= 0 || x < r || x > 1024 - r || y < r || y > 768 - r) {
+              print "line " NR ": ball outside the window: " $0; exit } }
+        END { for (i = 0; i <= frames; i++) if (n[i] != points) { print "frame " i ": " n[i] + 0 " rows, want " points; exit } }
+    ' "$f")
+    if [ -z "$why" ]; then ok "${name}_rows_valid"; else fail "${name}_rows_valid" "$why"; fi
+}
+
+run --headless --frames 300 --trace "$tmp/t.csv"
+if [ "$rc" = 0 ]; then ok "trace_chain2_runs"; else fail "trace_chain2_runs" "status $rc: $(one_line)"; fi
+check_trace "trace_chain2" "$tmp/t.csv" 300 4
+if [ ! -e "$tmp/t.csv.tmp" ]; then ok "trace_no_tmp_left"; else fail "trace_no_tmp_left" "t.csv.tmp remains"; fi
+
+# Harder cases: two kicks to the ragdoll (14 points), a shrunken wheel pair.
+run --headless --frames 900 --scene ragdoll --seed 3 --script 60:impulse,300:impulse --trace "$tmp/r.csv"
+check_trace "trace_ragdoll" "$tmp/r.csv" 900 14
+run --headless --frames 600 --scene wheel6 --seed 5 --script 1:scale_down,2:scale_down,100:impulse --trace "$tmp/w.csv"
+check_trace "trace_wheel6_scaled" "$tmp/w.csv" 600 14
+
+# ---- screenshots ----
+
+mkdir "$tmp/shots"
+run --headless --frames 10 --screenshot-at 0,10 --out "$tmp/shots" --size 320x240
+if [ "$rc" = 0 ]; then ok "screenshot_runs"; else fail "screenshot_runs" "status $rc: $(one_line)"; fi
+for f in frame-000000.png frame-000010.png; do
+    p=$tmp/shots/$f
+    if [ ! -f "$p" ]; then fail "screenshot_$f" "missing"; continue; fi
+    if command -v file >/dev/null 2>&1; then
+        if file "$p" | grep -q "PNG image data, 320 x 240"; then ok "screenshot_$f"
+        else fail "screenshot_$f" "$(file "$p")"; fi
+    else
+        # No file(1): the signature and IHDR width/height by hand.
+        sig=$(head -c 24 "$p" | od -An -tx1 | tr -d ' \n')
+        if [ "$sig" = "89504e470d0a1a0a0000000d4948445200000140000000f0" ]; then ok "screenshot_$f"
+        else fail "screenshot_$f" "header $sig"; fi
+    fi
+done
+n=$(ls -A "$tmp/shots" | wc -l)
+if [ "$n" = 2 ]; then ok "screenshot_only_two_files"; else fail "screenshot_only_two_files" "$(ls -A "$tmp/shots" | tr '\n' ' ')"; fi
+if ! cmp -s "$tmp/shots/frame-000000.png" "$tmp/shots/frame-000010.png"; then ok "screenshot_frames_differ"
+else fail "screenshot_frames_differ" "frame 0 and frame 10 are the same image"; fi
+
+# Disk full: the .tmp beside the target is a symlink to /dev/full.
+if [ -w /dev/full ]; then
+    mkdir "$tmp/full"
+    ln -s /dev/full "$tmp/full/frame-000010.png.tmp"
+    rm -f "$tmp/e.csv"
+    run --headless --frames 10 --screenshot-at 0,10 --out "$tmp/full" --trace "$tmp/e.csv"
+    if [ "$rc" = 2 ] && [ "$(wc -l <"$tmp/err")" = 1 ] && grep -q "No space left" "$tmp/err"; then ok "screenshot_disk_full_error"
+    else fail "screenshot_disk_full_error" "status $rc: $(one_line)"; fi
+    if [ ! -e "$tmp/full/frame-000010.png" ] && [ ! -L "$tmp/full/frame-000010.png.tmp" ]; then
+        ok "screenshot_disk_full_no_file"
+    else fail "screenshot_disk_full_no_file" "left: $(ls -A "$tmp/full" | tr '\n' ' ')"; fi
+    if [ ! -e "$tmp/e.csv" ] && [ ! -e "$tmp/e.csv.tmp" ]; then ok "screenshot_disk_full_no_trace"
+    else fail "screenshot_disk_full_no_trace" "trace left behind"; fi
+else
+    echo "note: no writable /dev/full; disk-full check skipped"
+fi
+
+# ---- script file against inline ----
+
+printf '# the same as --script 60:impulse,120:scale_down,300:impulse\n\n60 impulse\n   # indented comment\n\t\n120\tscale_down   # trailing\r\n300 impulse\n' >"$tmp/s.txt"
+run --headless --frames 600 --scene ragdoll --seed 9 --script-file "$tmp/s.txt" --hash
+fh=$(cat "$tmp/out") frc=$rc
+run --headless --frames 600 --scene ragdoll --seed 9 --script 60:impulse,120:scale_down,300:impulse --hash
+ih=$(cat "$tmp/out")
+if [ "$frc" = 0 ]; then ok "script_file_runs"; else fail "script_file_runs" "status $frc"; fi
+if [ -n "$fh" ] && [ "$fh" = "$ih" ]; then ok "script_file_equals_inline"
+else fail "script_file_equals_inline" "file '$fh', inline '$ih'"; fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" = 0 ]

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# run.sh: runs every test program make test built and totals their
+# "N passed, N failed" lines into the last line.
+set -u
+cd "$(dirname "$0")/.."
+total_passed=0 total_failed=0
+run() {
+    local out
+    echo "== $*"
+    out=$("$@" 2>&1)
+    echo "$out"
+    local last
+    last=$(printf '%s\n' "$out" | grep -E '^[0-9]+ passed, [0-9]+ failed$' | tail -n 1)
+    if [ -z "$last" ]; then
+        echo "FAIL $1 printed no result line"
+        total_failed=$((total_failed + 1))
+        return
+    fi
+    total_passed=$((total_passed + $(echo "$last" | awk '{print $1}')))
+    total_failed=$((total_failed + $(echo "$last" | awk '{print $3}')))
+}
+run build/test/unit
+run build/test/smoke_float
+run build/test/smoke_double
+run tests/cli.sh build/test/ballspring
+run tests/symbols.sh build/free/*.o
+echo "$total_passed passed, $total_failed failed"
+[ "$total_failed" -eq 0 ]

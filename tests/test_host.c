@@ -1,0 +1,850 @@
+/* test_host.c: checks the host side: button scripts (inline and file), the
+ * command line parser, and the PNG writer (structure, CRCs, pixels, failures). */
+#define _POSIX_C_SOURCE 200809L
+#include "test.h"
+#include "../hal/hal.h"
+#include "../firmware/scene.h"
+#include "../host/cli.h"
+#include "../host/png.h"
+#include "../host/script.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* 65536 events each: far too big for the stack. */
+static script sc;
+static cli_options opt;
+static char err[2048];
+
+static void script_reset(void)
+{
+    sc.n = 0;
+    sc.next = 0;
+}
+
+/* ---- temporary files ---- */
+
+static char tmpdir[64];
+
+/* A fresh private directory per test, so parallel runs never collide. */
+static int make_tmpdir(void)
+{
+    strcpy(tmpdir, "/tmp/bs-host-test-XXXXXX");
+    if (!mkdtemp(tmpdir)) {
+        TEST_FAIL("mkdtemp: %s", strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static const char *tmp_path(const char *name)
+{
+    static char buf[4][256];
+    static int k;
+    k = (k + 1) % 4;
+    snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
+    return buf[k];
+}
+
+static const char *write_tmp(const char *name, const void *data, size_t len)
+{
+    const char *path = tmp_path(name);
+    FILE *f = fopen(path, "wb");
+    if (!f || fwrite(data, 1, len, f) != len || fclose(f) != 0) TEST_FAIL("cannot write %s", path);
+    return path;
+}
+
+static int exists(const char *path)
+{
+    struct stat st;
+    return lstat(path, &st) == 0;
+}
+
+/* Removes the files the tests made (they only make plain files and
+ * symlinks directly inside tmpdir), then the directory itself. */
+static void remove_tmpdir(const char *const *names, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) unlink(tmp_path(names[i]));
+    CHECK_MSG(rmdir(tmpdir) == 0, "rmdir %s: %s (a file was left behind)", tmpdir, strerror(errno));
+}
+
+/* ---- inline scripts ---- */
+
+static void inline_scripts_parse(void)
+{
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "60:impulse", err, sizeof err), 0);
+    CHECK_EQ(sc.n, 1);
+    CHECK_EQ(sc.ev[0].frame, 60);
+    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_IMPULSE);
+
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "1:scale_down,60:impulse", err, sizeof err), 0);
+    CHECK_EQ(sc.n, 2);
+    CHECK_EQ(sc.ev[0].frame, 1);
+    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_SCALE_DOWN);
+    CHECK_EQ(sc.ev[1].frame, 60);
+    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_IMPULSE);
+
+    /* Spaces before the frame (as after a comma in prose) are allowed. */
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, " 5:help,  7:quit", err, sizeof err), 0);
+    CHECK_EQ(sc.n, 2);
+    CHECK_EQ(sc.ev[0].frame, 5);
+    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_HELP);
+    CHECK_EQ(sc.ev[1].frame, 7);
+    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_QUIT);
+
+    /* The largest frame allowed is accepted. */
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "100000000:help", err, sizeof err), 0);
+    CHECK_EQ(sc.n, 1);
+    CHECK_EQ(sc.ev[0].frame, 100000000);
+
+    /* A second call appends. */
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "2:next", err, sizeof err), 0);
+    CHECK_EQ(script_parse_inline(&sc, "3:restart", err, sizeof err), 0);
+    CHECK_EQ(sc.n, 2);
+    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_RESTART);
+}
+
+/* Every name maps to its own HAL bit (taken from hal.h, not from script.c). */
+static void every_button_name(void)
+{
+    static const struct { const char *name; uint32_t bit; } b[] = {
+        { "help", HAL_BTN_HELP }, { "restart", HAL_BTN_RESTART }, { "next", HAL_BTN_NEXT },
+        { "impulse", HAL_BTN_IMPULSE }, { "screenshot", HAL_BTN_SCREENSHOT }, { "quit", HAL_BTN_QUIT },
+        { "scale_up", HAL_BTN_SCALE_UP }, { "scale_down", HAL_BTN_SCALE_DOWN }
+    };
+    size_t i;
+    for (i = 0; i < sizeof b / sizeof b[0]; i++) {
+        char text[64];
+        snprintf(text, sizeof text, "%u:%s", (unsigned)i + 1, b[i].name);
+        script_reset();
+        CHECK_MSG(script_parse_inline(&sc, text, err, sizeof err) == 0, "'%s': %s", text, err);
+        CHECK_MSG(sc.n == 1 && sc.ev[0].buttons == b[i].bit && sc.ev[0].frame == i + 1, "'%s' parsed wrong", text);
+        CHECK_EQ(script_button(b[i].name, strlen(b[i].name)), b[i].bit);
+        CHECK(strcmp(script_button_name(b[i].bit), b[i].name) == 0);
+    }
+    /* Prefixes, upper case and longer names are not buttons. */
+    CHECK_EQ(script_button("imp", 3), 0);
+    CHECK_EQ(script_button("HELP", 4), 0);
+    CHECK_EQ(script_button("helpx", 5), 0);
+    CHECK_EQ(script_button("", 0), 0);
+}
+
+static void buttons_at_ors_same_frame(void)
+{
+    uint32_t f, want;
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "3:help,3:next,5:quit,9:impulse,9:impulse", err, sizeof err), 0);
+    for (f = 1; f <= 12; f++) {
+        uint32_t got = script_buttons_at(&sc, f);
+        want = f == 3 ? (HAL_BTN_HELP | HAL_BTN_NEXT) : f == 5 ? HAL_BTN_QUIT : f == 9 ? HAL_BTN_IMPULSE : 0;
+        CHECK_MSG(got == want, "frame %u: got 0x%x, want 0x%x", f, got, want);
+    }
+    /* Skipping frames still finds later events (5 and 7 are never asked). */
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "5:help,7:quit,8:next", err, sizeof err), 0);
+    CHECK_EQ(script_buttons_at(&sc, 2), 0);
+    CHECK_EQ(script_buttons_at(&sc, 8), HAL_BTN_NEXT);
+    CHECK_EQ(script_buttons_at(&sc, 9), 0);
+}
+
+/* text must fail; the message must contain every part given. */
+static void expect_inline_error(const char *text, const char *part1, const char *part2, const char *part3)
+{
+    int rc, n0;
+    script_reset();
+    /* One good event first: a failure must leave it, and only it. */
+    CHECK_EQ(script_parse_inline(&sc, "1:help", err, sizeof err), 0);
+    n0 = sc.n;
+    err[0] = '\0';
+    rc = script_parse_inline(&sc, text, err, sizeof err);
+    CHECK_MSG(rc == -1, "'%s' should be rejected, gave %d", text, rc);
+    CHECK_MSG(sc.n == n0, "'%s': event count %d after a failed parse, want %d", text, sc.n, n0);
+    CHECK_MSG(sc.ev[0].frame == 1 && sc.ev[0].buttons == HAL_BTN_HELP, "'%s' clobbered event 0", text);
+    if (part1) CHECK_STR_HAS(err, part1);
+    if (part2) CHECK_STR_HAS(err, part2);
+    if (part3) CHECK_STR_HAS(err, part3);
+}
+
+static void malformed_inline_scripts(void)
+{
+    /* Columns are 1-based positions in the whole --script text. */
+    expect_inline_error("60impulse", "item 1", "column 3", "':'");
+    expect_inline_error("10:help,20impulse", "item 2", "column 11", "':'");
+    expect_inline_error("10:help,20:jump", "item 2", "column 12", "'jump'");
+    expect_inline_error("10:Help", "item 1", "column 4", "'Help'");
+    expect_inline_error("10:", "item 1", "column 4", "unknown button");
+    expect_inline_error(",", "item 1", "column 1", NULL);
+    expect_inline_error("", "item 1", "column 1", NULL);
+    expect_inline_error("60:impulse,", "item 2", "column 12", NULL);
+    expect_inline_error("60:impulse,,70:help", "item 2", "column 12", NULL);
+    expect_inline_error("0:help", "item 1", "column 1", "frame 0");
+    expect_inline_error("10:help,0:help", "item 2", "column 9", "frame 0");
+    expect_inline_error("abc:help", "item 1", "column 1", "'abc:help'");
+    expect_inline_error("10:help,x5:help", "item 2", "column 9", NULL);
+    expect_inline_error("-5:help", "item 1", "column 1", NULL);
+    expect_inline_error("60:help,30:help", "item 2", "column 9", "30");
+    expect_inline_error("10:help,20:next,15:quit", "item 3", "column 17", "15");
+    expect_inline_error("100000001:help", "item 1", "column 1", "limit");
+    expect_inline_error("99999999999999999999999:help", "item 1", "column 1", "limit");
+    /* 2^32 + 1 must not wrap around to frame 1. */
+    expect_inline_error("4294967297:help", "item 1", NULL, NULL);
+    /* The good event at frame 1 is above: a later call may not go back. */
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "5:help", err, sizeof err), 0);
+    CHECK_EQ(script_parse_inline(&sc, "3:help", err, sizeof err), -1);
+    CHECK_EQ(sc.n, 1);
+}
+
+/* ---- script files ---- */
+
+static void script_file_parses_comments_blanks_crlf(void)
+{
+    static const char text[] = "# a script for the test\n"
+                               "\n"
+                               "10 help\n"
+                               "   \t\n"
+                               "  20\timpulse   # trailing comment\r\n"
+                               "\r\n"
+                               "20 next\r\n"
+                               "# 25 quit (commented out)\n"
+                               "30 quit"; /* no final newline */
+    static const char *const names[] = { "ok.txt" };
+    const char *path;
+    if (make_tmpdir() < 0) return;
+    path = write_tmp("ok.txt", text, sizeof text - 1);
+    script_reset();
+    CHECK_MSG(script_parse_file(&sc, path, err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(sc.n, 4);
+    CHECK_EQ(sc.ev[0].frame, 10);
+    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_HELP);
+    CHECK_EQ(sc.ev[1].frame, 20);
+    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_IMPULSE);
+    CHECK_EQ(sc.ev[2].frame, 20);
+    CHECK_EQ(sc.ev[2].buttons, HAL_BTN_NEXT);
+    CHECK_EQ(sc.ev[3].frame, 30);
+    CHECK_EQ(sc.ev[3].buttons, HAL_BTN_QUIT);
+    CHECK_EQ(script_buttons_at(&sc, 20), HAL_BTN_IMPULSE | HAL_BTN_NEXT);
+    remove_tmpdir(names, 1);
+}
+
+/* path's content must fail with PATH:LINE and each given part. */
+static void expect_file_error(const char *name, const char *text, size_t len, int line, const char *part1,
+                              const char *part2)
+{
+    const char *path = write_tmp(name, text, len);
+    char where[300];
+    int rc;
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "1:help", err, sizeof err), 0);
+    err[0] = '\0';
+    rc = script_parse_file(&sc, path, err, sizeof err);
+    CHECK_MSG(rc == -1, "%s should be rejected, gave %d", name, rc);
+    CHECK_MSG(sc.n == 1, "%s: event count %d after a failed parse, want 1", name, sc.n);
+    if (line > 0) {
+        snprintf(where, sizeof where, "%s:%d", path, line);
+        CHECK_STR_HAS(err, where);
+    } else {
+        CHECK_STR_HAS(err, path);
+    }
+    if (part1) CHECK_STR_HAS(err, part1);
+    if (part2) CHECK_STR_HAS(err, part2);
+}
+
+static void script_file_errors(void)
+{
+    static const char *const names[] = { "button.txt", "colon.txt", "order.txt", "zero.txt", "huge.txt",
+                                         "crlf.txt" };
+    if (make_tmpdir() < 0) return;
+    expect_file_error("button.txt", "10 help\n# note\n20 jump\n", 23, 3, "column 4", "'jump'");
+    expect_file_error("colon.txt", "10help\n", 7, 1, "column 3", NULL);
+    expect_file_error("order.txt", "\n\n50 help\n  40 next\n", 20, 4, "column", "40");
+    expect_file_error("zero.txt", "0 help\n", 7, 1, "column 1", "frame 0");
+    expect_file_error("huge.txt", "123456789012 help\n", 18, 1, "column 1", NULL);
+    expect_file_error("crlf.txt", "5 help\r\n6 bogus\r\n", 17, 2, "column 3", "'bogus'");
+    remove_tmpdir(names, 6);
+}
+
+static void script_file_missing_or_unreadable(void)
+{
+    static const char *const names[] = { "absent.txt" };
+    char path[300];
+    if (make_tmpdir() < 0) return;
+    snprintf(path, sizeof path, "%s/absent.txt", tmpdir);
+    script_reset();
+    CHECK_EQ(script_parse_file(&sc, path, err, sizeof err), -1);
+    CHECK_STR_HAS(err, path);
+    CHECK_STR_HAS(err, "No such file");
+    /* A directory opens on Linux but cannot be read: still a named error. */
+    CHECK_EQ(script_parse_file(&sc, tmpdir, err, sizeof err), -1);
+    CHECK_STR_HAS(err, tmpdir);
+    CHECK_EQ(sc.n, 0);
+    remove_tmpdir(names, 1);
+}
+
+static void script_file_binary_rejected(void)
+{
+    static const char *const names[] = { "ctrl.txt", "nul1.txt", "nul2.txt", "nuls.txt", "esc.txt" };
+    static const char ctrl[] = "10 help\x01\n";
+    static const char nul_mid[] = "10 help\0\x7f\x45LF\x02\n"; /* a NUL hides the rest of the line */
+    static const char nul_line[] = "10 help\n\0\0\0\0\n20 next\n";
+    static const char esc[] = "10 \x1b[31mhelp\n";
+    char nuls[600];
+    if (make_tmpdir() < 0) return;
+    memset(nuls, 0, sizeof nuls);
+    expect_file_error("ctrl.txt", ctrl, sizeof ctrl - 1, 1, "control character", NULL);
+    expect_file_error("esc.txt", esc, sizeof esc - 1, 1, "control character", NULL);
+    /* NUL bytes are what marks a binary file most surely. */
+    expect_file_error("nul1.txt", nul_mid, sizeof nul_mid - 1, 1, NULL, NULL);
+    expect_file_error("nul2.txt", nul_line, sizeof nul_line - 1, 2, NULL, NULL);
+    expect_file_error("nuls.txt", nuls, sizeof nuls, 0, NULL, NULL);
+    remove_tmpdir(names, 5);
+}
+
+/* ---- command line ---- */
+
+/* cli_parse on "ballspring" followed by the given arguments (NULL ends). */
+static int cli(const char *first, ...)
+{
+    char *argv[32];
+    int argc = 0;
+    va_list ap;
+    const char *a = first;
+    argv[argc++] = (char *)"ballspring";
+    va_start(ap, first);
+    while (a && argc < 31) {
+        argv[argc++] = (char *)a;
+        a = va_arg(ap, const char *);
+    }
+    va_end(ap);
+    argv[argc] = NULL;
+    err[0] = '\0';
+    return cli_parse(&opt, argc, argv, err, sizeof err);
+}
+
+static void cli_defaults(void)
+{
+    /* Garbage first, so defaults must really be set by the parser. */
+    memset(&opt, 0x5A, sizeof opt);
+    CHECK_EQ(cli(NULL), 0);
+    CHECK_EQ(opt.headless, 0);
+    CHECK_EQ(opt.frames, 0);
+    CHECK_EQ(opt.seed, 1);
+    CHECK_EQ(opt.width, 640);
+    CHECK_EQ(opt.height, 480);
+    CHECK_EQ(opt.scene, SCENE_chain2);
+    CHECK_EQ(opt.hash, 0);
+    CHECK(opt.trace == NULL);
+    CHECK_EQ(opt.nshots, 0);
+    CHECK_EQ(opt.script.n, 0);
+    CHECK_EQ(opt.script.next, 0);
+}
+
+static void cli_every_option(void)
+{
+    static const char *const names[] = { "s.txt" };
+    static const char *const scenes[] = { "chain2", "chain3", "chain4", "wheel4", "wheel5", "wheel6", "ragdoll" };
+    static const int ids[] = { SCENE_chain2, SCENE_chain3, SCENE_chain4, SCENE_wheel4, SCENE_wheel5,
+                               SCENE_wheel6, SCENE_ragdoll };
+    const char *file;
+    size_t i;
+    if (make_tmpdir() < 0) return;
+    file = write_tmp("s.txt", "500 quit\n", 9);
+    CHECK_MSG(cli("--headless", "--frames", "600", "--scene", "wheel5", "--seed", "4294967295", "--hash",
+                  "--trace", "t.csv", "--out", "shots", "--size", "320x240", "--screenshot-at", "0,10,600",
+                  "--script", "60:impulse,61:next", "--script-file", file, NULL) == 0, "%s", err);
+    CHECK_EQ(opt.headless, 1);
+    CHECK_EQ(opt.frames, 600);
+    CHECK_EQ(opt.scene, SCENE_wheel5);
+    CHECK_EQ(opt.seed, 4294967295u);
+    CHECK_EQ(opt.hash, 1);
+    CHECK(opt.trace && strcmp(opt.trace, "t.csv") == 0);
+    CHECK(opt.out && strcmp(opt.out, "shots") == 0);
+    CHECK_EQ(opt.width, 320);
+    CHECK_EQ(opt.height, 240);
+    CHECK_EQ(opt.nshots, 3);
+    CHECK_EQ(opt.shots[0], 0);
+    CHECK_EQ(opt.shots[1], 10);
+    CHECK_EQ(opt.shots[2], 600);
+    /* Inline and file events append in command-line order. */
+    CHECK_EQ(opt.script.n, 3);
+    CHECK_EQ(opt.script.ev[0].frame, 60);
+    CHECK_EQ(opt.script.ev[0].buttons, HAL_BTN_IMPULSE);
+    CHECK_EQ(opt.script.ev[1].buttons, HAL_BTN_NEXT);
+    CHECK_EQ(opt.script.ev[2].frame, 500);
+    CHECK_EQ(opt.script.ev[2].buttons, HAL_BTN_QUIT);
+    for (i = 0; i < sizeof scenes / sizeof scenes[0]; i++) {
+        CHECK_MSG(cli("--scene", scenes[i], NULL) == 0, "%s", err);
+        CHECK_EQ(opt.scene, ids[i]);
+    }
+    /* The limits themselves are accepted. */
+    CHECK_MSG(cli("--seed", "0", "--size", "1x1", NULL) == 0, "%s", err);
+    CHECK_EQ(opt.seed, 0);
+    CHECK_EQ(opt.width, 1);
+    CHECK_MSG(cli("--size", "4096x4096", "--headless", "--frames", "100000000", NULL) == 0, "%s", err);
+    CHECK_EQ(opt.width, 4096);
+    CHECK_EQ(opt.frames, 100000000);
+    /* Parsing again starts from the defaults, not from the last run. */
+    CHECK_EQ(cli(NULL), 0);
+    CHECK_EQ(opt.script.n, 0);
+    CHECK_EQ(opt.nshots, 0);
+    CHECK_EQ(opt.width, 640);
+    remove_tmpdir(names, 1);
+}
+
+/* The parse (its result rc) must have failed with a one-line message
+ * holding each given part; line is the caller's, for the report. */
+static void expect_cli_error(int line, int rc, const char *p1, const char *p2)
+{
+    int before = test_failed_checks;
+    CHECK_MSG(rc == -1, "cli_parse gave %d, want -1", rc);
+    CHECK_MSG(strchr(err, '\n') == NULL, "message is not one line: %s", err);
+    if (p1) CHECK_STR_HAS(err, p1);
+    if (p2) CHECK_STR_HAS(err, p2);
+    if (test_failed_checks != before) TEST_FAIL("(the call at line %d)", line);
+    test_failed_checks = before + (test_failed_checks != before);
+}
+#define EXPECT_CLI_ERROR(call, p1, p2) expect_cli_error(__LINE__, (call), (p1), (p2))
+
+static void cli_errors_name_the_argument(void)
+{
+    EXPECT_CLI_ERROR(cli("--bogus", NULL), "argument 1", "'--bogus'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "-x", NULL), "argument 4", "'-x'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", NULL), "argument 2", "--frames");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--size", NULL), "argument 4", "--size");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "0", NULL), "argument 3", "'0'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "abc", NULL), "argument 3", "'abc'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "-5", NULL), "argument 3", "'-5'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10x", NULL), "argument 3", "'10x'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "", NULL), "argument 3", "--frames");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "100000001", NULL), "argument 3", "'100000001'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "18446744073709551617", NULL), "argument 3",
+                     "'18446744073709551617'");
+    EXPECT_CLI_ERROR(cli("--seed", "4294967296", NULL), "argument 2", "'4294967296'");
+    EXPECT_CLI_ERROR(cli("--seed", "-1", NULL), "argument 2", "'-1'");
+    EXPECT_CLI_ERROR(cli("--scene", "chain9", NULL), "argument 2", "'chain9'");
+    EXPECT_CLI_ERROR(cli("--scene", "Chain2", NULL), "argument 2", "'Chain2'");
+    EXPECT_CLI_ERROR(cli("--seed", "5", "--size", "0x10", NULL), "argument 4", "'0x10'");
+    EXPECT_CLI_ERROR(cli("--size", "10x0", NULL), "argument 2", "'10x0'");
+    EXPECT_CLI_ERROR(cli("--size", "5000x10", NULL), "argument 2", "'5000x10'");
+    EXPECT_CLI_ERROR(cli("--size", "10x5000", NULL), "argument 2", "'10x5000'");
+    EXPECT_CLI_ERROR(cli("--size", "640*480", NULL), "argument 2", "'640*480'");
+    EXPECT_CLI_ERROR(cli("--size", "640x", NULL), "argument 2", "'640x'");
+    EXPECT_CLI_ERROR(cli("--size", "640x480x2", NULL), "argument 2", "'640x480x2'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--screenshot-at", "0,x,5", NULL), "argument 5",
+                     "item 2 'x'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--screenshot-at", "3,", NULL), "argument 5", "item 2");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--screenshot-at", "-1", NULL), "argument 5",
+                     "item 1 '-1'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--script", "5:help,6:jump", NULL), "argument 5",
+                     "item 2");
+    CHECK_STR_HAS(err, "'jump'");
+    EXPECT_CLI_ERROR(cli("--script-file", "/nonexistent/bs-script.txt", NULL), "argument 2",
+                     "/nonexistent/bs-script.txt");
+}
+
+static void cli_errors_between_options(void)
+{
+    EXPECT_CLI_ERROR(cli("--headless", NULL), "--frames", NULL);
+    EXPECT_CLI_ERROR(cli("--hash", NULL), "--headless", NULL);
+    EXPECT_CLI_ERROR(cli("--frames", "10", NULL), "--headless", NULL);
+    EXPECT_CLI_ERROR(cli("--trace", "t.csv", NULL), "--headless", NULL);
+    EXPECT_CLI_ERROR(cli("--screenshot-at", "0", NULL), "--headless", NULL);
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "50", "--script", "60:impulse", NULL), "60", "50");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "50", "--screenshot-at", "0,51", NULL), "51", "50");
+    /* The last frame itself is fine for both. */
+    CHECK_MSG(cli("--headless", "--frames", "50", "--script", "50:impulse", "--screenshot-at", "50", NULL) == 0,
+              "%s", err);
+}
+
+/* ---- PNG ---- */
+
+/* CRC-32 (ISO 3309, reflected polynomial 0xEDB88320), bit by bit: slow and
+ * table-free, so it shares nothing with png.c's table version. */
+static uint32_t crc32_bits(const uint8_t *p, size_t n)
+{
+    uint32_t c = 0xFFFFFFFFu;
+    size_t i;
+    int k;
+    for (i = 0; i < n; i++) {
+        c ^= p[i];
+        for (k = 0; k < 8; k++) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xFFFFFFFFu;
+}
+
+static uint32_t be32(const uint8_t *p)
+{
+    return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3];
+}
+
+/* A minimal inflater (RFC 1951) for stored and fixed-Huffman blocks, which
+ * is what a fixed-Huffman encoder may emit; anything else fails the test. */
+typedef struct {
+    const uint8_t *in;
+    size_t n, pos;
+    unsigned bit;
+    int bad;
+} bits_in;
+
+static unsigned get_bit(bits_in *b)
+{
+    unsigned v;
+    if (b->pos >= b->n) {
+        b->bad = 1;
+        return 0;
+    }
+    v = (b->in[b->pos] >> b->bit) & 1u;
+    if (++b->bit == 8) {
+        b->bit = 0;
+        b->pos++;
+    }
+    return v;
+}
+
+static unsigned get_bits(bits_in *b, unsigned n) /* LSB first */
+{
+    unsigned v = 0, i;
+    for (i = 0; i < n; i++) v |= get_bit(b) << i;
+    return v;
+}
+
+static unsigned get_code(bits_in *b, unsigned n) /* Huffman codes: MSB first */
+{
+    unsigned v = 0, i;
+    for (i = 0; i < n; i++) v = (v << 1) | get_bit(b);
+    return v;
+}
+
+/* Fixed literal/length code (RFC 1951 3.2.6): 7 bits for 256..279, 8 for
+ * 0..143 and 280..287, 9 for 144..255. */
+static int fixed_litlen(bits_in *b)
+{
+    unsigned c = get_code(b, 7);
+    if (c <= 0x17) return 256 + (int)c;
+    c = (c << 1) | get_bit(b);
+    if (c >= 0x30 && c <= 0xBF) return (int)c - 0x30;
+    if (c >= 0xC0 && c <= 0xC7) return 280 + (int)(c - 0xC0);
+    c = (c << 1) | get_bit(b);
+    return 144 + (int)(c - 0x190);
+}
+
+/* Inflates into out (capacity cap); returns the length, or -1. */
+static long inflate_raw(bits_in *b, uint8_t *out, size_t cap)
+{
+    static const unsigned lbase[29] = { 3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31, 35, 43, 51,
+                                        59, 67, 83, 99, 115, 131, 163, 195, 227, 258 };
+    static const unsigned lext[29] = { 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4,
+                                       5, 5, 5, 5, 0 };
+    static const unsigned dbase[30] = { 1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193, 257, 385,
+                                        513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577 };
+    static const unsigned dext[30] = { 0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10, 10,
+                                       11, 11, 12, 12, 13, 13 };
+    size_t o = 0;
+    unsigned final;
+    do {
+        unsigned type;
+        final = get_bit(b);
+        type = get_bits(b, 2);
+        if (type == 0) { /* stored */
+            unsigned len, nlen;
+            if (b->bit) { b->bit = 0; b->pos++; }
+            if (b->pos + 4 > b->n) return -1;
+            len = b->in[b->pos] | (unsigned)b->in[b->pos + 1] << 8;
+            nlen = b->in[b->pos + 2] | (unsigned)b->in[b->pos + 3] << 8;
+            b->pos += 4;
+            if ((len ^ 0xFFFFu) != nlen || b->pos + len > b->n || o + len > cap) return -1;
+            memcpy(out + o, b->in + b->pos, len);
+            o += len;
+            b->pos += len;
+        } else if (type == 1) {
+            for (;;) {
+                int sym = fixed_litlen(b);
+                unsigned len, dist;
+                int ds;
+                if (b->bad || sym > 285) return -1;
+                if (sym < 256) {
+                    if (o == cap) return -1;
+                    out[o++] = (uint8_t)sym;
+                    continue;
+                }
+                if (sym == 256) break;
+                len = lbase[sym - 257] + get_bits(b, lext[sym - 257]);
+                ds = (int)get_code(b, 5);
+                if (ds > 29) return -1;
+                dist = dbase[ds] + get_bits(b, dext[ds]);
+                if (b->bad || dist > o || o + len > cap) return -1;
+                for (; len > 0; len--, o++) out[o] = out[o - dist];
+            }
+        } else {
+            return -1;
+        }
+    } while (!final && !b->bad);
+    if (b->bad) return -1;
+    if (b->bit) { b->bit = 0; b->pos++; }
+    return (long)o;
+}
+
+static uint32_t adler32_ref(const uint8_t *p, size_t n)
+{
+    uint32_t a = 1, s = 0;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        a = (a + p[i]) % 65521u;
+        s = (s + a) % 65521u;
+    }
+    return s << 16 | a;
+}
+
+static int paeth(int a, int b, int c)
+{
+    int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
+    return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+/* Parses a whole PNG in memory: signature, chunk CRCs, IHDR, the zlib
+ * stream across IDATs, and every pixel against the RGB565 source. */
+static void check_png_bytes(const uint8_t *png, size_t len, const uint16_t *px, int w, int h)
+{
+    static const uint8_t sig[8] = { 0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A };
+    size_t pos = 8, zlen = 0, stride = 1 + 3 * (size_t)w, raw_len = stride * (size_t)h;
+    uint8_t *z = malloc(len), *raw = malloc(raw_len + 1);
+    int nchunks = 0, nidat = 0, seen_iend = 0, bad_px = 0;
+    long got;
+    bits_in b;
+    int x, y, k;
+    if (!z || !raw) {
+        TEST_FAIL("out of memory");
+        free(z);
+        free(raw);
+        return;
+    }
+    CHECK_MSG(len >= 8 && memcmp(png, sig, 8) == 0, "bad PNG signature");
+    while (pos + 12 <= len && !seen_iend) {
+        uint32_t clen = be32(png + pos);
+        const uint8_t *type = png + pos + 4;
+        if (pos + 12 + clen > len) {
+            TEST_FAIL("chunk %d runs past the end", nchunks);
+            break;
+        }
+        /* The CRC covers type and data, not the length field. */
+        CHECK_MSG(crc32_bits(type, 4 + clen) == be32(png + pos + 8 + clen), "chunk %d (%.4s) has a bad CRC",
+                  nchunks, (const char *)type);
+        if (nchunks == 0) {
+            CHECK_MSG(memcmp(type, "IHDR", 4) == 0 && clen == 13, "first chunk is not a 13-byte IHDR");
+            if (clen == 13) {
+                const uint8_t *d = png + pos + 8;
+                CHECK_EQ(be32(d), (uint32_t)w);
+                CHECK_EQ(be32(d + 4), (uint32_t)h);
+                CHECK_EQ(d[8], 8);  /* bit depth */
+                CHECK_EQ(d[9], 2);  /* truecolour */
+                CHECK_EQ(d[10], 0); /* deflate */
+                CHECK_EQ(d[11], 0); /* adaptive filtering */
+                CHECK_EQ(d[12], 0); /* no interlace */
+            }
+        }
+        if (memcmp(type, "IDAT", 4) == 0) {
+            memcpy(z + zlen, png + pos + 8, clen);
+            zlen += clen;
+            nidat++;
+        }
+        if (memcmp(type, "IEND", 4) == 0) {
+            CHECK_EQ(clen, 0);
+            seen_iend = 1;
+        }
+        pos += 12 + clen;
+        nchunks++;
+    }
+    CHECK_MSG(seen_iend, "no IEND chunk");
+    CHECK_MSG(pos == len, "%zu bytes after IEND", len - pos);
+    CHECK_MSG(nidat >= 1, "no IDAT chunk");
+    /* zlib: CM 8 (deflate), no preset dictionary, header check digit. */
+    CHECK_MSG(zlen >= 6 && (z[0] & 0x0F) == 8 && (z[1] & 0x20) == 0 && ((z[0] << 8) | z[1]) % 31 == 0,
+              "bad zlib header");
+    if (zlen < 6) goto done;
+    b.in = z + 2;
+    b.n = zlen - 2;
+    b.pos = 0;
+    b.bit = 0;
+    b.bad = 0;
+    got = inflate_raw(&b, raw, raw_len + 1);
+    CHECK_MSG(got == (long)raw_len, "inflated %ld bytes, want %zu", got, raw_len);
+    if (got != (long)raw_len) goto done;
+    CHECK_MSG(b.pos + 4 == b.n, "zlib stream: %zu bytes left after Adler-32", b.n - b.pos);
+    if (b.pos + 4 <= b.n) CHECK_EQ(be32(b.in + b.pos), adler32_ref(raw, raw_len));
+    /* Undo the filters (all five types, in place), then compare: each
+     * channel keeps its 5 or 6 source bits on top and is within 1 of the
+     * exact v * 255 / max, with 0 and full scale exact. */
+    for (y = 0; y < h; y++) {
+        uint8_t *row = raw + (size_t)y * stride + 1, *up = y ? row - stride : NULL;
+        int ft = row[-1];
+        CHECK_MSG(ft <= 4, "row %d: filter type %d", y, ft);
+        for (k = 0; k < 3 * w; k++) {
+            int a = k >= 3 ? row[k - 3] : 0, u = up ? up[k] : 0, c = up && k >= 3 ? up[k - 3] : 0;
+            int pred = ft == 1 ? a : ft == 2 ? u : ft == 3 ? (a + u) / 2 : ft == 4 ? paeth(a, u, c) : 0;
+            row[k] = (uint8_t)(row[k] + pred);
+        }
+        for (x = 0; x < w && bad_px < 5; x++) {
+            unsigned v = px[(size_t)y * w + x];
+            unsigned src[3] = { v >> 11, (v >> 5) & 63u, v & 31u }, bitsn[3] = { 5, 6, 5 };
+            for (k = 0; k < 3; k++) {
+                unsigned maxv = (1u << bitsn[k]) - 1u, o = row[3 * x + k];
+                double exact = src[k] * 255.0 / maxv;
+                int ok = (o >> (8 - bitsn[k])) == src[k] && o - exact < 1.0 && exact - o < 1.0 &&
+                         (src[k] != 0 || o == 0) && (src[k] != maxv || o == 255);
+                if (!ok && bad_px++ < 5)
+                    TEST_FAIL("pixel (%d, %d) channel %d: source %u of %u, PNG %u", x, y, k, src[k], maxv, o);
+            }
+        }
+    }
+done:
+    free(z);
+    free(raw);
+}
+
+/* A test image: gradients, flat bands (long LZ77 matches) and noise (no
+ * matches, so the output spans several 64 KB IDAT chunks). */
+static uint16_t *test_image(int w, int h, uint32_t seed)
+{
+    uint16_t *px = malloc(sizeof *px * (size_t)w * (size_t)h);
+    int x, y;
+    if (!px) return NULL;
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            uint16_t v;
+            seed = seed * 1103515245u + 12345u;
+            if (y < h / 3) v = (uint16_t)(((x * 31 / (w > 1 ? w - 1 : 1)) << 11) | ((y & 63) << 5) | (x & 31));
+            else if (y < h / 2) v = x < w / 2 ? 0x0000 : 0xFFFF;
+            else v = (uint16_t)(seed >> 16);
+            px[(size_t)y * w + x] = v;
+        }
+    return px;
+}
+
+static void png_stream_is_valid(void)
+{
+    static const int sizes[][2] = { { 1, 1 }, { 37, 23 }, { 320, 240 } };
+    size_t i;
+    for (i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
+        int w = sizes[i][0], h = sizes[i][1];
+        uint16_t *px = test_image(w, h, (uint32_t)i + 7u);
+        FILE *f = tmpfile();
+        uint8_t *buf = NULL;
+        long len;
+        if (!px || !f) {
+            TEST_FAIL("setup failed");
+            free(px);
+            if (f) fclose(f);
+            continue;
+        }
+        CHECK_EQ(png_write_stream(f, px, w, h), 0);
+        len = ftell(f);
+        rewind(f);
+        if (len > 0 && (buf = malloc((size_t)len)) != NULL && fread(buf, 1, (size_t)len, f) == (size_t)len)
+            check_png_bytes(buf, (size_t)len, px, w, h);
+        else
+            TEST_FAIL("%dx%d: cannot read back %ld bytes", w, h, len);
+        free(buf);
+        fclose(f);
+        free(px);
+    }
+}
+
+static void png_stream_rejects_bad_sizes(void)
+{
+    uint16_t px[4] = { 0 };
+    FILE *f = tmpfile();
+    if (!f) {
+        TEST_FAIL("tmpfile failed");
+        return;
+    }
+    CHECK_EQ(png_write_stream(f, px, 0, 1), -1);
+    CHECK_EQ(png_write_stream(f, px, 1, 0), -1);
+    CHECK_EQ(png_write_stream(f, px, -2, 2), -1);
+    CHECK_EQ(png_write_stream(f, px, 8193, 1), -1);
+    CHECK_EQ(png_write_stream(f, NULL, 2, 2), -1);
+    CHECK_EQ(ftell(f), 0); /* nothing written for a rejected call */
+    fclose(f);
+}
+
+static void png_write_file_and_failures(void)
+{
+    static const char *const names[] = { "ok.png", "ok.png.tmp", "full.png", "full.png.tmp" };
+    uint16_t *px = test_image(64, 48, 3);
+    char missing[300];
+    const char *ok, *full, *full_tmp;
+    FILE *f;
+    if (!px || make_tmpdir() < 0) {
+        free(px);
+        return;
+    }
+    /* Success: the file is a whole PNG and the .tmp beside it is gone. */
+    ok = tmp_path("ok.png");
+    CHECK_MSG(png_write(ok, px, 64, 48, err, sizeof err) == 0, "%s", err);
+    CHECK(!exists(tmp_path("ok.png.tmp")));
+    f = fopen(ok, "rb");
+    CHECK(f != NULL);
+    if (f) {
+        static uint8_t buf[1 << 16];
+        size_t n = fread(buf, 1, sizeof buf, f);
+        fclose(f);
+        check_png_bytes(buf, n, px, 64, 48);
+    }
+
+    /* A directory that does not exist: -1, the path named, no file. */
+    snprintf(missing, sizeof missing, "%s/no-such-dir/a.png", tmpdir);
+    CHECK_EQ(png_write(missing, px, 64, 48, err, sizeof err), -1);
+    CHECK_STR_HAS(err, missing);
+    CHECK_STR_HAS(err, "No such file");
+    CHECK(!exists(missing));
+
+    /* Disk full: path.tmp is a symlink to /dev/full, so every write fails
+     * with ENOSPC; png_write must say so and leave neither name. */
+    full = tmp_path("full.png");
+    full_tmp = tmp_path("full.png.tmp");
+    if (access("/dev/full", W_OK) != 0) {
+        fprintf(stderr, "    note: no writable /dev/full, disk-full case skipped\n");
+    } else if (symlink("/dev/full", full_tmp) != 0) {
+        TEST_FAIL("symlink: %s", strerror(errno));
+    } else {
+        CHECK_EQ(png_write(full, px, 64, 48, err, sizeof err), -1);
+        CHECK_STR_HAS(err, "No space left");
+        CHECK_STR_HAS(err, full);
+        CHECK(!exists(full));
+        CHECK(!exists(full_tmp));
+    }
+
+    /* Bad size: -1 with a reason, and no file. */
+    CHECK_EQ(png_write(tmp_path("ok.png"), px, 0, 48, err, sizeof err), -1);
+    CHECK(err[0] != '\0');
+    remove_tmpdir(names, 4);
+    free(px);
+}
+
+TEST_SUITE(host,
+           TEST(inline_scripts_parse),
+           TEST(every_button_name),
+           TEST(buttons_at_ors_same_frame),
+           TEST(malformed_inline_scripts),
+           TEST(script_file_parses_comments_blanks_crlf),
+           TEST(script_file_errors),
+           TEST(script_file_missing_or_unreadable),
+           TEST(script_file_binary_rejected),
+           TEST(cli_defaults),
+           TEST(cli_every_option),
+           TEST(cli_errors_name_the_argument),
+           TEST(cli_errors_between_options),
+           TEST(png_stream_is_valid),
+           TEST(png_stream_rejects_bad_sizes),
+           TEST(png_write_file_and_failures));

@@ -1,0 +1,269 @@
+/* test_physics.c: properties of the physics that hold in every scalar build
+ * (this file is compiled as Q16.16, float and double): free fall, stick
+ * lengths, spring give, staying in the window, no creep at rest. */
+#include "test.h"
+#include "../firmware/game.h"
+#include "../firmware/scene.h"
+#include "../firmware/config.h"
+
+#include <math.h>
+
+static game g;
+static sim_world w;
+
+static double d(scalar s)
+{
+#if SCALAR == SCALAR_Q16
+    return (double)s / 65536.0;
+#else
+    return (double)s;
+#endif
+}
+
+/* One least significant bit of the scalar, in world units, near 1000. */
+#if SCALAR == SCALAR_Q16
+#define LSB (1.0 / 65536.0)
+#elif SCALAR == SCALAR_FLOAT
+#define LSB 6.1e-5 /* float's spacing at 1024 */
+#else
+#define LSB 1.2e-13
+#endif
+
+static double link_strain(const sim_world *wo, const sim_link *l)
+{
+    double dx = d(wo->pt[l->a].pos.x) - d(wo->pt[l->b].pos.x);
+    double dy = d(wo->pt[l->a].pos.y) - d(wo->pt[l->b].pos.y);
+    return fabs(sqrt(dx * dx + dy * dy) - d(l->rest)) / d(l->rest);
+}
+
+/* Largest |length - rest| / rest over the sticks (springs = 0) or the links
+ * of spring bodies (springs = 1). */
+static double strain(const sim_world *wo, int springs)
+{
+    double worst = 0;
+    int b, i;
+    for (b = 0; b < wo->nbodies; b++) {
+        const sim_body *body = &wo->body[b];
+        for (i = body->first_link; i < body->first_link + body->nlinks; i++) {
+            const sim_link *l = &wo->ln[i];
+            int is_stick = l->restitution == STICK_RESTITUTION;
+            if (springs ? (body->kind == BODY_SPRINGS && !is_stick) : is_stick) {
+                double s = link_strain(wo, l);
+                if (s > worst) worst = s;
+            }
+        }
+    }
+    return worst;
+}
+
+/* Every ball wholly inside the window, every coordinate finite. The edges
+ * are computed in the scalar itself, as the physics computes them: in float
+ * 1024 - 16.0000002 rounds to 1008, which is the edge the model means. */
+static int inside(const sim_world *wo)
+{
+    int i;
+    for (i = 0; i < wo->npoints; i++) {
+        const sim_point *p = &wo->pt[i];
+        if (!isfinite(d(p->pos.x)) || !isfinite(d(p->pos.y)) || p->pos.x < p->radius ||
+            p->pos.y < p->radius || p->pos.x > sc_sub(SC_INT(WORLD_W), p->radius) ||
+            p->pos.y > sc_sub(SC_INT(WORLD_H), p->radius))
+            return 0;
+    }
+    return 1;
+}
+
+static void free_fall_matches_the_closed_form(void)
+{
+    /* Verlet with damping c and gravity g from rest: v_n = c v_(n-1) - g, so
+     * v_n = -g (1 - c^n) / (1 - c) and, summing, the drop after n frames is
+     * g / (1 - c) * (n - c (1 - c^n) / (1 - c)). The constants are the ones
+     * the scalar can hold, so only the arithmetic's own error is left. In
+     * Q16.16 each damped product rounds towards zero by under 1 LSB (the
+     * sums are exact), so the speed is off by at most n LSB and the position
+     * by n (n + 1) / 2. In floating point two roundings a step (product and
+     * sum), each within an LSB at these magnitudes, double that. */
+    int level;
+    for (level = 0; level < SCALE_LEVELS; level++) {
+        scalar scale = game_scale(level);
+        double gq = d(sc_mul(SIM_GRAVITY, scale)), c = d(SIM_DAMPING);
+        int n;
+        world_clear(&w, scale);
+        world_begin_body(&w, BODY_STICKS);
+        world_add_point(&w, v2(SC_INT(300), SC_INT(700)), sc_mul(BALL_RADIUS, scale));
+        for (n = 1; n <= 85; n++) {
+            double drop = gq / (1 - c) * (n - c * (1 - pow(c, n)) / (1 - c));
+            double bound = (SCALAR == SCALAR_Q16 ? n * (n + 1) / 2.0 : n * (n + 1.0)) * LSB;
+            world_step(&w, SIM_ITERATIONS);
+            CHECK_NEAR(d(w.pt[0].pos.y), 700 - drop, bound);
+            CHECK(d(w.pt[0].pos.x) == 300);
+        }
+        /* and it did fall far: over 300 units (times the scale) in 85 frames */
+        CHECK(700 - d(w.pt[0].pos.y) > 300 * d(scale));
+    }
+}
+
+/* Presses `buttons` on this frame, then steps; held buttons count once, so
+ * a press needs a frame without it before the next. */
+static void step(uint32_t buttons) { game_step(&g, buttons); }
+
+static void start(scene_id s, int level)
+{
+    int i;
+    game_init(&g, 7, s);
+    for (i = 0; i < level; i++) {
+        step(HAL_BTN_SCALE_DOWN);
+        step(0);
+    }
+}
+
+static void sticks_keep_their_length_and_springs_give(void)
+{
+    /* Chains and wheels under an impulse every fourth frame, at every scale:
+     * after the relaxation every stick is within 1% of its length, while the
+     * spring body beside it squashes and stretches by 5% or more. */
+    int s, level;
+    for (level = 0; level < SCALE_LEVELS; level++) {
+        for (s = 0; s < SCENE_ragdoll; s++) {
+            double sticks = 0, springs = 0;
+            int f;
+            start((scene_id)s, level);
+            for (f = 1; f <= 1200; f++) {
+                double st, sp;
+                step(f % 4 == 0 ? HAL_BTN_IMPULSE : 0);
+                st = strain(&g.world, 0);
+                sp = strain(&g.world, 1);
+                if (st > sticks) sticks = st;
+                if (sp > springs) springs = sp;
+            }
+            CHECK_MSG(sticks <= 0.01, "%s at scale level %d: a stick strained %.4f", scene_label((scene_id)s),
+                      level, sticks);
+            CHECK_MSG(springs >= 0.05 && springs >= 5 * sticks,
+                      "%s at scale level %d: springs strained only %.4f (sticks %.4f)",
+                      scene_label((scene_id)s), level, springs, sticks);
+        }
+    }
+}
+
+static void the_ragdolls_bones_keep_their_length_standing(void)
+{
+    /* Landing on his feet from the start and standing; then, after the
+     * impulse at frame 60 and his getting up, standing again at the end. */
+    int level;
+    for (level = 0; level < SCALE_LEVELS; level++) {
+        double early = 0, late = 0;
+        int f;
+        start(SCENE_ragdoll, level);
+        for (f = 1; f <= 1260; f++) {
+            double st;
+            step(f == 60 ? HAL_BTN_IMPULSE : 0);
+            st = strain(&g.world, 0);
+            if (f < 60 && st > early) early = st;
+            if (f > 1200 && st > late) late = st;
+        }
+        CHECK_MSG(early <= 0.01 && late <= 0.01, "scale level %d: bones strained %.4f, then %.4f", level,
+                  early, late);
+    }
+}
+
+static void no_point_leaves_the_window_in_a_storm(void)
+{
+    /* Random presses: impulses most of all, scale changes, next, restart. */
+    uint32_t lcg = 12345, held = 0;
+    int s, f;
+    for (s = 0; s < SCENE_COUNT; s++) {
+        int bad = 0;
+        game_init(&g, (uint32_t)s + 1, (scene_id)s);
+        for (f = 0; f < 3000; f++) {
+            uint32_t r, b = 0;
+            lcg = lcg * 1664525u + 1013904223u;
+            r = lcg >> 24;
+            if (r < 120) b |= HAL_BTN_IMPULSE;
+            if (r >= 250) b |= HAL_BTN_SCALE_DOWN;
+            if (r >= 244 && r < 250) b |= HAL_BTN_SCALE_UP;
+            if (r == 243 && g.scene != SCENE_ragdoll) b |= HAL_BTN_RESTART;
+            b &= ~held; /* release before pressing again */
+            held = b;
+            step(b);
+            if (!inside(&g.world)) bad++;
+        }
+        CHECK_MSG(bad == 0, "%s: %d frames with a point outside the window", scene_label((scene_id)s), bad);
+        CHECK(g.scene == s);
+    }
+}
+
+static void a_body_at_rest_does_not_creep(void)
+{
+    /* Settle for 25 s, then watch 10 s. Q16.16 must not move at all (the
+     * damping rounds towards zero, slow impacts do not bounce, and 1 LSB
+     * motions are held); double by under 1e-3 units. Float has too few bits
+     * at these coordinates for the hold (its spacing near 700 is 6e-5, more
+     * than the 1.5e-5 held): it must only stay under the 1 unit that would
+     * show (the lab of issue "speed against accuracy" measures it). */
+    int s;
+    for (s = 0; s < SCENE_COUNT; s++) {
+        scalar before[POOL_POINTS][2];
+        double moved = 0;
+        int f, i;
+        start((scene_id)s, 0);
+        for (f = 0; f < 1500; f++) step(0);
+        for (i = 0; i < g.world.npoints; i++) {
+            before[i][0] = g.world.pt[i].pos.x;
+            before[i][1] = g.world.pt[i].pos.y;
+        }
+        for (f = 0; f < 600; f++) {
+            step(0);
+            for (i = 0; i < g.world.npoints; i++) {
+                double m = fabs(d(g.world.pt[i].pos.x) - d(before[i][0])) +
+                           fabs(d(g.world.pt[i].pos.y) - d(before[i][1]));
+                if (m > moved) moved = m;
+            }
+        }
+        if (SCALAR == SCALAR_Q16)
+            CHECK_MSG(moved == 0, "%s crept %.6f units", scene_label((scene_id)s), moved);
+        else if (SCALAR == SCALAR_DOUBLE)
+            CHECK_MSG(moved < 1e-3, "%s crept %.6f units", scene_label((scene_id)s), moved);
+        else
+            CHECK_MSG(moved < 1, "%s crept %.6f units", scene_label((scene_id)s), moved);
+    }
+}
+
+static void coincident_points_stay_finite(void)
+{
+    /* A zero-length link has no direction: it must be skipped, not divided
+     * by (UBSan would catch an integer division by zero). */
+    int f;
+    world_clear(&w, SC_INT(1));
+    world_begin_body(&w, BODY_STICKS);
+    world_add_point(&w, v2(SC_INT(500), SC_INT(400)), BALL_RADIUS);
+    world_add_point(&w, v2(SC_INT(500), SC_INT(400)), BALL_RADIUS);
+    world_add_link(&w, 0, 1, STICK_RESTITUTION);
+    CHECK(w.ln[0].rest == 0);
+    for (f = 0; f < 3000; f++) world_step(&w, SIM_ITERATIONS);
+    CHECK(inside(&w));
+    CHECK(w.pt[0].pos.x == w.pt[1].pos.x && w.pt[0].pos.y == w.pt[1].pos.y);
+    CHECK(d(w.pt[0].pos.y) == d(BALL_RADIUS)); /* came to rest on the floor */
+}
+
+static void a_bounce_reflects_at_the_time_of_impact(void)
+{
+    /* A point crossing the floor is put where its path met y = r, and its
+     * old position is reflected there, so its speed is kept, upwards. */
+    scalar r = BALL_RADIUS;
+    world_clear(&w, SC_INT(1));
+    world_begin_body(&w, BODY_STICKS);
+    world_add_point(&w, v2(SC_INT(400), SC_INT(24)), r);
+    world_push(&w, 0, v2(SC_INT(4), SC_INT(-8))); /* moving right 4, down 8 */
+    world_step(&w, SIM_ITERATIONS);
+    /* it moved by 0.99 * (4, -8) + (0, -0.2) = (3.96, -8.12): it reached
+     * y = 20 after 4 / 8.12 of the step, at x = 400 + 3.96 * 4 / 8.12 */
+    CHECK_NEAR(d(w.pt[0].pos.y), 20, 2 * LSB);
+    CHECK_NEAR(d(w.pt[0].pos.x), 400 + 3.96 * 4 / 8.12, 64 * LSB);
+    CHECK_NEAR(d(w.pt[0].pos.y) - d(w.pt[0].old.y), 8.12, 64 * LSB);
+    CHECK_NEAR(d(w.pt[0].pos.x) - d(w.pt[0].old.x), 3.96, 64 * LSB);
+    CHECK_NEAR(d(w.body[0].hit), 8.12, 64 * LSB);
+}
+
+TEST_SUITE(physics, TEST(free_fall_matches_the_closed_form), TEST(a_bounce_reflects_at_the_time_of_impact),
+           TEST(sticks_keep_their_length_and_springs_give), TEST(the_ragdolls_bones_keep_their_length_standing),
+           TEST(no_point_leaves_the_window_in_a_storm),
+           TEST(a_body_at_rest_does_not_creep), TEST(coincident_points_stay_finite));
