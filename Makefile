@@ -57,8 +57,21 @@ test:
 	$(MAKE) --no-print-directory $(TEST_BINS) $(FREE_OBJ)
 	tests/run.sh
 
-docs: $(BIN)
-	tests/make_docs.sh $(BIN) docs
+# One picture per body type, each from a headless run at the frame named
+# here (just after the bodies land, springs squashed); and the help overlay.
+DOC_SHOTS = chain2:64 chain3:64 chain4:70 wheel4:64 wheel5:64 wheel6:64 ragdoll:200
+build/docs:
+	mkdir -p $@
+
+docs: $(BIN) | build/docs
+	@set -e; for shot in $(DOC_SHOTS); do \
+	    scene=$${shot%%:*}; frame=$${shot##*:}; \
+	    $(BIN) --headless --frames $$frame --scene $$scene --screenshot-at $$frame --out build/docs; \
+	    mv build/docs/frame-$$(printf %06d $$frame).png docs/$$scene.png; \
+	    echo "docs/$$scene.png"; \
+	done
+	@$(BIN) --headless --frames 30 --scene wheel5 --script 1:help --screenshot-at 30 --out build/docs
+	@mv build/docs/frame-000030.png docs/help.png && echo docs/help.png
 
 clean:
 	rm -rf build
