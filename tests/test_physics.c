@@ -135,6 +135,9 @@ static void sticks_keep_their_length_and_springs_give(void)
                 if (st > sticks) sticks = st;
                 if (sp > springs) springs = sp;
             }
+            if (level == 0)
+                fprintf(stderr, "    %s: sticks %.4f, springs %.4f at most\n", scene_label((scene_id)s), sticks,
+                        springs);
             CHECK_MSG(sticks <= 0.01, "%s at scale level %d: a stick strained %.4f", scene_label((scene_id)s),
                       level, sticks);
             CHECK_MSG(springs >= 0.05 && springs >= 5 * sticks,

@@ -4,6 +4,8 @@
 #include "../firmware/game.h"
 #include "../firmware/config.h"
 
+#include <stdlib.h>
+
 static game g;
 
 static double u(scalar s) { return (double)s / 65536.0; }
@@ -39,18 +41,24 @@ static int accepted(uint32_t seed, int level, double *sternum_off)
 
 static void stands_up_near_the_middle_at_every_scale(void)
 {
+    /* The issue's acceptance is seeds 1..10; RAGDOLL_SEEDS=200 widens the
+     * run to see the rate (the bound stays 9 in 10). */
+    const char *env = getenv("RAGDOLL_SEEDS");
+    uint32_t seeds = env && atoi(env) >= 10 ? (uint32_t)atoi(env) : 10;
     int level;
     for (level = 0; level < SCALE_LEVELS; level++) {
-        int ok = 0;
-        uint32_t seed;
-        for (seed = 1; seed <= 10; seed++) {
+        uint32_t ok = 0, seed;
+        for (seed = 1; seed <= seeds; seed++) {
             double off;
             int a = accepted(seed, level, &off);
             ok += a;
             if (!a) fprintf(stderr, "    scale level %d seed %u: not standing in the middle (sternum %+.1f)\n",
                             level, (unsigned)seed, off);
         }
-        CHECK_MSG(ok >= 9, "scale level %d: %d of 10 seeds stood up near the middle", level, ok);
+        fprintf(stderr, "    scale level %d: %u of %u seeds standing near the middle\n", level,
+                (unsigned)ok, (unsigned)seeds);
+        CHECK_MSG(ok * 10 >= seeds * 9, "scale level %d: %u of %u seeds stood up near the middle", level,
+                  (unsigned)ok, (unsigned)seeds);
     }
 }
 
