@@ -13,25 +13,10 @@
 #define SIM_GRAVITY SC(0, 2000)
 /* Verlet "friction": the fraction of last frame's motion kept (seed: 0.99). */
 #define SIM_DAMPING SC(0, 9900)
-/* Each frame is SIM_SUBSTEPS Verlet steps of 1/SIM_SUBSTEPS frame, each
- * with the damping 0.99^(1/SIM_SUBSTEPS), so a frame still damps by 0.99. */
-#ifndef SIM_SUBSTEPS
-#define SIM_SUBSTEPS 1
-#endif
-#if SIM_SUBSTEPS == 1
-#define SIM_SUBSTEP_DAMPING SIM_DAMPING
-#elif SIM_SUBSTEPS == 2
-#define SIM_SUBSTEP_DAMPING SC_RATIO(994987, 1000000) /* 0.99^(1/2) */
-#elif SIM_SUBSTEPS == 4
-#define SIM_SUBSTEP_DAMPING SC_RATIO(997491, 1000000) /* 0.99^(1/4) */
-#elif SIM_SUBSTEPS == 8
-#define SIM_SUBSTEP_DAMPING SC_RATIO(998744, 1000000) /* 0.99^(1/8) */
-#else
-#error "SIM_SUBSTEPS must be 1, 2, 4 or 8"
-#endif
 /* Gauss-Seidel passes over every link per frame. The seed says "a small fixed
- * number"; 8 keeps sticks within 1% in every scene (tests/test_physics.c).
- * Issue "speed against accuracy" measures what other counts buy. */
+ * number"; 12 keeps the sticks of chains and wheels within 1% with an
+ * impulse every fourth frame (tests/test_physics.c; with 8, Wheel6 reached
+ * 1.1% to 2.6%). Issue "speed against accuracy" measures what others buy. */
 #ifndef SIM_ITERATIONS
 #define SIM_ITERATIONS 12
 #endif
@@ -40,7 +25,8 @@
  * tops out at 0.2 / (1 - 0.99) = 20 under the damping; impulses in a row
  * could otherwise add up without bound until a frame's step is several ball
  * sizes and the relaxation cannot keep up (sticks then stretch by tens of
- * percent). Measured: see tests/test_physics.c. */
+ * percent). Measured over seeds 1..10 at every scale with an impulse every
+ * other frame: Wheel6's sticks stretched up to 66% uncapped, 0.63% capped. */
 #ifndef SIM_MAX_SPEED
 #define SIM_MAX_SPEED SC_INT(24)
 #endif

@@ -96,7 +96,7 @@ static void leap(sim_world *w, int b, scalar lift, scalar turn, scalar drift)
     int32_t target = now > AI_MAX_TURN ? AI_MAX_TURN : now < -AI_MAX_TURN ? -AI_MAX_TURN : now;
     /* spin, counter-clockwise positive: leaning right wants a CCW turn */
     scalar spin = sc_sub(sc_mul(sc_from_q16(q16_turn_to_rad(target)), turn),
-                         sc_mul(sc_from_q16(q16_turn_to_rad((int16_t)(before - now))), SC_INT(SIM_SUBSTEPS)));
+                         sc_from_q16(q16_turn_to_rad((int16_t)(before - now))));
     int i;
     for (i = 0; i < body->npoints; i++) {
         c = v2_add(c, p[i].pos);

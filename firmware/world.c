@@ -129,47 +129,42 @@ static void settle(sim_point *p)
 
 void world_step(sim_world *w, int iterations)
 {
-    /* Substeps of 1/k frame: gravity per substep is g / k^2 (the seed's
-     * t = 1 folded into a), the damping 0.99^(1/k), the speed cap v / k. */
-    scalar g = sc_div(sc_mul(SIM_GRAVITY, w->scale), SC_INT(SIM_SUBSTEPS * SIM_SUBSTEPS));
-    scalar vmax = sc_div(sc_mul(SIM_MAX_SPEED, w->scale), SC_INT(SIM_SUBSTEPS));
-    scalar slow = sc_div(sc_mul(SIM_BOUNCE_MIN, w->scale), SC_INT(SIM_SUBSTEPS));
-    int i, b, it, sub;
+    scalar g = sc_mul(SIM_GRAVITY, w->scale);
+    scalar vmax = sc_mul(SIM_MAX_SPEED, w->scale);
+    scalar slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
+    int i, b, it;
 
-    for (b = 0; b < w->nbodies; b++) w->body[b].hit = 0;
-    for (sub = 0; sub < SIM_SUBSTEPS; sub++) {
-        for (i = 0; i < w->npoints; i++) {
-            /* Verlet with friction (seed): s' = s + 0.99 (s - s_old) + a. The
-             * damping product rounds towards zero so motion dies out exactly. */
-            sim_point *p = &w->pt[i];
-            vec2 d = v2_sub(p->pos, p->old);
-            d = v2(sc_max(sc_neg(vmax), sc_min(vmax, d.x)), sc_max(sc_neg(vmax), sc_min(vmax, d.y)));
-            p->old = p->pos;
-            p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, SIM_SUBSTEP_DAMPING));
-            p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, SIM_SUBSTEP_DAMPING)), g);
-        }
-        for (b = 0; b < w->nbodies; b++) {
-            sim_body *body = &w->body[b];
-            for (i = body->first_point; i < body->first_point + body->npoints; i++)
-                body->hit = sc_max(body->hit, sc_mul(collide(&w->pt[i], slow), SC_INT(SIM_SUBSTEPS)));
-        }
-        for (it = 0; it < iterations; it++)
-            for (i = 0; i < w->nlinks; i++) relax(w, &w->ln[i]);
-        for (i = 0; i < w->npoints; i++) settle(&w->pt[i]);
+    for (i = 0; i < w->npoints; i++) {
+        /* Verlet with friction (seed): s' = s + 0.99 (s - s_old) + a, the
+         * motion capped per axis. The damping product rounds towards zero
+         * so that motion dies out exactly. */
+        sim_point *p = &w->pt[i];
+        vec2 d = v2_sub(p->pos, p->old);
+        d = v2(sc_max(sc_neg(vmax), sc_min(vmax, d.x)), sc_max(sc_neg(vmax), sc_min(vmax, d.y)));
+        p->old = p->pos;
+        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, SIM_DAMPING));
+        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, SIM_DAMPING)), g);
     }
+    for (b = 0; b < w->nbodies; b++) {
+        sim_body *body = &w->body[b];
+        body->hit = 0;
+        for (i = body->first_point; i < body->first_point + body->npoints; i++)
+            body->hit = sc_max(body->hit, collide(&w->pt[i], slow));
+    }
+    for (it = 0; it < iterations; it++)
+        for (i = 0; i < w->nlinks; i++) relax(w, &w->ln[i]);
+    for (i = 0; i < w->npoints; i++) settle(&w->pt[i]);
 }
 
 vec2 world_velocity(const sim_world *w, int point)
 {
-    const sim_point *p = &w->pt[point];
-    vec2 d = v2_sub(p->pos, p->old);
-    return v2(sc_mul(d.x, SC_INT(SIM_SUBSTEPS)), sc_mul(d.y, SC_INT(SIM_SUBSTEPS)));
+    return v2_sub(w->pt[point].pos, w->pt[point].old);
 }
 
 void world_push(sim_world *w, int point, vec2 dv)
 {
     sim_point *p = &w->pt[point];
-    p->old = v2_sub(p->old, v2(sc_div(dv.x, SC_INT(SIM_SUBSTEPS)), sc_div(dv.y, SC_INT(SIM_SUBSTEPS))));
+    p->old = v2_sub(p->old, dv);
 }
 
 void world_push_body(sim_world *w, int b, vec2 dv)

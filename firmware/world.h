@@ -47,7 +47,7 @@ void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution);
  * `iterations` times; the relaxation never moves a ball out of the window. */
 void world_step(sim_world *w, int iterations);
 
-/* A point's velocity in units per frame (whatever the substeps). */
+/* A point's velocity in units per frame: Verlet's pos - old. */
 vec2 world_velocity(const sim_world *w, int point);
 
 /* An impulse under Verlet: move the old position against it, so that the
