@@ -1,7 +1,10 @@
 # Makefile: every entry point of the project.
 #   make          the host toy, build/host/ballspring
 #   make test     from clean: unit tests (ASan + UBSan), float and double
-#                 smoke builds, the program's command line, firmware symbols
+#                 smoke builds, the program's command line, firmware symbols,
+#                 and the QEMU boards against the host (qemu-test)
+#   make cross    the firmware for Cortex-M0, M3, M4F and RISC-V, with sizes
+#   make qemu-test  the demo on the four emulated boards, bit for bit
 #   make docs     screenshots of every body type into docs/ from headless runs
 
 CC      ?= gcc
@@ -13,14 +16,14 @@ FLOATOPT = -fno-math-errno -ffp-contract=off
 
 FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
            firmware/game.c firmware/render.c firmware/font.c
-HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c
+HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c hal/crc32.c
 HDRS     = $(wildcard firmware/*.h hal/*.h host/*.h tests/*.h)
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physics.c \
            tests/test_ragdoll.c tests/test_game.c tests/test_host.c
 
 BIN = build/host/ballspring
 
-.PHONY: all test unit docs clean
+.PHONY: all test unit docs clean cross qemu-test
 all: $(BIN)
 
 $(BIN): $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
@@ -53,9 +56,9 @@ build/free/%.o: firmware/%.c $(HDRS)
 TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/test/smoke_double
 
 test:
-	rm -rf build/test build/free
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FREE_OBJ)
-	tests/run.sh
+	rm -rf build/test build/free build/cross
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FREE_OBJ) $(CROSS_ELF)
+	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # One picture per body type, each from a headless run at the frame named
 # here (just after the bodies land, springs squashed); and the help overlay.
@@ -75,3 +78,64 @@ docs: $(BIN) | build/docs
 
 clean:
 	rm -rf build
+
+# ---------------------------------------------------------------- cross ----
+# One firmware image per core: the same firmware/ sources, the shared board
+# code (hal/qemu: the demo loop, frame CRCs, semihosting output), and the
+# port's startup code and linker script. No C library: -nostdlib, libgcc
+# for what the core lacks (division on M0, 64-bit division everywhere).
+CROSS_PORTS = cortex-m0 cortex-m3 cortex-m4 riscv32
+DEMO_FRAMES = 1800
+DEMO_CRC_EVERY = 180
+XFLAGS = -std=c11 -Wall -Wextra -Werror -Os -g -ffreestanding -nostdlib \
+         -ffunction-sections -fdata-sections -fstack-usage \
+         -DDEMO_FRAMES=$(DEMO_FRAMES) -DDEMO_CRC_EVERY=$(DEMO_CRC_EVERY) -Ibuild/cross
+BOARD_SRC = hal/qemu/demo.c hal/qemu/mem.c hal/crc32.c
+
+cortex-m0_CC = arm-none-eabi-gcc
+cortex-m0_ARCH = -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
+cortex-m0_SRC = hal/cortex-m/startup.c hal/cortex-m0/board.c
+cortex-m0_QEMU = qemu-system-arm -M microbit
+cortex-m3_CC = arm-none-eabi-gcc
+cortex-m3_ARCH = -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+cortex-m3_SRC = hal/cortex-m/startup.c hal/cortex-m3/board.c
+cortex-m3_QEMU = qemu-system-arm -M mps2-an385
+cortex-m4_CC = arm-none-eabi-gcc
+cortex-m4_ARCH = -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+cortex-m4_SRC = hal/cortex-m/startup.c hal/cortex-m4/board.c
+cortex-m4_QEMU = qemu-system-arm -M mps2-an386
+riscv32_CC = riscv64-unknown-elf-gcc
+riscv32_ARCH = -march=rv32imac -mabi=ilp32 -mcmodel=medany
+riscv32_SRC = hal/riscv32/start.S hal/riscv32/startup.c
+riscv32_QEMU = qemu-system-riscv32 -M virt -bios none
+
+build/cross/demo_script.h: tests/demo.script hal/qemu/script2c.awk
+	@mkdir -p $(dir $@)
+	awk -f hal/qemu/script2c.awk $< > $@.tmp && mv $@.tmp $@
+
+# Compiled object by object in a folder per port, so each .su file (stack
+# use per function) stays beside its object for tests/stack.sh.
+define PORT_RULES
+$(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) $$(BOARD_SRC) $$($(1)_SRC)))
+build/cross/$(1)/%.o: %.c $$(HDRS) build/cross/demo_script.h
+	@mkdir -p $$(dir $$@)
+	$$($(1)_CC) $$(XFLAGS) $$($(1)_ARCH) -c -o $$@ $$<
+build/cross/$(1)/%.o: %.S
+	@mkdir -p $$(dir $$@)
+	$$($(1)_CC) $$($(1)_ARCH) -c -o $$@ $$<
+build/cross/$(1)/firmware.elf: $$($(1)_OBJ) hal/$(if $(filter riscv32,$(1)),riscv32,$(1))/link.ld hal/cortex-m/sections.ld
+	$$($(1)_CC) $$($(1)_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=build/cross/$(1)/firmware.map \
+	    -T hal/$(1)/link.ld -o $$@ $$($(1)_OBJ) -lgcc
+endef
+$(foreach p,$(CROSS_PORTS),$(eval $(call PORT_RULES,$(p))))
+
+CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/firmware.elf)
+cross: $(CROSS_ELF)
+	@tests/sizes.sh $(CROSS_PORTS)
+
+# The demo on every board against the host, bit for bit; then the budgets
+# and the no-float checks (the stack peaks come from the QEMU runs).
+qemu-test: $(CROSS_ELF) build/test/ballspring
+	tests/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS)
+	tests/cross_checks.sh $(CROSS_PORTS)
+	@tests/sizes.sh $(CROSS_PORTS)

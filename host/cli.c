@@ -33,6 +33,26 @@ static int number(const char *s, char stop, uint64_t lo, uint64_t hi, uint64_t *
     return 0;
 }
 
+/* Appends "F[,F...]" (the value of option `name`, argument i) to l. */
+static int frames(cli_frames *l, const char *name, int i, const char *v, char *err, size_t errlen)
+{
+    const char *p = v;
+    int item = 1;
+    for (;;) {
+        const char *e = strchr(p, ',');
+        uint64_t x;
+        if (l->n == CLI_MAX_FRAMES)
+            return fail(err, errlen, "argument %d: %s lists more than %d frames", i, name, CLI_MAX_FRAMES);
+        if (number(p, e ? ',' : '\0', 0, SCRIPT_MAX_FRAME, &x, NULL) < 0)
+            return fail(err, errlen, "argument %d: %s item %d '%.*s' is not a frame number from 0 to %u", i,
+                        name, item, e ? (int)(e - p) : (int)strlen(p), p, SCRIPT_MAX_FRAME);
+        l->f[l->n++] = (uint32_t)x;
+        if (!e) return 0;
+        p = e + 1;
+        item++;
+    }
+}
+
 #define SCENE_NAME(id, label, points, links, bodies) #id,
 static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_NAME) };
 #undef SCENE_NAME
@@ -47,7 +67,8 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->hash = 0;
     o->trace = NULL;
     o->out = ".";
-    o->nshots = 0;
+    o->shots.n = 0;
+    o->crcs.n = 0;
     o->width = 640;
     o->height = 480;
     o->script.n = 0;
@@ -59,7 +80,8 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
         int takes = strcmp(a, "--frames") == 0 || strcmp(a, "--scene") == 0 ||
                     strcmp(a, "--seed") == 0 || strcmp(a, "--script") == 0 ||
                     strcmp(a, "--script-file") == 0 || strcmp(a, "--trace") == 0 ||
-                    strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--out") == 0 ||
+                    strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--crc-at") == 0 ||
+                    strcmp(a, "--out") == 0 ||
                     strcmp(a, "--size") == 0;
         if (takes && !v) return fail(err, errlen, "argument %d: %s needs a value", i, a);
         if (strcmp(a, "--headless") == 0) {
@@ -109,39 +131,25 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                             i, v, CLI_MAX_SIZE);
             o->width = (int)w;
             o->height = (int)h;
-        } else { /* --screenshot-at F[,F...] */
-            const char *p = v;
-            int item = 1;
-            for (;;) {
-                const char *e;
-                char stop;
-                if (o->nshots == CLI_MAX_SHOTS)
-                    return fail(err, errlen, "argument %d: more than %d screenshot frames", i, CLI_MAX_SHOTS);
-                e = strchr(p, ',');
-                stop = e ? ',' : '\0';
-                if (number(p, stop, 0, SCRIPT_MAX_FRAME, &x, NULL) < 0)
-                    return fail(err, errlen, "argument %d: --screenshot-at item %d '%.*s' is not a frame "
-                                "number from 0 to %u", i, item, e ? (int)(e - p) : (int)strlen(p), p,
-                                SCRIPT_MAX_FRAME);
-                o->shots[o->nshots++] = (uint32_t)x;
-                if (!e) break;
-                p = e + 1;
-                item++;
-            }
+        } else if (frames(strcmp(a, "--crc-at") == 0 ? &o->crcs : &o->shots, a, i, v, err, errlen) < 0) {
+            return -1;
         }
     }
     if (o->headless && o->frames == 0)
         return fail(err, errlen, "--headless needs --frames N");
-    if (!o->headless && (o->frames || o->hash || o->trace || o->nshots))
-        return fail(err, errlen, "--frames, --hash, --trace and --screenshot-at need --headless");
+    if (!o->headless && (o->frames || o->hash || o->trace || o->shots.n || o->crcs.n))
+        return fail(err, errlen, "--frames, --hash, --trace, --screenshot-at and --crc-at need --headless");
     if (o->headless) {
         int k;
         if (o->script.n > 0 && o->script.ev[o->script.n - 1].frame > o->frames)
             return fail(err, errlen, "script frame %u is beyond --frames %u",
                         o->script.ev[o->script.n - 1].frame, o->frames);
-        for (k = 0; k < o->nshots; k++)
-            if (o->shots[k] > o->frames)
-                return fail(err, errlen, "--screenshot-at frame %u is beyond --frames %u", o->shots[k], o->frames);
+        for (k = 0; k < o->shots.n; k++)
+            if (o->shots.f[k] > o->frames)
+                return fail(err, errlen, "--screenshot-at frame %u is beyond --frames %u", o->shots.f[k], o->frames);
+        for (k = 0; k < o->crcs.n; k++)
+            if (o->crcs.f[k] > o->frames)
+                return fail(err, errlen, "--crc-at frame %u is beyond --frames %u", o->crcs.f[k], o->frames);
     }
     return 0;
 }

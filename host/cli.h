@@ -7,8 +7,14 @@
 #include <stdint.h>
 #include "script.h"
 
-#define CLI_MAX_SHOTS 256
+#define CLI_MAX_FRAMES 256
 #define CLI_MAX_SIZE 4096
+
+/* A list of frame numbers from "F[,F...]". */
+typedef struct {
+    uint32_t f[CLI_MAX_FRAMES];
+    int n;
+} cli_frames;
 
 typedef struct {
     int headless;
@@ -18,8 +24,8 @@ typedef struct {
     int hash;
     const char *trace;        /* CSV path or NULL */
     const char *out;          /* screenshot directory */
-    uint32_t shots[CLI_MAX_SHOTS];
-    int nshots;
+    cli_frames shots;         /* --screenshot-at */
+    cli_frames crcs;          /* --crc-at: print the frame's CRC-32 */
     int width, height;
     script script;
 } cli_options;

@@ -8,6 +8,7 @@
 #include "../firmware/game.h"
 #include "../firmware/scene.h"
 #include "../firmware/config.h"
+#include "../hal/crc32.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -76,17 +77,35 @@ static int shoot(const char *path, char *err, size_t errlen)
     return png_write(path, host_frame(), opt.width, opt.height, err, errlen);
 }
 
+static int listed(const cli_frames *l, uint32_t f)
+{
+    int k;
+    for (k = 0; k < l->n; k++)
+        if (l->f[k] == f) return 1;
+    return 0;
+}
+
+/* --crc-at: the CRC-32 of the frame as drawn at --size, band by band in
+ * order, the same fold the boards apply in hal/qemu/demo.c. */
+static int crc_at(uint32_t f)
+{
+    if (!listed(&opt.crcs, f)) return 0;
+    if (host_display_size(opt.width, opt.height) < 0) return die("out of memory");
+    draw();
+    printf("crc %u %08x\n", (unsigned)f,
+           (unsigned)crc32_end(crc32_add_pixels(crc32_begin(), host_frame(),
+                                                (size_t)opt.width * (size_t)opt.height)));
+    return 0;
+}
+
 static int shots_at(uint32_t f)
 {
     char path[4096], err[600];
-    int k;
-    for (k = 0; k < opt.nshots; k++) {
-        if (opt.shots[k] != f) continue;
+    if (listed(&opt.shots, f)) {
         snprintf(path, sizeof path, "%s/frame-%06u.png", opt.out, (unsigned)f);
         if (shoot(path, err, sizeof err) < 0) return die("%s", err);
-        break; /* the same frame twice is one file */
     }
-    return 0;
+    return crc_at(f);
 }
 
 static int needs_out_dir(void)
@@ -94,7 +113,7 @@ static int needs_out_dir(void)
     int k;
     for (k = 0; k < opt.script.n; k++)
         if (opt.script.ev[k].buttons & HAL_BTN_SCREENSHOT) return 1;
-    return opt.nshots > 0;
+    return opt.shots.n > 0;
 }
 
 static int headless(void)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # run.sh: runs every test program make test built and totals their
 # "N passed, N failed" lines into the last line.
+# Usage (from make test): tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY PORT...
 set -u
 cd "$(dirname "$0")/.."
 total_passed=0 total_failed=0
@@ -24,5 +25,10 @@ run build/test/smoke_float
 run build/test/smoke_double
 run tests/cli.sh build/test/ballspring
 run tests/symbols.sh build/free/*.o
+# The boards under QEMU against the host (make qemu-test), then budgets.
+frames=$1 every=$2
+shift 2
+run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@"
+run tests/cross_checks.sh "$@"
 echo "$total_passed passed, $total_failed failed"
 [ "$total_failed" -eq 0 ]

@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
 #include "../hal/hal.h"
+#include "../hal/crc32.h"
 #include "../firmware/scene.h"
 #include "../host/cli.h"
 #include "../host/png.h"
@@ -346,7 +347,7 @@ static void cli_defaults(void)
     CHECK_EQ(opt.scene, SCENE_chain2);
     CHECK_EQ(opt.hash, 0);
     CHECK(opt.trace == NULL);
-    CHECK_EQ(opt.nshots, 0);
+    CHECK_EQ(opt.shots.n, 0);
     CHECK_EQ(opt.script.n, 0);
     CHECK_EQ(opt.script.next, 0);
 }
@@ -373,10 +374,10 @@ static void cli_every_option(void)
     CHECK(opt.out && strcmp(opt.out, "shots") == 0);
     CHECK_EQ(opt.width, 320);
     CHECK_EQ(opt.height, 240);
-    CHECK_EQ(opt.nshots, 3);
-    CHECK_EQ(opt.shots[0], 0);
-    CHECK_EQ(opt.shots[1], 10);
-    CHECK_EQ(opt.shots[2], 600);
+    CHECK_EQ(opt.shots.n, 3);
+    CHECK_EQ(opt.shots.f[0], 0);
+    CHECK_EQ(opt.shots.f[1], 10);
+    CHECK_EQ(opt.shots.f[2], 600);
     /* Inline and file events append in command-line order. */
     CHECK_EQ(opt.script.n, 3);
     CHECK_EQ(opt.script.ev[0].frame, 60);
@@ -398,7 +399,7 @@ static void cli_every_option(void)
     /* Parsing again starts from the defaults, not from the last run. */
     CHECK_EQ(cli(NULL), 0);
     CHECK_EQ(opt.script.n, 0);
-    CHECK_EQ(opt.nshots, 0);
+    CHECK_EQ(opt.shots.n, 0);
     CHECK_EQ(opt.width, 640);
     remove_tmpdir(names, 1);
 }
@@ -832,7 +833,31 @@ static void png_write_file_and_failures(void)
     free(px);
 }
 
+static void crc_at_lists_parse_and_are_checked(void)
+{
+    CHECK_EQ(cli("--headless", "--frames", "1800", "--crc-at", "1,180,1800", NULL), 0);
+    CHECK_EQ(opt.crcs.n, 3);
+    CHECK_EQ(opt.crcs.f[0], 1);
+    CHECK_EQ(opt.crcs.f[2], 1800);
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--crc-at", "1,x", NULL), "argument 5", "item 2");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--crc-at", "11", NULL), "--crc-at frame 11", "--frames 10");
+    EXPECT_CLI_ERROR(cli("--crc-at", "1", NULL), "need --headless", NULL);
+}
+
+static void crc32_gives_the_standard_check_value(void)
+{
+    /* CRC-32/ISO-HDLC of "123456789" is 0xCBF43926 (the catalogue's check
+     * value); pixels are folded as little-endian byte pairs. */
+    static const uint16_t px[4] = { 0x3231, 0x3433, 0x3635, 0x3837 };
+    uint32_t c = crc32_end(crc32_add(crc32_begin(), (const uint8_t *)"123456789", 9));
+    CHECK_EQ(c, 0xCBF43926u);
+    c = crc32_add_pixels(crc32_begin(), px, 4);
+    CHECK_EQ(crc32_end(crc32_add(c, (const uint8_t *)"9", 1)), 0xCBF43926u);
+}
+
 TEST_SUITE(host,
+           TEST(crc_at_lists_parse_and_are_checked),
+           TEST(crc32_gives_the_standard_check_value),
            TEST(inline_scripts_parse),
            TEST(every_button_name),
            TEST(buttons_at_ors_same_frame),

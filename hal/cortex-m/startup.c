@@ -1,0 +1,55 @@
+/* startup.c: reset and vectors for the Cortex-M boards under QEMU (M0, M3,
+ * M4F): copy .data, clear .bss, paint the stack, run the demo; semihosting
+ * through BKPT 0xAB. The board folder supplies board_early_init. */
+#include <stdint.h>
+#include "../qemu/board.h"
+
+extern uint32_t __data_load[], __data_start[], __data_end[], __bss_start[], __bss_end[];
+int main(void);
+void board_early_init(void);
+
+#define SYS_WRITE0 0x04
+#define SYS_EXIT 0x18
+#define ADP_STOPPED_APPLICATION_EXIT 0x20026
+#define ADP_STOPPED_RUNTIME_ERROR 0x20023
+
+static int semihost(int op, const void *arg)
+{
+    register int r0 __asm__("r0") = op;
+    register const void *r1 __asm__("r1") = arg;
+    __asm__ volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
+    return r0;
+}
+
+void board_write(const char *s) { semihost(SYS_WRITE0, s); }
+
+void board_exit(int status)
+{
+    semihost(SYS_EXIT, (const void *)(uintptr_t)(status == 0 ? ADP_STOPPED_APPLICATION_EXIT
+                                                                : ADP_STOPPED_RUNTIME_ERROR));
+    for (;;) {}
+}
+
+void reset_handler(void)
+{
+    uint32_t *p, *sp;
+    board_early_init(); /* before anything the compiler might make float */
+    for (p = __data_start; p < __data_end; p++) *p = __data_load[p - __data_start];
+    for (p = __bss_start; p < __bss_end; p++) *p = 0;
+    /* Paint the stack below this frame, leaving a little headroom. */
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    for (p = board_stack_bottom; p < sp - 16; p++) *p = 0x5AC4C0DEu;
+    board_exit(main());
+}
+
+static void fault(void)
+{
+    board_write("fault\n");
+    board_exit(3);
+}
+
+extern uint32_t board_stack_top[];
+__attribute__((section(".vectors"), used)) static const void *const vectors[16] = {
+    board_stack_top, reset_handler, fault, fault, fault, fault, fault, 0,
+    0, 0, 0, fault, fault, 0, fault, fault,
+};

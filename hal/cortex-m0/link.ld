@@ -1,0 +1,8 @@
+/* link.ld: the BBC micro:bit's nRF51822 (Cortex-M0), as QEMU's microbit
+ * machine maps it: 256 KB flash at 0, 16 KB RAM at 0x20000000. */
+MEMORY
+{
+    FLASH (rx) : ORIGIN = 0x00000000, LENGTH = 256K
+    RAM (rwx) : ORIGIN = 0x20000000, LENGTH = 16K
+}
+INCLUDE hal/cortex-m/sections.ld

@@ -1,0 +1,44 @@
+/* startup.c: RISC-V (rv32imac) reset for QEMU's virt machine: clear .bss,
+ * paint the stack, run the demo; semihosting through the slli/ebreak/srai
+ * sequence the RISC-V semihosting spec defines. */
+#include <stdint.h>
+#include "../qemu/board.h"
+
+extern uint32_t __bss_start[], __bss_end[];
+int main(void);
+
+#define SYS_WRITE0 0x04
+#define SYS_EXIT 0x18
+#define ADP_STOPPED_APPLICATION_EXIT 0x20026
+#define ADP_STOPPED_RUNTIME_ERROR 0x20023
+
+static long semihost(long op, const void *arg)
+{
+    register long a0 __asm__("a0") = op;
+    register const void *a1 __asm__("a1") = arg;
+    /* Uncompressed and in one page, or the debugger will not see it. */
+    __asm__ volatile(".option push\n\t.option norvc\n\t.balign 16\n\t"
+                     "slli x0, x0, 0x1f\n\tebreak\n\tsrai x0, x0, 7\n\t.option pop"
+                     : "+r"(a0) : "r"(a1) : "memory");
+    return a0;
+}
+
+void board_write(const char *s) { semihost(SYS_WRITE0, s); }
+
+void board_exit(int status)
+{
+    semihost(SYS_EXIT, (const void *)(uintptr_t)(status == 0 ? ADP_STOPPED_APPLICATION_EXIT
+                                                                : ADP_STOPPED_RUNTIME_ERROR));
+    for (;;) {}
+}
+
+void reset_c(void);
+void reset_c(void)
+{
+    uint32_t *p, *sp;
+    /* QEMU loads .data in place (all of it is RAM); only .bss to clear. */
+    for (p = __bss_start; p < __bss_end; p++) *p = 0;
+    __asm__ volatile("mv %0, sp" : "=r"(sp));
+    for (p = board_stack_bottom; p < sp - 16; p++) *p = 0x5AC4C0DEu;
+    board_exit(main());
+}

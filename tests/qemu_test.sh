@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# qemu_test.sh: runs the demo on each emulated board and compares what it
+# prints (frame CRCs, final hash) with the host program's run of the same
+# script at the same 320 x 240 size; also checks each image's budgets.
+# Usage: tests/qemu_test.sh HOST_PROGRAM FRAMES CRC_EVERY PORT...
+set -u
+host=$1 frames=$2 every=$3
+shift 3
+passed=0 failed=0
+ok() { echo "ok   $1"; passed=$((passed + 1)); }
+bad() { echo "FAIL $1"; failed=$((failed + 1)); }
+
+qemu_for() {
+    case $1 in
+    cortex-m0) echo "qemu-system-arm -M microbit" ;;
+    cortex-m3) echo "qemu-system-arm -M mps2-an385" ;;
+    cortex-m4) echo "qemu-system-arm -M mps2-an386" ;;
+    riscv32) echo "qemu-system-riscv32 -M virt -bios none" ;;
+    esac
+}
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+crc_frames=1$(seq -s '' -f ",%g" "$every" "$every" "$frames")
+"$host" --headless --frames "$frames" --script-file tests/demo.script --size 320x240 \
+    --crc-at "$crc_frames" --hash > "$tmp/host.out"
+[ "$(wc -l < "$tmp/host.out")" -ge 11 ] || bad "host printed $(wc -l < "$tmp/host.out") lines"
+
+for port in "$@"; do
+    elf=build/cross/$port/firmware.elf
+    # Semihosting prints on QEMU's stderr; the timeout is the watchdog.
+    # shellcheck disable=SC2046
+    timeout 300 $(qemu_for "$port") -display none -monitor none -serial none \
+        -semihosting-config enable=on,target=native -kernel "$elf" > "$tmp/$port.out" 2>&1
+    rc=$?
+    [ $rc -eq 0 ] || bad "$port: QEMU exited with status $rc"
+    grep '^stack ' "$tmp/$port.out" | awk '{print $2}' > "build/cross/$port/stack"
+    diffs=$(grep -v '^stack ' "$tmp/$port.out" | paste -d' ' "$tmp/host.out" - |
+        awk '$1 == "hash" { if ($3 != "hash" || $2 != $4) printf "final hash: host %s, board %s %s\n", $2, $3, $4; next }
+             { if ($1 != $4 || $2 != $5 || $3 != $6) printf "frame %s: host crc %s, board %s %s %s\n", $2, $3, $4, $5, $6 }')
+    if [ -n "$diffs" ] || [ "$(grep -vc '^stack ' "$tmp/$port.out")" -ne "$(wc -l < "$tmp/host.out")" ]; then
+        bad "$port differs from the host: ${diffs:-a different number of lines}"
+    else
+        ok "$port: $(wc -l < "$tmp/host.out") lines identical to the host (hash $(awk '/^hash/ {print $2}' "$tmp/host.out"))"
+    fi
+done
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
