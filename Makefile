@@ -23,7 +23,9 @@ TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physic
 
 BIN = build/host/ballspring
 
-.PHONY: all test unit docs clean cross qemu-test
+.PHONY: all test unit docs clean cross qemu-test bench-target
+# Objects made through pattern rules are kept (and their .su files with them).
+.SECONDARY:
 all: $(BIN)
 
 $(BIN): $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
@@ -90,7 +92,6 @@ DEMO_CRC_EVERY = 180
 XFLAGS = -std=c11 -Wall -Wextra -Werror -Os -g -ffreestanding -nostdlib \
          -ffunction-sections -fdata-sections -fstack-usage \
          -DDEMO_FRAMES=$(DEMO_FRAMES) -DDEMO_CRC_EVERY=$(DEMO_CRC_EVERY) -Ibuild/cross
-BOARD_SRC = hal/qemu/demo.c hal/qemu/mem.c hal/crc32.c
 
 cortex-m0_CC = arm-none-eabi-gcc
 cortex-m0_ARCH = -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
@@ -113,25 +114,37 @@ build/cross/demo_script.h: tests/demo.script hal/qemu/script2c.awk
 	@mkdir -p $(dir $@)
 	awk -f hal/qemu/script2c.awk $< > $@.tmp && mv $@.tmp $@
 
-# Compiled object by object in a folder per port, so each .su file (stack
-# use per function) stays beside its object for tests/stack.sh.
-define PORT_RULES
-$(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) $$(BOARD_SRC) $$($(1)_SRC)))
+# Compiled object by object in a folder per image, so each .su file (stack
+# use per function) stays beside its object. VARIANT(dir, port, flags):
+# the objects of build/cross/dir for a port, with extra compiler flags.
+define VARIANT
+$(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) hal/qemu/mem.c hal/qemu/sqrtf.c hal/crc32.c $$($(2)_SRC)))
 build/cross/$(1)/%.o: %.c $$(HDRS) build/cross/demo_script.h
 	@mkdir -p $$(dir $$@)
-	$$($(1)_CC) $$(XFLAGS) $$($(1)_ARCH) -c -o $$@ $$<
+	$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3) -c -o $$@ $$<
 build/cross/$(1)/%.o: %.S
 	@mkdir -p $$(dir $$@)
-	$$($(1)_CC) $$($(1)_ARCH) -c -o $$@ $$<
-build/cross/$(1)/firmware.elf: $$($(1)_OBJ) hal/$(if $(filter riscv32,$(1)),riscv32,$(1))/link.ld hal/cortex-m/sections.ld
-	$$($(1)_CC) $$($(1)_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=build/cross/$(1)/firmware.map \
-	    -T hal/$(1)/link.ld -o $$@ $$($(1)_OBJ) -lgcc
+	$$($(2)_CC) $$($(2)_ARCH) -c -o $$@ $$<
+build/cross/$(1)/%.elf: build/cross/$(1)/hal/qemu/%.o $$($(1)_OBJ) hal/$(2)/link.ld
+	$$($(2)_CC) $$($(2)_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=$$(basename $$@).map \
+	    -T hal/$(2)/link.ld -o $$@ $$< $$($(1)_OBJ) -lgcc
 endef
-$(foreach p,$(CROSS_PORTS),$(eval $(call PORT_RULES,$(p))))
+$(foreach p,$(CROSS_PORTS),$(eval $(call VARIANT,$(p),$(p),)))
+# The float build of the same physics, for the benchmark: soft float on the
+# M0, the FPU on the M4F.
+FLOAT_PORTS = cortex-m0 cortex-m4
+$(foreach p,$(FLOAT_PORTS),$(eval $(call VARIANT,$(p)-float,$(p),-DSCALAR=SCALAR_FLOAT -fno-math-errno -ffp-contract=off)))
 
-CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/firmware.elf)
+CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/demo.elf)
+BENCH_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/bench.elf) \
+            $(foreach p,$(FLOAT_PORTS),build/cross/$(p)-float/bench.elf)
 cross: $(CROSS_ELF)
 	@tests/sizes.sh $(CROSS_PORTS)
+
+# Instructions per physics frame and per drawn frame on every core, and for
+# the float build on M0 (soft float) and M4F (FPU): a table and a CSV.
+bench-target: $(BENCH_ELF)
+	tests/bench_target.sh build/bench/target.csv $(CROSS_PORTS) $(foreach p,$(FLOAT_PORTS),$(p)-float)
 
 # The demo on every board against the host, bit for bit; then the budgets
 # and the no-float checks (the stack peaks come from the QEMU runs).

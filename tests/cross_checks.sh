@@ -24,7 +24,7 @@ floaty() { # elf -> the offending symbols or instructions, if any
 }
 
 for port in "$@"; do
-    elf=build/cross/$port/firmware.elf
+    elf=build/cross/$port/demo.elf
     found=$(floaty "$elf")
     if [ -z "$found" ]; then ok "$port: no floating point in the Q16.16 image"
     else bad "$port: floating point in the Q16.16 image: $(echo $found)"; fi
@@ -41,7 +41,7 @@ arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2
 
 # The micro:bit: 16 KB of RAM for everything (static data, the body pool, the
 # display band, the measured stack peak) and, here, 64 KB of flash.
-elf=build/cross/cortex-m0/firmware.elf
+elf=build/cross/cortex-m0/demo.elf
 if [ -f "$elf" ]; then
     read -r flash ram < <(size -A -d "$elf" | awk '
         $1 == ".text" || $1 == ".ARM.exidx" { f += $2 } $1 == ".data" { f += $2; r += $2 }

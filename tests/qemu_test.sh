@@ -27,7 +27,7 @@ crc_frames=1$(seq -s '' -f ",%g" "$every" "$every" "$frames")
 [ "$(wc -l < "$tmp/host.out")" -ge 11 ] || bad "host printed $(wc -l < "$tmp/host.out") lines"
 
 for port in "$@"; do
-    elf=build/cross/$port/firmware.elf
+    elf=build/cross/$port/demo.elf
     # Semihosting prints on QEMU's stderr; the timeout is the watchdog.
     # shellcheck disable=SC2046
     timeout 300 $(qemu_for "$port") -display none -monitor none -serial none \

@@ -4,7 +4,7 @@
 set -u
 printf '%-10s %8s %8s %8s\n' core flash ram stack
 for port in "$@"; do
-    elf=build/cross/$port/firmware.elf
+    elf=build/cross/$port/demo.elf
     read -r text data bss _ < <(size -A -d "$elf" | awk '
         $1 == ".text" || $1 == ".rodata" || $1 == ".ARM.exidx" { t += $2 }
         $1 == ".data" || $1 == ".sdata" { d += $2 }

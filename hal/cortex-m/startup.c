@@ -30,6 +30,30 @@ void board_exit(int status)
     for (;;) {}
 }
 
+/* SysTick, counting the processor clock down from 2^24 - 1; under QEMU's
+ * -icount its clock is virtual time, a fixed number of ns per instruction. */
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+
+void board_timer_start(void)
+{
+    SYST_RVR = 0xFFFFFFu;
+    SYST_CVR = 0;
+    SYST_CSR = 5u; /* enable, processor clock, no interrupt */
+}
+
+/* Up-counting view of the down-counter; 24 bits, callers take differences
+ * modulo 2^24 over intervals shorter than a wrap. */
+uint32_t board_ticks(void) { return (0u - SYST_CVR) & 0xFFFFFFu; }
+const uint32_t board_tick_mask = 0xFFFFFFu;
+
+void board_spin(uint32_t n)
+{
+    /* two instructions per turn: subs and a taken bne */
+    __asm__ volatile(".syntax unified\n1:\tsubs %0, %0, #1\n\tbne 1b" : "+l"(n) : : "cc");
+}
+
 void reset_handler(void)
 {
     uint32_t *p, *sp;

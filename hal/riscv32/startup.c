@@ -32,6 +32,24 @@ void board_exit(int status)
     for (;;) {}
 }
 
+/* minstret: under QEMU's -icount it counts retired instructions exactly. */
+void board_timer_start(void) {}
+
+uint32_t board_ticks(void)
+{
+    uint32_t v;
+    __asm__ volatile(".option push\n\t.option arch, +zicsr\n\tcsrr %0, minstret\n\t.option pop" : "=r"(v));
+    return v;
+}
+
+const uint32_t board_tick_mask = 0xFFFFFFFFu;
+
+void board_spin(uint32_t n)
+{
+    /* two instructions per turn: addi and a taken bnez */
+    __asm__ volatile("1: addi %0, %0, -1\n\tbnez %0, 1b" : "+r"(n));
+}
+
 void reset_c(void);
 void reset_c(void)
 {

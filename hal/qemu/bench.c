@@ -1,0 +1,123 @@
+/* bench.c: the firmware's benchmark on every QEMU board: the cost of a
+ * physics frame (step and AI) in each scene and of a drawn 320 x 240 frame,
+ * in timer ticks, with the calibration and the empty-measurement overhead
+ * that tests/bench_target.sh turns into instructions. */
+#include "board.h"
+#include "../hal.h"
+#include "../../firmware/game.h"
+#include "../../firmware/scene.h"
+
+#define DISPLAY_W 320
+#define DISPLAY_H 240
+#define BAND_LINES 8
+#define BENCH_FRAMES 600     /* per scene, with an impulse every 120 */
+#define BENCH_DRAWS 3
+
+static game g;
+static hal_pixel band[DISPLAY_W * BAND_LINES];
+
+static void flush(int y0, int lines) { (void)y0; (void)lines; }
+
+hal_display_info hal_display(void)
+{
+    hal_display_info d = { DISPLAY_W, DISPLAY_H, BAND_LINES, band, flush };
+    return d;
+}
+
+uint32_t hal_buttons(void) { return 0; }
+uint32_t hal_seed(void) { return 1; }
+void hal_wait_frame(void) {}
+void hal_sound(hal_sound_id s) { (void)s; }
+void hal_screenshot(void) {}
+void hal_log(const char *msg) { board_write(msg); board_write("\n"); }
+
+static void put_dec(uint32_t v)
+{
+    char s[11];
+    int i = 10;
+    s[i] = '\0';
+    do s[--i] = (char)('0' + v % 10u); while ((v /= 10u) != 0);
+    board_write(&s[i]);
+}
+
+static void line(const char *what, const char *scene, uint32_t ticks, uint32_t count)
+{
+    board_write(what);
+    board_write(" ");
+    board_write(scene);
+    board_write(" ");
+    put_dec(ticks);
+    board_write(" ");
+    put_dec(count);
+    board_write("\n");
+}
+
+/* Each interval is timed on its own, so none is long enough to wrap. */
+static uint32_t since(uint32_t t0) { return (board_ticks() - t0) & board_tick_mask; }
+
+/* The scalar operations the link solve is made of, 1000 calls each, on
+ * inputs that change so that nothing is hoisted out of the loop. */
+static volatile scalar sink;
+static void ops(void)
+{
+    scalar a = SC_INT(37), b = SC_INT(101), acc = 0;
+    uint32_t i, t0, total;
+    for (total = 0, i = 0; i < 1000; i++) {
+        t0 = board_ticks();
+        acc = sc_add(acc, sc_hypot(a, b));
+        total += since(t0);
+        a = sc_add(a, SC_RATIO(1, 64));
+    }
+    line("op", "hypot", total, 1000);
+    for (total = 0, i = 0; i < 1000; i++) {
+        t0 = board_ticks();
+        acc = sc_add(acc, sc_muldiv(a, b, sc_add(b, a)));
+        total += since(t0);
+        a = sc_add(a, SC_RATIO(1, 64));
+    }
+    line("op", "muldiv", total, 1000);
+    for (total = 0, i = 0; i < 1000; i++) {
+        t0 = board_ticks();
+        acc = sc_add(acc, sc_mul(a, b));
+        total += since(t0);
+        a = sc_add(a, SC_RATIO(1, 64));
+    }
+    line("op", "mul", total, 1000);
+    sink = acc;
+}
+
+int main(void)
+{
+    uint32_t i, t0, total;
+    int s;
+    board_timer_start();
+    t0 = board_ticks();
+    board_spin(1000000);
+    line("calib", "-", since(t0), 2000000);
+    for (total = 0, i = 0; i < 1000; i++) {
+        t0 = board_ticks();
+        total += since(t0);
+    }
+    line("empty", "-", total, 1000);
+    ops();
+    for (s = 0; s < SCENE_COUNT; s++) {
+        hal_display_info d = hal_display();
+        uint32_t f, draw = 0;
+        game_init(&g, 1, (scene_id)s);
+        for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
+            uint32_t b = f % 120 == 60 ? HAL_BTN_IMPULSE : 0;
+            t0 = board_ticks();
+            game_step(&g, b);
+            total += since(t0);
+            if (f % (BENCH_FRAMES / BENCH_DRAWS) == 0) {
+                t0 = board_ticks();
+                game_draw(&g, &d);
+                draw += since(t0);
+            }
+        }
+        line("step", scene_label((scene_id)s), total, BENCH_FRAMES);
+        line("draw", scene_label((scene_id)s), draw, BENCH_DRAWS);
+    }
+    board_exit(0);
+    return 0;
+}
