@@ -42,12 +42,14 @@ build/test/ballspring: $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) host/main.c host/term.c
 
 # The same physics source as float and as double (issue: one source, three scalars).
+# And the exact link solve, which the fast one replaces (config.h).
 SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c
-build/test/smoke_float: SCALAR_DEF = SCALAR_FLOAT
-build/test/smoke_double: SCALAR_DEF = SCALAR_DOUBLE
+build/test/smoke_float: SMOKE_DEF = -DSCALAR=SCALAR_FLOAT
+build/test/smoke_double: SMOKE_DEF = -DSCALAR=SCALAR_DOUBLE
+build/test/smoke_exact: SMOKE_DEF = -DSIM_LINK_SOLVE=LINK_EXACT
 build/test/smoke_%: $(FW_SRC) $(SMOKE_SRC) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -DSCALAR=$(SCALAR_DEF) -o $@ $(FW_SRC) $(SMOKE_SRC) -lm
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) $(SMOKE_DEF) -o $@ $(FW_SRC) $(SMOKE_SRC) -lm
 
 # Firmware objects compiled on their own, freestanding, for the symbol check.
 FREE_OBJ = $(patsubst firmware/%.c,build/free/%.o,$(FW_SRC))
@@ -55,7 +57,8 @@ build/free/%.o: firmware/%.c $(HDRS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) -O2 -ffreestanding -c -o $@ $<
 
-TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/test/smoke_double
+TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/test/smoke_double \
+            build/test/smoke_exact
 
 test:
 	rm -rf build/test build/free build/cross

@@ -21,6 +21,15 @@
 #define SIM_ITERATIONS 12
 #endif
 
+/* Which link solve the relaxation uses: LINK_EXACT (square root and two
+ * divisions each time) or LINK_FAST (products only, near the rest length;
+ * world.c), chosen for the M0's lack of a divider and long multiply. */
+#define LINK_EXACT 0
+#define LINK_FAST 1
+#ifndef SIM_LINK_SOLVE
+#define SIM_LINK_SOLVE LINK_FAST
+#endif
+
 /* Fastest a point may move, units per frame per axis at scale 1. Falling
  * tops out at 0.2 / (1 - 0.99) = 20 under the damping; impulses in a row
  * could otherwise add up without bound until a frame's step is several ball
@@ -36,9 +45,14 @@
  * and must stay resting. Twice that leaves real bounces alone. */
 #define SIM_BOUNCE_MIN SC(0, 4000)
 
-/* Motion per frame below which a point is held still: one Q16.16 LSB, in
- * every scalar build so that all three run the same algorithm (world.c). */
-#define SIM_REST SC_RATIO(1, 65536)
+/* Motion per frame below which a point is held still (world.c), the same in
+ * every scalar build so that all three run one algorithm. At rest, gravity
+ * and the rounding of the link solve settle into cycles that never die out:
+ * 1 LSB with the exact solve, tens of LSB with the fast one (its corrections
+ * come in steps of about 25 LSB on a 100-unit link). Measured at rest in
+ * every scene and scale: a hold of 64 LSB still crept, 128 held; 256 for
+ * margin, 0.004 units a frame, far below what shows. */
+#define SIM_REST SC_RATIO(1, 256)
 
 /* Ball radii, units at scale 1 (measured off the seed's pictures: balls about
  * 40 units across, the ragdoll's head about twice that). */

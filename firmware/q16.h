@@ -7,6 +7,10 @@
 
 typedef int32_t q16;
 
+/* The small operations must inline even under -Os: called out of line they
+ * cost more than they compute (a GCC attribute; every target uses GCC). */
+#define Q16_INLINE __attribute__((always_inline))
+
 #define Q16_ONE  ((q16)0x10000)
 #define Q16_HALF ((q16)0x8000)
 #define Q16_MAX  ((q16)INT32_MAX)
@@ -42,10 +46,24 @@ static inline q16 q16_from_int(int32_t i) { return q16_sat((int64_t)i * 65536); 
 /* Floor to an integer: -0.5 becomes -1, as pixel mapping needs. */
 static inline int32_t q16_floor(q16 a) { return (int32_t)q16_asr64(a, 16); }
 
-static inline q16 q16_add(q16 a, q16 b) { return q16_sat((int64_t)a + b); }
-static inline q16 q16_sub(q16 a, q16 b) { return q16_sat((int64_t)a - b); }
-static inline q16 q16_neg(q16 a) { return q16_sat(-(int64_t)a); }
-static inline q16 q16_abs(q16 a) { return a < 0 ? q16_neg(a) : a; }
+/* Sums in 32 bits (a 64-bit sum is a library call's worth of work on an
+ * M0): wrap in unsigned arithmetic, then saturate if the signs say it
+ * overflowed: a and b alike and the result different. */
+static inline Q16_INLINE q16 q16_add(q16 a, q16 b)
+{
+    uint32_t s = (uint32_t)a + (uint32_t)b;
+    if (((uint32_t)a ^ s) & ((uint32_t)b ^ s) & 0x80000000u) return a < 0 ? Q16_MIN : Q16_MAX;
+    return (q16)s;
+}
+
+static inline Q16_INLINE q16 q16_sub(q16 a, q16 b)
+{
+    uint32_t s = (uint32_t)a - (uint32_t)b;
+    if (((uint32_t)a ^ (uint32_t)b) & ((uint32_t)a ^ s) & 0x80000000u) return a < 0 ? Q16_MIN : Q16_MAX;
+    return (q16)s;
+}
+static inline Q16_INLINE q16 q16_neg(q16 a) { return a == Q16_MIN ? Q16_MAX : -a; }
+static inline Q16_INLINE q16 q16_abs(q16 a) { return a < 0 ? q16_neg(a) : a; }
 
 /* Product rounded to nearest (halves up), saturated. Error <= 0.5 LSB. */
 static inline q16 q16_mul(q16 a, q16 b)

@@ -26,20 +26,74 @@ typedef q16 scalar;
 /* Sums saturate; sc_mul, sc_div and sc_muldiv round to nearest; sc_mul_damp
  * (the damping) rounds towards zero, so that motion dies out to nothing. */
 
-static inline scalar sc_add(scalar a, scalar b) { return q16_add(a, b); }
-static inline scalar sc_sub(scalar a, scalar b) { return q16_sub(a, b); }
-static inline scalar sc_neg(scalar a) { return q16_neg(a); }
-static inline scalar sc_mul(scalar a, scalar b) { return q16_mul(a, b); }
+static inline Q16_INLINE scalar sc_add(scalar a, scalar b) { return q16_add(a, b); }
+static inline Q16_INLINE scalar sc_sub(scalar a, scalar b) { return q16_sub(a, b); }
+static inline Q16_INLINE scalar sc_neg(scalar a) { return q16_neg(a); }
+static inline Q16_INLINE scalar sc_mul(scalar a, scalar b) { return q16_mul(a, b); }
 static inline scalar sc_mul_damp(scalar a, scalar b) { return q16_mul_trunc(a, b); }
 static inline scalar sc_div(scalar a, scalar b) { return q16_div(a, b); }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return q16_muldiv(a, b, c); }
-static inline scalar sc_half(scalar a) { return a / 2; }
+static inline Q16_INLINE scalar sc_half(scalar a) { return a / 2; }
 static inline scalar sc_hypot(scalar dx, scalar dy) { return q16_hypot(dx, dy); }
+
 static inline scalar sc_from_q16(q16 a) { return a; }
 static inline q16 sc_to_q16(scalar a) { return a; }
 static inline int32_t sc_floor(scalar a) { return q16_floor(a); }
 /* Raw bits for hashing: the Q16.16 word itself. */
 static inline uint32_t sc_bits(scalar a) { return (uint32_t)a; }
+
+/* The fast link solve (world.c) in 32-bit multiplies only, for cores whose
+ * 64-bit arithmetic is a library call (Cortex-M0: no long multiply, no
+ * divide). A link keeps 2^20 / d, its rest length's reciprocal in Q20; 0
+ * (links under 16 units) means "always solve exactly". */
+typedef uint32_t sc_inv;
+static inline sc_inv sc_inv_of(scalar d)
+{
+    return d >= SC_INT(16) ? (uint32_t)(((uint64_t)1 << 36) / (uint64_t)d) : 0;
+}
+
+/* v * m / 2^16 for Q16 v (|v| < 2048 units) and a factor m, in 32-bit
+ * products: v is split into its high and low 16 bits so that each product
+ * fits. Unsigned m below 2^16, or signed m below 2^15 in size. */
+static inline Q16_INLINE int32_t q16_split_mul_u(int32_t v, uint32_t m)
+{
+    int32_t lo = (int32_t)((uint32_t)v & 0xFFFFu);
+    int32_t hi = (v - lo) / 65536; /* exact: v - lo is a multiple of 2^16 */
+    return hi * (int32_t)m + (int32_t)(((uint32_t)lo * m) >> 16);
+}
+
+static inline Q16_INLINE int32_t q16_split_mul_s(int32_t v, int32_t m)
+{
+    int32_t lo = (int32_t)((uint32_t)v & 0xFFFFu);
+    int32_t hi = (v - lo) / 65536;
+    return hi * m + lo * m / 65536;
+}
+
+/* x^2 / 2^16 for 0 <= x < 2^22, in 32-bit products: x = a 2^10 + b. */
+static inline Q16_INLINE int32_t q16_square_q16(int32_t x)
+{
+    uint32_t a = (uint32_t)x >> 10, b = (uint32_t)x & 1023u;
+    return (int32_t)(a * a * 16u + ((2u * a * b) >> 6) + ((b * b) >> 16));
+}
+
+static inline Q16_INLINE int sc_link_fast(scalar vx, scalar vy, sc_inv inv, scalar r, scalar *kx, scalar *ky)
+{
+    int32_t ux, uy, e, e16, f, k;
+    if (inv == 0) return 0;
+    ux = q16_split_mul_u(vx, inv); /* v / d in Q20 */
+    uy = q16_split_mul_u(vy, inv);
+    if (ux < 0) ux = -ux;
+    if (uy < 0) uy = -uy;
+    if (ux >= 2 << 20 || uy >= 2 << 20) return 0;
+    e = q16_square_q16(ux) + q16_square_q16(uy) - (1 << 24); /* |v|^2 / d^2 - 1, Q24 */
+    if (e > (1 << 22) || e < -(1 << 22)) return 0;
+    e16 = e / 256;
+    f = e16 * ((4 * 65536 - 3 * e16) / 4) / 131072; /* e (4 - 3e) / 8, Q16 */
+    k = r * f / 131072;                             /* r f / 2, Q16 */
+    *kx = q16_split_mul_s(vx, k);
+    *ky = q16_split_mul_s(vy, k);
+    return 1;
+}
 
 #elif SCALAR == SCALAR_FLOAT || SCALAR == SCALAR_DOUBLE
 
@@ -57,10 +111,10 @@ typedef double scalar;
 #define SC_INT(i) ((scalar)(i))
 #define SC_RATIO(n, d) ((scalar)(n) / (scalar)(d))
 
-static inline scalar sc_add(scalar a, scalar b) { return a + b; }
-static inline scalar sc_sub(scalar a, scalar b) { return a - b; }
-static inline scalar sc_neg(scalar a) { return -a; }
-static inline scalar sc_mul(scalar a, scalar b) { return a * b; }
+static inline Q16_INLINE scalar sc_add(scalar a, scalar b) { return a + b; }
+static inline Q16_INLINE scalar sc_sub(scalar a, scalar b) { return a - b; }
+static inline Q16_INLINE scalar sc_neg(scalar a) { return -a; }
+static inline Q16_INLINE scalar sc_mul(scalar a, scalar b) { return a * b; }
 static inline scalar sc_mul_damp(scalar a, scalar b) { return a * b; }
 /* Division by zero mirrors Q16.16: saturate rather than produce inf or NaN. */
 static inline scalar sc_div(scalar a, scalar b)
@@ -69,10 +123,26 @@ static inline scalar sc_div(scalar a, scalar b)
     return a / b;
 }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return sc_div(a * b, c); }
-static inline scalar sc_half(scalar a) { return a * (scalar)0.5; }
+static inline Q16_INLINE scalar sc_half(scalar a) { return a * (scalar)0.5; }
 /* Built in, so it compiles to the FPU instruction with -fno-math-errno and
  * the firmware still references no libm symbol on the host. */
 static inline scalar sc_hypot(scalar dx, scalar dy) { return SC_SQRT(dx * dx + dy * dy); }
+typedef scalar sc_inv; /* 1 / d */
+static inline sc_inv sc_inv_of(scalar d) { return d >= 16 ? 1 / d : 0; }
+
+/* The fast link solve, the same steps as the Q16.16 one in floating point. */
+static inline Q16_INLINE int sc_link_fast(scalar vx, scalar vy, sc_inv inv, scalar r, scalar *kx, scalar *ky)
+{
+    scalar ux = vx * inv, uy = vy * inv, e, k;
+    if (inv == 0 || ux > 2 || ux < -2 || uy > 2 || uy < -2) return 0;
+    e = ux * ux + uy * uy - 1;
+    if (e > (scalar)0.25 || e < (scalar)-0.25) return 0;
+    k = r * (e * (4 - 3 * e) / 8) / 2;
+    *kx = vx * k;
+    *ky = vy * k;
+    return 1;
+}
+
 static inline scalar sc_from_q16(q16 a) { return (scalar)a / (scalar)65536; }
 /* Saturating, like the Q16.16 arithmetic (and a cast out of range is UB). */
 static inline q16 sc_to_q16(scalar a)
@@ -106,14 +176,14 @@ static inline uint32_t sc_bits(scalar a)
 static inline scalar sc_sin(uint32_t angle) { return sc_from_q16(q16_sin(angle)); }
 static inline scalar sc_cos(uint32_t angle) { return sc_from_q16(q16_cos(angle)); }
 
-static inline scalar sc_min(scalar a, scalar b) { return a < b ? a : b; }
-static inline scalar sc_max(scalar a, scalar b) { return a > b ? a : b; }
+static inline Q16_INLINE scalar sc_min(scalar a, scalar b) { return a < b ? a : b; }
+static inline Q16_INLINE scalar sc_max(scalar a, scalar b) { return a > b ? a : b; }
 
 typedef struct { scalar x, y; } vec2;
 
-static inline vec2 v2(scalar x, scalar y) { vec2 v = { x, y }; return v; }
-static inline vec2 v2_add(vec2 a, vec2 b) { return v2(sc_add(a.x, b.x), sc_add(a.y, b.y)); }
-static inline vec2 v2_sub(vec2 a, vec2 b) { return v2(sc_sub(a.x, b.x), sc_sub(a.y, b.y)); }
+static inline Q16_INLINE vec2 v2(scalar x, scalar y) { vec2 v = { x, y }; return v; }
+static inline Q16_INLINE vec2 v2_add(vec2 a, vec2 b) { return v2(sc_add(a.x, b.x), sc_add(a.y, b.y)); }
+static inline Q16_INLINE vec2 v2_sub(vec2 a, vec2 b) { return v2(sc_sub(a.x, b.x), sc_sub(a.y, b.y)); }
 static inline vec2 v2_scale(vec2 a, scalar k) { return v2(sc_mul(a.x, k), sc_mul(a.y, k)); }
 static inline scalar v2_len(vec2 a) { return sc_hypot(a.x, a.y); }
 

@@ -38,6 +38,7 @@ void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution)
     l->a = a;
     l->b = b;
     l->rest = v2_len(v2_sub(w->pt[a].pos, w->pt[b].pos));
+    l->inv_rest = sc_inv_of(l->rest);
     l->restitution = restitution;
     w->body[w->nbodies - 1].nlinks++;
 }
@@ -83,7 +84,13 @@ static scalar collide(sim_point *p, scalar slow)
 }
 
 /* The nearest position to q with the ball wholly inside the window. */
-static vec2 inside(const sim_point *p, vec2 q)
+static inline Q16_INLINE int within(const sim_point *p, vec2 q)
+{
+    scalar r = p->radius;
+    return q.x >= r && q.y >= r && q.x <= sc_sub(SC_INT(WORLD_W), r) && q.y <= sc_sub(SC_INT(WORLD_H), r);
+}
+
+static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
 {
     scalar r = p->radius;
     return v2(sc_min(sc_max(q.x, r), sc_sub(SC_INT(WORLD_W), r)),
@@ -92,23 +99,35 @@ static vec2 inside(const sim_point *p, vec2 q)
 
 /* One Gauss-Seidel update of one link (seed, equation 5):
  * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
- * c v is computed as v (|v| - d) / |v| with one rounding (sc_muldiv), so
- * the Q16.16 build keeps sub-LSB precision on short links. */
+ * Exact: c v as v (|v| - d) / |v| with one rounding (sc_muldiv), a square
+ * root and two divisions. Fast, while the link is within about 12% of its
+ * length: with e = |v|^2 / d^2 - 1, d / |v| = (1 + e)^(-1/2), so
+ * c = r (e/2 - 3e^2/8 + ...); the series to second order, r e (4 - 3e) / 8,
+ * needs only products, with 1/d kept per link (scalar.h has the Q16.16
+ * version in 32-bit products). Past the series' reach, the exact solve. */
 static void relax(sim_world *w, const sim_link *l)
 {
     sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
     vec2 v = v2_sub(p0->pos, p1->pos);
-    scalar len = v2_len(v);
-    scalar k, cx, cy;
+    scalar cx, cy;
     vec2 a, b, held;
-    if (len == 0) return; /* coincident points: no direction to push along */
-    k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
-    cx = sc_muldiv(v.x, k, len);
-    cy = sc_muldiv(v.y, k, len);
+    if (!(SIM_LINK_SOLVE == LINK_FAST && sc_link_fast(v.x, v.y, l->inv_rest, l->restitution, &cx, &cy))) {
+        scalar len = v2_len(v), k;
+        if (len == 0) return; /* coincident points: no direction to push along */
+        k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
+        cx = sc_muldiv(v.x, k, len);
+        cy = sc_muldiv(v.y, k, len);
+    }
+    a = v2(sc_sub(p0->pos.x, cx), sc_sub(p0->pos.y, cy));
+    b = v2(sc_add(p1->pos.x, cx), sc_add(p1->pos.y, cy));
+    if (within(p0, a) && within(p1, b)) { /* the common case, away from the edges */
+        p0->pos = a;
+        p1->pos = b;
+        return;
+    }
     /* The window is a wall of infinite mass: what an end cannot move into
      * it, the other end moves instead, so a body pressed against an edge
      * still gets its full correction (and every ball stays inside). */
-    a = v2(sc_sub(p0->pos.x, cx), sc_sub(p0->pos.y, cy));
     held = v2_sub(inside(p0, a), a);
     b = v2(sc_add(sc_add(p1->pos.x, cx), held.x), sc_add(sc_add(p1->pos.y, cy), held.y));
     p1->pos = inside(p1, b);

@@ -17,6 +17,7 @@ typedef struct {
 typedef struct {
     uint8_t a, b;         /* point indices */
     scalar rest;          /* rest length d */
+    sc_inv inv_rest;      /* 1 / d, for the fast solve */
     scalar restitution;   /* r: 1 for a stick, below 1 for a spring */
 } sim_link;
 

@@ -23,6 +23,7 @@ run() {
 run build/test/unit
 run build/test/smoke_float
 run build/test/smoke_double
+run build/test/smoke_exact
 run tests/cli.sh build/test/ballspring
 run tests/symbols.sh build/free/*.o
 # The boards under QEMU against the host (make qemu-test), then budgets.

@@ -202,12 +202,13 @@ static void a_body_at_rest_does_not_creep(void)
      * at these coordinates for the hold (its spacing near 700 is 6e-5, more
      * than the 1.5e-5 held): it must only stay under the 1 unit that would
      * show (the lab of issue "speed against accuracy" measures it). */
-    int s;
+    int s, level;
+    for (level = 0; level < SCALE_LEVELS; level++)
     for (s = 0; s < SCENE_COUNT; s++) {
         scalar before[POOL_POINTS][2];
         double moved = 0;
         int f, i;
-        start((scene_id)s, 0);
+        start((scene_id)s, level);
         for (f = 0; f < 1500; f++) step(0);
         for (i = 0; i < g.world.npoints; i++) {
             before[i][0] = g.world.pt[i].pos.x;
@@ -222,11 +223,11 @@ static void a_body_at_rest_does_not_creep(void)
             }
         }
         if (SCALAR == SCALAR_Q16)
-            CHECK_MSG(moved == 0, "%s crept %.6f units", scene_label((scene_id)s), moved);
+            CHECK_MSG(moved == 0, "%s at scale level %d crept %.6f units", scene_label((scene_id)s), level, moved);
         else if (SCALAR == SCALAR_DOUBLE)
-            CHECK_MSG(moved < 1e-3, "%s crept %.6f units", scene_label((scene_id)s), moved);
+            CHECK_MSG(moved < 1e-3, "%s at scale level %d crept %.6f units", scene_label((scene_id)s), level, moved);
         else
-            CHECK_MSG(moved < 1, "%s crept %.6f units", scene_label((scene_id)s), moved);
+            CHECK_MSG(moved < 1, "%s at scale level %d crept %.6f units", scene_label((scene_id)s), level, moved);
     }
 }
 
@@ -266,7 +267,46 @@ static void a_bounce_reflects_at_the_time_of_impact(void)
     CHECK_NEAR(d(w.body[0].hit), 8.12, 64 * LSB);
 }
 
-TEST_SUITE(physics, TEST(free_fall_matches_the_closed_form), TEST(a_bounce_reflects_at_the_time_of_impact),
+static void the_fast_link_solve_follows_the_exact_one(void)
+{
+    /* Within its reach (|v|^2 / d^2 - 1 within 1/4) the fast solve's
+     * per-end correction r v (e (4 - 3e) / 8) / 2 differs from the exact
+     * r v (1 - d / |v|) / 2 by the series' remainder, under 0.0065 r |v| / 2
+     * (at e = -1/4), plus the rounding of the scalar; outside it, it must
+     * decline and leave the link to the exact solve. */
+    uint32_t lcg = 99;
+    int i, used = 0, declined = 0;
+    for (i = 0; i < 20000; i++) {
+        double rest = 20 + (lcg = lcg * 1664525u + 1013904223u) % 1500 / 10.0;
+        double ang = (lcg = lcg * 1664525u + 1013904223u) % 6283 / 1000.0;
+        double stretch = 0.6 + (lcg = lcg * 1664525u + 1013904223u) % 8000 / 10000.0;
+        double r = i % 2 ? 1.0 : 0.15;
+        double len = rest * stretch, e = stretch * stretch - 1;
+#if SCALAR == SCALAR_Q16
+        scalar vx = (scalar)lround(len * cos(ang) * 65536), vy = (scalar)lround(len * sin(ang) * 65536);
+        scalar sd = (scalar)lround(rest * 65536), sr = (scalar)lround(r * 65536);
+#else
+        scalar vx = (scalar)(len * cos(ang)), vy = (scalar)(len * sin(ang)), sd = (scalar)rest, sr = (scalar)r;
+#endif
+        scalar kx, ky;
+        int fast = sc_link_fast(vx, vy, sc_inv_of(sd), sr, &kx, &ky);
+        if (e < -0.26 || e > 0.26) {
+            CHECK_MSG(!fast, "e = %.3f: the fast solve should decline", e);
+            declined += !fast;
+        } else if (e > -0.24 && e < 0.24) {
+            double exact = r * (1 - rest / len) / 2, bound = 0.0065 * r / 2 * len + 8 * LSB * 16;
+            CHECK_MSG(fast, "e = %.3f: the fast solve declined", e);
+            if (fast) {
+                used++;
+                CHECK_NEAR(d(kx), exact * d(vx), bound);
+                CHECK_NEAR(d(ky), exact * d(vy), bound);
+            }
+        }
+    }
+    CHECK(used > 5000 && declined > 5000);
+}
+
+TEST_SUITE(physics, TEST(the_fast_link_solve_follows_the_exact_one), TEST(free_fall_matches_the_closed_form), TEST(a_bounce_reflects_at_the_time_of_impact),
            TEST(sticks_keep_their_length_and_springs_give), TEST(the_ragdolls_bones_keep_their_length_standing),
            TEST(no_point_leaves_the_window_in_a_storm),
            TEST(a_body_at_rest_does_not_creep), TEST(coincident_points_stay_finite));

@@ -84,6 +84,21 @@ static void ops(void)
     }
     line("op", "mul", total, 1000);
     sink = acc;
+    /* One relaxation pass over Woody's links, standing: a step with one
+     * pass less the same step with none, over the link count. */
+    {
+        static sim_world w0, w1;
+        game_init(&g, 1, SCENE_ragdoll);
+        for (i = 0; i < 120; i++) game_step(&g, 0);
+        w0 = g.world;
+        w1 = g.world;
+        t0 = board_ticks();
+        world_step(&w0, 0);
+        total = since(t0);
+        t0 = board_ticks();
+        world_step(&w1, 1);
+        line("op", "link", since(t0) - total, g.world.nlinks);
+    }
 }
 
 int main(void)
