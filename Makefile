@@ -121,7 +121,7 @@ build/cross/demo_script.h: tests/demo.script hal/qemu/script2c.awk
 # use per function) stays beside its object. VARIANT(dir, port, flags):
 # the objects of build/cross/dir for a port, with extra compiler flags.
 define VARIANT
-$(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) hal/qemu/mem.c hal/qemu/sqrtf.c hal/crc32.c $$($(2)_SRC)))
+$(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) hal/qemu/mem.c hal/qemu/semihost.c hal/qemu/sqrtf.c hal/crc32.c $$($(2)_SRC)))
 build/cross/$(1)/%.o: %.c $$(HDRS) build/cross/demo_script.h
 	@mkdir -p $$(dir $$@)
 	$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3) -c -o $$@ $$<

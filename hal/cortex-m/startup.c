@@ -8,26 +8,12 @@ extern uint32_t __data_load[], __data_start[], __data_end[], __bss_start[], __bs
 int main(void);
 void board_early_init(void);
 
-#define SYS_WRITE0 0x04
-#define SYS_EXIT 0x18
-#define ADP_STOPPED_APPLICATION_EXIT 0x20026
-#define ADP_STOPPED_RUNTIME_ERROR 0x20023
-
-static int semihost(int op, const void *arg)
+long board_semihost(int op, const void *arg)
 {
-    register int r0 __asm__("r0") = op;
+    register long r0 __asm__("r0") = op;
     register const void *r1 __asm__("r1") = arg;
     __asm__ volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
     return r0;
-}
-
-void board_write(const char *s) { semihost(SYS_WRITE0, s); }
-
-void board_exit(int status)
-{
-    semihost(SYS_EXIT, (const void *)(uintptr_t)(status == 0 ? ADP_STOPPED_APPLICATION_EXIT
-                                                                : ADP_STOPPED_RUNTIME_ERROR));
-    for (;;) {}
 }
 
 /* SysTick, counting the processor clock down from 2^24 - 1; under QEMU's

@@ -31,24 +31,15 @@ void hal_sound(hal_sound_id s) { (void)s; }
 void hal_screenshot(void) {}
 void hal_log(const char *msg) { board_write(msg); board_write("\n"); }
 
-static void put_dec(uint32_t v)
-{
-    char s[11];
-    int i = 10;
-    s[i] = '\0';
-    do s[--i] = (char)('0' + v % 10u); while ((v /= 10u) != 0);
-    board_write(&s[i]);
-}
-
 static void line(const char *what, const char *scene, uint32_t ticks, uint32_t count)
 {
     board_write(what);
     board_write(" ");
     board_write(scene);
     board_write(" ");
-    put_dec(ticks);
+    board_put_dec(ticks);
     board_write(" ");
-    put_dec(count);
+    board_put_dec(count);
     board_write("\n");
 }
 
@@ -58,31 +49,27 @@ static uint32_t since(uint32_t t0) { return (board_ticks() - t0) & board_tick_ma
 /* The scalar operations the link solve is made of, 1000 calls each, on
  * inputs that change so that nothing is hoisted out of the loop. */
 static volatile scalar sink;
+static inline Q16_INLINE scalar op(int which, scalar a, scalar b)
+{
+    return which == 0 ? sc_hypot(a, b) : which == 1 ? sc_muldiv(a, b, sc_add(a, b)) : sc_mul(a, b);
+}
+
 static void ops(void)
 {
-    scalar a = SC_INT(37), b = SC_INT(101), acc = 0;
+    static const char *const names[3] = { "hypot", "muldiv", "mul" };
+    scalar acc = 0;
     uint32_t i, t0, total;
-    for (total = 0, i = 0; i < 1000; i++) {
-        t0 = board_ticks();
-        acc = sc_add(acc, sc_hypot(a, b));
-        total += since(t0);
-        a = sc_add(a, SC_RATIO(1, 64));
+    int k;
+    for (k = 0; k < 3; k++) {
+        scalar a = SC_INT(37), b = SC_INT(101);
+        for (total = 0, i = 0; i < 1000; i++) {
+            t0 = board_ticks();
+            acc = sc_add(acc, op(k, a, b));
+            total += since(t0);
+            a = sc_add(a, SC_RATIO(1, 64));
+        }
+        line("op", names[k], total, 1000);
     }
-    line("op", "hypot", total, 1000);
-    for (total = 0, i = 0; i < 1000; i++) {
-        t0 = board_ticks();
-        acc = sc_add(acc, sc_muldiv(a, b, sc_add(b, a)));
-        total += since(t0);
-        a = sc_add(a, SC_RATIO(1, 64));
-    }
-    line("op", "muldiv", total, 1000);
-    for (total = 0, i = 0; i < 1000; i++) {
-        t0 = board_ticks();
-        acc = sc_add(acc, sc_mul(a, b));
-        total += since(t0);
-        a = sc_add(a, SC_RATIO(1, 64));
-    }
-    line("op", "mul", total, 1000);
     sink = acc;
     /* One relaxation pass over Woody's links, standing: a step with one
      * pass less the same step with none, over the link count. */

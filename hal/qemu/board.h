@@ -5,8 +5,15 @@
 
 #include <stdint.h>
 
-void board_write(const char *s);          /* semihosting SYS_WRITE0 */
-void board_exit(int status);              /* semihosting SYS_EXIT; no return */
+/* The port's semihosting call: operation and parameter block, as the ARM
+ * and RISC-V semihosting specifications define them. */
+long board_semihost(int op, const void *arg);
+
+/* On it (hal/qemu/semihost.c): text out, numbers out, and the exit. */
+void board_write(const char *s);          /* SYS_WRITE0 */
+void board_put_dec(uint32_t v);
+void board_put_hex(uint32_t v);           /* eight lower-case digits */
+void board_exit(int status);              /* SYS_EXIT; does not return */
 /* The benchmark's timer: board_ticks() counts up (wrapping) at a rate the
  * benchmark calibrates with board_spin(n), a loop of exactly 2 n
  * instructions, so ticks convert to instructions under QEMU's -icount. */

@@ -38,24 +38,6 @@ void hal_sound(hal_sound_id s) { (void)s; }
 void hal_screenshot(void) {}
 void hal_log(const char *msg) { board_write(msg); board_write("\n"); }
 
-static void put_hex(uint32_t v)
-{
-    char s[9];
-    int i;
-    for (i = 7; i >= 0; i--, v >>= 4) s[i] = "0123456789abcdef"[v & 15u];
-    s[8] = '\0';
-    board_write(s);
-}
-
-static void put_dec(uint32_t v)
-{
-    char s[11];
-    int i = 10;
-    s[i] = '\0';
-    do s[--i] = (char)('0' + v % 10u); while ((v /= 10u) != 0);
-    board_write(&s[i]);
-}
-
 /* The stack is painted at reset (startup code); the deepest word that lost
  * the paint marks the peak. */
 #define STACK_PAINT 0x5AC4C0DEu
@@ -83,17 +65,17 @@ int main(void)
             frame_crc = crc32_begin();
             game_draw(&g, &d);
             board_write("crc ");
-            put_dec(f);
+            board_put_dec(f);
             board_write(" ");
-            put_hex(crc32_end(frame_crc));
+            board_put_hex(crc32_end(frame_crc));
             board_write("\n");
         }
         if (ev.quit) break;
     }
     board_write("hash ");
-    put_hex(game_hash(&g));
+    board_put_hex(game_hash(&g));
     board_write("\nstack ");
-    put_dec(stack_peak());
+    board_put_dec(stack_peak());
     board_write("\n");
     board_exit(0);
     return 0;

@@ -7,12 +7,7 @@
 extern uint32_t __bss_start[], __bss_end[];
 int main(void);
 
-#define SYS_WRITE0 0x04
-#define SYS_EXIT 0x18
-#define ADP_STOPPED_APPLICATION_EXIT 0x20026
-#define ADP_STOPPED_RUNTIME_ERROR 0x20023
-
-static long semihost(long op, const void *arg)
+long board_semihost(int op, const void *arg)
 {
     register long a0 __asm__("a0") = op;
     register const void *a1 __asm__("a1") = arg;
@@ -21,15 +16,6 @@ static long semihost(long op, const void *arg)
                      "slli x0, x0, 0x1f\n\tebreak\n\tsrai x0, x0, 7\n\t.option pop"
                      : "+r"(a0) : "r"(a1) : "memory");
     return a0;
-}
-
-void board_write(const char *s) { semihost(SYS_WRITE0, s); }
-
-void board_exit(int status)
-{
-    semihost(SYS_EXIT, (const void *)(uintptr_t)(status == 0 ? ADP_STOPPED_APPLICATION_EXIT
-                                                                : ADP_STOPPED_RUNTIME_ERROR));
-    for (;;) {}
 }
 
 /* minstret: under QEMU's -icount it counts retired instructions exactly. */
