@@ -2,6 +2,7 @@
 # sizes.sh: flash (text + rodata + data), static RAM (data + bss) and the
 # stack peak of each cross-built image, as a table.
 set -u
+unmeasured=
 printf '%-10s %8s %8s %8s\n' core flash ram stack
 for port in "$@"; do
     elf=build/cross/$port/demo.elf
@@ -10,6 +11,8 @@ for port in "$@"; do
         $1 == ".data" || $1 == ".sdata" { d += $2 }
         $1 == ".bss" || $1 == ".sbss" { b += $2 }
         END { print t + 0, d + 0, b + 0 }')
-    stack=$(cat "build/cross/$port/stack" 2>/dev/null || echo "?")
+    stack=$(cat "build/cross/$port/stack" 2>/dev/null || echo "-")
+    [ "$stack" = "-" ] && unmeasured=1
     printf '%-10s %8d %8d %8s\n' "$port" $((text + data)) $((data + bss)) "$stack"
 done
+echo "bytes; the stack peak is measured by painting the stack under QEMU${unmeasured:+ (make qemu-test fills it in)}"
