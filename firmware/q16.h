@@ -84,14 +84,14 @@ static inline uint64_t q16_mag(int64_t x)
     return x < 0 ? (uint64_t)0 - (uint64_t)x : (uint64_t)x;
 }
 
-/* Quotient of magnitudes, given the sign, saturated to Q16.16: rounded to
- * nearest (error <= 0.5 LSB) or towards zero (error < 1 LSB, never larger
- * than exact). A zero denominator saturates to the sign (0 / 0 is 0). */
-static inline q16 q16_quot(uint64_t num, uint64_t den, int neg, int nearest)
+/* Quotient of magnitudes, given the sign, rounded to nearest (error at most
+ * 0.5 LSB) and saturated to Q16.16. A zero denominator saturates to the
+ * sign (0 / 0 is 0). */
+static inline q16 q16_quot(uint64_t num, uint64_t den, int neg)
 {
     uint64_t q;
     if (den == 0) return num == 0 ? 0 : (neg ? Q16_MIN : Q16_MAX);
-    q = (num + (nearest ? den / 2 : 0)) / den;
+    q = (num + den / 2) / den;
     if (neg) return q > (uint64_t)INT32_MAX + 1 ? Q16_MIN : (q16)(0 - (int64_t)q);
     return q > (uint64_t)INT32_MAX ? Q16_MAX : (q16)q;
 }
@@ -100,7 +100,7 @@ static inline q16 q16_quot(uint64_t num, uint64_t den, int neg, int nearest)
  * zero saturates to the sign of a. */
 static inline q16 q16_div(q16 a, q16 b)
 {
-    return q16_quot(q16_mag(a) << 16, q16_mag(b), (a < 0) != (b < 0) && a != 0, 1);
+    return q16_quot(q16_mag(a) << 16, q16_mag(b), (a < 0) != (b < 0) && a != 0);
 }
 
 /* a * b / c with a 64-bit intermediate: one rounding instead of two. Same
@@ -108,16 +108,7 @@ static inline q16 q16_div(q16 a, q16 b)
 static inline q16 q16_muldiv(q16 a, q16 b, q16 c)
 {
     int64_t p = (int64_t)a * b;
-    return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0, 1);
-}
-
-/* The same, rounded towards zero: the link solve uses it so that a link
- * within a hair of its rest length is left alone rather than nudged back and
- * forth by rounding (a 1 LSB limit cycle would make bodies at rest creep). */
-static inline q16 q16_muldiv_trunc(q16 a, q16 b, q16 c)
-{
-    int64_t p = (int64_t)a * b;
-    return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0, 0);
+    return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0);
 }
 
 /* Heavy operations, in q16.c. */

@@ -184,7 +184,6 @@ typedef struct { scalar x, y; } vec2;
 static inline Q16_INLINE vec2 v2(scalar x, scalar y) { vec2 v = { x, y }; return v; }
 static inline Q16_INLINE vec2 v2_add(vec2 a, vec2 b) { return v2(sc_add(a.x, b.x), sc_add(a.y, b.y)); }
 static inline Q16_INLINE vec2 v2_sub(vec2 a, vec2 b) { return v2(sc_sub(a.x, b.x), sc_sub(a.y, b.y)); }
-static inline vec2 v2_scale(vec2 a, scalar k) { return v2(sc_mul(a.x, k), sc_mul(a.y, k)); }
 static inline scalar v2_len(vec2 a) { return sc_hypot(a.x, a.y); }
 
 #endif

@@ -277,39 +277,6 @@ static void muldiv_rounds_once(void)
     CHECK_EQ(q16_muldiv(0, -3, 0), 0);
 }
 
-static int muldiv_trunc_one(q16 a, q16 b, q16 c)
-{
-    i128 n = (i128)a * b;
-    int64_t want = c == 0 ? div_by_zero(n) : sat64(n / c); /* C division truncates */
-    q16 got = q16_muldiv_trunc(a, b, c);
-    CHECK_MSG(got == want, "q16_muldiv_trunc(%d, %d, %d) = %d, want %lld", a, b, c, got, (long long)want);
-    if (c != 0 && want > INT32_MIN && want < INT32_MAX) {
-        /* Bounds, exactly: |result| <= |exact| < |result| + 1, i.e. got * c
-         * lies between 0 and n (same sign) and within |c| of n. */
-        i128 r = (i128)got * c, ac = c < 0 ? -(i128)c : c;
-        CHECK_MSG(n >= 0 ? (r >= 0 && r <= n && n - r < ac) : (r <= 0 && r >= n && r - n < ac),
-                  "q16_muldiv_trunc(%d, %d, %d) = %d breaks |r| <= |exact| < |r| + 1", a, b, c, got);
-    }
-    return got != want;
-}
-
-static void muldiv_trunc_rounds_towards_zero(void)
-{
-    int i, j, k, bad = 0;
-    init_edges();
-    for (i = 0; i < nedges; i += 2)
-        for (j = 0; j < nedges; j += 2)
-            for (k = 0; k < nedges; k += 3) bad += muldiv_trunc_one(edges[i], edges[j], edges[k]);
-    for (i = 0; i < RANDOM_CASES && bad < 10; i++) bad += muldiv_trunc_one(random_q16(), random_q16(), random_q16());
-    CHECK_EQ(q16_muldiv_trunc(3, 1, 2), 1);   /* 1.5 LSB towards zero */
-    CHECK_EQ(q16_muldiv_trunc(-3, 1, 2), -1);
-    CHECK_EQ(q16_muldiv_trunc(1, 1, 1), 1);
-    CHECK_EQ(q16_muldiv_trunc(Q16_MIN, Q16_MIN, 1), Q16_MAX);
-    CHECK_EQ(q16_muldiv_trunc(Q16_MIN, Q16_MAX, 1), Q16_MIN);
-    CHECK_EQ(q16_muldiv_trunc(5, 5, 0), Q16_MAX);
-    CHECK_EQ(q16_muldiv_trunc(-5, 5, 0), Q16_MIN);
-}
-
 /* ---- add, sub, neg, abs ---- */
 
 static void add_sub_neg_abs_saturate(void)
@@ -808,7 +775,6 @@ TEST_SUITE(q16,
            TEST(mul_trunc_rounds_towards_zero),
            TEST(div_rounds_to_nearest_and_saturates),
            TEST(muldiv_rounds_once),
-           TEST(muldiv_trunc_rounds_towards_zero),
            TEST(add_sub_neg_abs_saturate),
            TEST(sqrt_is_correctly_rounded),
            TEST(isqrt64_is_exact_floor),
