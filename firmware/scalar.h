@@ -36,6 +36,17 @@ static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return q16_muldiv
 static inline Q16_INLINE scalar sc_half(scalar a) { return a / 2; }
 static inline scalar sc_hypot(scalar dx, scalar dy) { return q16_hypot(dx, dy); }
 
+/* Sums of world coordinates and link corrections, which stay far inside
+ * Q16.16's range (the window is 2^26 LSB across): no saturation needed,
+ * and the unsigned arithmetic cannot overflow in C's sense either. */
+static inline Q16_INLINE scalar sc_add_in(scalar a, scalar b) { return (q16)((uint32_t)a + (uint32_t)b); }
+static inline Q16_INLINE scalar sc_sub_in(scalar a, scalar b) { return (q16)((uint32_t)a - (uint32_t)b); }
+/* lo <= x <= hi as one unsigned comparison (for lo <= hi). */
+static inline Q16_INLINE int sc_between(scalar x, scalar lo, scalar hi)
+{
+    return (uint32_t)x - (uint32_t)lo <= (uint32_t)hi - (uint32_t)lo;
+}
+
 static inline scalar sc_from_q16(q16 a) { return a; }
 static inline q16 sc_to_q16(scalar a) { return a; }
 static inline int32_t sc_floor(scalar a) { return q16_floor(a); }
@@ -127,6 +138,10 @@ static inline Q16_INLINE scalar sc_half(scalar a) { return a * (scalar)0.5; }
 /* Built in, so it compiles to the FPU instruction with -fno-math-errno and
  * the firmware still references no libm symbol on the host. */
 static inline scalar sc_hypot(scalar dx, scalar dy) { return SC_SQRT(dx * dx + dy * dy); }
+static inline scalar sc_add_in(scalar a, scalar b) { return a + b; }
+static inline scalar sc_sub_in(scalar a, scalar b) { return a - b; }
+static inline int sc_between(scalar x, scalar lo, scalar hi) { return x >= lo && x <= hi; }
+
 typedef scalar sc_inv; /* 1 / d */
 static inline sc_inv sc_inv_of(scalar d) { return d >= 16 ? 1 / d : 0; }
 

@@ -87,7 +87,7 @@ static scalar collide(sim_point *p, scalar slow)
 static inline Q16_INLINE int within(const sim_point *p, vec2 q)
 {
     scalar r = p->radius;
-    return q.x >= r && q.y >= r && q.x <= sc_sub(SC_INT(WORLD_W), r) && q.y <= sc_sub(SC_INT(WORLD_H), r);
+    return sc_between(q.x, r, sc_sub_in(SC_INT(WORLD_W), r)) && sc_between(q.y, r, sc_sub_in(SC_INT(WORLD_H), r));
 }
 
 static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
@@ -108,7 +108,9 @@ static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
 static void relax(sim_world *w, const sim_link *l)
 {
     sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
-    vec2 v = v2_sub(p0->pos, p1->pos);
+    /* Points are inside the window and corrections shorter than the link,
+     * so these sums cannot leave the scalar's range (sc_add_in). */
+    vec2 v = v2(sc_sub_in(p0->pos.x, p1->pos.x), sc_sub_in(p0->pos.y, p1->pos.y));
     scalar cx, cy;
     vec2 a, b, held;
     if (!(SIM_LINK_SOLVE == LINK_FAST && sc_link_fast(v.x, v.y, l->inv_rest, l->restitution, &cx, &cy))) {
@@ -118,8 +120,8 @@ static void relax(sim_world *w, const sim_link *l)
         cx = sc_muldiv(v.x, k, len);
         cy = sc_muldiv(v.y, k, len);
     }
-    a = v2(sc_sub(p0->pos.x, cx), sc_sub(p0->pos.y, cy));
-    b = v2(sc_add(p1->pos.x, cx), sc_add(p1->pos.y, cy));
+    a = v2(sc_sub_in(p0->pos.x, cx), sc_sub_in(p0->pos.y, cy));
+    b = v2(sc_add_in(p1->pos.x, cx), sc_add_in(p1->pos.y, cy));
     if (within(p0, a) && within(p1, b)) { /* the common case, away from the edges */
         p0->pos = a;
         p1->pos = b;
