@@ -83,13 +83,14 @@ static scalar collide(sim_point *p, scalar slow)
     return sc_max(hx, hy);
 }
 
-/* The nearest position to q with the ball wholly inside the window. */
+/* Whether p's ball, moved to q, is wholly inside the window. */
 static inline Q16_INLINE int within(const sim_point *p, vec2 q)
 {
     scalar r = p->radius;
     return sc_between(q.x, r, sc_sub_in(SC_INT(WORLD_W), r)) && sc_between(q.y, r, sc_sub_in(SC_INT(WORLD_H), r));
 }
 
+/* The nearest position to q with p's ball wholly inside the window. */
 static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
 {
     scalar r = p->radius;
@@ -137,10 +138,10 @@ static void relax(sim_world *w, const sim_link *l)
 }
 
 /* A point that moved by no more than SIM_REST in a coordinate this frame
- * stays where it was. At rest, gravity and the relaxation's rounding can
- * otherwise settle into a cycle of +-1 LSB that never dies out (creep). The
- * damping already stops any motion this small, so nothing visible is lost;
- * a bounced point's old position was reflected, so it is never held. */
+ * stays where it was. At rest, gravity and the rounding of the link solve
+ * can otherwise settle into small cycles that never die out (creep; the
+ * figures are in config.h). Motion this slow does not show; a bounced
+ * point's old position was reflected, so it is never held. */
 static void settle(sim_point *p)
 {
     scalar dx = sc_sub(p->pos.x, p->old.x), dy = sc_sub(p->pos.y, p->old.y);
