@@ -125,15 +125,15 @@ static scalar drift_home(const sim_world *w, int b)
 
 ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng)
 {
-    scalar off = sc_sub(pos(w, b, RD_STERNUM).x, SC_INT(WORLD_W / 2));
-    scalar reach = sc_mul(AI_CENTRE_TOLERANCE, w->scale);
-    int32_t tilt = lean(w, b, 0);
+    scalar off, reach;
     ragdoll_action act = AI_NONE;
 
-    if (ai->wait > 0) {
+    if (ai->wait > 0) { /* most frames: nothing to look at yet */
         ai->wait--;
         return AI_NONE;
     }
+    off = sc_sub(pos(w, b, RD_STERNUM).x, SC_INT(WORLD_W / 2));
+    reach = sc_mul(AI_CENTRE_TOLERANCE, w->scale);
     switch (ragdoll_pose_of(w, b)) {
     case POSE_AIRBORNE:
         return AI_NONE; /* look again next frame */
@@ -151,7 +151,7 @@ ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng
     case POSE_TIPPING_LEFT:
     case POSE_TIPPING_RIGHT:
         /* Hop to right itself, unless tipping too far: then let it fall. */
-        if (within(tilt, AI_TIP_LIMIT)) {
+        if (within(lean(w, b, 0), AI_TIP_LIMIT)) {
             leap(w, b, AI_HOP_LIFT, AI_HOP_TURN, drift_home(w, b));
             act = AI_HOP;
         }
