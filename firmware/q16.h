@@ -135,8 +135,8 @@ q16 q16_cos(uint32_t angle);
 /* Angle of (x, y) from the x axis in turn units, -32768..32768 (CORDIC, 15
  * steps: within 4 units, 0.022 degrees, of the exact value; tests/). */
 int32_t q16_atan2(q16 y, q16 x);
-/* Turn units to radians, rounded to nearest: 2 pi / 65536 per unit, that is
- * a * 2 pi in Q16.16, with 2 pi held in Q8.24 (105414358) for precision. */
+/* Turn units to radians: 2 pi / 65536 per unit, so a * 2 pi in Q16.16, with
+ * 2 pi held in Q8.24 (105414358); within 0.51 LSB (tests/test_q16.c). */
 static inline q16 q16_turn_to_rad(int32_t a)
 {
     return q16_sat(q16_asr64((int64_t)a * 105414358 + (1 << 23), 24));
