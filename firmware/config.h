@@ -112,6 +112,7 @@
 #define AI_SHUFFLE_TURN SC(0, 575)
 #define AI_WALK_SPEED SC_INT(3)           /* sideways, at most */
 #define AI_CENTRE_TOLERANCE SC_INT(100)   /* "in the middle": sternum within */
+#define AI_STILL_SPEED SC(0, 3000)        /* and sliding slower than this */
 
 /* A collision faster than this (units per frame, scale 1) makes a sound. */
 #define SOUND_MIN_SPEED SC_INT(2)

@@ -88,29 +88,13 @@ void ragdoll_ai_reset(ragdoll_ai *ai)
  * pos - old) is subtracted, so the result does not depend on it. */
 static void leap(sim_world *w, int b, scalar lift, scalar turn, scalar drift)
 {
-    const sim_body *body = &w->body[b];
-    sim_point *p = &w->pt[body->first_point];
-    scalar n = SC_INT(body->npoints);
-    vec2 c = v2(0, 0), vel = v2(0, 0);
     int32_t now = lean(w, b, 0), before = lean(w, b, 1);
     int32_t target = now > AI_MAX_TURN ? AI_MAX_TURN : now < -AI_MAX_TURN ? -AI_MAX_TURN : now;
     /* spin, counter-clockwise positive: leaning right wants a CCW turn */
     scalar spin = sc_sub(sc_mul(sc_from_q16(q16_turn_to_rad(target)), turn),
                          sc_from_q16(q16_turn_to_rad((int16_t)(before - now))));
-    int i;
-    for (i = 0; i < body->npoints; i++) {
-        c = v2_add(c, p[i].pos);
-        vel = v2_add(vel, world_velocity(w, body->first_point + i));
-    }
-    c = v2(sc_div(c.x, n), sc_div(c.y, n));
-    vel = v2(sc_div(vel.x, n), sc_div(vel.y, n));
-    lift = sc_sub(sc_mul(lift, w->scale), vel.y);
-    drift = sc_sub(drift, vel.x);
-    for (i = 0; i < body->npoints; i++) {
-        vec2 r = v2_sub(p[i].pos, c);
-        world_push(w, body->first_point + i,
-                   v2(sc_sub(drift, sc_mul(spin, r.y)), sc_add(lift, sc_mul(spin, r.x))));
-    }
+    vec2 vel = world_centre_velocity(w, b);
+    world_push_rigid(w, b, v2(sc_sub(drift, vel.x), sc_sub(sc_mul(lift, w->scale), vel.y)), spin);
 }
 
 /* Sideways speed that carries the body to the middle: a push v travels
@@ -137,8 +121,11 @@ ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng
     switch (ragdoll_pose_of(w, b)) {
     case POSE_AIRBORNE:
         return AI_NONE; /* look again next frame */
-    case POSE_STANDING:
-        if (sc_sub(off, reach) <= 0 && sc_add(off, reach) >= 0) {
+    case POSE_STANDING: {
+        /* In the middle and still: content. The floor has no friction, so
+         * standing in the middle while sliding calls for a shuffle too. */
+        scalar vx = world_centre_velocity(w, b).x, still = sc_mul(AI_STILL_SPEED, w->scale);
+        if (sc_sub(off, reach) <= 0 && sc_add(off, reach) >= 0 && vx <= still && vx >= sc_neg(still)) {
             if (!ai->content) act = AI_OK;
             ai->content = 1;
         } else {
@@ -148,6 +135,7 @@ ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng
             ai->content = 0;
         }
         break;
+    }
     case POSE_TIPPING_LEFT:
     case POSE_TIPPING_RIGHT:
         /* Hop to right itself, unless tipping too far: then let it fall. */

@@ -189,10 +189,55 @@ void world_push(sim_world *w, int point, vec2 dv)
     p->old = v2_sub(p->old, dv);
 }
 
-void world_push_body(sim_world *w, int b, vec2 dv)
+vec2 world_centre(const sim_world *w, int b)
 {
     const sim_body *body = &w->body[b];
+    scalar n = SC_INT(body->npoints);
+    vec2 c = v2(0, 0);
     int i;
-    for (i = body->first_point; i < body->first_point + body->npoints; i++)
-        world_push(w, i, dv);
+    for (i = body->first_point; i < body->first_point + body->npoints; i++) c = v2_add(c, w->pt[i].pos);
+    return v2(sc_div(c.x, n), sc_div(c.y, n));
+}
+
+vec2 world_centre_velocity(const sim_world *w, int b)
+{
+    const sim_body *body = &w->body[b];
+    scalar n = SC_INT(body->npoints);
+    vec2 v = v2(0, 0);
+    int i;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++) v = v2_add(v, world_velocity(w, i));
+    return v2(sc_div(v.x, n), sc_div(v.y, n));
+}
+
+void world_push_rigid(sim_world *w, int b, vec2 v, scalar spin)
+{
+    const sim_body *body = &w->body[b];
+    vec2 c = world_centre(w, b);
+    int i;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++) {
+        vec2 r = v2_sub(w->pt[i].pos, c);
+        world_push(w, i, v2(sc_sub(v.x, sc_mul(spin, r.y)), sc_add(v.y, sc_mul(spin, r.x))));
+    }
+}
+
+/* Arms are measured in units of 256 world units so that their squares
+ * stay small in Q16.16 (a 1280-unit arm squares to 25). */
+#define ARM_UNIT SC_INT(256)
+
+void world_hit(sim_world *w, int b, int point, vec2 dv)
+{
+    const sim_body *body = &w->body[b];
+    vec2 c = world_centre(w, b), r;
+    scalar inertia = 0, torque;
+    int i;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++) {
+        vec2 a = v2_sub(w->pt[i].pos, c);
+        a = v2(sc_div(a.x, ARM_UNIT), sc_div(a.y, ARM_UNIT));
+        inertia = sc_add(inertia, sc_add(sc_mul(a.x, a.x), sc_mul(a.y, a.y)));
+    }
+    r = v2_sub(w->pt[body->first_point + point].pos, c);
+    r = v2(sc_div(r.x, ARM_UNIT), sc_div(r.y, ARM_UNIT));
+    /* r x (n dv), in arm units; the spin is that over I, over one more arm unit */
+    torque = sc_mul(sc_sub(sc_mul(r.x, dv.y), sc_mul(r.y, dv.x)), SC_INT(body->npoints));
+    world_push_rigid(w, b, dv, inertia > 0 ? sc_div(sc_div(torque, inertia), ARM_UNIT) : 0);
 }

@@ -54,7 +54,18 @@ vec2 world_velocity(const sim_world *w, int point);
 /* An impulse under Verlet: move the old position against it, so that the
  * velocity changes by dv units per frame. */
 void world_push(sim_world *w, int point, vec2 dv);
-/* The same impulse to every point of body b. */
-void world_push_body(sim_world *w, int b, vec2 dv);
+/* The centre of body b (all points weigh the same) and its velocity. */
+vec2 world_centre(const sim_world *w, int b);
+vec2 world_centre_velocity(const sim_world *w, int b);
+
+/* Add a rigid motion to body b: each point's velocity changes by
+ * v + spin x (p - centre), spin in radians per frame, counter-clockwise. */
+void world_push_rigid(sim_world *w, int b, vec2 v, scalar spin);
+
+/* A blow to point `point` of body b, changing its momentum by n dv (n the
+ * body's point count) as a rigid body would take it: the centre speeds up
+ * by dv, and the body spins by (r x n dv) / I, r the point's arm from the
+ * centre and I the sum of the squared arms. */
+void world_hit(sim_world *w, int b, int point, vec2 dv);
 
 #endif

@@ -64,15 +64,29 @@ static void stands_up_near_the_middle_at_every_scale(void)
 
 static void the_impulse_knocks_him_down_first(void)
 {
-    /* Without this the acceptance could pass by never falling. */
-    uint32_t f;
-    int fell = 0;
-    game_init(&g, 1, SCENE_ragdoll);
-    for (f = 1; f <= 300; f++) {
-        game_step(&g, f == 60 ? HAL_BTN_IMPULSE : 0);
-        if (f > 60 && !standing_tall(1.0)) fell = 1;
+    /* Without this the acceptance could pass by never falling: in most of
+     * the seeds the blow at frame 60 must lay him low (head under 200
+     * units, times the scale; standing it is at 468). */
+    int level;
+    for (level = 0; level < SCALE_LEVELS; level++) {
+        uint32_t seed;
+        int fell = 0;
+        for (seed = 1; seed <= 10; seed++) {
+            double lowest = 1e9, scale = u(game_scale(level));
+            uint32_t f;
+            game_init(&g, seed, SCENE_ragdoll);
+            for (f = 1; f <= 600; f++) {
+                uint32_t b = 0;
+                if ((f == 1 && level >= 1) || (f == 3 && level >= 2)) b = HAL_BTN_SCALE_DOWN;
+                if (f == 60) b = HAL_BTN_IMPULSE;
+                game_step(&g, b);
+                if (f > 60 && u(part(RD_HEAD)->pos.y) < lowest) lowest = u(part(RD_HEAD)->pos.y);
+            }
+            fell += lowest < 200 * scale;
+        }
+        fprintf(stderr, "    scale level %d: knocked down in %d of 10 seeds\n", level, fell);
+        CHECK_MSG(fell >= 5, "scale level %d: knocked down in only %d of 10 seeds", level, fell);
     }
-    CHECK(fell);
 }
 
 TEST_SUITE(ragdoll, TEST(the_impulse_knocks_him_down_first), TEST(stands_up_near_the_middle_at_every_scale));
