@@ -23,17 +23,20 @@ static int standing_tall(double scale)
     return u(lf->pos.y) - r <= r && u(rf->pos.y) - r <= r && u(head->pos.y) - feet >= 250.0 * scale;
 }
 
-/* Runs the script "1:scale_down[,3:scale_down],60:impulse" to frame 1260. */
+/* The issue's script, "1:scale_down[,3:scale_down],60:impulse": the
+ * buttons for frame f when the scale goes `level` steps down. */
+static uint32_t script(uint32_t f, int level)
+{
+    if ((f == 1 && level >= 1) || (f == 3 && level >= 2)) return HAL_BTN_SCALE_DOWN;
+    return f == 60 ? HAL_BTN_IMPULSE : 0;
+}
+
+/* Runs the script to frame 1260 and judges the end. */
 static int accepted(uint32_t seed, int level, double *sternum_off)
 {
     uint32_t f;
     game_init(&g, seed, SCENE_ragdoll);
-    for (f = 1; f <= 1260; f++) {
-        uint32_t b = 0;
-        if ((f == 1 && level >= 1) || (f == 3 && level >= 2)) b = HAL_BTN_SCALE_DOWN;
-        if (f == 60) b = HAL_BTN_IMPULSE;
-        game_step(&g, b);
-    }
+    for (f = 1; f <= 1260; f++) game_step(&g, script(f, level));
     *sternum_off = u(part(RD_STERNUM)->pos.x) - WORLD_W / 2;
     return g.scale_level == level && standing_tall(u(game_scale(level))) &&
            *sternum_off <= 200 && *sternum_off >= -200;
@@ -76,10 +79,7 @@ static void the_impulse_knocks_him_down_first(void)
             uint32_t f;
             game_init(&g, seed, SCENE_ragdoll);
             for (f = 1; f <= 600; f++) {
-                uint32_t b = 0;
-                if ((f == 1 && level >= 1) || (f == 3 && level >= 2)) b = HAL_BTN_SCALE_DOWN;
-                if (f == 60) b = HAL_BTN_IMPULSE;
-                game_step(&g, b);
+                game_step(&g, script(f, level));
                 if (f > 60 && u(part(RD_HEAD)->pos.y) < lowest) lowest = u(part(RD_HEAD)->pos.y);
             }
             fell += lowest < 200 * scale;
