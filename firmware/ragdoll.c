@@ -44,16 +44,12 @@ static int32_t lean(const sim_world *w, int b, int old)
 
 static int within(int32_t a, int32_t limit) { return a <= limit && a >= -limit; }
 
-int ragdoll_standing(const sim_world *w, int b)
-{
-    return within(lean(w, b, 0), AI_UPRIGHT) && down(w, b, RD_LFOOT) && down(w, b, RD_RFOOT);
-}
-
 ragdoll_pose ragdoll_pose_of(const sim_world *w, int b)
 {
     int lfoot = down(w, b, RD_LFOOT), rfoot = down(w, b, RD_RFOOT);
     int32_t tilt = lean(w, b, 0);
-    if (ragdoll_standing(w, b)) return POSE_STANDING;
+    /* standing: about vertical (seed) with both feet down */
+    if (lfoot && rfoot && within(tilt, AI_UPRIGHT)) return POSE_STANDING;
     if (down(w, b, RD_LHAND) && down(w, b, RD_LELBOW)) return POSE_ON_LEFT_SIDE;
     if (down(w, b, RD_RHAND) && down(w, b, RD_RELBOW)) return POSE_ON_RIGHT_SIDE;
     if (lfoot && raised(w, b, RD_RFOOT)) return POSE_TIPPING_LEFT;

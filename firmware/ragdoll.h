@@ -32,8 +32,6 @@ typedef struct {
 
 /* What Woody (body b of w) is doing now. */
 ragdoll_pose ragdoll_pose_of(const sim_world *w, int b);
-/* True when standing: feet down, gut-to-sternum about vertical. */
-int ragdoll_standing(const sim_world *w, int b);
 
 /* Start (or restart, after an outside impulse) the first-attempt wait. */
 void ragdoll_ai_reset(ragdoll_ai *ai);

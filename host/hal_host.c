@@ -50,7 +50,6 @@ int host_band_lines(int lines)
 
 const hal_pixel *host_frame(void) { return frame; }
 int host_frame_width(void) { return fw; }
-int host_frame_height(void) { return fh; }
 
 static void flush(int y0, int lines)
 {

@@ -13,7 +13,6 @@ int host_display_size(int w, int h);
 int host_band_lines(int lines);
 const hal_pixel *host_frame(void);
 int host_frame_width(void);
-int host_frame_height(void);
 
 void host_set_buttons(uint32_t buttons);
 void host_set_seed(uint32_t seed);
