@@ -21,6 +21,14 @@
 #define SIM_ITERATIONS 12
 #endif
 
+/* The passes stop early once one moves no end of a stick by more than this,
+ * units per axis: the sticks have converged, and the passes left would
+ * move them by less than the settle holds (SIM_REST below). 0 runs every
+ * pass. */
+#ifndef SIM_CONVERGED
+#define SIM_CONVERGED SC_RATIO(1, 64)
+#endif
+
 /* Which link solve the relaxation uses: LINK_EXACT (square root and two
  * divisions each time) or LINK_FAST (products only, near the rest length;
  * world.c), chosen for the M0's lack of a divider and long multiply. */
@@ -28,6 +36,16 @@
 #define LINK_FAST 1
 #ifndef SIM_LINK_SOLVE
 #define SIM_LINK_SOLVE LINK_FAST
+#endif
+
+/* When springs are relaxed (world.h): SPRINGS_ONCE, one pass per frame
+ * before the sticks, so that their stiffness is the restitution per frame
+ * whatever the number of passes; or SPRINGS_EACH_PASS, the seed's, in
+ * every pass with the sticks. */
+#define SPRINGS_ONCE 0
+#define SPRINGS_EACH_PASS 1
+#ifndef SIM_SPRINGS
+#define SIM_SPRINGS SPRINGS_ONCE
 #endif
 
 /* Fastest a point may move, units per frame per axis at scale 1. Falling
@@ -60,12 +78,16 @@
 #define HEAD_RADIUS SC_INT(36)
 
 /* Restitution r of the relaxation c = r (1 - d / |v|) (seed: sticks are 1,
- * springs below 1). Chosen by eye: soft enough to squash visibly on impact,
- * stiff enough to spring back within a second. */
+ * springs below 1). A spring's r is per frame (SPRINGS_ONCE): the share of
+ * its stretch it takes back each frame. Chosen by eye with the seed's model
+ * first, 0.03 in each of 12 passes, which is 1 - 0.97^12 = 0.306 a frame:
+ * soft enough to squash visibly on impact, stiff enough to spring back
+ * within a second. */
 #define STICK_RESTITUTION SC_INT(1)
-#define SPRING_RESTITUTION SC(0, 200)
-/* The ragdoll's stance springs: stiffer, so it can stand on them. */
-#define STANCE_RESTITUTION SC(0, 1500)
+#define SPRING_RESTITUTION SC(0, 3062)
+/* The ragdoll's stance springs: stiffer, so it can stand on them (0.15 in
+ * each of 12 passes, 1 - 0.85^12 = 0.858 a frame). */
+#define STANCE_RESTITUTION SC(0, 8578)
 
 /* Body sizes, units at scale 1 (measured off initial-layouts.png). */
 #define CHAIN_LINK_LENGTH 150

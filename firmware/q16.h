@@ -10,6 +10,8 @@ typedef int32_t q16;
 /* The small operations must inline even under -Os: called out of line they
  * cost more than they compute (a GCC attribute; every target uses GCC). */
 #define Q16_INLINE __attribute__((always_inline))
+/* And rare paths stay out of the loops they would crowd. */
+#define Q16_NOINLINE __attribute__((noinline))
 
 #define Q16_ONE  ((q16)0x10000)
 #define Q16_HALF ((q16)0x8000)
@@ -77,6 +79,16 @@ static inline q16 q16_mul_trunc(q16 a, q16 b)
 {
     int64_t p = (int64_t)a * b;
     return q16_sat(p >= 0 ? p >> 16 : -((-p) >> 16));
+}
+
+/* The same for a factor 0 <= m < 1 (m < 2^16 LSB), in 32-bit products, as
+ * a core without a long multiply wants: |a| = h 2^16 + l, and
+ * |a| m / 2^16 = h m + l m / 2^16, where h m < 2^31 and l m < 2^32. */
+static inline Q16_INLINE q16 q16_mul_trunc_frac(q16 a, uint32_t m)
+{
+    uint32_t mag = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    uint32_t p = (mag >> 16) * m + (((mag & 0xFFFFu) * m) >> 16);
+    return a < 0 ? (q16)(0u - p) : (q16)p;
 }
 
 static inline uint64_t q16_mag(int64_t x)

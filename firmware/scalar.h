@@ -30,7 +30,8 @@ static inline Q16_INLINE scalar sc_add(scalar a, scalar b) { return q16_add(a, b
 static inline Q16_INLINE scalar sc_sub(scalar a, scalar b) { return q16_sub(a, b); }
 static inline Q16_INLINE scalar sc_neg(scalar a) { return q16_neg(a); }
 static inline Q16_INLINE scalar sc_mul(scalar a, scalar b) { return q16_mul(a, b); }
-static inline scalar sc_mul_damp(scalar a, scalar b) { return q16_mul_trunc(a, b); }
+/* b is a damping factor in [0, 1). */
+static inline Q16_INLINE scalar sc_mul_damp(scalar a, scalar b) { return q16_mul_trunc_frac(a, (uint32_t)b); }
 static inline scalar sc_div(scalar a, scalar b) { return q16_div(a, b); }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return q16_muldiv(a, b, c); }
 static inline Q16_INLINE scalar sc_half(scalar a) { return a / 2; }
@@ -55,54 +56,56 @@ static inline uint32_t sc_bits(scalar a) { return (uint32_t)a; }
 
 /* The fast link solve (world.c) in 32-bit multiplies only, for cores whose
  * 64-bit arithmetic is a library call (Cortex-M0: no long multiply, no
- * divide). A link keeps 2^20 / d, its rest length's reciprocal in Q20; 0
- * (links under 16 units) means "always solve exactly". */
+ * divide). A link keeps 2^20 / d, its rest length's reciprocal in Q20,
+ * rounded (to 13 bits on a 150-unit link: its sticks settle within
+ * 0.007% of their length); 0 (links under 16 units) means "always solve
+ * exactly". */
 typedef uint32_t sc_inv;
 static inline sc_inv sc_inv_of(scalar d)
 {
-    return d >= SC_INT(16) ? (uint32_t)(((uint64_t)1 << 36) / (uint64_t)d) : 0;
+    return d >= SC_INT(16) ? (uint32_t)((((uint64_t)1 << 36) + (uint64_t)d / 2) / (uint64_t)d) : 0;
 }
 
-/* v * m / 2^16 for Q16 v (|v| < 2048 units) and a factor m, in 32-bit
- * products: v is split into its high and low 16 bits so that each product
- * fits. Unsigned m below 2^16, or signed m below 2^15 in size. */
+/* x / 2^n rounded to nearest (halves up), for x + 2^(n-1) within int32_t:
+ * floor by complementing, which GCC compiles to one arithmetic shift. */
+static inline Q16_INLINE int32_t q16_shift_round(int32_t x, unsigned n)
+{
+    int32_t y = (int32_t)((uint32_t)x + (1u << (n - 1)));
+    return y >= 0 ? y >> n : ~(~y >> n);
+}
+
+/* v * m / 2^16, rounded, for Q16 v (|v| < 2048 units) and unsigned m below
+ * 2^16 in 32-bit products: v is split into its high and low 16 bits so
+ * that each product fits. */
 static inline Q16_INLINE int32_t q16_split_mul_u(int32_t v, uint32_t m)
 {
     int32_t lo = (int32_t)((uint32_t)v & 0xFFFFu);
     int32_t hi = (v - lo) / 65536; /* exact: v - lo is a multiple of 2^16 */
-    return hi * (int32_t)m + (int32_t)(((uint32_t)lo * m) >> 16);
+    return hi * (int32_t)m + (int32_t)(((uint32_t)lo * m + 0x8000u) >> 16);
 }
 
-static inline Q16_INLINE int32_t q16_split_mul_s(int32_t v, int32_t m)
-{
-    int32_t lo = (int32_t)((uint32_t)v & 0xFFFFu);
-    int32_t hi = (v - lo) / 65536;
-    return hi * m + lo * m / 65536;
-}
-
-/* x^2 / 2^16 for 0 <= x < 2^22, in 32-bit products: x = a 2^10 + b. */
-static inline Q16_INLINE int32_t q16_square_q16(int32_t x)
-{
-    uint32_t a = (uint32_t)x >> 10, b = (uint32_t)x & 1023u;
-    return (int32_t)(a * a * 16u + ((2u * a * b) >> 6) + ((b * b) >> 16));
-}
-
+/* The fast link solve, first order (world.c): k = r e / 4 with
+ * e = |v|^2 / d^2 - 1, from u = v / d in Q20, rounded to Q14 for the
+ * squares so that each fits 32 bits (to 1e-4 in e). Declines |e| > 1/2
+ * (a link 29% short or 22% long), and links under 16 or over 512 units. */
+#define SC_INV_MIN 2048u /* 2^20 / 512 */
 static inline Q16_INLINE int sc_link_fast(scalar vx, scalar vy, sc_inv inv, scalar r, scalar *kx, scalar *ky)
 {
-    int32_t ux, uy, e, e16, f, k;
-    if (inv == 0) return 0;
+    int32_t ux, uy, e, k;
+    if (inv < SC_INV_MIN) return 0;
     ux = q16_split_mul_u(vx, inv); /* v / d in Q20 */
     uy = q16_split_mul_u(vy, inv);
     if (ux < 0) ux = -ux;
     if (uy < 0) uy = -uy;
     if (ux >= 2 << 20 || uy >= 2 << 20) return 0;
-    e = q16_square_q16(ux) + q16_square_q16(uy) - (1 << 24); /* |v|^2 / d^2 - 1, Q24 */
-    if (e > (1 << 22) || e < -(1 << 22)) return 0;
-    e16 = e / 256;
-    f = e16 * ((4 * 65536 - 3 * e16) / 4) / 131072; /* e (4 - 3e) / 8, Q16 */
-    k = r * f / 131072;                             /* r f / 2, Q16 */
-    *kx = q16_split_mul_s(vx, k);
-    *ky = q16_split_mul_s(vy, k);
+    ux = (ux + 32) >> 6; /* Q14, below 2^15 */
+    uy = (uy + 32) >> 6;
+    e = (int32_t)((uint32_t)ux * (uint32_t)ux + (uint32_t)uy * (uint32_t)uy - (1u << 28)); /* Q28 */
+    if (e > (1 << 27) || e < -(1 << 27)) return 0;
+    k = q16_shift_round(q16_shift_round(e, 12) * r, 18); /* r e / 4, Q16 */
+    /* |v| < 1.23 d < 630 units and |k| <= 1/8: v in Q8 times k fits. */
+    *kx = q16_shift_round(q16_shift_round(vx, 8) * k, 8);
+    *ky = q16_shift_round(q16_shift_round(vy, 8) * k, 8);
     return 1;
 }
 
@@ -149,10 +152,10 @@ static inline sc_inv sc_inv_of(scalar d) { return d >= 16 ? 1 / d : 0; }
 static inline Q16_INLINE int sc_link_fast(scalar vx, scalar vy, sc_inv inv, scalar r, scalar *kx, scalar *ky)
 {
     scalar ux = vx * inv, uy = vy * inv, e, k;
-    if (inv == 0 || ux > 2 || ux < -2 || uy > 2 || uy < -2) return 0;
+    if (inv < (scalar)1 / 512 || ux >= 2 || ux <= -2 || uy >= 2 || uy <= -2) return 0;
     e = ux * ux + uy * uy - 1;
-    if (e > (scalar)0.25 || e < (scalar)-0.25) return 0;
-    k = r * (e * (4 - 3 * e) / 8) / 2;
+    if (e > (scalar)0.5 || e < (scalar)-0.5) return 0;
+    k = r * e / 4;
     *kx = vx * k;
     *ky = vy * k;
     return 1;

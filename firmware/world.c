@@ -18,6 +18,7 @@ void world_begin_body(sim_world *w, body_kind kind)
     b->npoints = 0;
     b->first_link = w->nlinks;
     b->nlinks = 0;
+    b->nsprings = 0;
     b->kind = (uint8_t)kind;
     b->hit = 0;
 }
@@ -35,12 +36,16 @@ uint8_t world_add_point(sim_world *w, vec2 p, scalar radius)
 void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution)
 {
     sim_link *l = &w->ln[w->nlinks++];
+    sim_body *body = &w->body[w->nbodies - 1];
+    /* A body lists its springs first (scene.c builds them so); a spring
+     * after a stick would be relaxed as a stick. */
+    if (restitution < STICK_RESTITUTION && body->nsprings == body->nlinks) body->nsprings++;
     l->a = a;
     l->b = b;
     l->rest = v2_len(v2_sub(w->pt[a].pos, w->pt[b].pos));
     l->inv_rest = sc_inv_of(l->rest);
     l->restitution = restitution;
-    w->body[w->nbodies - 1].nlinks++;
+    body->nlinks++;
 }
 
 /* Bounce one coordinate off the edge at `edge` (lo: the point must stay at or
@@ -74,6 +79,9 @@ static scalar collide(sim_point *p, scalar slow)
 {
     scalar r = p->radius;
     scalar hx, hy;
+    if (sc_between(p->pos.x, r, sc_sub_in(SC_INT(WORLD_W), r)) &&
+        sc_between(p->pos.y, r, sc_sub_in(SC_INT(WORLD_H), r)))
+        return 0; /* the common case: nothing crossed */
     hy = bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x, r, 1, slow);
     hy = sc_max(hy, bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x,
                            sc_sub(SC_INT(WORLD_H), r), 0, slow));
@@ -83,11 +91,21 @@ static scalar collide(sim_point *p, scalar slow)
     return sc_max(hx, hy);
 }
 
-/* Whether p's ball, moved to q, is wholly inside the window. */
-static inline Q16_INLINE int within(const sim_point *p, vec2 q)
+/* The window shrunk by the largest ball in it: a point in it is inside the
+ * window whatever its radius. The relaxation's common case, away from the
+ * edges, needs no more than that test. */
+typedef struct { scalar lo, right, top; } inner_box;
+
+static inner_box inner_of(const sim_world *w)
 {
-    scalar r = p->radius;
-    return sc_between(q.x, r, sc_sub_in(SC_INT(WORLD_W), r)) && sc_between(q.y, r, sc_sub_in(SC_INT(WORLD_H), r));
+    inner_box in;
+    scalar r = 0;
+    int i;
+    for (i = 0; i < w->npoints; i++) r = sc_max(r, w->pt[i].radius);
+    in.lo = r;
+    in.right = sc_sub(SC_INT(WORLD_W), r);
+    in.top = sc_sub(SC_INT(WORLD_H), r);
+    return in;
 }
 
 /* The nearest position to q with p's ball wholly inside the window. */
@@ -98,59 +116,94 @@ static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
               sc_min(sc_max(q.y, r), sc_sub(SC_INT(WORLD_H), r)));
 }
 
-/* One Gauss-Seidel update of one link (seed, equation 5):
- * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
- * Exact: c v as v (|v| - d) / |v| with one rounding (sc_muldiv), a square
- * root and two divisions. Fast, while the link is within about 12% of its
- * length: with e = |v|^2 / d^2 - 1, d / |v| = (1 + e)^(-1/2), so
- * c = r (e/2 - 3e^2/8 + ...); the series to second order, r e (4 - 3e) / 8,
- * needs only products, with 1/d kept per link (scalar.h has the Q16.16
- * version in 32-bit products). Past the series' reach, the exact solve. */
-static void relax(sim_world *w, const sim_link *l)
+/* The exact correction of link l (see relax_links): c v as
+ * v (|v| - d) / |v| with one rounding (sc_muldiv), a square root and two
+ * divisions. 0 for coincident points, which give no direction to push. */
+static Q16_NOINLINE int exact_correction(const sim_link *l, scalar vx, scalar vy, scalar *cx, scalar *cy)
 {
-    sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
-    /* Points are inside the window and corrections shorter than the link,
-     * so these sums cannot leave the scalar's range (sc_add_in). */
-    vec2 v = v2(sc_sub_in(p0->pos.x, p1->pos.x), sc_sub_in(p0->pos.y, p1->pos.y));
-    scalar cx, cy;
-    vec2 a, b, held;
-    if (!(SIM_LINK_SOLVE == LINK_FAST && sc_link_fast(v.x, v.y, l->inv_rest, l->restitution, &cx, &cy))) {
-        scalar len = v2_len(v), k;
-        if (len == 0) return; /* coincident points: no direction to push along */
-        k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
-        cx = sc_muldiv(v.x, k, len);
-        cy = sc_muldiv(v.y, k, len);
-    }
-    a = v2(sc_sub_in(p0->pos.x, cx), sc_sub_in(p0->pos.y, cy));
-    b = v2(sc_add_in(p1->pos.x, cx), sc_add_in(p1->pos.y, cy));
-    if (within(p0, a) && within(p1, b)) { /* the common case, away from the edges */
-        p0->pos = a;
-        p1->pos = b;
-        return;
-    }
-    /* The window is a wall of infinite mass: what an end cannot move into
-     * it, the other end moves instead, so a body pressed against an edge
-     * still gets its full correction (and every ball stays inside). */
-    held = v2_sub(inside(p0, a), a);
-    b = v2(sc_add(sc_add(p1->pos.x, cx), held.x), sc_add(sc_add(p1->pos.y, cy), held.y));
+    scalar len = v2_len(v2(vx, vy)), k;
+    if (len == 0) return 0;
+    k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
+    *cx = sc_muldiv(vx, k, len);
+    *cy = sc_muldiv(vy, k, len);
+    return 1;
+}
+
+/* A link update near the edges. The window is a wall of infinite mass: what
+ * an end cannot move into it, the other end moves instead, so a body
+ * pressed against an edge still gets its full correction (and every ball
+ * stays inside). With both ends inside, this is the plain update. */
+static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1, scalar cx, scalar cy)
+{
+    vec2 a = v2(sc_sub_in(p0->pos.x, cx), sc_sub_in(p0->pos.y, cy));
+    vec2 held = v2_sub(inside(p0, a), a);
+    vec2 b = v2(sc_add(sc_add(p1->pos.x, cx), held.x), sc_add(sc_add(p1->pos.y, cy), held.y));
     p1->pos = inside(p1, b);
     p0->pos = inside(p0, v2_add(v2_add(a, held), v2_sub(p1->pos, b)));
+}
+
+/* One Gauss-Seidel pass over links [l, end) (seed, equation 5):
+ * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
+ * Fast, while the link is within about 12% of its length: with
+ * e = |v|^2 / d^2 - 1, 1 - d/|v| = 1 - (1 + e)^(-1/2) = e/2 - 3e^2/8 + ...,
+ * and the first term alone, c = r e / 2, needs only products, with 1/d
+ * kept per link (scalar.h). It has the exact solve's zero and sign, so the
+ * passes still converge to the rest length; a stretch d (1 + s) becomes
+ * about d (1 - 3 s^2 / 2) in one pass instead of d. Past its reach, the
+ * exact solve. The rare paths are out of line, so that the common one keeps
+ * its values in the registers of a small core. Returns whether any end
+ * moved by more than `still` in a coordinate. */
+static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in,
+                       scalar still)
+{
+    scalar least = sc_neg(still);
+    int moved = 0;
+    for (; l < end; l++) {
+        sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
+        /* Points are inside the window and corrections shorter than the
+         * link, so these sums cannot leave the scalar's range (sc_add_in). */
+        scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y);
+        scalar cx, cy;
+        int out;
+        if (!(fast && sc_link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
+            !exact_correction(l, vx, vy, &cx, &cy))
+            continue;
+        /* The common case: both ends stay in the inner box. Moved first and
+         * checked after, one axis at a time, which keeps few values live. */
+        p0->pos.x = sc_sub_in(p0->pos.x, cx);
+        p1->pos.x = sc_add_in(p1->pos.x, cx);
+        out = !sc_between(p0->pos.x, in->lo, in->right) | !sc_between(p1->pos.x, in->lo, in->right);
+        p0->pos.y = sc_sub_in(p0->pos.y, cy);
+        p1->pos.y = sc_add_in(p1->pos.y, cy);
+        out |= !sc_between(p0->pos.y, in->lo, in->top) | !sc_between(p1->pos.y, in->lo, in->top);
+        moved |= !sc_between(cx, least, still) | !sc_between(cy, least, still);
+        if (out) { /* undone, and done again with the edges */
+            p0->pos = v2(sc_add_in(p0->pos.x, cx), sc_add_in(p0->pos.y, cy));
+            p1->pos = v2(sc_sub_in(p1->pos.x, cx), sc_sub_in(p1->pos.y, cy));
+            correct_at_edges(p0, p1, cx, cy);
+        }
+    }
+    return moved;
 }
 
 /* A point that moved by no more than SIM_REST in a coordinate this frame
  * stays where it was. At rest, gravity and the rounding of the link solve
  * can otherwise settle into small cycles that never die out (creep; the
- * figures are in config.h). Motion this slow does not show; a bounced
- * point's old position was reflected, so it is never held. */
+ * figures are in config.h). Motion this slow does not show. */
 static void settle(sim_point *p)
 {
-    scalar dx = sc_sub(p->pos.x, p->old.x), dy = sc_sub(p->pos.y, p->old.y);
-    if (dx <= SIM_REST && dx >= sc_neg(SIM_REST)) p->pos.x = p->old.x;
-    if (dy <= SIM_REST && dy >= sc_neg(SIM_REST)) p->pos.y = p->old.y;
+    scalar dx = sc_sub(p->pos.x, p->old.x), dy = sc_sub(p->pos.y, p->old.y), r = p->radius;
+    /* A bounce reflects the old position beyond the edge: never held there. */
+    if (sc_between(dx, sc_neg(SIM_REST), SIM_REST) && sc_between(p->old.x, r, sc_sub(SC_INT(WORLD_W), r)))
+        p->pos.x = p->old.x;
+    if (sc_between(dy, sc_neg(SIM_REST), SIM_REST) && sc_between(p->old.y, r, sc_sub(SC_INT(WORLD_H), r)))
+        p->pos.y = p->old.y;
 }
 
-void world_step(sim_world *w, int iterations)
+void world_solve(sim_world *w, const sim_solver *s)
 {
+    int fast = s->solve == LINK_FAST;
+    inner_box in;
     scalar g = sc_mul(SIM_GRAVITY, w->scale);
     scalar vmax = sc_mul(SIM_MAX_SPEED, w->scale);
     scalar slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
@@ -173,9 +226,25 @@ void world_step(sim_world *w, int iterations)
         for (i = body->first_point; i < body->first_point + body->npoints; i++)
             body->hit = sc_max(body->hit, collide(&w->pt[i], slow));
     }
-    for (it = 0; it < iterations; it++)
-        for (i = 0; i < w->nlinks; i++) relax(w, &w->ln[i]);
+    in = inner_of(w);
+    /* Bodies share no links, so relaxing them one after another is the
+     * same Gauss-Seidel sweep as interleaving their passes. */
+    for (b = 0; b < w->nbodies; b++) {
+        const sim_body *body = &w->body[b];
+        const sim_link *first = &w->ln[body->first_link], *end = first + body->nlinks;
+        const sim_link *sticks = first + body->nsprings;
+        if (s->springs == SPRINGS_EACH_PASS) sticks = first;
+        else relax_links(w, first, sticks, fast, &in, 0);
+        for (it = 0; it < s->iterations; it++)
+            if (!relax_links(w, sticks, end, fast, &in, s->still)) break;
+    }
     for (i = 0; i < w->npoints; i++) settle(&w->pt[i]);
+}
+
+void world_step(sim_world *w, int iterations)
+{
+    sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, SIM_CONVERGED };
+    world_solve(w, &s);
 }
 
 vec2 world_velocity(const sim_world *w, int point)

@@ -23,6 +23,7 @@ typedef struct {
 
 typedef struct {
     uint8_t first_point, npoints, first_link, nlinks;
+    uint8_t nsprings;     /* its first nsprings links are springs, the rest sticks */
     uint8_t kind;         /* body_kind */
     scalar hit;           /* fastest edge impact in the last step, units/frame */
 } sim_body;
@@ -44,8 +45,23 @@ void world_begin_body(sim_world *w, body_kind kind);
 uint8_t world_add_point(sim_world *w, vec2 p, scalar radius);
 void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution);
 
-/* One frame: move every point, bounce it off the edges, then relax the links
- * `iterations` times; the relaxation never moves a ball out of the window. */
+/* How a frame's links are relaxed. Springs are soft: one pass per frame,
+ * before the sticks, gives them a stiffness that does not depend on how
+ * many passes the sticks get (their restitution is then per frame). The
+ * seed's model relaxes them in every pass with the sticks, which makes
+ * their stiffness 1 - (1 - r)^n for n passes; it is kept for the labs. */
+typedef struct {
+    uint8_t iterations;   /* Gauss-Seidel passes over the sticks */
+    uint8_t solve;        /* LINK_FAST or LINK_EXACT (config.h) */
+    uint8_t springs;      /* SPRINGS_ONCE or SPRINGS_EACH_PASS (config.h) */
+    scalar still;         /* a pass that moves no end by more than this, in
+                           * units per axis, is the last; 0: every pass */
+} sim_solver;
+
+/* One frame: move every point, bounce it off the edges, then relax the
+ * links; the relaxation never moves a ball out of the window. */
+void world_solve(sim_world *w, const sim_solver *s);
+/* The same with the firmware's solver (config.h) and `iterations` passes. */
 void world_step(sim_world *w, int iterations);
 
 /* A point's velocity in units per frame: Verlet's pos - old. */

@@ -267,46 +267,58 @@ static void a_bounce_reflects_at_the_time_of_impact(void)
     CHECK_NEAR(d(w.body[0].hit), 8.12, 64 * LSB);
 }
 
-static void the_fast_link_solve_follows_the_exact_one(void)
+static void the_fast_link_solve_follows_its_formula(void)
 {
-    /* Within its reach (|v|^2 / d^2 - 1 within 1/4) the fast solve's
-     * per-end correction r v (e (4 - 3e) / 8) / 2 differs from the exact
-     * r v (1 - d / |v|) / 2 by the series' remainder, under 0.0065 r |v| / 2
-     * (at e = -1/4), plus the rounding of the scalar; outside it, it must
-     * decline and leave the link to the exact solve. */
+    /* Within its reach (e = |v|^2 / d^2 - 1 within 1/2) the fast solve's
+     * per-end correction is r e / 4 times v (the first term of the exact
+     * r (1 - d / |v|) / 2), with e computed from the link's rounded 1/d
+     * (relative error di) and Q14 squares (to 1e-4), the products rounded;
+     * outside it, it must decline and leave the link to
+     * the exact solve. Its difference from the exact solve is the series'
+     * remainder, at most 0.078 r |v| (at e = -1/2), which the passes
+     * converge away (sticks_keep_their_length_and_springs_give). */
     uint32_t lcg = 99;
     int i, used = 0, declined = 0;
+    double worst_exact = 0;
     for (i = 0; i < 20000; i++) {
         double rest = 20 + (lcg = lcg * 1664525u + 1013904223u) % 1500 / 10.0;
         double ang = (lcg = lcg * 1664525u + 1013904223u) % 6283 / 1000.0;
         double stretch = 0.6 + (lcg = lcg * 1664525u + 1013904223u) % 8000 / 10000.0;
-        double r = i % 2 ? 1.0 : 0.15;
-        double len = rest * stretch, e = stretch * stretch - 1;
+        double r = i % 2 ? 1.0 : 0.8578;
 #if SCALAR == SCALAR_Q16
-        scalar vx = (scalar)lround(len * cos(ang) * 65536), vy = (scalar)lround(len * sin(ang) * 65536);
+        scalar vx = (scalar)lround(rest * stretch * cos(ang) * 65536), vy = (scalar)lround(rest * stretch * sin(ang) * 65536);
         scalar sd = (scalar)lround(rest * 65536), sr = (scalar)lround(r * 65536);
+        double di = fabs((double)sc_inv_of(sd) * (double)sd / 68719476736.0 - 1);
+        double quant = r * (0.625 * di + 2.5e-5) + 1e-5; /* of k */
 #else
-        scalar vx = (scalar)(len * cos(ang)), vy = (scalar)(len * sin(ang)), sd = (scalar)rest, sr = (scalar)r;
+        scalar vx = (scalar)(rest * stretch * cos(ang)), vy = (scalar)(rest * stretch * sin(ang)), sd = (scalar)rest, sr = (scalar)r;
+        double quant = 1e-6;
 #endif
+        double len = sqrt(d(vx) * d(vx) + d(vy) * d(vy)), e = len * len / (d(sd) * d(sd)) - 1;
         scalar kx, ky;
         int fast = sc_link_fast(vx, vy, sc_inv_of(sd), sr, &kx, &ky);
-        if (e < -0.26 || e > 0.26) {
+        if (e < -0.51 || e > 0.51) {
             CHECK_MSG(!fast, "e = %.3f: the fast solve should decline", e);
             declined += !fast;
-        } else if (e > -0.24 && e < 0.24) {
-            double exact = r * (1 - rest / len) / 2, bound = 0.0065 * r / 2 * len + 8 * LSB * 16;
+        } else if (e > -0.49 && e < 0.49) {
+            double k = d(sr) * e / 4, bound = quant * len + 2 * LSB;
             CHECK_MSG(fast, "e = %.3f: the fast solve declined", e);
             if (fast) {
+                double exact = d(sr) * (1 - d(sd) / len) / 2;
                 used++;
-                CHECK_NEAR(d(kx), exact * d(vx), bound);
-                CHECK_NEAR(d(ky), exact * d(vy), bound);
+                CHECK_NEAR(d(kx), k * d(vx), bound);
+                CHECK_NEAR(d(ky), k * d(vy), bound);
+                CHECK_MSG(fabs(k - exact) <= 0.078 * d(sr), "e = %.3f: remainder %.4f", e, fabs(k - exact));
+                if (fabs(k - exact) > worst_exact) worst_exact = fabs(k - exact);
             }
         }
     }
-    CHECK(used > 5000 && declined > 5000);
+    fprintf(stderr, "    fast solve: %d used, %d declined; largest remainder from exact %.4f r|v|\n", used,
+            declined, worst_exact);
+    CHECK(used > 5000 && declined > 2000);
 }
 
-TEST_SUITE(physics, TEST(the_fast_link_solve_follows_the_exact_one), TEST(free_fall_matches_the_closed_form), TEST(a_bounce_reflects_at_the_time_of_impact),
+TEST_SUITE(physics, TEST(the_fast_link_solve_follows_its_formula), TEST(free_fall_matches_the_closed_form), TEST(a_bounce_reflects_at_the_time_of_impact),
            TEST(sticks_keep_their_length_and_springs_give), TEST(the_ragdolls_bones_keep_their_length_standing),
            TEST(no_point_leaves_the_window_in_a_storm),
            TEST(a_body_at_rest_does_not_creep), TEST(coincident_points_stay_finite));

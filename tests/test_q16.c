@@ -222,6 +222,28 @@ static int div_one(q16 a, q16 b, double *max_err)
     return got != want;
 }
 
+/* The 32-bit version for factors in [0, 1) gives the same bits as the
+ * 64-bit one, for every a, at the edges and at random. */
+static void mul_trunc_frac_matches_mul_trunc(void)
+{
+    static const uint32_t factors[] = { 0, 1, 0x7FFF, 0x8000, 64881 /* 0.99 */, 0xFFFE, 0xFFFF };
+    int i, j, bad = 0;
+    init_edges();
+    for (i = 0; i < nedges; i++)
+        for (j = 0; j < (int)(sizeof factors / sizeof factors[0]); j++) {
+            q16 a = edges[i], m = (q16)factors[j];
+            bad += q16_mul_trunc_frac(a, (uint32_t)m) != q16_mul_trunc(a, m);
+        }
+    for (i = 0; i < RANDOM_CASES; i++) {
+        q16 a = random_q16(), m = (q16)((uint32_t)random_q16() & 0xFFFFu);
+        if (q16_mul_trunc_frac(a, (uint32_t)m) != q16_mul_trunc(a, m)) {
+            if (bad++ < 5) TEST_FAIL("q16_mul_trunc_frac(%d, %d) = %d, q16_mul_trunc %d", a, m,
+                                     q16_mul_trunc_frac(a, (uint32_t)m), q16_mul_trunc(a, m));
+        }
+    }
+    CHECK_EQ(bad, 0);
+}
+
 static void div_rounds_to_nearest_and_saturates(void)
 {
     double max_err = 0;
@@ -773,6 +795,7 @@ static void rng_range_wide_spans(void)
 TEST_SUITE(q16,
            TEST(mul_rounds_half_up_and_saturates),
            TEST(mul_trunc_rounds_towards_zero),
+           TEST(mul_trunc_frac_matches_mul_trunc),
            TEST(div_rounds_to_nearest_and_saturates),
            TEST(muldiv_rounds_once),
            TEST(add_sub_neg_abs_saturate),

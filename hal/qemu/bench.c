@@ -1,7 +1,8 @@
 /* bench.c: the firmware's benchmark on every QEMU board: the cost of a
- * physics frame (step and AI) in each scene and of a drawn 320 x 240 frame,
- * in timer ticks, with the calibration and the empty-measurement overhead
- * that tests/bench_target.sh turns into instructions. */
+ * physics frame (step and AI) in each scene, mean and slowest, and of a
+ * drawn 320 x 240 frame, in timer ticks, with the calibration and the
+ * empty-measurement overhead that tests/bench_target.sh turns into
+ * instructions. */
 #include "board.h"
 #include "../hal.h"
 #include "../../firmware/game.h"
@@ -71,10 +72,12 @@ static void ops(void)
         line("op", names[k], total, 1000);
     }
     sink = acc;
-    /* One relaxation pass over Woody's links, standing: a step with one
-     * pass less the same step with none, over the link count. */
+    /* Woody standing: a step with no pass over the sticks (motion, edges,
+     * the springs' pass), and one stick pass, the step with one pass less
+     * the step with none, over the stick count. */
     {
         static sim_world w0, w1;
+        const sim_body *body = &g.world.body[0];
         game_init(&g, 1, SCENE_ragdoll);
         for (i = 0; i < 120; i++) game_step(&g, 0);
         w0 = g.world;
@@ -82,9 +85,10 @@ static void ops(void)
         t0 = board_ticks();
         world_step(&w0, 0);
         total = since(t0);
+        line("op", "step0", total, 1);
         t0 = board_ticks();
         world_step(&w1, 1);
-        line("op", "link", since(t0) - total, g.world.nlinks);
+        line("op", "stick", since(t0) - total, (uint32_t)(body->nlinks - body->nsprings));
     }
 }
 
@@ -104,13 +108,15 @@ int main(void)
     ops();
     for (s = 0; s < SCENE_COUNT; s++) {
         hal_display_info d = hal_display();
-        uint32_t f, draw = 0;
+        uint32_t f, draw = 0, peak = 0, t;
         game_init(&g, 1, (scene_id)s);
         for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
             uint32_t b = f % 120 == 60 ? HAL_BTN_IMPULSE : 0;
             t0 = board_ticks();
             game_step(&g, b);
-            total += since(t0);
+            t = since(t0);
+            total += t;
+            if (t > peak) peak = t;
             if (f % (BENCH_FRAMES / BENCH_DRAWS) == 0) {
                 t0 = board_ticks();
                 game_draw(&g, &d);
@@ -118,6 +124,7 @@ int main(void)
             }
         }
         line("step", scene_label((scene_id)s), total, BENCH_FRAMES);
+        line("peak", scene_label((scene_id)s), peak, 1);
         line("draw", scene_label((scene_id)s), draw, BENCH_DRAWS);
     }
     board_exit(0);
