@@ -17,9 +17,11 @@ FLOATOPT = -fno-math-errno -ffp-contract=off
 FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
            firmware/game.c firmware/render.c firmware/font.c
 HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c hal/crc32.c
+# The labs: charts and the three-scalar measurements (make bench, accuracy).
+LAB_SRC  = host/svg.c
 HDRS     = $(wildcard firmware/*.h hal/*.h host/*.h tests/*.h)
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physics.c \
-           tests/test_ragdoll.c tests/test_game.c tests/test_host.c
+           tests/test_ragdoll.c tests/test_game.c tests/test_host.c tests/test_svg.c
 
 BIN = build/host/ballspring
 
@@ -33,9 +35,9 @@ $(BIN): $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	$(CC) $(CSTD) $(OPT) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) host/main.c host/term.c
 
 # The unit tests and the program under test, both with the sanitizers on.
-build/test/unit: $(FW_SRC) $(HOST_SRC) $(TEST_SRC) $(HDRS)
+build/test/unit: $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(TEST_SRC) -lm
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) -lm
 
 build/test/ballspring: $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	@mkdir -p $(dir $@)
