@@ -46,6 +46,9 @@ static int frames(cli_frames *l, const char *name, int i, const char *v, char *e
         if (number(p, e ? ',' : '\0', 0, SCRIPT_MAX_FRAME, &x, NULL) < 0)
             return fail(err, errlen, "argument %d: %s item %d '%.*s' is not a frame number from 0 to %u", i,
                         name, item, e ? (int)(e - p) : (int)strlen(p), p, SCRIPT_MAX_FRAME);
+        if (l->n > 0 && x < l->f[l->n - 1])
+            return fail(err, errlen, "argument %d: %s item %d: frame %u comes before frame %u (frames must "
+                        "not decrease)", i, name, item, (unsigned)x, (unsigned)l->f[l->n - 1]);
         l->f[l->n++] = (uint32_t)x;
         if (!e) return 0;
         p = e + 1;

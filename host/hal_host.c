@@ -99,14 +99,22 @@ void host_set_screenshot_dir(const char *dir) { shot_dir = dir; }
 const char *host_last_screenshot(void) { return shot_msg; }
 int host_screenshot_failed(void) { return shot_failed; }
 
+void host_screenshot_error(const char *why)
+{
+    snprintf(shot_msg, sizeof shot_msg, "%s", why);
+    shot_failed = 1;
+}
+
 void hal_screenshot(void)
 {
     char path[4096], err[600];
     struct stat st;
     int n;
+    /* Any failure to stat ends the search: a free name, or a directory
+     * that cannot be used, which png_write then names with its reason. */
     for (n = 1; n < 1000; n++) {
         snprintf(path, sizeof path, "%s/screenshot-%03d.png", shot_dir, n);
-        if (stat(path, &st) != 0 && errno == ENOENT) break;
+        if (stat(path, &st) != 0) break;
     }
     shot_failed = 1;
     if (n == 1000) {
@@ -117,6 +125,14 @@ void hal_screenshot(void)
         snprintf(shot_msg, sizeof shot_msg, "saved %s", path);
         shot_failed = 0;
     }
+}
+
+void host_status_line(char *buf, size_t len, const char *info, int show_shot)
+{
+    if (show_shot && shot_failed)
+        snprintf(buf, len, "%s  %s", shot_msg, info);
+    else
+        snprintf(buf, len, "%s  %s", info, show_shot ? shot_msg : "h: help  q: quit");
 }
 
 void hal_log(const char *msg) { fprintf(stderr, "%s\n", msg); }

@@ -25,5 +25,11 @@ const char *host_last_sound(void);
 const char *host_last_screenshot(void);
 /* 0 if the last hal_screenshot() wrote its file. */
 int host_screenshot_failed(void);
+/* Records a screenshot that failed before hal_screenshot() could run. */
+void host_screenshot_error(const char *why);
+/* The live view's status line: info (body, scale, speed, sound), then the
+ * last screenshot's result if show_shot, else the key hints. A failed
+ * screenshot goes first, so a narrow terminal still shows why. */
+void host_status_line(char *buf, size_t len, const char *info, int show_shot);
 
 #endif

@@ -17,6 +17,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 _Static_assert(SCALAR == SCALAR_Q16, "the host toy runs the firmware's Q16.16 build");
 
@@ -108,6 +109,19 @@ static int shots_at(uint32_t f)
     return crc_at(f);
 }
 
+/* A scripted or live screenshot: the frame at --size, named and saved by
+ * the HAL, which keeps the result line. Returns 0, or -1 if it failed. */
+static int screenshot(void)
+{
+    if (host_display_size(opt.width, opt.height) < 0) {
+        host_screenshot_error("out of memory for the screenshot");
+        return -1;
+    }
+    draw();
+    hal_screenshot();
+    return host_screenshot_failed() ? -1 : 0;
+}
+
 static int needs_out_dir(void)
 {
     int k;
@@ -124,6 +138,7 @@ static int headless(void)
         struct stat st;
         if (stat(opt.out, &st) != 0) return die("--out %s: %s", opt.out, strerror(errno));
         if (!S_ISDIR(st.st_mode)) return die("--out %s: not a directory", opt.out);
+        if (access(opt.out, W_OK | X_OK) != 0) return die("--out %s: %s", opt.out, strerror(errno));
     }
     if (opt.trace) {
         snprintf(trace_tmp, sizeof trace_tmp, "%s.tmp", opt.trace);
@@ -143,12 +158,7 @@ static int headless(void)
         ev = game_step(&g, hal_buttons());
         hal_sound((hal_sound_id)ev.sound);
         if (trace_file) trace_frame(f);
-        if (ev.screenshot) {
-            if (host_display_size(opt.width, opt.height) < 0) return die("out of memory");
-            draw();
-            hal_screenshot();
-            if (host_screenshot_failed()) return die("%s", host_last_screenshot());
-        }
+        if (ev.screenshot && screenshot() < 0) return die("%s", host_last_screenshot());
         if ((rc = shots_at(f)) != 0) return rc;
         if (ev.quit) break;
     }
@@ -174,7 +184,7 @@ static double seconds(void)
 static int live(void)
 {
     static const char *const scale_names[SCALE_LEVELS] = { "1", "4/5", "16/25" };
-    char err[256], status[512];
+    char err[256], info[256], status[512];
     double fps_t0 = seconds(), phys_us = 0;
     int fps = 0, frames = 0, shot_shown = 0;
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
@@ -192,10 +202,7 @@ static int live(void)
         hal_sound((hal_sound_id)ev.sound);
         if (ev.quit) break;
         if (ev.screenshot) {
-            if (host_display_size(opt.width, opt.height) == 0) {
-                draw();
-                hal_screenshot();
-            }
+            screenshot(); /* a failure is shown, and the toy goes on */
             shot_shown = 180; /* show the result for three seconds */
         }
         term_size(&cols, &rows);
@@ -204,9 +211,10 @@ static int live(void)
             term_draw(NULL, 0, 0, "terminal too small");
         } else {
             draw();
-            snprintf(status, sizeof status, "%s  scale %s  %d fps  physics %.1f us  sound %s  %s",
+            snprintf(info, sizeof info, "%s  scale %s  %d fps  physics %.1f us  sound %s",
                      scene_label((scene_id)g.scene), scale_names[g.scale_level], fps, phys_us,
-                     host_last_sound(), shot_shown > 0 ? host_last_screenshot() : "h: help  q: quit");
+                     host_last_sound());
+            host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);
         }
         if (shot_shown > 0) shot_shown--;

@@ -123,19 +123,35 @@ int script_parse_inline(script *s, const char *text, char *err, size_t errlen)
 }
 
 /* Reads one line (without its newline) into buf. Returns its length, -1 at
- * the end of the file, -2 for a line too long, -3 for a NUL or another
- * control character: that is not a text script. */
-static int read_line(FILE *f, char *buf, int size)
+ * the end of the file, -2 for a line too long, or -3 with *col set to the
+ * column of a byte that is not text: a NUL or another control character, a
+ * CR before the end of the line, or bytes that are not UTF-8. It stops
+ * there, so an endless binary stream (/dev/zero) ends the read at once. */
+static int read_line(FILE *f, char *buf, int size, int *col)
 {
-    int c, n = 0, bad = 0;
+    int c, n = 0, more = 0, lead = 0; /* UTF-8 bytes still due; where the character began */
+    *col = 0;
     while ((c = getc(f)) != EOF && c != '\n') {
-        if (c == '\0' || (c < 32 && c != '\t' && c != '\r') || c == 127) bad = 1;
-        if (n < size - 1) buf[n] = (char)c;
-        n++;
+        int cont = (c & 0xC0) == 0x80;
+        int never = (c < 32 && c != '\t' && c != '\r') || c == 127 || c == 0xC0 || c == 0xC1 || c > 0xF4;
+        if (n == size - 1) return -2;
+        buf[n++] = (char)c;
+        if (n > 1 && buf[n - 2] == '\r') *col = n - 1;
+        else if (cont != (more > 0)) *col = cont ? n : lead; /* stray, or the character cut short */
+        else if (never) *col = n;
+        if (*col) return -3;
+        if (cont) {
+            more--;
+        } else {
+            more = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : 0;
+            lead = n;
+        }
+    }
+    if (more > 0) {
+        *col = lead;
+        return -3;
     }
     if (c == EOF && n == 0) return -1;
-    if (bad) return -3;
-    if (n >= size) return -2;
     buf[n] = '\0';
     return n;
 }
@@ -144,12 +160,12 @@ int script_parse_file(script *s, const char *path, char *err, size_t errlen)
 {
     FILE *f = fopen(path, "rb");
     char line[512], where[600];
-    int lineno = 0, n0 = s->n, len;
+    int lineno = 0, n0 = s->n, len, col;
     if (!f) {
         fail(err, errlen, "cannot read script file %s: %s", path, strerror(errno));
         return -1;
     }
-    while ((len = read_line(f, line, (int)sizeof line)) != -1) {
+    while ((len = read_line(f, line, (int)sizeof line, &col)) != -1) {
         char *p = line, *hash;
         lineno++;
         snprintf(where, sizeof where, "%s:%d", path, lineno);
@@ -158,7 +174,8 @@ int script_parse_file(script *s, const char *path, char *err, size_t errlen)
             goto bad;
         }
         if (len == -3) {
-            fail(err, errlen, "%s: NUL or control character: %s is not a text script", where, path);
+            fail(err, errlen, "%s, column %d: byte 0x%02x is not text (a binary file?)", where, col,
+                 (unsigned char)line[col - 1]);
             goto bad;
         }
         hash = strchr(line, '#');

@@ -18,9 +18,13 @@ failed=0
 ok() { echo "ok   $1"; passed=$((passed + 1)); }
 fail() { echo "FAIL $1: $2"; failed=$((failed + 1)); }
 
+# A watchdog, so that a run that hangs fails its check instead of the suite.
+watchdog=
+if command -v timeout >/dev/null 2>&1; then watchdog="timeout 120"; fi
+
 # Runs the program; leaves stdout in $tmp/out, stderr in $tmp/err, status in $rc.
 run() {
-    "$prog" "$@" >"$tmp/out" 2>"$tmp/err"
+    $watchdog "$prog" "$@" >"$tmp/out" 2>"$tmp/err"
     rc=$?
 }
 
@@ -109,33 +113,52 @@ expect_error "error_bad_frames_value" "'12x'" --headless --frames 12x "${T[@]}"
 expect_error "error_frames_zero" "'0'" --headless --frames 0 "${T[@]}"
 expect_error "error_frames_huge" "argument 3" --headless --frames 99999999999999999999 "${T[@]}"
 expect_error "error_script_frame_zero" "item 1" --headless --frames 10 --script 0:help "${T[@]}"
+expect_error "error_script_frame_negative" "item 1, column 1" --headless --frames 10 --script -5:help "${T[@]}"
+expect_error "error_script_frame_huge" "over the limit" --headless --frames 10 --script 99999999999999999999:help "${T[@]}"
 expect_error "error_script_frame_word" "item 2" --headless --frames 10 --script 5:help,five:help "${T[@]}"
 expect_error "error_decreasing_frames" "item 2" --headless --frames 100 --script 60:help,30:help "${T[@]}"
 expect_error "error_script_beyond_frames" "60" --headless --frames 50 --script 60:help "${T[@]}"
 expect_error "error_screenshot_beyond_frames" "51" --headless --frames 50 --screenshot-at 51 --trace "$tmp/e.csv"
 expect_error "error_screenshot_bad_item" "item 2" --headless --frames 50 --screenshot-at 0,x --trace "$tmp/e.csv"
+expect_error "error_screenshot_frame_huge" "item 1 '99999999999999999999'" --headless --frames 50 --screenshot-at 99999999999999999999 "${T[@]}"
+expect_error "error_screenshot_decreasing" "item 2: frame 3 comes before frame 5" --headless --frames 50 --screenshot-at 5,3 --out "$tmp/eshots" --trace "$tmp/e.csv"
+expect_error "error_crc_decreasing" "--crc-at item 3: frame 2 comes before frame 9" --headless --frames 50 --crc-at 1,9,2 "${T[@]}"
 expect_error "error_script_file_missing" "$tmp/nope.txt" --headless --frames 10 --script-file "$tmp/nope.txt" "${T[@]}"
 expect_error "error_script_file_binary" "$tmp/elf.bin" --headless --frames 10 --script-file "$tmp/elf.bin" "${T[@]}"
 expect_error "error_script_file_nul_bytes" "$tmp/nul.txt" --headless --frames 30 --script-file "$tmp/nul.txt" "${T[@]}"
 expect_error "error_script_file_random_bytes" "$tmp/random.bin" --headless --frames 10 --script-file "$tmp/random.bin" "${T[@]}"
 expect_error "error_script_file_is_program" "$prog" --headless --frames 10 --script-file "$prog" "${T[@]}"
+printf '10 h\377elp\n' >"$tmp/ff.txt"
+expect_error "error_script_file_not_utf8" "$tmp/ff.txt:1, column 5: byte 0xff" --headless --frames 30 --script-file "$tmp/ff.txt" "${T[@]}"
+# Endless NULs: named at the first byte, and the read stops there (no hang).
+expect_error "error_script_file_dev_zero" "/dev/zero:1, column 1: byte 0x00" --headless --frames 10 --script-file /dev/zero "${T[@]}"
+# Unreadable: a directory, and a path through a regular file (both fail
+# for root too, unlike mode 000).
+expect_error "error_script_file_is_dir" "$tmp/eshots: Is a directory" --headless --frames 10 --script-file "$tmp/eshots" "${T[@]}"
+expect_error "error_script_file_under_a_file" "$tmp/afile/s.txt: Not a directory" --headless --frames 10 --script-file "$tmp/afile/s.txt" "${T[@]}"
+printf '50 help\n40 next\n' >"$tmp/down.txt"
+expect_error "error_script_file_decreasing" "$tmp/down.txt:2, column 1: frame 40 comes before frame 50" --headless --frames 60 --script-file "$tmp/down.txt" "${T[@]}"
 printf '# ok\n10 help\n\n20 jump\n' >"$tmp/badline.txt"
 expect_error "error_script_file_line" "$tmp/badline.txt:4" --headless --frames 30 --script-file "$tmp/badline.txt" "${T[@]}"
 expect_error "error_size_zero" "'0x0'" --headless --frames 10 --size 0x0 "${T[@]}"
 expect_error "error_size_huge" "'9999x9999'" --headless --frames 10 --size 9999x9999 "${T[@]}"
+expect_error "error_size_zero_width" "'0x240'" --headless --frames 10 --size 0x240 "${T[@]}"
+expect_error "error_size_over_limit" "from 1 to 4096" --headless --frames 10 --size 4097x480 "${T[@]}"
 expect_error "error_size_star" "'640*480'" --headless --frames 10 --size '640*480' "${T[@]}"
 expect_error "error_seed_range" "'4294967296'" --headless --frames 10 --seed 4294967296 "${T[@]}"
 expect_error "error_frames_missing" "--frames" --headless --trace "$tmp/e.csv" --hash
 expect_error "error_frames_value_missing" "argument 2" --headless --frames
 expect_error "error_hash_needs_headless" "--headless" --hash
-expect_error "error_out_missing" "$tmp/nodir" --headless --frames 10 --screenshot-at 5 --out "$tmp/nodir" --trace "$tmp/e.csv"
-expect_error "error_out_is_a_file" "$tmp/afile" --headless --frames 10 --screenshot-at 5 --out "$tmp/afile" --trace "$tmp/e.csv"
+expect_error "error_out_missing" "--out $tmp/nodir: No such file" --headless --frames 10 --screenshot-at 5 --out "$tmp/nodir" --trace "$tmp/e.csv"
+expect_error "error_out_is_a_file" "--out $tmp/afile: not a directory" --headless --frames 10 --screenshot-at 5 --out "$tmp/afile" --trace "$tmp/e.csv"
 # Root ignores chmod 555, so "cannot write" is a path below a regular file.
-expect_error "error_out_under_a_file" "$tmp/afile/sub" --headless --frames 10 --screenshot-at 5 --out "$tmp/afile/sub" --trace "$tmp/e.csv"
+expect_error "error_out_under_a_file" "--out $tmp/afile/sub: Not a directory" --headless --frames 10 --screenshot-at 5 --out "$tmp/afile/sub" --trace "$tmp/e.csv"
+# A scripted screenshot needs --out as much as --screenshot-at does.
+expect_error "error_out_for_scripted_screenshot" "--out $tmp/nodir" --headless --frames 10 --script 5:screenshot --out "$tmp/nodir" --trace "$tmp/e.csv"
 expect_error "error_trace_dir_missing" "$tmp/nodir/t.csv" --headless --frames 10 --trace "$tmp/nodir/t.csv"
 if [ "$(id -u)" != 0 ]; then
     mkdir "$tmp/ro" && chmod 555 "$tmp/ro"
-    expect_error "error_out_not_writable" "$tmp/ro" --headless --frames 10 --screenshot-at 0 --out "$tmp/ro" --trace "$tmp/e.csv"
+    expect_error "error_out_not_writable" "--out $tmp/ro: Permission denied" --headless --frames 10 --screenshot-at 0 --out "$tmp/ro" --trace "$tmp/e.csv"
     if [ -n "$(ls -A "$tmp/ro")" ]; then fail "error_out_not_writable_clean" "left $(ls -A "$tmp/ro")"; fi
 else
     echo "note: running as root, chmod 555 cannot stop writes; the path-under-a-file case stands in"
@@ -218,6 +241,22 @@ if [ -w /dev/full ]; then
     else fail "screenshot_disk_full_no_trace" "trace left behind"; fi
 else
     echo "note: no writable /dev/full; disk-full check skipped"
+fi
+
+# ---- live: a failed screenshot is shown and the toy goes on ----
+
+# In a pseudo-terminal (script(1)): 'p' with --out under a regular file, then
+# 'q'. The reason must be on the status line of the frames after it, and the
+# toy must quit normally. The pauses let the terminal open before the keys.
+if command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>&1; then
+    (sleep 2; printf p; sleep 1; printf q; sleep 1) |
+        $watchdog script -qec "stty cols 200 rows 30; '$prog' --out '$tmp/afile/sub'" "$tmp/live.log" >/dev/null 2>&1
+    rc=$?
+    shown=$(grep -aoF "cannot write $tmp/afile/sub/screenshot-001.png: Not a directory  Chain2" "$tmp/live.log" | wc -l)
+    if [ "$rc" = 0 ] && [ "$shown" -gt 1 ]; then ok "live_screenshot_failure_shown"
+    else fail "live_screenshot_failure_shown" "status $rc, message on $shown frames"; fi
+else
+    echo "note: no script(1); live screenshot check skipped"
 fi
 
 # ---- script file against inline ----

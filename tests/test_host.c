@@ -1,11 +1,13 @@
 /* test_host.c: checks the host side: button scripts (inline and file), the
- * command line parser, and the PNG writer (structure, CRCs, pixels, failures). */
+ * command line parser, the PNG writer (structure, CRCs, pixels, failures)
+ * and the screenshot result the live status line shows. */
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
 #include "../hal/hal.h"
 #include "../hal/crc32.h"
 #include "../firmware/scene.h"
 #include "../host/cli.h"
+#include "../host/hal_host.h"
 #include "../host/png.h"
 #include "../host/script.h"
 
@@ -279,8 +281,9 @@ static void script_file_errors(void)
 
 static void script_file_missing_or_unreadable(void)
 {
-    static const char *const names[] = { "absent.txt" };
+    static const char *const names[] = { "absent.txt", "plain.txt", "locked.txt" };
     char path[300];
+    const char *plain;
     if (make_tmpdir() < 0) return;
     snprintf(path, sizeof path, "%s/absent.txt", tmpdir);
     script_reset();
@@ -290,13 +293,35 @@ static void script_file_missing_or_unreadable(void)
     /* A directory opens on Linux but cannot be read: still a named error. */
     CHECK_EQ(script_parse_file(&sc, tmpdir, err, sizeof err), -1);
     CHECK_STR_HAS(err, tmpdir);
+    CHECK_STR_HAS(err, "Is a directory");
+    /* A path through a regular file fails to open, even for root. */
+    plain = write_tmp("plain.txt", "10 help\n", 8);
+    snprintf(path, sizeof path, "%s/x", plain);
+    CHECK_EQ(script_parse_file(&sc, path, err, sizeof err), -1);
+    CHECK_STR_HAS(err, path);
+    CHECK_STR_HAS(err, "Not a directory");
+    /* Mode 000 stops everyone but root, who reads it anyway. */
+    if (geteuid() != 0) {
+        const char *locked = write_tmp("locked.txt", "10 help\n", 8);
+        chmod(locked, 0);
+        CHECK_EQ(script_parse_file(&sc, locked, err, sizeof err), -1);
+        CHECK_STR_HAS(err, locked);
+        CHECK_STR_HAS(err, "Permission denied");
+    }
+    /* An endless stream of NULs is named at its first byte, and the read
+     * ends there rather than running on for ever. */
+    if (access("/dev/zero", R_OK) == 0) {
+        CHECK_EQ(script_parse_file(&sc, "/dev/zero", err, sizeof err), -1);
+        CHECK_STR_HAS(err, "/dev/zero:1, column 1: byte 0x00");
+    }
     CHECK_EQ(sc.n, 0);
-    remove_tmpdir(names, 1);
+    remove_tmpdir(names, 3);
 }
 
 static void script_file_binary_rejected(void)
 {
-    static const char *const names[] = { "ctrl.txt", "nul1.txt", "nul2.txt", "nuls.txt", "esc.txt" };
+    static const char *const names[] = { "ctrl.txt", "nul1.txt", "nul2.txt", "nuls.txt", "esc.txt", "ff.txt",
+                                         "stray.txt", "cut.txt", "cut_eol.txt", "overlong.txt", "cr.txt" };
     static const char ctrl[] = "10 help\x01\n";
     static const char nul_mid[] = "10 help\0\x7f\x45LF\x02\n"; /* a NUL hides the rest of the line */
     static const char nul_line[] = "10 help\n\0\0\0\0\n20 next\n";
@@ -304,13 +329,37 @@ static void script_file_binary_rejected(void)
     char nuls[600];
     if (make_tmpdir() < 0) return;
     memset(nuls, 0, sizeof nuls);
-    expect_file_error("ctrl.txt", ctrl, sizeof ctrl - 1, 1, "control character", NULL);
-    expect_file_error("esc.txt", esc, sizeof esc - 1, 1, "control character", NULL);
+    /* Each is named by line, column and the byte itself. */
+    expect_file_error("ctrl.txt", ctrl, sizeof ctrl - 1, 1, "column 8", "byte 0x01");
+    expect_file_error("esc.txt", esc, sizeof esc - 1, 1, "column 4", "byte 0x1b");
     /* NUL bytes are what marks a binary file most surely. */
-    expect_file_error("nul1.txt", nul_mid, sizeof nul_mid - 1, 1, NULL, NULL);
-    expect_file_error("nul2.txt", nul_line, sizeof nul_line - 1, 2, NULL, NULL);
-    expect_file_error("nuls.txt", nuls, sizeof nuls, 0, NULL, NULL);
-    remove_tmpdir(names, 5);
+    expect_file_error("nul1.txt", nul_mid, sizeof nul_mid - 1, 1, "column 8", "byte 0x00");
+    expect_file_error("nul2.txt", nul_line, sizeof nul_line - 1, 2, "column 1", "byte 0x00");
+    expect_file_error("nuls.txt", nuls, sizeof nuls, 1, "column 1", "byte 0x00");
+    /* Bytes that are not UTF-8 would reach the message raw otherwise. */
+    expect_file_error("ff.txt", "10 h\xff" "elp\n", 9, 1, "column 5", "byte 0xff");
+    expect_file_error("stray.txt", "# caf\x80\n", 7, 1, "column 6", "byte 0x80");
+    expect_file_error("cut.txt", "# \xe2\x82!\n", 6, 1, "column 3", "byte 0xe2");
+    expect_file_error("cut_eol.txt", "10 help\n# \xe2\x82\n", 13, 2, "column 3", "byte 0xe2");
+    expect_file_error("overlong.txt", "# \xc0\xaf\n", 5, 1, "column 3", "byte 0xc0");
+    /* A CR ends a line only just before its newline (old Mac files). */
+    expect_file_error("cr.txt", "10 help\r20 next\r", 16, 1, "column 8", "byte 0x0d");
+    remove_tmpdir(names, 11);
+}
+
+/* UTF-8 in comments is text, and a CR before the newline is allowed. */
+static void script_file_utf8_comments(void)
+{
+    static const char text[] = "# Woody \xe2\x80\x94 caf\xc3\xa9 \xf0\x9d\x84\x9e\r\n10 help # \xc3\xa9\n";
+    static const char *const names[] = { "utf8.txt" };
+    const char *path;
+    if (make_tmpdir() < 0) return;
+    path = write_tmp("utf8.txt", text, sizeof text - 1);
+    script_reset();
+    CHECK_MSG(script_parse_file(&sc, path, err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(sc.n, 1);
+    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_HELP);
+    remove_tmpdir(names, 1);
 }
 
 /* ---- command line ---- */
@@ -440,6 +489,10 @@ static void cli_errors_name_the_argument(void)
     EXPECT_CLI_ERROR(cli("--size", "10x0", NULL), "argument 2", "'10x0'");
     EXPECT_CLI_ERROR(cli("--size", "5000x10", NULL), "argument 2", "'5000x10'");
     EXPECT_CLI_ERROR(cli("--size", "10x5000", NULL), "argument 2", "'10x5000'");
+    EXPECT_CLI_ERROR(cli("--size", "0x240", NULL), "argument 2", "from 1 to 4096");
+    EXPECT_CLI_ERROR(cli("--size", "4097x480", NULL), "argument 2", "'4097x480'");
+    EXPECT_CLI_ERROR(cli("--size", "640x4097", NULL), "argument 2", "'640x4097'");
+    EXPECT_CLI_ERROR(cli("--size", "99999999999999999999x1", NULL), "argument 2", "'99999999999999999999x1'");
     EXPECT_CLI_ERROR(cli("--size", "640*480", NULL), "argument 2", "'640*480'");
     EXPECT_CLI_ERROR(cli("--size", "640x", NULL), "argument 2", "'640x'");
     EXPECT_CLI_ERROR(cli("--size", "640x480x2", NULL), "argument 2", "'640x480x2'");
@@ -448,6 +501,8 @@ static void cli_errors_name_the_argument(void)
     EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--screenshot-at", "3,", NULL), "argument 5", "item 2");
     EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--screenshot-at", "-1", NULL), "argument 5",
                      "item 1 '-1'");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--screenshot-at", "99999999999999999999", NULL),
+                     "argument 5", "item 1 '99999999999999999999'");
     EXPECT_CLI_ERROR(cli("--headless", "--frames", "10", "--script", "5:help,6:jump", NULL), "argument 5",
                      "item 2");
     CHECK_STR_HAS(err, "'jump'");
@@ -464,6 +519,12 @@ static void cli_errors_between_options(void)
     EXPECT_CLI_ERROR(cli("--screenshot-at", "0", NULL), "--headless", NULL);
     EXPECT_CLI_ERROR(cli("--headless", "--frames", "50", "--script", "60:impulse", NULL), "60", "50");
     EXPECT_CLI_ERROR(cli("--headless", "--frames", "50", "--screenshot-at", "0,51", NULL), "51", "50");
+    /* Frame lists may not go back, within one option or across two. */
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "50", "--screenshot-at", "0,10,5", NULL), "argument 5",
+                     "item 3: frame 5 comes before frame 10");
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "50", "--crc-at", "3", "--crc-at", "2", NULL), "argument 7",
+                     "--crc-at item 1: frame 2 comes before frame 3");
+    CHECK_MSG(cli("--headless", "--frames", "50", "--screenshot-at", "5,5", "--crc-at", "0", NULL) == 0, "%s", err);
     /* The last frame itself is fine for both. */
     CHECK_MSG(cli("--headless", "--frames", "50", "--script", "50:impulse", "--screenshot-at", "50", NULL) == 0,
               "%s", err);
@@ -833,6 +894,80 @@ static void png_write_file_and_failures(void)
     free(px);
 }
 
+/* ---- live screenshots and the status line ---- */
+
+/* A small black frame, as if the core had drawn it. */
+static void draw_black(int w, int h)
+{
+    hal_display_info d;
+    int y;
+    CHECK_EQ(host_display_size(w, h), 0);
+    d = hal_display();
+    memset(d.band, 0, (size_t)w * (size_t)d.band_lines * sizeof *d.band);
+    for (y = 0; y < h; y += d.band_lines) d.flush(y, h - y < d.band_lines ? h - y : d.band_lines);
+}
+
+static void live_screenshot_result_in_status_line(void)
+{
+    static const char *const names[] = { "screenshot-001.png", "screenshot-002.png", "screenshot-002.png.tmp" };
+    static const char info[] = "Chain2  scale 1  60 fps";
+    char dir[300], not_dir[300], line[512], want[400];
+    if (make_tmpdir() < 0) return;
+    snprintf(dir, sizeof dir, "%s", tmpdir);
+    snprintf(not_dir, sizeof not_dir, "%s/screenshot-001.png", tmpdir);
+    draw_black(16, 12);
+
+    /* Saved: the result follows the usual status, for as long as it is shown. */
+    host_set_screenshot_dir(dir);
+    hal_screenshot();
+    CHECK_EQ(host_screenshot_failed(), 0);
+    CHECK(exists(not_dir));
+    host_status_line(line, sizeof line, info, 1);
+    snprintf(want, sizeof want, "%s  saved %s", info, not_dir);
+    CHECK_MSG(strcmp(line, want) == 0, "'%s', want '%s'", line, want);
+    host_status_line(line, sizeof line, info, 0);
+    CHECK_MSG(strcmp(line, "Chain2  scale 1  60 fps  h: help  q: quit") == 0, "'%s'", line);
+
+    /* --out is a file: the reason, not "no free name"; it comes first. */
+    host_set_screenshot_dir(not_dir);
+    hal_screenshot();
+    CHECK_EQ(host_screenshot_failed(), 1);
+    host_status_line(line, sizeof line, info, 1);
+    CHECK_MSG(strncmp(line, "cannot write ", 13) == 0, "'%s' should start with the failure", line);
+    CHECK_STR_HAS(line, "Not a directory");
+    CHECK_STR_HAS(line, info);
+
+    /* Disk full (the .tmp is /dev/full): ENOSPC named, no file left. */
+    host_set_screenshot_dir(dir);
+    if (access("/dev/full", W_OK) != 0) {
+        fprintf(stderr, "    note: no writable /dev/full, disk-full case skipped\n");
+    } else if (symlink("/dev/full", tmp_path("screenshot-002.png.tmp")) != 0) {
+        TEST_FAIL("symlink: %s", strerror(errno));
+    } else {
+        hal_screenshot();
+        CHECK_EQ(host_screenshot_failed(), 1);
+        host_status_line(line, sizeof line, info, 1);
+        CHECK_MSG(strncmp(line, "cannot write ", 13) == 0, "'%s' should start with the failure", line);
+        CHECK_STR_HAS(line, "screenshot-002.png: No space left on device");
+        CHECK(!exists(tmp_path("screenshot-002.png")));
+        CHECK(!exists(tmp_path("screenshot-002.png.tmp")));
+    }
+
+    /* A failure before the HAL could run (no memory for the frame). */
+    host_screenshot_error("out of memory for the screenshot");
+    host_status_line(line, sizeof line, info, 1);
+    CHECK_MSG(strcmp(line, "out of memory for the screenshot  Chain2  scale 1  60 fps") == 0, "'%s'", line);
+
+    /* The next one works again and says so. */
+    hal_screenshot();
+    CHECK_EQ(host_screenshot_failed(), 0);
+    host_status_line(line, sizeof line, info, 1);
+    CHECK_STR_HAS(line, "60 fps  saved ");
+    CHECK_STR_HAS(line, "screenshot-002.png");
+    host_set_screenshot_dir(".");
+    remove_tmpdir(names, 3);
+}
+
 static void crc_at_lists_parse_and_are_checked(void)
 {
     CHECK_EQ(cli("--headless", "--frames", "1800", "--crc-at", "1,180,1800", NULL), 0);
@@ -866,10 +1001,12 @@ TEST_SUITE(host,
            TEST(script_file_errors),
            TEST(script_file_missing_or_unreadable),
            TEST(script_file_binary_rejected),
+           TEST(script_file_utf8_comments),
            TEST(cli_defaults),
            TEST(cli_every_option),
            TEST(cli_errors_name_the_argument),
            TEST(cli_errors_between_options),
            TEST(png_stream_is_valid),
            TEST(png_stream_rejects_bad_sizes),
-           TEST(png_write_file_and_failures));
+           TEST(png_write_file_and_failures),
+           TEST(live_screenshot_result_in_status_line));
