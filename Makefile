@@ -5,6 +5,7 @@
 #                 and the QEMU boards against the host (qemu-test)
 #   make cross    the firmware for Cortex-M0, M3, M4F and RISC-V, with sizes
 #   make qemu-test  the demo on the four emulated boards, bit for bit
+#   make fuzz     the libFuzzer harnesses, FUZZ_SECONDS (60) each
 #   make docs     screenshots of every body type into docs/ from headless runs
 
 CC      ?= gcc
@@ -25,7 +26,7 @@ TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physic
 
 BIN = build/host/ballspring
 
-.PHONY: all test unit docs clean cross qemu-test bench-target
+.PHONY: all test unit docs clean cross qemu-test bench-target fuzz
 # Objects made through pattern rules are kept (and their .su files with them).
 .SECONDARY:
 all: $(BIN)
@@ -64,7 +65,7 @@ TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/t
 
 test:
 	rm -rf build/test build/free build/cross
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FREE_OBJ) $(CROSS_ELF)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # One picture per body type, each from a headless run at the frame named
@@ -157,3 +158,24 @@ qemu-test: $(CROSS_ELF) build/test/ballspring
 	tests/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS)
 	tests/cross_checks.sh $(CROSS_PORTS)
 	@tests/sizes.sh $(CROSS_PORTS)
+
+# ----------------------------------------------------------------- fuzz ----
+# libFuzzer harnesses (clang): the script parser, the command-line parser,
+# and the core fed arbitrary button streams (tests/fuzz_*.c). make test runs
+# each for a few seconds (tests/run.sh); make fuzz for FUZZ_SECONDS each, in
+# build/fuzz/corpus-NAME, seeded from tests/corpus/NAME and tests/crashes/
+# and kept between runs, so tests/ is never written.
+FUZZ_CC ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS = $(CSTD) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+             -fno-omit-frame-pointer
+FUZZ_BINS = build/fuzz/script build/fuzz/cli build/fuzz/core
+build/fuzz/script: tests/fuzz_script.c host/script.c $(HDRS)
+build/fuzz/cli: tests/fuzz_cli.c host/cli.c host/script.c $(HDRS)
+build/fuzz/core: tests/fuzz_core.c $(FW_SRC) $(HDRS)
+$(FUZZ_BINS):
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ $(filter %.c,$^)
+
+fuzz: $(FUZZ_BINS)
+	tests/fuzz.sh $(FUZZ_SECONDS) build/fuzz

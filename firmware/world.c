@@ -172,11 +172,11 @@ static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int
          * checked after, one axis at a time, which keeps few values live. */
         p0->pos.x = sc_sub_in(p0->pos.x, cx);
         p1->pos.x = sc_add_in(p1->pos.x, cx);
-        out = !sc_between(p0->pos.x, in->lo, in->right) | !sc_between(p1->pos.x, in->lo, in->right);
+        out = !sc_between(p0->pos.x, in->lo, in->right) || !sc_between(p1->pos.x, in->lo, in->right);
         p0->pos.y = sc_sub_in(p0->pos.y, cy);
         p1->pos.y = sc_add_in(p1->pos.y, cy);
-        out |= !sc_between(p0->pos.y, in->lo, in->top) | !sc_between(p1->pos.y, in->lo, in->top);
-        moved |= !sc_between(cx, least, still) | !sc_between(cy, least, still);
+        out = out || !sc_between(p0->pos.y, in->lo, in->top) || !sc_between(p1->pos.y, in->lo, in->top);
+        moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
         if (out) { /* undone, and done again with the edges */
             p0->pos = v2(sc_add_in(p0->pos.x, cx), sc_add_in(p0->pos.y, cy));
             p1->pos = v2(sc_sub_in(p1->pos.x, cx), sc_sub_in(p1->pos.y, cy));

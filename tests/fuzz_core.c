@@ -1,0 +1,108 @@
+/* fuzz_core.c: libFuzzer harness for the Q16.16 core fed arbitrary buttons.
+ * The first HEADER bytes pick the seed (0-3, little-endian), the scene (4),
+ * presses of scale_down (5) and a display (6, 7: width and height less 1; 8:
+ * band lines); every later byte is one frame's buttons (up to MAX_FRAMES,
+ * HAL_BTN_* bits, so every combination is pressed). After each game_step:
+ * every ball wholly inside the window, the pool holding exactly the scene's
+ * points, links and bodies, no coordinate at a Q16.16 saturation value, and
+ * the events those of the buttons pressed. Last, one frame is drawn into a
+ * band buffer of exactly its size (ASan sees a stray write), band by band. */
+#include "../firmware/game.h"
+#include "../firmware/config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#define CHECK(cond, ...)                                                       \
+    do {                                                                       \
+        if (!(cond)) {                                                         \
+            fprintf(stderr, "fuzz_core: " __VA_ARGS__);                        \
+            fputc('\n', stderr);                                               \
+            abort();                                                           \
+        }                                                                      \
+    } while (0)
+
+enum { HEADER = 9, MAX_FRAMES = 4096 };
+
+#define SCENE_SIZE(id, label, points, links, bodies) { points, links, bodies },
+static const struct { int points, links, bodies; } size_of[SCENE_COUNT] = { SCENE_TABLE(SCENE_SIZE) };
+#undef SCENE_SIZE
+
+#define U(v) ((v) / 65536.0)   /* Q16.16 to units, for messages */
+
+static int saturated(q16 v) { return v == Q16_MAX || v == Q16_MIN; }
+
+static void check_world(const game *g, uint32_t frame)
+{
+    const sim_world *w = &g->world;
+    int i;
+    CHECK(g->scene < SCENE_COUNT && g->scale_level < SCALE_LEVELS, "frame %u: scene %d, scale level %d",
+          frame, g->scene, g->scale_level);
+    CHECK(w->npoints == size_of[g->scene].points && w->nlinks == size_of[g->scene].links &&
+          w->nbodies == size_of[g->scene].bodies, "frame %u: %d points, %d links, %d bodies in %s",
+          frame, w->npoints, w->nlinks, w->nbodies, scene_label((scene_id)g->scene));
+    for (i = 0; i < w->npoints; i++) {
+        const sim_point *p = &w->pt[i];
+        q16 r = p->radius;
+        CHECK(p->pos.x >= r && p->pos.x <= SC_INT(WORLD_W) - r && p->pos.y >= r &&
+              p->pos.y <= SC_INT(WORLD_H) - r, "frame %u: point %d at (%.5f, %.5f), old (%.5f, %.5f), "
+              "radius %.5f: not inside the window", frame, i, U(p->pos.x), U(p->pos.y), U(p->old.x),
+              U(p->old.y), U(r));
+        CHECK(!saturated(p->old.x) && !saturated(p->old.y), "frame %u: point %d's old position "
+              "(%.5f, %.5f) is saturated", frame, i, U(p->old.x), U(p->old.y));
+    }
+}
+
+static game g;
+static uint32_t frame;
+
+static void step(uint32_t buttons)
+{
+    uint32_t pressed = buttons & ~g.held;
+    game_events ev = game_step(&g, buttons);
+    frame++;
+    CHECK(g.frame == frame, "frame %u counted as %u", frame, g.frame);
+    CHECK(ev.quit == !!(pressed & HAL_BTN_QUIT) && ev.screenshot == !!(pressed & HAL_BTN_SCREENSHOT) &&
+          ev.sound <= HAL_SOUND_OW, "frame %u: events %d %d %d for buttons %#x", frame, ev.quit,
+          ev.screenshot, ev.sound, (unsigned)buttons);
+    check_world(&g, frame);
+}
+
+/* The display's flush: bands must come in order, cover it once, fit it. */
+static hal_display_info disp;
+static int next_row;
+
+static void flush(int y0, int lines)
+{
+    CHECK(y0 == next_row && lines >= 1 && lines <= disp.band_lines && y0 + lines <= disp.height,
+          "flush of rows %d..%d on a %dx%d display in bands of %d, row %d expected", y0,
+          y0 + lines - 1, disp.width, disp.height, disp.band_lines, next_row);
+    next_row = y0 + lines;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    size_t i;
+    int k;
+    if (size < HEADER) return 0;
+    game_init(&g, (uint32_t)data[0] | (uint32_t)data[1] << 8 | (uint32_t)data[2] << 16 |
+                  (uint32_t)data[3] << 24, (scene_id)(data[4] % SCENE_COUNT));
+    frame = 0;
+    check_world(&g, 0);
+    for (k = 0; k < data[5] % SCALE_LEVELS; k++) {
+        step(HAL_BTN_SCALE_DOWN);
+        step(0);
+    }
+    for (i = HEADER; i < size && i < HEADER + MAX_FRAMES; i++) step(data[i]);
+
+    disp.width = 1 + data[6];
+    disp.height = 1 + data[7];
+    disp.band_lines = 1 + data[8] % 16;
+    disp.band = malloc((size_t)disp.width * (size_t)disp.band_lines * sizeof *disp.band);
+    disp.flush = flush;
+    next_row = 0;
+    game_draw(&g, &disp);
+    CHECK(next_row == disp.height, "drawing stopped at row %d of %d", next_row, disp.height);
+    free(disp.band);
+    return 0;
+}
