@@ -81,9 +81,9 @@ static inline q16 q16_mul_trunc(q16 a, q16 b)
     return q16_sat(p >= 0 ? p >> 16 : -((-p) >> 16));
 }
 
-/* The same for a factor 0 <= m < 1 (m < 2^16 LSB), in 32-bit products, as
- * a core without a long multiply wants: |a| = h 2^16 + l, and
- * |a| m / 2^16 = h m + l m / 2^16, where h m < 2^31 and l m < 2^32. */
+/* The same for a factor 0 <= m <= 1 (m <= 2^16 LSB), in 32-bit products,
+ * as a core without a long multiply wants: |a| = h 2^16 + l, and
+ * |a| m / 2^16 = h m + l m / 2^16, where h m <= 2^31 and l m < 2^32. */
 static inline Q16_INLINE q16 q16_mul_trunc_frac(q16 a, uint32_t m)
 {
     uint32_t mag = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;

@@ -30,7 +30,7 @@ static inline Q16_INLINE scalar sc_add(scalar a, scalar b) { return q16_add(a, b
 static inline Q16_INLINE scalar sc_sub(scalar a, scalar b) { return q16_sub(a, b); }
 static inline Q16_INLINE scalar sc_neg(scalar a) { return q16_neg(a); }
 static inline Q16_INLINE scalar sc_mul(scalar a, scalar b) { return q16_mul(a, b); }
-/* b is a damping factor in [0, 1). */
+/* b is a damping factor in [0, 1]. */
 static inline Q16_INLINE scalar sc_mul_damp(scalar a, scalar b) { return q16_mul_trunc_frac(a, (uint32_t)b); }
 static inline scalar sc_div(scalar a, scalar b) { return q16_div(a, b); }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return q16_muldiv(a, b, c); }

@@ -190,23 +190,24 @@ static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int
  * stays where it was. At rest, gravity and the rounding of the link solve
  * can otherwise settle into small cycles that never die out (creep; the
  * figures are in config.h). Motion this slow does not show. */
-static void settle(sim_point *p)
+static void settle(sim_point *p, scalar rest)
 {
     scalar dx = sc_sub(p->pos.x, p->old.x), dy = sc_sub(p->pos.y, p->old.y), r = p->radius;
     /* A bounce reflects the old position beyond the edge: never held there. */
-    if (sc_between(dx, sc_neg(SIM_REST), SIM_REST) && sc_between(p->old.x, r, sc_sub(SC_INT(WORLD_W), r)))
+    if (sc_between(dx, sc_neg(rest), rest) && sc_between(p->old.x, r, sc_sub(SC_INT(WORLD_W), r)))
         p->pos.x = p->old.x;
-    if (sc_between(dy, sc_neg(SIM_REST), SIM_REST) && sc_between(p->old.y, r, sc_sub(SC_INT(WORLD_H), r)))
+    if (sc_between(dy, sc_neg(rest), rest) && sc_between(p->old.y, r, sc_sub(SC_INT(WORLD_H), r)))
         p->pos.y = p->old.y;
 }
 
-void world_solve(sim_world *w, const sim_solver *s)
+/* One Verlet step of the world with its collisions and relaxation; the
+ * arguments are per step (a frame's, or a substep's). The bodies' fastest
+ * impacts add to body->hit. */
+static void step(sim_world *w, const sim_solver *s, scalar g, scalar damping, scalar vmax, scalar slow,
+                 scalar still, scalar rest)
 {
     int fast = s->solve == LINK_FAST;
     inner_box in;
-    scalar g = sc_mul(SIM_GRAVITY, w->scale);
-    scalar vmax = sc_mul(SIM_MAX_SPEED, w->scale);
-    scalar slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
     int i, b, it;
 
     for (i = 0; i < w->npoints; i++) {
@@ -217,12 +218,11 @@ void world_solve(sim_world *w, const sim_solver *s)
         vec2 d = v2_sub(p->pos, p->old);
         d = v2(sc_max(sc_neg(vmax), sc_min(vmax, d.x)), sc_max(sc_neg(vmax), sc_min(vmax, d.y)));
         p->old = p->pos;
-        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, SIM_DAMPING));
-        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, SIM_DAMPING)), g);
+        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, damping));
+        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, damping)), g);
     }
     for (b = 0; b < w->nbodies; b++) {
         sim_body *body = &w->body[b];
-        body->hit = 0;
         for (i = body->first_point; i < body->first_point + body->npoints; i++)
             body->hit = sc_max(body->hit, collide(&w->pt[i], slow));
     }
@@ -236,14 +236,46 @@ void world_solve(sim_world *w, const sim_solver *s)
         if (s->springs == SPRINGS_EACH_PASS) sticks = first;
         else relax_links(w, first, sticks, fast, &in, 0);
         for (it = 0; it < s->iterations; it++)
-            if (!relax_links(w, sticks, end, fast, &in, s->still)) break;
+            if (!relax_links(w, sticks, end, fast, &in, still)) break;
     }
-    for (i = 0; i < w->npoints; i++) settle(&w->pt[i]);
+    for (i = 0; i < w->npoints; i++) settle(&w->pt[i], rest);
+}
+
+void world_solve(sim_world *w, const sim_solver *s)
+{
+    scalar g = sc_mul(s->gravity, w->scale);
+    scalar vmax = sc_mul(SIM_MAX_SPEED, w->scale);
+    scalar slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
+    int b, n = s->substeps > 1 ? s->substeps : 1;
+
+    for (b = 0; b < w->nbodies; b++) w->body[b].hit = 0;
+    if (n == 1) {
+        step(w, s, g, s->damping, vmax, slow, s->still, SIM_REST);
+        return;
+    }
+    {
+        /* Substeps of 1/n frame: gravity acts n^2 times less per step,
+         * speeds and thresholds are n times less, and the damping per step
+         * is 1 - (1 - d) / n (to first order in 1 - d, d^(1/n)). */
+        scalar ns = SC_INT(n);
+        scalar gs = sc_div(g, sc_mul(ns, ns)), vs = sc_div(vmax, ns), ss = sc_div(slow, ns);
+        scalar still = sc_div(s->still, ns), rest = sc_div(SIM_REST, ns);
+        scalar damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), s->damping), ns));
+        int k;
+        for (k = 0; k < n; k++) step(w, s, gs, damping, vs, ss, still, rest);
+        for (b = 0; b < w->nbodies; b++) w->body[b].hit = sc_mul(w->body[b].hit, ns);
+    }
+}
+
+sim_solver world_solver(int iterations)
+{
+    sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING };
+    return s;
 }
 
 void world_step(sim_world *w, int iterations)
 {
-    sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, SIM_CONVERGED };
+    sim_solver s = world_solver(iterations);
     world_solve(w, &s);
 }
 

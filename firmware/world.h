@@ -54,14 +54,20 @@ typedef struct {
     uint8_t iterations;   /* Gauss-Seidel passes over the sticks */
     uint8_t solve;        /* LINK_FAST or LINK_EXACT (config.h) */
     uint8_t springs;      /* SPRINGS_ONCE or SPRINGS_EACH_PASS (config.h) */
+    uint8_t substeps;     /* Verlet steps per frame, each with its passes;
+                           * pos - old is then one substep's motion */
     scalar still;         /* a pass that moves no end by more than this, in
-                           * units per axis, is the last; 0: every pass */
+                           * units per axis per frame, is the last; 0: every pass */
+    scalar gravity;       /* units per frame per frame at scale 1 */
+    scalar damping;       /* share of the motion kept per frame, at most 1 */
 } sim_solver;
 
 /* One frame: move every point, bounce it off the edges, then relax the
  * links; the relaxation never moves a ball out of the window. */
 void world_solve(sim_world *w, const sim_solver *s);
-/* The same with the firmware's solver (config.h) and `iterations` passes. */
+/* The firmware's solver (config.h) with `iterations` passes. */
+sim_solver world_solver(int iterations);
+/* world_solve with world_solver(iterations). */
 void world_step(sim_world *w, int iterations);
 
 /* A point's velocity in units per frame: Verlet's pos - old. */

@@ -226,7 +226,7 @@ static int div_one(q16 a, q16 b, double *max_err)
  * 64-bit one, for every a, at the edges and at random. */
 static void mul_trunc_frac_matches_mul_trunc(void)
 {
-    static const uint32_t factors[] = { 0, 1, 0x7FFF, 0x8000, 64881 /* 0.99 */, 0xFFFE, 0xFFFF };
+    static const uint32_t factors[] = { 0, 1, 0x7FFF, 0x8000, 64881 /* 0.99 */, 0xFFFE, 0xFFFF, 0x10000 };
     int i, j, bad = 0;
     init_edges();
     for (i = 0; i < nedges; i++)
@@ -235,7 +235,7 @@ static void mul_trunc_frac_matches_mul_trunc(void)
             bad += q16_mul_trunc_frac(a, (uint32_t)m) != q16_mul_trunc(a, m);
         }
     for (i = 0; i < RANDOM_CASES; i++) {
-        q16 a = random_q16(), m = (q16)((uint32_t)random_q16() & 0xFFFFu);
+        q16 a = random_q16(), m = (q16)((uint32_t)random_q16() % 0x10001u);
         if (q16_mul_trunc_frac(a, (uint32_t)m) != q16_mul_trunc(a, m)) {
             if (bad++ < 5) TEST_FAIL("q16_mul_trunc_frac(%d, %d) = %d, q16_mul_trunc %d", a, m,
                                      q16_mul_trunc_frac(a, (uint32_t)m), q16_mul_trunc(a, m));
