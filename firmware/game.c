@@ -73,6 +73,8 @@ game_events game_step(game *g, uint32_t buttons)
     if (pressed & HAL_BTN_IMPULSE) impulse(g);
 
     world_step(w, SIM_ITERATIONS);
+    for (b = 0; b < w->nbodies; b++)
+        if (w->body[b].kind == BODY_RAGDOLL) ragdoll_untwist(w, b);
 
     for (b = 0; b < w->nbodies; b++) {
         if (w->body[b].hit < sc_mul(SOUND_MIN_SPEED, w->scale)) continue;

@@ -8,6 +8,21 @@ static vec2 pos(const sim_world *w, int b, int part)
     return w->pt[w->body[b].first_point + part].pos;
 }
 
+int ragdoll_untwist(sim_world *w, int b)
+{
+    sim_point *p = &w->pt[w->body[b].first_point], t;
+    vec2 sh = v2_sub(p[RD_RSHLDR].pos, p[RD_LSHLDR].pos), hip = v2_sub(p[RD_RHIP].pos, p[RD_LHIP].pos);
+    /* In 256-unit steps, so that the products stay small in Q16.16. */
+    scalar unit = SC_INT(256);
+    sh = v2(sc_div(sh.x, unit), sc_div(sh.y, unit));
+    hip = v2(sc_div(hip.x, unit), sc_div(hip.y, unit));
+    if (sc_add(sc_mul(sh.x, hip.x), sc_mul(sh.y, hip.y)) >= 0) return 0;
+    t = p[RD_LHIP];
+    p[RD_LHIP] = p[RD_RHIP];
+    p[RD_RHIP] = t;
+    return 1;
+}
+
 /* The ball radius R of the predicates (seed): the foot's, which scales. */
 static scalar ball_r(const sim_world *w, int b)
 {

@@ -30,6 +30,15 @@ typedef struct {
     uint8_t content;    /* standing in the middle: said Ok already */
 } ragdoll_ai;
 
+/* Woody's torso is a braced quadrilateral, and lengths alone cannot tell it
+ * from its crossed twin: a blow that drives one hip past the other leaves
+ * a knot whose sticks no relaxation brings back (the stress test found his
+ * shoulder-to-hip sticks 14% long for good). Whichever way he faces, his
+ * hips lie the way his shoulders do; after a step in which they do not,
+ * they trade places and the relaxation takes it from there. Returns
+ * whether it untwisted him. */
+int ragdoll_untwist(sim_world *w, int b);
+
 /* What Woody (body b of w) is doing now. */
 ragdoll_pose ragdoll_pose_of(const sim_world *w, int b);
 

@@ -101,7 +101,9 @@ static inline Q16_INLINE int sc_link_fast(scalar vx, scalar vy, sc_inv inv, scal
     ux = (ux + 32) >> 6; /* Q14, below 2^15 */
     uy = (uy + 32) >> 6;
     e = (int32_t)((uint32_t)ux * (uint32_t)ux + (uint32_t)uy * (uint32_t)uy - (1u << 28)); /* Q28 */
-    if (e > (1 << 27) || e < -(1 << 27)) return 0;
+    /* |e| < 1/2, short of it by enough that e in Q16 stays below 2^15 and
+     * its product with r <= 1 fits (the stress test found e = 1/2 overflowing). */
+    if (e >= (1 << 27) - (1 << 11) || e <= -((1 << 27) - (1 << 11))) return 0;
     k = q16_shift_round(q16_shift_round(e, 12) * r, 18); /* r e / 4, Q16 */
     /* |v| < 1.23 d < 630 units and |k| <= 1/8: v in Q8 times k fits. */
     *kx = q16_shift_round(q16_shift_round(vx, 8) * k, 8);

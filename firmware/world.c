@@ -9,6 +9,7 @@ void world_clear(sim_world *w, scalar scale)
     w->nlinks = 0;
     w->nbodies = 0;
     w->scale = scale;
+    w->solves = 0;
 }
 
 void world_begin_body(sim_world *w, body_kind kind)
@@ -235,8 +236,11 @@ static void step(sim_world *w, const sim_solver *s, scalar g, scalar damping, sc
         const sim_link *sticks = first + body->nsprings;
         if (s->springs == SPRINGS_EACH_PASS) sticks = first;
         else relax_links(w, first, sticks, fast, &in, 0);
-        for (it = 0; it < s->iterations; it++)
+        w->solves = (uint16_t)(w->solves + (sticks - first));
+        for (it = 0; it < s->iterations; it++) {
+            w->solves = (uint16_t)(w->solves + (end - sticks));
             if (!relax_links(w, sticks, end, fast, &in, still)) break;
+        }
     }
     for (i = 0; i < w->npoints; i++) settle(&w->pt[i], rest);
 }
@@ -249,8 +253,9 @@ void world_solve(sim_world *w, const sim_solver *s)
     int b, n = s->substeps > 1 ? s->substeps : 1;
 
     for (b = 0; b < w->nbodies; b++) w->body[b].hit = 0;
+    w->solves = 0;
     if (n == 1) {
-        step(w, s, g, s->damping, vmax, slow, s->still, SIM_REST);
+        step(w, s, g, s->damping, vmax, slow, s->still, s->rest);
         return;
     }
     {
@@ -259,7 +264,7 @@ void world_solve(sim_world *w, const sim_solver *s)
          * is 1 - (1 - d) / n (to first order in 1 - d, d^(1/n)). */
         scalar ns = SC_INT(n);
         scalar gs = sc_div(g, sc_mul(ns, ns)), vs = sc_div(vmax, ns), ss = sc_div(slow, ns);
-        scalar still = sc_div(s->still, ns), rest = sc_div(SIM_REST, ns);
+        scalar still = sc_div(s->still, ns), rest = sc_div(s->rest, ns);
         scalar damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), s->damping), ns));
         int k;
         for (k = 0; k < n; k++) step(w, s, gs, damping, vs, ss, still, rest);
@@ -269,7 +274,8 @@ void world_solve(sim_world *w, const sim_solver *s)
 
 sim_solver world_solver(int iterations)
 {
-    sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING };
+    sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING,
+                     SIM_REST };
     return s;
 }
 

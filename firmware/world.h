@@ -34,6 +34,7 @@ typedef struct sim_world {
     sim_body body[POOL_BODIES];
     uint8_t npoints, nlinks, nbodies;
     scalar scale;         /* 1, 4/5 or 16/25: scales gravity */
+    uint16_t solves;      /* link solves in the last step: its cost */
 } sim_world;
 
 _Static_assert(POOL_POINTS <= 255 && POOL_LINKS <= 255, "indices are uint8_t");
@@ -60,6 +61,7 @@ typedef struct {
                            * units per axis per frame, is the last; 0: every pass */
     scalar gravity;       /* units per frame per frame at scale 1 */
     scalar damping;       /* share of the motion kept per frame, at most 1 */
+    scalar rest;          /* motion per frame held still (settle); 0: none */
 } sim_solver;
 
 /* One frame: move every point, bounce it off the edges, then relax the
