@@ -26,7 +26,7 @@ TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physic
 
 BIN = build/host/ballspring
 
-.PHONY: all test unit docs clean cross qemu-test bench-target fuzz
+.PHONY: all test unit docs clean cross qemu-test bench-target fuzz stress
 # Objects made through pattern rules are kept (and their .su files with them).
 .SECONDARY:
 all: $(BIN)
@@ -65,7 +65,7 @@ TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/t
 
 test:
 	rm -rf build/test build/free build/cross
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(STRESS_BINS) $(FREE_OBJ) $(CROSS_ELF)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # One picture per body type, each from a headless run at the frame named
@@ -179,3 +179,21 @@ $(FUZZ_BINS):
 
 fuzz: $(FUZZ_BINS)
 	tests/fuzz.sh $(FUZZ_SECONDS) build/fuzz
+
+# --------------------------------------------------------------- stress ----
+# Seeded random button sequences through game_step, every frame checked
+# against the core's invariants (tests/stress.c), as Q16.16, float and
+# double, under ASan and UBSan. make test runs a bounded number of them
+# (tests/run.sh); make stress the long run, STRESS_SEQUENCES of
+# STRESS_FRAMES frames on each build, printing what it covered.
+STRESS_SEQUENCES ?= 5000
+STRESS_FRAMES ?= 2000
+STRESS_BINS = build/test/stress build/test/stress_float build/test/stress_double
+build/test/stress_float: STRESS_DEF = -DSCALAR=SCALAR_FLOAT
+build/test/stress_double: STRESS_DEF = -DSCALAR=SCALAR_DOUBLE
+$(STRESS_BINS): tests/stress.c $(FW_SRC) $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) $(STRESS_DEF) -o $@ tests/stress.c $(FW_SRC) -lm
+
+stress: $(STRESS_BINS)
+	tests/stress.sh $(STRESS_SEQUENCES) $(STRESS_SEQUENCES) $(STRESS_FRAMES)
