@@ -19,14 +19,17 @@ FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
            firmware/game.c firmware/render.c firmware/font.c
 HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c hal/crc32.c
 # The labs: charts and the three-scalar measurements (make bench, accuracy).
-LAB_SRC  = host/svg.c
+LAB_SRC  = host/svg.c host/lab_charts.c
 HDRS     = $(wildcard firmware/*.h hal/*.h host/*.h tests/*.h)
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physics.c \
-           tests/test_ragdoll.c tests/test_game.c tests/test_host.c tests/test_svg.c
+           tests/test_ragdoll.c tests/test_game.c tests/test_host.c tests/test_svg.c \
+           tests/test_lab_charts.c tests/test_lab.c
+# The lab's three physics builds, sanitized, for tests/test_lab.c (rules below).
+LAB_TEST_OBJ = build/test/lab-q16.o build/test/lab-float.o build/test/lab-double.o
 
 BIN = build/host/ballspring
 
-.PHONY: all test unit docs clean cross qemu-test bench-target fuzz stress
+.PHONY: all test unit docs clean cross qemu-test bench-target fuzz bench accuracy charts stress
 # Objects made through pattern rules are kept (and their .su files with them).
 .SECONDARY:
 all: $(BIN)
@@ -36,9 +39,9 @@ $(BIN): $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	$(CC) $(CSTD) $(OPT) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) host/main.c host/term.c
 
 # The unit tests and the program under test, both with the sanitizers on.
-build/test/unit: $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) $(HDRS)
+build/test/unit: $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) $(LAB_TEST_OBJ) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) -lm
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) $(LAB_TEST_OBJ) -lm
 
 build/test/ballspring: $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	@mkdir -p $(dir $@)
@@ -179,6 +182,42 @@ $(FUZZ_BINS):
 
 fuzz: $(FUZZ_BINS)
 	tests/fuzz.sh $(FUZZ_SECONDS) build/fuzz
+
+# ------------------------------------------------------------------ lab ----
+# The physics in three scalars in one program: host/lab_variant.c and the
+# physics it needs, compiled per scalar and combined (ld -r) into one object
+# that keeps only its lab_api global, so the three link side by side.
+# LABVAR(dir, scalar, flags): build/DIR/lab-SCALAR.o.
+LAB_PHYS = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c host/lab_variant.c
+define LABVAR
+build/$(1)/lab-$(2).o: $$(LAB_PHYS) $$(HDRS)
+	@mkdir -p build/$(1)/lab-$(2)
+	set -e; for f in $$(LAB_PHYS); do \
+	    $$(CC) $$(CSTD) $$(OPT) $(3) $$(FLOATOPT) -DSCALAR=SCALAR_$$(shell echo $(2) | tr a-z A-Z) \
+	        -c -o build/$(1)/lab-$(2)/$$$$(basename $$$$f .c).o $$$$f; done
+	ld -r -o $$@.tmp $$(patsubst %.c,build/$(1)/lab-$(2)/%.o,$$(notdir $$(LAB_PHYS)))
+	objcopy --keep-global-symbol=lab_api_$(2) $$@.tmp $$@ && rm $$@.tmp
+endef
+LAB_SCALARS = q16 float double
+$(foreach s,$(LAB_SCALARS),$(eval $(call LABVAR,lab,$(s),)))
+$(foreach s,$(LAB_SCALARS),$(eval $(call LABVAR,test,$(s),$(SAN))))
+LAB_OBJ = $(foreach s,$(LAB_SCALARS),build/lab/lab-$(s).o)
+LAB = build/lab/lab
+$(LAB): host/lab.c $(LAB_SRC) $(LAB_OBJ) $(HDRS)
+	$(CC) $(CSTD) $(OPT) $(FLOATOPT) -o $@ host/lab.c $(LAB_SRC) $(LAB_OBJ) -lm
+
+# Host time per physics frame, every scene and scalar (build/bench/host.csv).
+bench: $(LAB)
+	$(LAB) bench
+# Deviation, constraints, energy, creep, free fall, the sweep (build/accuracy/).
+accuracy: $(LAB)
+	$(LAB) accuracy
+# The charts in docs/ from the CSVs of bench and accuracy (and bench-target's
+# build/bench/target.csv when it is there).
+charts: $(LAB)
+	@[ -f build/bench/host.csv ] || $(LAB) bench
+	@[ -f build/accuracy/sweep.csv ] || $(LAB) accuracy
+	$(LAB) charts
 
 # --------------------------------------------------------------- stress ----
 # Seeded random button sequences through game_step, every frame checked

@@ -13,12 +13,15 @@
 #define SIM_GRAVITY SC(0, 2000)
 /* Verlet "friction": the fraction of last frame's motion kept (seed: 0.99). */
 #define SIM_DAMPING SC(0, 9900)
-/* Gauss-Seidel passes over every link per frame. The seed says "a small fixed
- * number"; 12 keeps the sticks of chains and wheels within 1% with an
- * impulse every fourth frame (tests/test_physics.c; with 8, Wheel6 reached
- * 1.1% to 2.6%). Issue "speed against accuracy" measures what others buy. */
+/* Gauss-Seidel passes over the sticks per frame, at most (the passes stop
+ * early once converged: SIM_CONVERGED). Chosen by the lab (make accuracy,
+ * README "Speed against accuracy"): the cheapest configuration that keeps
+ * every stick within 0.5 units under impulses every 1.5 s in every scene
+ * but the ragdoll (which none of 102 keeps there: slams into the walls at
+ * the speed cap), and chain and wheel sticks within 1% with an impulse
+ * every 4 frames at every scale: 11 passes, 0.98% there; 10 reach 1.34%. */
 #ifndef SIM_ITERATIONS
-#define SIM_ITERATIONS 12
+#define SIM_ITERATIONS 11
 #endif
 
 /* The passes stop early once one moves no end of a stick by more than this,

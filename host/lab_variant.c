@@ -1,0 +1,243 @@
+/* lab_variant.c: the lab's runs, written against scalar.h like the physics
+ * itself and compiled once per scalar (the Makefile keeps only LAB_API
+ * global in each build). Everything outside is doubles (lab.h). */
+#include <math.h>
+#include <stddef.h>
+#include "lab.h"
+
+#define TWO_PI 6.283185307179586
+#include "../firmware/config.h"
+#include "../firmware/world.h"
+#include "../firmware/ragdoll.h"
+
+#if SCALAR == SCALAR_Q16
+#define LAB_API lab_api_q16
+static scalar from_d(double x) { return (scalar)llround(x * 65536.0); }
+static double to_d(scalar x) { return x / 65536.0; }
+#elif SCALAR == SCALAR_FLOAT
+#define LAB_API lab_api_float
+static scalar from_d(double x) { return (scalar)x; }
+static double to_d(scalar x) { return (double)x; }
+#else
+#define LAB_API lab_api_double
+static scalar from_d(double x) { return (scalar)x; }
+static double to_d(scalar x) { return (double)x; }
+#endif
+
+static sim_world world;
+
+static const scalar scales[SCALE_LEVELS] = { SC_INT(1), SC_RATIO(4, 5), SC_RATIO(16, 25) };
+
+static sim_solver solver_of(const lab_spec *sp)
+{
+    sim_solver s = world_solver(sp->iterations);
+    s.solve = (uint8_t)sp->solve;
+    s.springs = (uint8_t)sp->springs;
+    s.substeps = (uint8_t)(sp->substeps > 1 ? sp->substeps : 1);
+    s.still = from_d(sp->still);
+    if (sp->no_hold) s.rest = 0;
+    return s;
+}
+
+static void setup(const lab_spec *sp, q16_rng *rng)
+{
+    int i;
+    scene_build(&world, (scene_id)sp->scene, scales[sp->scale_level]);
+    if (sp->spring_r > 0)
+        for (i = 0; i < world.nlinks; i++)
+            if (world.ln[i].restitution < STICK_RESTITUTION) world.ln[i].restitution = from_d(sp->spring_r);
+    q16_rng_seed(rng, sp->seed);
+}
+
+/* The toy's impulse (game.c): every body hit at a random ball, at a random
+ * angle in [0, pi]; with substeps, velocities are per substep. */
+static void impulse(const lab_spec *sp, q16_rng *rng)
+{
+    scalar speed = sc_div(sc_mul(IMPULSE_SPEED, world.scale), SC_INT(sp->substeps > 1 ? sp->substeps : 1));
+    int b;
+    for (b = 0; b < world.nbodies; b++) {
+        uint32_t a = (uint32_t)q16_rng_range(rng, 0, (int32_t)(Q16_TURN / 2u));
+        int at = (int)q16_rng_range(rng, 0, world.body[b].npoints - 1);
+        world_hit(&world, b, at, v2(sc_mul(speed, sc_cos(a)), sc_mul(speed, sc_sin(a))));
+    }
+}
+
+static void frame(const lab_spec *sp, const sim_solver *s, q16_rng *rng, int f)
+{
+    int b;
+    if (sp->impulse_every > 0 && f % sp->impulse_every == sp->impulse_every / 2) impulse(sp, rng);
+    world_solve(&world, s);
+    for (b = 0; b < world.nbodies; b++) /* as game_step does */
+        if (world.body[b].kind == BODY_RAGDOLL) ragdoll_untwist(&world, b);
+}
+
+static double dist(int a, int b)
+{
+    return hypot(to_d(world.pt[a].pos.x) - to_d(world.pt[b].pos.x), to_d(world.pt[a].pos.y) - to_d(world.pt[b].pos.y));
+}
+
+static void record(lab_trace *t, int f)
+{
+    double smax = 0, srel = 0, ssq = 0, pmax = 0;
+    int i, nsticks = 0;
+    if (t->xy)
+        for (i = 0; i < world.npoints; i++) {
+            t->xy[((size_t)f * (size_t)world.npoints + (size_t)i) * 2] = to_d(world.pt[i].pos.x);
+            t->xy[((size_t)f * (size_t)world.npoints + (size_t)i) * 2 + 1] = to_d(world.pt[i].pos.y);
+        }
+    for (i = 0; i < world.nlinks; i++) {
+        const sim_link *l = &world.ln[i];
+        double rest = to_d(l->rest), err = fabs(dist(l->a, l->b) - rest);
+        if (l->restitution == STICK_RESTITUTION) {
+            smax = fmax(smax, err);
+            srel = fmax(srel, err / rest);
+            ssq += (err / rest) * (err / rest);
+            nsticks++;
+        } else {
+            pmax = fmax(pmax, err / rest);
+        }
+    }
+    if (t->stick_max) t->stick_max[f] = smax;
+    if (t->stick_rel) t->stick_rel[f] = srel;
+    if (t->stick_rms) t->stick_rms[f] = nsticks ? sqrt(ssq / nsticks) : 0;
+    if (t->spring_max) t->spring_max[f] = pmax;
+    if (t->solves) t->solves[f] = world.solves;
+}
+
+static int run(const lab_spec *sp, lab_trace *t)
+{
+    sim_solver s = solver_of(sp);
+    q16_rng rng;
+    int f;
+    setup(sp, &rng);
+    record(t, 0);
+    for (f = 1; f <= sp->frames; f++) {
+        frame(sp, &s, &rng, f);
+        record(t, f);
+    }
+    return world.npoints;
+}
+
+static double bench(const lab_spec *sp)
+{
+    sim_solver s = solver_of(sp);
+    q16_rng rng;
+    double sum = 0;
+    int f, i;
+    setup(sp, &rng);
+    for (f = 1; f <= sp->frames; f++) frame(sp, &s, &rng, f);
+    for (i = 0; i < world.npoints; i++) sum += to_d(world.pt[i].pos.x) + to_d(world.pt[i].pos.y);
+    return sum;
+}
+
+static double kinetic(void)
+{
+    double e = 0;
+    int i;
+    for (i = 0; i < world.npoints; i++) {
+        double vx = to_d(world.pt[i].pos.x) - to_d(world.pt[i].old.x);
+        double vy = to_d(world.pt[i].pos.y) - to_d(world.pt[i].old.y);
+        e += (vx * vx + vy * vy) / 2;
+    }
+    return e;
+}
+
+static void spin(int spokes, double turn_per_frame, int frames, int iterations, int solve, double *energy)
+{
+    sim_solver s = world_solver(iterations);
+    double cx = WORLD_W / 2.0, cy = WORLD_H / 2.0, r = WHEEL_RADIUS;
+    int i, f;
+    s.solve = (uint8_t)solve;
+    s.still = 0;
+    s.gravity = 0;
+    s.damping = SC_INT(1);
+    world_clear(&world, SC_INT(1));
+    world_begin_body(&world, BODY_STICKS);
+    for (i = 0; i < spokes; i++) {
+        double a = TWO_PI * i / spokes;
+        world_add_point(&world, v2(from_d(cx + r * cos(a)), from_d(cy + r * sin(a))), BALL_RADIUS);
+    }
+    world_add_point(&world, v2(from_d(cx), from_d(cy)), BALL_RADIUS);
+    for (i = 0; i < spokes; i++) {
+        world_add_link(&world, (uint8_t)i, (uint8_t)((i + 1) % spokes), STICK_RESTITUTION);
+        world_add_link(&world, (uint8_t)i, (uint8_t)spokes, STICK_RESTITUTION);
+    }
+    /* Spinning at turn_per_frame radians a frame: old = pos rotated back. */
+    for (i = 0; i < spokes; i++) {
+        double a = TWO_PI * i / spokes - turn_per_frame;
+        world.pt[i].old = v2(from_d(cx + r * cos(a)), from_d(cy + r * sin(a)));
+    }
+    energy[0] = kinetic();
+    for (f = 1; f <= frames; f++) {
+        world_solve(&world, &s);
+        energy[f] = kinetic();
+    }
+}
+
+static void creep(int scene, int settle, int frames, double out[4])
+{
+    lab_spec sp = { 0 };
+    sim_solver s;
+    q16_rng rng;
+    double x0[POOL_POINTS], y0[POOL_POINTS];
+    int f, i;
+    sp.scene = scene;
+    sp.iterations = SIM_ITERATIONS;
+    sp.solve = SIM_LINK_SOLVE;
+    sp.springs = SIM_SPRINGS;
+    sp.still = to_d(SIM_CONVERGED);
+    s = solver_of(&sp);
+    setup(&sp, &rng);
+    for (f = 0; f < settle; f++) world_solve(&world, &s);
+    for (i = 0; i < world.npoints; i++) {
+        x0[i] = to_d(world.pt[i].pos.x);
+        y0[i] = to_d(world.pt[i].pos.y);
+    }
+    out[0] = out[1] = out[2] = out[3] = 0;
+    for (f = 0; f < frames; f++) {
+        world_solve(&world, &s);
+        for (i = 0; i < world.npoints; i++) {
+            double dx = to_d(world.pt[i].pos.x) - x0[i], dy = to_d(world.pt[i].pos.y) - y0[i];
+            out[0] = fmax(out[0], dx);
+            out[1] = fmax(out[1], -dx);
+            out[2] = fmax(out[2], dy);
+            out[3] = fmax(out[3], -dy);
+        }
+    }
+}
+
+static double free_fall(double y0, int frames)
+{
+    sim_solver s = world_solver(SIM_ITERATIONS);
+    double g = to_d(SIM_GRAVITY), d = to_d(SIM_DAMPING), y = y0, v = 0, worst = 0;
+    int f;
+    world_clear(&world, SC_INT(1));
+    world_begin_body(&world, BODY_STICKS);
+    world_add_point(&world, v2(SC_INT(WORLD_W / 2), from_d(y0)), BALL_RADIUS);
+    for (f = 1; f <= frames; f++) {
+        world_solve(&world, &s);
+        v = d * v - g; /* the recurrence in exact arithmetic */
+        y += v;
+        if (y < to_d(BALL_RADIUS)) break;
+        worst = fmax(worst, fabs(to_d(world.pt[0].pos.y) - y));
+    }
+    return worst;
+}
+
+static double spring_sag(double length, int iterations, int springs, double r, int frames)
+{
+    sim_solver s = world_solver(iterations);
+    scalar x = SC_INT(WORLD_W / 2);
+    int f;
+    s.springs = (uint8_t)springs;
+    s.still = 0; /* soft springs in every pass would look converged */
+    world_clear(&world, SC_INT(1));
+    world_begin_body(&world, BODY_SPRINGS);
+    world_add_point(&world, v2(x, BALL_RADIUS), BALL_RADIUS);
+    world_add_point(&world, v2(x, sc_add(BALL_RADIUS, from_d(length))), BALL_RADIUS);
+    world_add_link(&world, 0, 1, from_d(r));
+    for (f = 0; f < frames; f++) world_solve(&world, &s);
+    return (length - dist(0, 1)) / length;
+}
+
+const lab_api LAB_API = { SCALAR_NAME, run, bench, spin, creep, free_fall, spring_sag };

@@ -1,0 +1,176 @@
+/* test_lab.c: the lab's invariants (issue "speed against accuracy", item 7)
+ * and the firmware default it chose, through the three lab_api builds. No
+ * timings: only what must hold whatever the machine. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "test.h"
+#include "../host/lab.h"
+#include "../firmware/config.h"
+#include "../firmware/scene.h"
+
+static const lab_api *const all[3] = { &lab_api_q16, &lab_api_float, &lab_api_double };
+
+/* The lab's fixed script (host/lab.c): an impulse every 1.5 s. */
+static lab_spec script(int scene, uint32_t seed, int frames)
+{
+    lab_spec s;
+    memset(&s, 0, sizeof s);
+    s.scene = scene;
+    s.seed = seed;
+    s.frames = frames;
+    s.impulse_every = 90;
+    s.iterations = SIM_ITERATIONS;
+    s.solve = SIM_LINK_SOLVE;
+    s.springs = SIM_SPRINGS;
+    s.substeps = 1;
+    s.still = SIM_CONVERGED / 65536.0;
+    return s;
+}
+
+static double worst(const double *x, int n)
+{
+    double m = 0;
+    int i;
+    for (i = 0; i < n; i++) m = fmax(m, x[i]);
+    return m;
+}
+
+/* Two runs of one build are the same run: zero deviation, bit for bit. */
+static void each_build_against_itself_deviates_by_nothing(void)
+{
+    enum { FRAMES = 400 };
+    size_t n = (size_t)(FRAMES + 1) * POOL_POINTS * 2;
+    double *a = calloc(n, sizeof *a), *b = calloc(n, sizeof *b);
+    int v, s;
+    for (v = 0; v < 3; v++)
+        for (s = 0; s < SCENE_COUNT; s += 3) {
+            lab_spec spec = script(s, 7, FRAMES);
+            lab_trace ta = { a, NULL, NULL, NULL, NULL, NULL }, tb = { b, NULL, NULL, NULL, NULL, NULL };
+            int pa = all[v]->run(&spec, &ta), pb = all[v]->run(&spec, &tb);
+            CHECK_EQ(pa, pb);
+            CHECK_MSG(memcmp(a, b, sizeof *a * (size_t)(FRAMES + 1) * (size_t)pa * 2) == 0,
+                      "%s %s: two runs differ", all[v]->name, scene_label((scene_id)s));
+        }
+    free(a);
+    free(b);
+}
+
+/* At rest Q16.16 does not move by one LSB in any direction in 60 s. */
+static void q16_creep_is_exactly_zero(void)
+{
+    int s, k;
+    for (s = 0; s < SCENE_COUNT; s++) {
+        double d[4];
+        lab_api_q16.creep(s, 1500, 3600, d);
+        for (k = 0; k < 4; k++)
+            CHECK_MSG(d[k] == 0, "%s crept %.9f units (direction %d of +x -x +y -y)", scene_label((scene_id)s), d[k], k);
+    }
+}
+
+/* Truncating the damping loses under 1 LSB of speed a frame, so after n
+ * frames the height is off by at most n (n + 1) / 2 LSB; double is exact
+ * to its rounding. */
+static void free_fall_matches_the_closed_form(void)
+{
+    int n = 200;
+    double q = lab_api_q16.free_fall(700, n), dbl = lab_api_double.free_fall(700, n);
+    CHECK_MSG(q <= n * (n + 1) / 2 / 65536.0, "q16 free fall off by %.6f units", q);
+    CHECK_MSG(q > 0, "q16 free fall exactly on the closed form: the check would not see an error");
+    CHECK_MSG(dbl <= 1e-9, "double free fall off by %.3g units", dbl);
+}
+
+static int finite_all(const double *x, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (!isfinite(x[i])) return 0;
+    return 1;
+}
+
+/* Every number the lab reports is finite, in every build. */
+static void every_metric_is_finite(void)
+{
+    enum { FRAMES = 600 };
+    static double xy[(FRAMES + 1) * POOL_POINTS * 2], smax[FRAMES + 1], srms[FRAMES + 1], srel[FRAMES + 1],
+        pmax[FRAMES + 1], solves[FRAMES + 1], energy[FRAMES + 1];
+    int v, s;
+    for (v = 0; v < 3; v++) {
+        double creep[4];
+        for (s = 0; s < SCENE_COUNT; s++) {
+            lab_spec spec = script(s, 7, FRAMES);
+            lab_trace t = { xy, smax, srms, srel, pmax, solves };
+            int np = all[v]->run(&spec, &t);
+            CHECK_MSG(finite_all(xy, (FRAMES + 1) * np * 2) && finite_all(smax, FRAMES + 1) &&
+                          finite_all(srms, FRAMES + 1) && finite_all(srel, FRAMES + 1) &&
+                          finite_all(pmax, FRAMES + 1) && finite_all(solves, FRAMES + 1),
+                      "%s %s: a metric is not finite", all[v]->name, scene_label((scene_id)s));
+        }
+        all[v]->spin(6, 0.02, FRAMES, SIM_ITERATIONS, LINK_FAST, energy);
+        CHECK_MSG(finite_all(energy, FRAMES + 1) && energy[0] > 0, "%s: spin energy", all[v]->name);
+        all[v]->creep(SCENE_wheel6, 300, 300, creep);
+        CHECK_MSG(finite_all(creep, 4), "%s: creep", all[v]->name);
+        CHECK(isfinite(all[v]->free_fall(700, 200)));
+        CHECK(isfinite(all[v]->spring_sag(150, 4, SPRINGS_ONCE, 0.3, 300)));
+    }
+}
+
+/* The largest chain or wheel stick error, relative, with an impulse every
+ * 4 frames for 20 s at every scale (issue 2's demand). */
+static double storm(int iterations)
+{
+    static double rel[1201];
+    double m = 0;
+    int s, level;
+    for (s = 0; s < SCENE_COUNT; s++) {
+        if (s == SCENE_ragdoll) continue;
+        for (level = 0; level < SCALE_LEVELS; level++) {
+            lab_spec spec = script(s, 7, 1200);
+            lab_trace t = { NULL, NULL, NULL, rel, NULL, NULL };
+            spec.iterations = iterations;
+            spec.scale_level = level;
+            spec.impulse_every = 4;
+            lab_api_q16.run(&spec, &t);
+            m = fmax(m, worst(rel, 1201));
+        }
+    }
+    return m;
+}
+
+/* The default (config.h) meets the rule it was chosen by, and one pass
+ * fewer does not: sticks within 0.5 units under the fixed script (three
+ * seeds) in every scene but the ragdoll, within 1% in the storm; springs
+ * whose stretch under a load changes by under 10% from 4 to 16 passes. */
+static void the_default_meets_its_rule_and_one_pass_less_does_not(void)
+{
+    static double stick[1801];
+    double sag4, sag16, seed4, seed16, fewer;
+    int s;
+    uint32_t seed;
+    for (s = 0; s < SCENE_COUNT; s++) {
+        if (s == SCENE_ragdoll) continue;
+        for (seed = 7; seed < 10; seed++) {
+            lab_spec spec = script(s, seed, 1800);
+            lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
+            double e;
+            lab_api_q16.run(&spec, &t);
+            e = worst(stick, 1801);
+            CHECK_MSG(e < 0.5, "%s seed %u: a stick off by %.3f units", scene_label((scene_id)s), seed, e);
+        }
+    }
+    CHECK_MSG(storm(SIM_ITERATIONS) < 0.01, "storm: sticks off by %.2f%%", 100 * storm(SIM_ITERATIONS));
+    fewer = storm(SIM_ITERATIONS - 1);
+    CHECK_MSG(fewer >= 0.01, "storm with %d passes: %.2f%%, so the default is not the cheapest", SIM_ITERATIONS - 1,
+              100 * fewer);
+    sag4 = lab_api_q16.spring_sag(150, 4, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
+    sag16 = lab_api_q16.spring_sag(150, 16, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
+    CHECK_MSG(fabs(sag16 - sag4) < 0.1 * sag4, "springs: %.4f at 4 passes, %.4f at 16", sag4, sag16);
+    /* The seed's model, 0.03 in every pass, fails the same rule. */
+    seed4 = lab_api_q16.spring_sag(150, 4, SPRINGS_EACH_PASS, 0.03, 600);
+    seed16 = lab_api_q16.spring_sag(150, 16, SPRINGS_EACH_PASS, 0.03, 600);
+    CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "seed's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
+}
+
+TEST_SUITE(lab, TEST(each_build_against_itself_deviates_by_nothing), TEST(q16_creep_is_exactly_zero),
+           TEST(free_fall_matches_the_closed_form), TEST(every_metric_is_finite),
+           TEST(the_default_meets_its_rule_and_one_pass_less_does_not));
