@@ -58,7 +58,8 @@ typedef struct {
     uint8_t substeps;     /* Verlet steps per frame, each with its passes;
                            * pos - old is then one substep's motion */
     scalar still;         /* a pass that moves no end by more than this, in
-                           * units per axis per frame, is the last; 0: every pass */
+                           * units per axis per frame, is the last; 0: every pass
+                           * that still moves something */
     scalar gravity;       /* units per frame per frame at scale 1 */
     scalar damping;       /* share of the motion kept per frame, at most 1 */
     scalar rest;          /* motion per frame held still (settle); 0: none */

@@ -199,9 +199,9 @@ static void creep(int scene, int settle, int frames, double out[4])
         for (i = 0; i < world.npoints; i++) {
             double dx = to_d(world.pt[i].pos.x) - x0[i], dy = to_d(world.pt[i].pos.y) - y0[i];
             out[0] = fmax(out[0], dx);
-            out[1] = fmax(out[1], -dx);
+            out[1] = fmax(out[1], 0.0 - dx); /* 0 - 0 is +0, where -0 prints as -0 */
             out[2] = fmax(out[2], dy);
-            out[3] = fmax(out[3], -dy);
+            out[3] = fmax(out[3], 0.0 - dy);
         }
     }
 }
