@@ -21,7 +21,7 @@ HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c hal/crc32.c
 # The labs: charts and the three-scalar measurements (make bench, accuracy).
 LAB_SRC  = host/svg.c host/lab_charts.c
 HDRS     = $(wildcard firmware/*.h hal/*.h host/*.h tests/*.h)
-TEST_SRC = tests/test_main.c tests/test_run.c tests/test_q16.c tests/test_physics.c \
+TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c tests/test_q16.c tests/test_physics.c \
            tests/test_ragdoll.c tests/test_game.c tests/test_host.c tests/test_svg.c \
            tests/test_lab_charts.c tests/test_lab.c
 # The lab's three physics builds, sanitized, for tests/test_lab.c (rules below).

@@ -60,4 +60,17 @@ extern int test_failed_checks;
         if (!strstr(s_, p_)) TEST_FAIL("'%s' should contain '%s'", s_, p_);     \
     } while (0)
 
+/* Files (test_files.c): a fresh private directory under /tmp named by tag
+ * (-1 after a failed check if it cannot be made), a path in it (four at a
+ * time stay valid), and its removal after unlinking the named files: a
+ * failed check if anything else was left behind. */
+extern char test_tmpdir[64];
+int test_make_tmpdir(const char *tag);
+const char *test_tmp_path(const char *name);
+void test_remove_tmpdir(const char *const *names, int n);
+/* Occurrences of needle in hay; the inside of <g id="id">...</g> in svg
+ * (groups do not nest), or "" if there is none. */
+int test_count(const char *hay, const char *needle);
+const char *test_svg_group(const char *svg, const char *id);
+
 #endif

@@ -33,31 +33,10 @@ static void script_reset(void)
 
 /* ---- temporary files ---- */
 
-static char tmpdir[64];
-
-/* A fresh private directory per test, so parallel runs never collide. */
-static int make_tmpdir(void)
-{
-    strcpy(tmpdir, "/tmp/bs-host-test-XXXXXX");
-    if (!mkdtemp(tmpdir)) {
-        TEST_FAIL("mkdtemp: %s", strerror(errno));
-        return -1;
-    }
-    return 0;
-}
-
-static const char *tmp_path(const char *name)
-{
-    static char buf[4][256];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
-    return buf[k];
-}
 
 static const char *write_tmp(const char *name, const void *data, size_t len)
 {
-    const char *path = tmp_path(name);
+    const char *path = test_tmp_path(name);
     FILE *f = fopen(path, "wb");
     if (!f || fwrite(data, 1, len, f) != len || fclose(f) != 0) TEST_FAIL("cannot write %s", path);
     return path;
@@ -67,15 +46,6 @@ static int exists(const char *path)
 {
     struct stat st;
     return lstat(path, &st) == 0;
-}
-
-/* Removes the files the tests made (they only make plain files and
- * symlinks directly inside tmpdir), then the directory itself. */
-static void remove_tmpdir(const char *const *names, int n)
-{
-    int i;
-    for (i = 0; i < n; i++) unlink(tmp_path(names[i]));
-    CHECK_MSG(rmdir(tmpdir) == 0, "rmdir %s: %s (a file was left behind)", tmpdir, strerror(errno));
 }
 
 /* ---- inline scripts ---- */
@@ -225,7 +195,7 @@ static void script_file_parses_comments_blanks_crlf(void)
                                "30 quit"; /* no final newline */
     static const char *const names[] = { "ok.txt" };
     const char *path;
-    if (make_tmpdir() < 0) return;
+    if (test_make_tmpdir("host") < 0) return;
     path = write_tmp("ok.txt", text, sizeof text - 1);
     script_reset();
     CHECK_MSG(script_parse_file(&sc, path, err, sizeof err) == 0, "%s", err);
@@ -239,7 +209,7 @@ static void script_file_parses_comments_blanks_crlf(void)
     CHECK_EQ(sc.ev[3].frame, 30);
     CHECK_EQ(sc.ev[3].buttons, HAL_BTN_QUIT);
     CHECK_EQ(script_buttons_at(&sc, 20), HAL_BTN_IMPULSE | HAL_BTN_NEXT);
-    remove_tmpdir(names, 1);
+    test_remove_tmpdir(names, 1);
 }
 
 /* path's content must fail with PATH:LINE and each given part. */
@@ -269,14 +239,14 @@ static void script_file_errors(void)
 {
     static const char *const names[] = { "button.txt", "colon.txt", "order.txt", "zero.txt", "huge.txt",
                                          "crlf.txt" };
-    if (make_tmpdir() < 0) return;
+    if (test_make_tmpdir("host") < 0) return;
     expect_file_error("button.txt", "10 help\n# note\n20 jump\n", 23, 3, "column 4", "'jump'");
     expect_file_error("colon.txt", "10help\n", 7, 1, "column 3", NULL);
     expect_file_error("order.txt", "\n\n50 help\n  40 next\n", 20, 4, "column", "40");
     expect_file_error("zero.txt", "0 help\n", 7, 1, "column 1", "frame 0");
     expect_file_error("huge.txt", "123456789012 help\n", 18, 1, "column 1", NULL);
     expect_file_error("crlf.txt", "5 help\r\n6 bogus\r\n", 17, 2, "column 3", "'bogus'");
-    remove_tmpdir(names, 6);
+    test_remove_tmpdir(names, 6);
 }
 
 static void script_file_missing_or_unreadable(void)
@@ -284,15 +254,15 @@ static void script_file_missing_or_unreadable(void)
     static const char *const names[] = { "absent.txt", "plain.txt", "locked.txt" };
     char path[300];
     const char *plain;
-    if (make_tmpdir() < 0) return;
-    snprintf(path, sizeof path, "%s/absent.txt", tmpdir);
+    if (test_make_tmpdir("host") < 0) return;
+    snprintf(path, sizeof path, "%s/absent.txt", test_tmpdir);
     script_reset();
     CHECK_EQ(script_parse_file(&sc, path, err, sizeof err), -1);
     CHECK_STR_HAS(err, path);
     CHECK_STR_HAS(err, "No such file");
     /* A directory opens on Linux but cannot be read: still a named error. */
-    CHECK_EQ(script_parse_file(&sc, tmpdir, err, sizeof err), -1);
-    CHECK_STR_HAS(err, tmpdir);
+    CHECK_EQ(script_parse_file(&sc, test_tmpdir, err, sizeof err), -1);
+    CHECK_STR_HAS(err, test_tmpdir);
     CHECK_STR_HAS(err, "Is a directory");
     /* A path through a regular file fails to open, even for root. */
     plain = write_tmp("plain.txt", "10 help\n", 8);
@@ -315,7 +285,7 @@ static void script_file_missing_or_unreadable(void)
         CHECK_STR_HAS(err, "/dev/zero:1, column 1: byte 0x00");
     }
     CHECK_EQ(sc.n, 0);
-    remove_tmpdir(names, 3);
+    test_remove_tmpdir(names, 3);
 }
 
 static void script_file_binary_rejected(void)
@@ -327,7 +297,7 @@ static void script_file_binary_rejected(void)
     static const char nul_line[] = "10 help\n\0\0\0\0\n20 next\n";
     static const char esc[] = "10 \x1b[31mhelp\n";
     char nuls[600];
-    if (make_tmpdir() < 0) return;
+    if (test_make_tmpdir("host") < 0) return;
     memset(nuls, 0, sizeof nuls);
     /* Each is named by line, column and the byte itself. */
     expect_file_error("ctrl.txt", ctrl, sizeof ctrl - 1, 1, "column 8", "byte 0x01");
@@ -344,7 +314,7 @@ static void script_file_binary_rejected(void)
     expect_file_error("overlong.txt", "# \xc0\xaf\n", 5, 1, "column 3", "byte 0xc0");
     /* A CR ends a line only just before its newline (old Mac files). */
     expect_file_error("cr.txt", "10 help\r20 next\r", 16, 1, "column 8", "byte 0x0d");
-    remove_tmpdir(names, 11);
+    test_remove_tmpdir(names, 11);
 }
 
 /* UTF-8 in comments is text, and a CR before the newline is allowed. */
@@ -353,13 +323,13 @@ static void script_file_utf8_comments(void)
     static const char text[] = "# Woody \xe2\x80\x94 caf\xc3\xa9 \xf0\x9d\x84\x9e\r\n10 help # \xc3\xa9\n";
     static const char *const names[] = { "utf8.txt" };
     const char *path;
-    if (make_tmpdir() < 0) return;
+    if (test_make_tmpdir("host") < 0) return;
     path = write_tmp("utf8.txt", text, sizeof text - 1);
     script_reset();
     CHECK_MSG(script_parse_file(&sc, path, err, sizeof err) == 0, "%s", err);
     CHECK_EQ(sc.n, 1);
     CHECK_EQ(sc.ev[0].buttons, HAL_BTN_HELP);
-    remove_tmpdir(names, 1);
+    test_remove_tmpdir(names, 1);
 }
 
 /* ---- command line ---- */
@@ -409,7 +379,7 @@ static void cli_every_option(void)
                                SCENE_wheel6, SCENE_ragdoll };
     const char *file;
     size_t i;
-    if (make_tmpdir() < 0) return;
+    if (test_make_tmpdir("host") < 0) return;
     file = write_tmp("s.txt", "500 quit\n", 9);
     CHECK_MSG(cli("--headless", "--frames", "600", "--scene", "wheel5", "--seed", "4294967295", "--hash",
                   "--trace", "t.csv", "--out", "shots", "--size", "320x240", "--screenshot-at", "0,10,600",
@@ -450,7 +420,7 @@ static void cli_every_option(void)
     CHECK_EQ(opt.script.n, 0);
     CHECK_EQ(opt.shots.n, 0);
     CHECK_EQ(opt.width, 640);
-    remove_tmpdir(names, 1);
+    test_remove_tmpdir(names, 1);
 }
 
 /* The parse (its result rc) must have failed with a one-line message
@@ -847,14 +817,14 @@ static void png_write_file_and_failures(void)
     char missing[300];
     const char *ok, *full, *full_tmp;
     FILE *f;
-    if (!px || make_tmpdir() < 0) {
+    if (!px || test_make_tmpdir("host") < 0) {
         free(px);
         return;
     }
     /* Success: the file is a whole PNG and the .tmp beside it is gone. */
-    ok = tmp_path("ok.png");
+    ok = test_tmp_path("ok.png");
     CHECK_MSG(png_write(ok, px, 64, 48, err, sizeof err) == 0, "%s", err);
-    CHECK(!exists(tmp_path("ok.png.tmp")));
+    CHECK(!exists(test_tmp_path("ok.png.tmp")));
     f = fopen(ok, "rb");
     CHECK(f != NULL);
     if (f) {
@@ -865,7 +835,7 @@ static void png_write_file_and_failures(void)
     }
 
     /* A directory that does not exist: -1, the path named, no file. */
-    snprintf(missing, sizeof missing, "%s/no-such-dir/a.png", tmpdir);
+    snprintf(missing, sizeof missing, "%s/no-such-dir/a.png", test_tmpdir);
     CHECK_EQ(png_write(missing, px, 64, 48, err, sizeof err), -1);
     CHECK_STR_HAS(err, missing);
     CHECK_STR_HAS(err, "No such file");
@@ -873,8 +843,8 @@ static void png_write_file_and_failures(void)
 
     /* Disk full: path.tmp is a symlink to /dev/full, so every write fails
      * with ENOSPC; png_write must say so and leave neither name. */
-    full = tmp_path("full.png");
-    full_tmp = tmp_path("full.png.tmp");
+    full = test_tmp_path("full.png");
+    full_tmp = test_tmp_path("full.png.tmp");
     if (access("/dev/full", W_OK) != 0) {
         fprintf(stderr, "    note: no writable /dev/full, disk-full case skipped\n");
     } else if (symlink("/dev/full", full_tmp) != 0) {
@@ -888,9 +858,9 @@ static void png_write_file_and_failures(void)
     }
 
     /* Bad size: -1 with a reason, and no file. */
-    CHECK_EQ(png_write(tmp_path("ok.png"), px, 0, 48, err, sizeof err), -1);
+    CHECK_EQ(png_write(test_tmp_path("ok.png"), px, 0, 48, err, sizeof err), -1);
     CHECK(err[0] != '\0');
-    remove_tmpdir(names, 4);
+    test_remove_tmpdir(names, 4);
     free(px);
 }
 
@@ -912,9 +882,9 @@ static void live_screenshot_result_in_status_line(void)
     static const char *const names[] = { "screenshot-001.png", "screenshot-002.png", "screenshot-002.png.tmp" };
     static const char info[] = "Chain2  scale 1  60 fps";
     char dir[300], not_dir[300], line[512], want[400];
-    if (make_tmpdir() < 0) return;
-    snprintf(dir, sizeof dir, "%s", tmpdir);
-    snprintf(not_dir, sizeof not_dir, "%s/screenshot-001.png", tmpdir);
+    if (test_make_tmpdir("host") < 0) return;
+    snprintf(dir, sizeof dir, "%s", test_tmpdir);
+    snprintf(not_dir, sizeof not_dir, "%s/screenshot-001.png", test_tmpdir);
     draw_black(16, 12);
 
     /* Saved: the result follows the usual status, for as long as it is shown. */
@@ -941,7 +911,7 @@ static void live_screenshot_result_in_status_line(void)
     host_set_screenshot_dir(dir);
     if (access("/dev/full", W_OK) != 0) {
         fprintf(stderr, "    note: no writable /dev/full, disk-full case skipped\n");
-    } else if (symlink("/dev/full", tmp_path("screenshot-002.png.tmp")) != 0) {
+    } else if (symlink("/dev/full", test_tmp_path("screenshot-002.png.tmp")) != 0) {
         TEST_FAIL("symlink: %s", strerror(errno));
     } else {
         hal_screenshot();
@@ -949,8 +919,8 @@ static void live_screenshot_result_in_status_line(void)
         host_status_line(line, sizeof line, info, 1);
         CHECK_MSG(strncmp(line, "cannot write ", 13) == 0, "'%s' should start with the failure", line);
         CHECK_STR_HAS(line, "screenshot-002.png: No space left on device");
-        CHECK(!exists(tmp_path("screenshot-002.png")));
-        CHECK(!exists(tmp_path("screenshot-002.png.tmp")));
+        CHECK(!exists(test_tmp_path("screenshot-002.png")));
+        CHECK(!exists(test_tmp_path("screenshot-002.png.tmp")));
     }
 
     /* A failure before the HAL could run (no memory for the frame). */
@@ -965,7 +935,7 @@ static void live_screenshot_result_in_status_line(void)
     CHECK_STR_HAS(line, "60 fps  saved ");
     CHECK_STR_HAS(line, "screenshot-002.png");
     host_set_screenshot_dir(".");
-    remove_tmpdir(names, 3);
+    test_remove_tmpdir(names, 3);
 }
 
 static void crc_at_lists_parse_and_are_checked(void)

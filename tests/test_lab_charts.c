@@ -12,7 +12,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static char tmpdir[64];
 static char svg[1 << 16];        /* the chart last read back */
 static char out_text[1 << 12];   /* what the last run printed on stdout */
 static char err_text[1 << 12];   /* and on stderr */
@@ -88,26 +87,17 @@ static const char *const inputs[] = { "sweep.csv", "deviation.csv", "springs.csv
 
 /* ---- files ---- */
 
-static const char *tmp_path(const char *name)
-{
-    static char buf[4][256];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
-    return buf[k];
-}
-
 static int exists(const char *name)
 {
     struct stat st;
-    return lstat(tmp_path(name), &st) == 0;
+    return lstat(test_tmp_path(name), &st) == 0;
 }
 
 static void put_file(const char *name, const char *text)
 {
-    FILE *f = fopen(tmp_path(name), "wb");
+    FILE *f = fopen(test_tmp_path(name), "wb");
     if (!f) {
-        TEST_FAIL("cannot write %s: %s", tmp_path(name), strerror(errno));
+        TEST_FAIL("cannot write %s: %s", test_tmp_path(name), strerror(errno));
         return;
     }
     fputs(text, f);
@@ -117,7 +107,7 @@ static void put_file(const char *name, const char *text)
 /* name into buf as text, "" when it cannot be read. */
 static void get_file(const char *name, char *buf, size_t size)
 {
-    FILE *f = fopen(tmp_path(name), "rb");
+    FILE *f = fopen(test_tmp_path(name), "rb");
     size_t n = f ? fread(buf, 1, size - 1, f) : 0;
     if (f) fclose(f);
     buf[n] = '\0';
@@ -126,11 +116,7 @@ static void get_file(const char *name, char *buf, size_t size)
 /* A fresh private directory holding every input, target.csv too. */
 static int make_inputs(void)
 {
-    strcpy(tmpdir, "/tmp/bs-charts-test-XXXXXX");
-    if (!mkdtemp(tmpdir)) {
-        TEST_FAIL("mkdtemp: %s", strerror(errno));
-        return -1;
-    }
+    if (test_make_tmpdir("charts") < 0) return -1;
     put_file("sweep.csv", SWEEP);
     put_file("deviation.csv", DEVIATION);
     put_file("springs.csv", SPRINGS);
@@ -139,12 +125,12 @@ static int make_inputs(void)
     return 0;
 }
 
-/* rmdir fails if the writer left anything else (a .tmp) behind. */
+/* The inputs and the charts; the removal fails if the writer left anything
+ * else (a .tmp) behind. */
 static void remove_tmpdir(void)
 {
-    for (int i = 0; i < (int)(sizeof inputs / sizeof inputs[0]); i++) unlink(tmp_path(inputs[i]));
-    for (int i = 0; i < NCHARTS; i++) unlink(tmp_path(charts[i]));
-    CHECK_MSG(rmdir(tmpdir) == 0, "rmdir %s: %s (a file was left behind)", tmpdir, strerror(errno));
+    for (int i = 0; i < (int)(sizeof inputs / sizeof inputs[0]); i++) unlink(test_tmp_path(inputs[i]));
+    test_remove_tmpdir(charts, NCHARTS);
 }
 
 /* lab_charts on the directory (inputs and charts alike), what it prints on
@@ -156,13 +142,13 @@ static int run_charts(void)
     fflush(stdout);
     fflush(stderr);
     for (int k = 0; k < 2; k++) {
-        int fd = open(tmp_path(names[k]), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        int fd = open(test_tmp_path(names[k]), O_WRONLY | O_CREAT | O_TRUNC, 0600);
         saved[k] = dup(k + 1);
         if (fd < 0 || saved[k] < 0 || dup2(fd, k + 1) < 0)
             TEST_FAIL("capturing output: %s", strerror(errno));
         if (fd >= 0) close(fd);
     }
-    rc = lab_charts(tmpdir, tmpdir, tmpdir);
+    rc = lab_charts(test_tmpdir, test_tmpdir, test_tmpdir);
     fflush(stdout);
     fflush(stderr);
     for (int k = 0; k < 2; k++) {
@@ -171,26 +157,6 @@ static int run_charts(void)
     get_file("out.txt", out_text, sizeof out_text);
     get_file("err.txt", err_text, sizeof err_text);
     return rc;
-}
-
-static int count(const char *hay, const char *needle)
-{
-    int n = 0;
-    for (const char *p = strstr(hay, needle); p; p = strstr(p + 1, needle)) n++;
-    return n;
-}
-
-/* The inside of <g id="id">...</g> (groups do not nest), or "" if absent. */
-static const char *group(const char *id)
-{
-    static char buf[1 << 14];
-    char open_tag[64];
-    const char *a, *b;
-    snprintf(open_tag, sizeof open_tag, "<g id=\"%s\"", id);
-    buf[0] = '\0';
-    if (!(a = strstr(svg, open_tag)) || !(b = strstr(a, "</g>"))) return buf;
-    if ((size_t)(b - a) < sizeof buf) memcpy(buf, a, (size_t)(b - a)), buf[b - a] = '\0';
-    return buf;
 }
 
 /* Reads the chart: a whole SVG, no NaN or infinity printed. */
@@ -232,18 +198,18 @@ static void every_chart_is_written_with_its_title_and_series(void)
         CHECK_STR_HAS(out_text, charts[i]);
         if (read_chart(charts[i]) < 0) continue;
         CHECK_STR_HAS(svg, titles[i]);
-        CHECK_MSG(count(svg, "<g id=\"series-") == series[i], "%s: %d series, want %d", charts[i],
-                  count(svg, "<g id=\"series-"), series[i]);
+        CHECK_MSG(test_count(svg, "<g id=\"series-") == series[i], "%s: %d series, want %d", charts[i],
+                  test_count(svg, "<g id=\"series-"), series[i]);
         CHECK_STR_HAS(svg, units[i]);
     }
     if (read_chart("cost-error-target.svg") == 0) {
-        CHECK_STR_HAS(group("legend"), "cortex-m0 q16 / float");
-        CHECK_STR_HAS(group("legend"), "cortex-m4 q16<");
-        CHECK_EQ(count(group("series-0"), "<circle"), 2);
-        CHECK_EQ(count(group("series-1"), "<polygon"), 1);
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), "cortex-m0 q16 / float");
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), "cortex-m4 q16<");
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 2);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-1"), "<polygon"), 1);
     }
     if (read_chart("deviation.svg") == 0) {
-        CHECK_STR_HAS(group("legend"), "RagDoll float");
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), "RagDoll float");
         CHECK(!strstr(svg, "Chain2"));
     }
     remove_tmpdir();
@@ -258,13 +224,13 @@ static void pareto_front_of_a_tiny_sweep_is_marked(void)
     if (make_inputs() < 0) return;
     CHECK_EQ(run_charts(), 0);
     if (read_chart("cost-error-host.svg") == 0) {
-        CHECK_EQ(count(svg, "class=\"mark\""), 4);
+        CHECK_EQ(test_count(svg, "class=\"mark\""), 4);
         for (int k = 0; k < 5; k++) {
             snprintf(id, sizeof id, "series-%d", k);
-            CHECK_MSG(count(group(id), "class=\"mark\"") == marks[k], "%s: %d marked, want %d", id,
-                      count(group(id), "class=\"mark\""), marks[k]);
+            CHECK_MSG(test_count(test_svg_group(svg, id), "class=\"mark\"") == marks[k], "%s: %d marked, want %d", id,
+                      test_count(test_svg_group(svg, id), "class=\"mark\""), marks[k]);
         }
-        CHECK_EQ(count(group("series-0"), "<circle"), 3);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 3);
     }
     remove_tmpdir();
 }
@@ -272,8 +238,8 @@ static void pareto_front_of_a_tiny_sweep_is_marked(void)
 static void no_target_csv_skips_that_chart_alone(void)
 {
     if (make_inputs() < 0) return;
-    unlink(tmp_path("target.csv"));
-    unlink(tmp_path("constraints.csv")); /* needed only with target.csv */
+    unlink(test_tmp_path("target.csv"));
+    unlink(test_tmp_path("constraints.csv")); /* needed only with target.csv */
     CHECK_EQ(run_charts(), 0);
     CHECK_STR_HAS(out_text, "target.csv (make bench-target): cost-error-target.svg not drawn");
     CHECK(!exists("cost-error-target.svg"));
@@ -287,7 +253,7 @@ static void check_refused(int rc, const char *want)
 {
     CHECK_EQ(rc, 2);
     CHECK_STR_HAS(err_text, want);
-    CHECK_EQ(count(err_text, "\n"), 1);
+    CHECK_EQ(test_count(err_text, "\n"), 1);
     CHECK_MSG(!strstr(out_text, "written"), "stdout: %s", out_text);
     check_no_charts();
 }
@@ -297,15 +263,15 @@ static void missing_file_is_named_and_nothing_written(void)
     char want[300]; /* tmp_path's buffers turn over inside run_charts */
     int rc;
     if (make_inputs() < 0) return;
-    unlink(tmp_path("deviation.csv"));
+    unlink(test_tmp_path("deviation.csv"));
     rc = run_charts();
-    snprintf(want, sizeof want, "cannot read %s: %s\n", tmp_path("deviation.csv"),
+    snprintf(want, sizeof want, "cannot read %s: %s\n", test_tmp_path("deviation.csv"),
              strerror(ENOENT));
     check_refused(rc, want);
     put_file("deviation.csv", DEVIATION);
-    unlink(tmp_path("constraints.csv")); /* target.csv is there, so it is needed */
+    unlink(test_tmp_path("constraints.csv")); /* target.csv is there, so it is needed */
     rc = run_charts();
-    snprintf(want, sizeof want, "cannot read %s", tmp_path("constraints.csv"));
+    snprintf(want, sizeof want, "cannot read %s", test_tmp_path("constraints.csv"));
     check_refused(rc, want);
     remove_tmpdir();
 }

@@ -14,41 +14,12 @@
 #include <unistd.h>
 
 static char err[1024];
-static char tmpdir[64];
 static char svg[1 << 16]; /* the file last read back */
-
-/* A fresh private directory per test, so parallel runs never collide. */
-static int make_tmpdir(void)
-{
-    strcpy(tmpdir, "/tmp/bs-svg-test-XXXXXX");
-    if (!mkdtemp(tmpdir)) {
-        TEST_FAIL("mkdtemp: %s", strerror(errno));
-        return -1;
-    }
-    return 0;
-}
-
-static const char *tmp_path(const char *name)
-{
-    static char buf[4][256];
-    static int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
-    return buf[k];
-}
 
 static int exists(const char *path)
 {
     struct stat st;
     return lstat(path, &st) == 0;
-}
-
-/* Removes the named files, then the directory: rmdir fails if the writer
- * left anything else (a .tmp) behind. */
-static void remove_tmpdir(const char *const *names, int n)
-{
-    for (int i = 0; i < n; i++) unlink(tmp_path(names[i]));
-    CHECK_MSG(rmdir(tmpdir) == 0, "rmdir %s: %s (a file was left behind)", tmpdir, strerror(errno));
 }
 
 /* Reads path into svg as text: no NUL bytes, at least the XML header. */
@@ -71,26 +42,6 @@ static int read_svg(const char *path)
     return 0;
 }
 
-static int count(const char *hay, const char *needle)
-{
-    int n = 0;
-    for (const char *p = strstr(hay, needle); p; p = strstr(p + 1, needle)) n++;
-    return n;
-}
-
-/* The inside of <g id="id">...</g> (groups do not nest), or "" if absent. */
-static const char *group(const char *id)
-{
-    static char buf[1 << 14];
-    char open[64];
-    const char *a, *b;
-    snprintf(open, sizeof open, "<g id=\"%s\"", id);
-    buf[0] = '\0';
-    if (!(a = strstr(svg, open)) || !(b = strstr(a, "</g>"))) return buf;
-    if ((size_t)(b - a) < sizeof buf) memcpy(buf, a, (size_t)(b - a)), buf[b - a] = '\0';
-    return buf;
-}
-
 /* Tags balance and no number is NaN or infinite, in any spelling. */
 static void check_well_formed(void)
 {
@@ -98,9 +49,9 @@ static void check_well_formed(void)
     size_t i;
     for (i = 0; svg[i]; i++) low[i] = (char)tolower((unsigned char)svg[i]);
     low[i] = '\0';
-    CHECK_EQ(count(svg, "<"), count(svg, ">"));
-    CHECK_EQ(count(svg, "<g "), count(svg, "</g>"));
-    CHECK_EQ(count(svg, "<text"), count(svg, "</text>"));
+    CHECK_EQ(test_count(svg, "<"), test_count(svg, ">"));
+    CHECK_EQ(test_count(svg, "<g "), test_count(svg, "</g>"));
+    CHECK_EQ(test_count(svg, "<text"), test_count(svg, "</text>"));
     CHECK_MSG(!strstr(low, "nan"), "the SVG contains 'nan'");
     CHECK_MSG(!strstr(low, "inf"), "the SVG contains 'inf'");
 }
@@ -137,8 +88,8 @@ static void chart_has_title_escaped_labels_and_one_group_per_series(void)
     };
     svg_chart c = { "Cost & error", "time per frame (us)", "error <max> (units)", 0, 0, 0, 0 };
     const char *path;
-    if (make_tmpdir() < 0) return;
-    path = tmp_path("c.svg");
+    if (test_make_tmpdir("svg") < 0) return;
+    path = test_tmp_path("c.svg");
     CHECK_MSG(svg_write_chart(path, &c, s, 4, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
@@ -149,21 +100,21 @@ static void chart_has_title_escaped_labels_and_one_group_per_series(void)
         CHECK_STR_HAS(svg, "error &lt;max&gt; (units)");
         CHECK_MSG(!strstr(svg, "<exact>") && !strstr(svg, "<max>"), "a label is not escaped");
         /* Line and points: one polyline, a circle a point. */
-        CHECK_EQ(count(group("series-0"), "<polyline"), 1);
-        CHECK_EQ(count(group("series-0"), "<circle"), 4);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<polyline"), 1);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 4);
         /* Points only, the second shape (a square polygon). */
-        CHECK_EQ(count(group("series-1"), "<polyline"), 0);
-        CHECK_EQ(count(group("series-1"), "<polygon"), 3);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-1"), "<polyline"), 0);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-1"), "<polygon"), 3);
         /* Line only: no markers. */
-        CHECK_EQ(count(group("series-2"), "<polyline"), 1);
-        CHECK_EQ(count(group("series-2"), "<polygon") + count(group("series-2"), "<circle"), 0);
-        CHECK_EQ(count(group("series-3"), "<polygon"), 2);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-2"), "<polyline"), 1);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-2"), "<polygon") + test_count(test_svg_group(svg, "series-2"), "<circle"), 0);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-3"), "<polygon"), 2);
         /* Three labelled series in the legend, the unlabelled one not. */
-        CHECK_EQ(count(group("legend"), "<text"), 3);
+        CHECK_EQ(test_count(test_svg_group(svg, "legend"), "<text"), 3);
         CHECK_STR_HAS(svg, "#0072B2");
         CHECK_STR_HAS(svg, "#E69F00");
     }
-    remove_tmpdir(names, 1);
+    test_remove_tmpdir(names, 1);
 }
 
 static void chart_skips_values_it_cannot_draw(void)
@@ -177,43 +128,43 @@ static void chart_skips_values_it_cannot_draw(void)
     svg_series s = { "sparse", x, y, 10, SVG_LINE_POINTS, mark };
     svg_chart c = { "Bad values", "cost", "error", 1, 1, 320, 200 };
     const char *path;
-    if (make_tmpdir() < 0) return;
-    path = tmp_path("bad.svg");
+    if (test_make_tmpdir("svg") < 0) return;
+    path = test_tmp_path("bad.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
-        CHECK_EQ(count(group("series-0"), "<circle"), 3);
-        CHECK_EQ(count(group("series-0"), "class=\"mark\""), 2); /* (10, 100) is not marked */
-        CHECK_EQ(count(group("series-0"), "<polyline"), 1);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 3);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "class=\"mark\""), 2); /* (10, 100) is not marked */
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<polyline"), 1);
     }
     /* Nothing drawable at all: still a chart with axes, no series marks. */
     s = (svg_series){ "nothing", x, nan_y, 3, SVG_LINE_POINTS, NULL };
-    path = tmp_path("none.svg");
+    path = test_tmp_path("none.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
-        CHECK_EQ(count(group("series-0"), "<circle") + count(group("series-0"), "<polyline"), 0);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle") + test_count(test_svg_group(svg, "series-0"), "<polyline"), 0);
         CHECK_STR_HAS(svg, ">1<"); /* a log axis always shows a power of ten */
     }
     /* One point, and all points equal (zero on a linear axis): both draw. */
     c.xlog = c.ylog = 0;
     s = (svg_series){ "one", flat_x, flat_y, 1, SVG_POINTS, NULL };
-    path = tmp_path("one.svg");
+    path = test_tmp_path("one.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
-        CHECK_EQ(count(group("series-0"), "<circle"), 1);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 1);
     }
     s.n = 3;
     s.style = SVG_LINE_POINTS;
-    path = tmp_path("flat.svg");
+    path = test_tmp_path("flat.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
-        CHECK_EQ(count(group("series-0"), "<circle"), 3);
-        CHECK_EQ(count(group("series-0"), "<polyline"), 1);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 3);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<polyline"), 1);
     }
-    remove_tmpdir(names, 4);
+    test_remove_tmpdir(names, 4);
 }
 
 static void log_ticks_label_every_power_of_ten(void)
@@ -225,18 +176,18 @@ static void log_ticks_label_every_power_of_ten(void)
     svg_series s = { "decades", x, y, 3, SVG_LINE_POINTS, NULL };
     svg_chart c = { "Log", "x", "y", 1, 1, 0, 0 };
     const char *path;
-    if (make_tmpdir() < 0) return;
-    path = tmp_path("log.svg");
+    if (test_make_tmpdir("svg") < 0) return;
+    path = test_tmp_path("log.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
-        for (int i = 0; i < 6; i++) CHECK_EQ(count(svg, powers[i]), 2); /* on x and on y */
+        for (int i = 0; i < 6; i++) CHECK_EQ(test_count(svg, powers[i]), 2); /* on x and on y */
         CHECK_MSG(!strstr(svg, ">1000<") && !strstr(svg, ">0.0001<"), "a tick outside the data");
     }
     /* Linear: steps of 2 over 0..10, of 0.2 over -0.3..0.7, and no "-0". */
     s = (svg_series){ "linear", lx, ly, 2, SVG_LINE, NULL };
     c.xlog = c.ylog = 0;
-    path = tmp_path("lin.svg");
+    path = test_tmp_path("lin.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
@@ -248,7 +199,7 @@ static void log_ticks_label_every_power_of_ten(void)
         CHECK_STR_HAS(svg, ">0.6<");
         CHECK_MSG(!strstr(svg, ">-0<") && !strstr(svg, ">-0.0<"), "a tick printed as minus zero");
     }
-    remove_tmpdir(names, 2);
+    test_remove_tmpdir(names, 2);
 }
 
 /* ---- maps ---- */
@@ -263,23 +214,23 @@ static void map_draws_cells_legend_and_boundary(void)
     svg_map m = { "Stability", "dt (s)", "iterations", 1, 0, 0, 0, 3, 2, xs, ys, cls,
                   2, cnames, bx, by, 4, "edge" };
     const char *path;
-    if (make_tmpdir() < 0) return;
-    path = tmp_path("map.svg");
+    if (test_make_tmpdir("svg") < 0) return;
+    path = test_tmp_path("map.svg");
     CHECK_MSG(svg_write_map(path, &m, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
         CHECK_STR_HAS(svg, "Stability");
-        CHECK_STR_HAS(group("legend"), "stable");
-        CHECK_STR_HAS(group("legend"), "blows up &amp; &lt;stops&gt;");
-        CHECK_STR_HAS(group("legend"), "edge");
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), "stable");
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), "blows up &amp; &lt;stops&gt;");
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), "edge");
         /* Runs of a class merge: (0, 0) (1) in one row, (1, 1) in the other. */
-        CHECK_EQ(count(group("cells"), "<rect"), 3);
-        CHECK_EQ(count(group("boundary"), "<polyline"), 1);
-        CHECK_EQ(count(group("boundary"), ","), 3); /* the NaN point skipped */
+        CHECK_EQ(test_count(test_svg_group(svg, "cells"), "<rect"), 3);
+        CHECK_EQ(test_count(test_svg_group(svg, "boundary"), "<polyline"), 1);
+        CHECK_EQ(test_count(test_svg_group(svg, "boundary"), ","), 3); /* the NaN point skipped */
         CHECK_STR_HAS(svg, ">0.1<");
         CHECK_STR_HAS(svg, ">10<");
     }
-    remove_tmpdir(names, 1);
+    test_remove_tmpdir(names, 1);
     m.nclass = 9;
     CHECK_EQ(svg_write_map("/tmp/never.svg", &m, err, sizeof err), -1);
     CHECK_STR_HAS(err, "/tmp/never.svg");
@@ -298,8 +249,8 @@ static void missing_directory_fails_and_leaves_nothing(void)
     svg_map m = { "t", "x", "y", 0, 0, 0, 0, 2, 1, x, x, (const unsigned char *)"\0\1", 2, NULL,
                   NULL, NULL, 0, NULL };
     char path[300];
-    if (make_tmpdir() < 0) return;
-    snprintf(path, sizeof path, "%s/no/such/dir/c.svg", tmpdir);
+    if (test_make_tmpdir("svg") < 0) return;
+    snprintf(path, sizeof path, "%s/no/such/dir/c.svg", test_tmpdir);
     CHECK_EQ(svg_write_chart(path, &c, &s, 1, err, sizeof err), -1);
     CHECK_STR_HAS(err, path);
     CHECK_STR_HAS(err, strerror(ENOENT));
@@ -308,11 +259,11 @@ static void missing_directory_fails_and_leaves_nothing(void)
     CHECK_EQ(svg_write_chart("", &c, &s, 1, err, sizeof err), -1);
     CHECK_STR_HAS(err, "empty file name");
     /* The directory itself as the path: the tmp opens, the rename fails. */
-    CHECK_EQ(svg_write_chart(tmpdir, &c, &s, 1, err, sizeof err), -1);
-    CHECK_STR_HAS(err, tmpdir);
-    snprintf(path, sizeof path, "%s.tmp", tmpdir);
+    CHECK_EQ(svg_write_chart(test_tmpdir, &c, &s, 1, err, sizeof err), -1);
+    CHECK_STR_HAS(err, test_tmpdir);
+    snprintf(path, sizeof path, "%s.tmp", test_tmpdir);
     CHECK_MSG(!exists(path), "%s was left behind", path);
-    remove_tmpdir(names, 0);
+    test_remove_tmpdir(names, 0);
 }
 
 static void success_replaces_the_file_and_leaves_no_tmp(void)
@@ -322,9 +273,9 @@ static void success_replaces_the_file_and_leaves_no_tmp(void)
     svg_series s = { "a", x, x, 3, SVG_POINTS, NULL };
     svg_chart c = { "first", "x", "y", 0, 0, 0, 0 };
     const char *path, *tmp;
-    if (make_tmpdir() < 0) return;
-    path = tmp_path("r.svg");
-    tmp = tmp_path("r.svg.tmp");
+    if (test_make_tmpdir("svg") < 0) return;
+    path = test_tmp_path("r.svg");
+    tmp = test_tmp_path("r.svg.tmp");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     CHECK(exists(path));
     CHECK(!exists(tmp));
@@ -335,7 +286,7 @@ static void success_replaces_the_file_and_leaves_no_tmp(void)
         CHECK_STR_HAS(svg, "second");
         CHECK(!strstr(svg, "first"));
     }
-    remove_tmpdir(names, 1);
+    test_remove_tmpdir(names, 1);
 }
 
 /* The same input gives the same bytes: charts can be committed and diffed. */
@@ -346,14 +297,14 @@ static void output_is_deterministic(void)
     svg_series s = { "a", x, y, 3, SVG_LINE_POINTS, NULL };
     svg_chart c = { "same", "x", "y", 1, 0, 0, 0 };
     static char first[sizeof svg];
-    if (make_tmpdir() < 0) return;
-    CHECK_MSG(svg_write_chart(tmp_path("a.svg"), &c, &s, 1, err, sizeof err) == 0, "%s", err);
-    CHECK_MSG(svg_write_chart(tmp_path("b.svg"), &c, &s, 1, err, sizeof err) == 0, "%s", err);
-    if (read_svg(tmp_path("a.svg")) == 0) {
+    if (test_make_tmpdir("svg") < 0) return;
+    CHECK_MSG(svg_write_chart(test_tmp_path("a.svg"), &c, &s, 1, err, sizeof err) == 0, "%s", err);
+    CHECK_MSG(svg_write_chart(test_tmp_path("b.svg"), &c, &s, 1, err, sizeof err) == 0, "%s", err);
+    if (read_svg(test_tmp_path("a.svg")) == 0) {
         memcpy(first, svg, sizeof svg);
-        if (read_svg(tmp_path("b.svg")) == 0) CHECK(strcmp(first, svg) == 0);
+        if (read_svg(test_tmp_path("b.svg")) == 0) CHECK(strcmp(first, svg) == 0);
     }
-    remove_tmpdir(names, 2);
+    test_remove_tmpdir(names, 2);
 }
 
 TEST_SUITE(svg,
