@@ -12,10 +12,11 @@ int ragdoll_untwist(sim_world *w, int b)
 {
     sim_point *p = &w->pt[w->body[b].first_point], t;
     vec2 sh = v2_sub(p[RD_RSHLDR].pos, p[RD_LSHLDR].pos), hip = v2_sub(p[RD_RHIP].pos, p[RD_LHIP].pos);
-    /* In 256-unit steps, so that the products stay small in Q16.16. */
-    scalar unit = SC_INT(256);
-    sh = v2(sc_div(sh.x, unit), sc_div(sh.y, unit));
-    hip = v2(sc_div(hip.x, unit), sc_div(hip.y, unit));
+    /* In 256-unit steps, so that the products stay small in Q16.16 (a
+     * product by 1/256 is exact; a division would cost a library call). */
+    scalar per_unit = SC_RATIO(1, 256);
+    sh = v2(sc_mul(sh.x, per_unit), sc_mul(sh.y, per_unit));
+    hip = v2(sc_mul(hip.x, per_unit), sc_mul(hip.y, per_unit));
     if (sc_add(sc_mul(sh.x, hip.x), sc_mul(sh.y, hip.y)) >= 0) return 0;
     t = p[RD_LHIP];
     p[RD_LHIP] = p[RD_RHIP];

@@ -328,8 +328,9 @@ void world_push_rigid(sim_world *w, int b, vec2 v, scalar spin)
 }
 
 /* Arms are measured in units of 256 world units so that their squares
- * stay small in Q16.16 (a 1280-unit arm squares to 25). */
-#define ARM_UNIT SC_INT(256)
+ * stay small in Q16.16 (a 1280-unit arm squares to 25); a product by 1/256,
+ * exact in every scalar, where a division is a library call on the M0. */
+#define PER_ARM_UNIT SC_RATIO(1, 256)
 
 void world_hit(sim_world *w, int b, int point, vec2 dv)
 {
@@ -339,12 +340,12 @@ void world_hit(sim_world *w, int b, int point, vec2 dv)
     int i;
     for (i = body->first_point; i < body->first_point + body->npoints; i++) {
         vec2 a = v2_sub(w->pt[i].pos, c);
-        a = v2(sc_div(a.x, ARM_UNIT), sc_div(a.y, ARM_UNIT));
+        a = v2(sc_mul(a.x, PER_ARM_UNIT), sc_mul(a.y, PER_ARM_UNIT));
         inertia = sc_add(inertia, sc_add(sc_mul(a.x, a.x), sc_mul(a.y, a.y)));
     }
     r = v2_sub(w->pt[body->first_point + point].pos, c);
-    r = v2(sc_div(r.x, ARM_UNIT), sc_div(r.y, ARM_UNIT));
+    r = v2(sc_mul(r.x, PER_ARM_UNIT), sc_mul(r.y, PER_ARM_UNIT));
     /* r x (n dv), in arm units; the spin is that over I, over one more arm unit */
     torque = sc_mul(sc_sub(sc_mul(r.x, dv.y), sc_mul(r.y, dv.x)), SC_INT(body->npoints));
-    world_push_rigid(w, b, dv, inertia > 0 ? sc_div(sc_div(torque, inertia), ARM_UNIT) : 0);
+    world_push_rigid(w, b, dv, inertia > 0 ? sc_mul(sc_div(torque, inertia), PER_ARM_UNIT) : 0);
 }
