@@ -7,6 +7,7 @@
 #   make qemu-test  the demo on the four emulated boards, bit for bit
 #   make fuzz     the libFuzzer harnesses, FUZZ_SECONDS (60) each
 #   make docs     screenshots of every body type into docs/ from headless runs
+#   make stability  the stability maps and charts in docs/, CSVs in build/stability/
 
 CC      ?= gcc
 CSTD     = -std=c11 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes
@@ -20,16 +21,18 @@ FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
 HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c hal/crc32.c
 # The labs: charts and the three-scalar measurements (make bench, accuracy).
 LAB_SRC  = host/svg.c host/lab_charts.c
+# The stability experiments' kernels (make stability), in the unit tests too.
+STAB_SRC = host/stability_kernels.c
 HDRS     = $(wildcard firmware/*.h hal/*.h host/*.h tests/*.h)
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c tests/test_q16.c tests/test_physics.c \
            tests/test_ragdoll.c tests/test_game.c tests/test_host.c tests/test_svg.c \
-           tests/test_lab_charts.c tests/test_lab.c
+           tests/test_lab_charts.c tests/test_lab.c tests/test_stability.c
 # The lab's three physics builds, sanitized, for tests/test_lab.c (rules below).
 LAB_TEST_OBJ = build/test/lab-q16.o build/test/lab-float.o build/test/lab-double.o
 
 BIN = build/host/ballspring
 
-.PHONY: all test unit docs clean cross qemu-test bench-target fuzz bench accuracy charts stress
+.PHONY: all test unit docs clean cross qemu-test bench-target fuzz bench accuracy charts stress stability
 # Objects made through pattern rules are kept (and their .su files with them).
 .SECONDARY:
 all: $(BIN)
@@ -39,9 +42,10 @@ $(BIN): $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	$(CC) $(CSTD) $(OPT) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) host/main.c host/term.c
 
 # The unit tests and the program under test, both with the sanitizers on.
-build/test/unit: $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) $(LAB_TEST_OBJ) $(HDRS)
+build/test/unit: $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(STAB_SRC) $(TEST_SRC) $(LAB_TEST_OBJ) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(TEST_SRC) $(LAB_TEST_OBJ) -lm
+	$(CC) $(CSTD) $(OPT) $(SAN) $(FLOATOPT) -o $@ $(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(STAB_SRC) $(TEST_SRC) \
+	    $(LAB_TEST_OBJ) -lm
 
 build/test/ballspring: $(FW_SRC) $(HOST_SRC) host/main.c host/term.c $(HDRS)
 	@mkdir -p $(dir $@)
@@ -218,6 +222,17 @@ charts: $(LAB)
 	@[ -f build/bench/host.csv ] || $(LAB) bench
 	@[ -f build/accuracy/sweep.csv ] || $(LAB) accuracy
 	$(LAB) charts
+
+# ------------------------------------------------------------ stability ----
+# Where each integrator, relaxation and Q16.16 itself break (issue 5): the
+# kernels (host/stability_kernels.c) in Q16.16 and float, the toy's limits
+# through the lab's three physics builds; maps and charts in docs/, each
+# part's CSV in build/stability/ and beside them in docs/.
+STABILITY = build/lab/stability
+$(STABILITY): host/stability.c $(STAB_SRC) host/svg.c firmware/q16.c $(LAB_OBJ) $(HDRS)
+	$(CC) $(CSTD) $(OPT) $(FLOATOPT) -o $@ host/stability.c $(STAB_SRC) host/svg.c firmware/q16.c $(LAB_OBJ) -lm
+stability: $(STABILITY)
+	$(STABILITY)
 
 # --------------------------------------------------------------- stress ----
 # Seeded random button sequences through game_step, every frame checked

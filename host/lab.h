@@ -36,6 +36,36 @@ typedef struct {
     double *solves;       /* link solves the frame took (world.solves) */
 } lab_trace;
 
+/* The toy's limits (make stability, host/stability.c): what a probe run
+ * ends in. Stick errors are relative to the rest length, or in units for a
+ * link under 1 unit long (a zero-length link has no relative error). */
+#define LAB_PROBE_POINTS 16
+typedef struct {
+    int npoints;
+    int finite;           /* every coordinate finite at every frame */
+    int saturated;        /* a coordinate reached the end of Q16.16's range */
+    int inside;           /* every ball inside its walls at the end */
+    int recovered;        /* first frame from which every stick stays within
+                           * 1%; -1: still out at the end */
+    double stick_end;     /* largest stick error at the end */
+    double moved;         /* largest distance any point got from its start */
+    double xy[2 * LAB_PROBE_POINTS]; /* end positions less the probe's offset */
+} lab_probe;
+
+/* What range_probe pushes to `value`: the coordinates of a stick wheel
+ * spinning in free space (units added to x and y); the speed given to both
+ * Wheel6 bodies, or the blow of world_hit on each (units per frame), the
+ * walls moved out of their way; the scale Wheel6 is built and run at, in
+ * the window. */
+enum { LAB_RANGE_COORD, LAB_RANGE_SPEED, LAB_RANGE_IMPULSE, LAB_RANGE_SCALE, LAB_RANGE_KINDS };
+/* The degenerate starts: every point of each Wheel6 body on its centre;
+ * a Chain3 built on one spot (zero-length sticks), one end kicked; Chain2's
+ * balls in opposite corners (stretched to the window diagonal); a stick as
+ * long as the diagonal; each Wheel6 folded flat onto a horizontal line
+ * through its hub, or onto one at 30 degrees. */
+enum { LAB_DEGEN_COINCIDENT, LAB_DEGEN_ZERO_LENGTH, LAB_DEGEN_STRETCHED, LAB_DEGEN_DIAGONAL,
+       LAB_DEGEN_FOLDED, LAB_DEGEN_FOLDED_TILTED, LAB_DEGEN_KINDS };
+
 typedef struct {
     const char *name;     /* "q16", "float", "double" */
     /* Runs spec; fills what trace asks for; returns the point count. */
@@ -55,6 +85,12 @@ typedef struct {
     /* A vertical spring of `length` standing on the floor, settled for
      * `frames`: its compression, (rest - length) / rest. */
     double (*spring_sag)(double length, int iterations, int springs, double r, int frames);
+    /* Probe `kind` (LAB_RANGE_*) at `value` for `frames` frames. */
+    void (*range_probe)(int kind, double value, int frames, lab_probe *out);
+    /* Degenerate start `kind` (LAB_DEGEN_*) run for `frames` frames under the
+     * toy's solver; stick_err (frames + 1 long, or NULL) gets the largest
+     * stick error of each frame, 0 the start. */
+    void (*degenerate)(int kind, int frames, double *stick_err, lab_probe *out);
 } lab_api;
 
 extern const lab_api lab_api_q16, lab_api_float, lab_api_double;

@@ -3,6 +3,7 @@
  * global in each build). Everything outside is doubles (lab.h). */
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 #include "lab.h"
 
 #define TWO_PI 6.283185307179586
@@ -240,4 +241,181 @@ static double spring_sag(double length, int iterations, int springs, double r, i
     return (length - dist(0, 1)) / length;
 }
 
-const lab_api LAB_API = { SCALAR_NAME, run, bench, spin, creep, free_fall, spring_sag };
+/* ---- the toy's limits (make stability) ---------------------------------- */
+
+_Static_assert(POOL_POINTS <= LAB_PROBE_POINTS, "a lab_probe holds every point");
+
+/* from_d saturated to Q16.16's range, as any Q16.16 input is (a cast out
+ * of range is undefined); float and double take the value as it is. */
+static scalar from_sat(double x)
+{
+#if SCALAR == SCALAR_Q16
+    double r = x * 65536.0;
+    if (!(r < 2147483647.0)) return r > 0 ? Q16_MAX : 0; /* NaN: 0 */
+    if (r < -2147483648.0) return Q16_MIN;
+    return (scalar)llround(r);
+#else
+    return (scalar)x;
+#endif
+}
+
+/* A coordinate at the end of the scalar's range: Q16.16 saturated there. */
+static int at_end(scalar x)
+{
+#if SCALAR == SCALAR_Q16
+    return x == Q16_MAX || x == Q16_MIN;
+#else
+    (void)x;
+    return 0;
+#endif
+}
+
+/* The largest stick error: relative, or in units for sticks under 1 unit. */
+static double stick_error(void)
+{
+    double m = 0;
+    int i;
+    for (i = 0; i < world.nlinks; i++) {
+        const sim_link *l = &world.ln[i];
+        double rest = to_d(l->rest), err = fabs(dist(l->a, l->b) - rest);
+        if (l->restitution != STICK_RESTITUTION) continue;
+        if (!(err == err)) return NAN; /* fmax would drop it */
+        m = fmax(m, rest >= 1 ? err / rest : err);
+    }
+    return m;
+}
+
+/* The world as built, run for `frames` frames of solver s; the end
+ * positions are reported less (ox, oy). */
+static void probe_run(const sim_solver *s, int frames, double ox, double oy, double *err, lab_probe *out)
+{
+    double x0[POOL_POINTS], y0[POOL_POINTS];
+    int f, i, last_bad = -1;
+    memset(out, 0, sizeof *out);
+    out->npoints = world.npoints;
+    out->finite = 1;
+    for (i = 0; i < world.npoints; i++) {
+        x0[i] = to_d(world.pt[i].pos.x);
+        y0[i] = to_d(world.pt[i].pos.y);
+    }
+    for (f = 0; f <= frames; f++) {
+        double e;
+        if (f > 0) world_solve(&world, s);
+        e = stick_error();
+        if (err) err[f] = e;
+        if (!(e <= 0.01)) last_bad = f;
+        for (i = 0; i < world.npoints; i++) {
+            double x = to_d(world.pt[i].pos.x), y = to_d(world.pt[i].pos.y);
+            if (!isfinite(x) || !isfinite(y)) out->finite = 0;
+            if (at_end(world.pt[i].pos.x) || at_end(world.pt[i].pos.y)) out->saturated = 1;
+            out->moved = fmax(out->moved, hypot(x - x0[i], y - y0[i]));
+        }
+    }
+    out->recovered = last_bad < frames ? last_bad + 1 : -1;
+    out->stick_end = stick_error();
+    out->inside = 1;
+    for (i = 0; i < world.npoints; i++) {
+        double x = to_d(world.pt[i].pos.x), y = to_d(world.pt[i].pos.y), r = to_d(world.pt[i].radius);
+        out->xy[2 * i] = x - ox;
+        out->xy[2 * i + 1] = y - oy;
+        if (!(x >= r && x <= WORLD_W - r && y >= r && y <= WORLD_H - r)) out->inside = 0;
+    }
+}
+
+static void range_probe(int kind, double value, int frames, lab_probe *out)
+{
+    sim_solver s = world_solver(SIM_ITERATIONS);
+    double off = 0;
+    int b, i;
+    if (kind == LAB_RANGE_COORD) {
+        /* A 6-spoke stick wheel spinning at 0.05 radians a frame, no
+         * gravity, no damping, its centre moved by value along x and y:
+         * nothing but the step's arithmetic at those coordinates. The
+         * window is a compile-time constant (config.h), so its walls are
+         * moved out by value instead, with a negative ball radius: a ball
+         * is kept within [r, W - r] (world.c collide), and none reaches it. */
+        double cx = WORLD_W / 2.0 + value, cy = WORLD_H / 2.0 + value, r = WHEEL_RADIUS;
+        scalar radius = from_sat(-value);
+        off = value;
+        s.gravity = 0;
+        s.damping = SC_INT(1);
+        world_clear(&world, SC_INT(1));
+        world_begin_body(&world, BODY_STICKS);
+        for (i = 0; i < 6; i++) {
+            double a = TWO_PI * i / 6;
+            world_add_point(&world, v2(from_sat(cx + r * cos(a)), from_sat(cy + r * sin(a))), radius);
+            world.pt[i].old = v2(from_sat(cx + r * cos(a - 0.05)), from_sat(cy + r * sin(a - 0.05)));
+        }
+        world_add_point(&world, v2(from_sat(cx), from_sat(cy)), radius);
+        for (i = 0; i < 6; i++) {
+            world_add_link(&world, (uint8_t)i, (uint8_t)((i + 1) % 6), STICK_RESTITUTION);
+            world_add_link(&world, (uint8_t)i, 6, STICK_RESTITUTION);
+        }
+    } else {
+        /* Wheel6 (a spring wheel and a stick wheel) as the toy builds it,
+         * at scale value; or given a speed or a blow of value units per
+         * frame, 30 or 60 degrees above the horizontal, with the walls
+         * moved out by 2000 units (60 frames at the speed cap cover 1440):
+         * a bounce decided one frame apart in two scalars parts them by
+         * tens of units (lab accuracy), which would hide the arithmetic. */
+        scene_build(&world, SCENE_wheel6, kind == LAB_RANGE_SCALE ? from_sat(value) : SC_INT(1));
+        for (b = 0; b < world.nbodies; b++) {
+            if (kind == LAB_RANGE_SPEED)
+                world_push_rigid(&world, b, v2(from_sat(value * 0.8660254), from_sat(value * 0.5)), 0);
+            if (kind == LAB_RANGE_IMPULSE)
+                world_hit(&world, b, 0, v2(from_sat(value * 0.5), from_sat(value * 0.8660254)));
+        }
+        if (kind != LAB_RANGE_SCALE)
+            for (i = 0; i < world.npoints; i++) world.pt[i].radius = SC_INT(-2000);
+    }
+    probe_run(&s, frames, off, off, NULL, out);
+}
+
+static void degenerate(int kind, int frames, double *stick_err, lab_probe *out)
+{
+    sim_solver s = world_solver(SIM_ITERATIONS);
+    scalar r = BALL_RADIUS, w = SC_INT(WORLD_W), h = SC_INT(WORLD_H);
+    int b, i;
+    if (kind == LAB_DEGEN_COINCIDENT || kind == LAB_DEGEN_FOLDED || kind == LAB_DEGEN_FOLDED_TILTED) {
+        /* Wheel6; the hub is each wheel's last point (scene.c). */
+        uint32_t a = kind == LAB_DEGEN_FOLDED_TILTED ? Q16_TURN / 12u : 0;
+        vec2 u = v2(sc_cos(a), sc_sin(a));
+        scene_build(&world, SCENE_wheel6, SC_INT(1));
+        for (b = 0; b < world.nbodies; b++) {
+            const sim_body *body = &world.body[b];
+            vec2 hub = world.pt[body->first_point + body->npoints - 1].pos, centre = world_centre(&world, b);
+            for (i = body->first_point; i < body->first_point + body->npoints; i++) {
+                sim_point *p = &world.pt[i];
+                vec2 q = centre, d = v2_sub(p->pos, hub);
+                if (kind != LAB_DEGEN_COINCIDENT) { /* onto the line through the hub along u */
+                    scalar t = sc_add(sc_mul(d.x, u.x), sc_mul(d.y, u.y));
+                    q = v2_add(hub, v2(sc_mul(t, u.x), sc_mul(t, u.y)));
+                }
+                p->pos = p->old = q;
+            }
+        }
+    } else if (kind == LAB_DEGEN_ZERO_LENGTH) {
+        world_clear(&world, SC_INT(1));
+        world_begin_body(&world, BODY_STICKS);
+        for (i = 0; i < 3; i++) world_add_point(&world, v2(SC_INT(WORLD_W / 2), SC_INT(WORLD_H / 2)), r);
+        world_add_link(&world, 0, 1, STICK_RESTITUTION);
+        world_add_link(&world, 1, 2, STICK_RESTITUTION);
+        world_push(&world, 0, v2(SC_INT(10), SC_INT(5)));
+    } else if (kind == LAB_DEGEN_STRETCHED) {
+        /* Chain2: the spring pair across one diagonal, the sticks across the other. */
+        scene_build(&world, SCENE_chain2, SC_INT(1));
+        world.pt[0].pos = world.pt[0].old = v2(r, sc_sub(h, r));
+        world.pt[1].pos = world.pt[1].old = v2(sc_sub(w, r), r);
+        world.pt[2].pos = world.pt[2].old = v2(r, r);
+        world.pt[3].pos = world.pt[3].old = v2(sc_sub(w, r), sc_sub(h, r));
+    } else {
+        world_clear(&world, SC_INT(1));
+        world_begin_body(&world, BODY_STICKS);
+        world_add_point(&world, v2(r, r), r);
+        world_add_point(&world, v2(sc_sub(w, r), sc_sub(h, r)), r);
+        world_add_link(&world, 0, 1, STICK_RESTITUTION);
+    }
+    probe_run(&s, frames, 0, 0, stick_err, out);
+}
+
+const lab_api LAB_API = { SCALAR_NAME, run, bench, spin, creep, free_fall, spring_sag, range_probe, degenerate };
