@@ -249,11 +249,12 @@ static double worst(const double *x, int n)
 static void deviation_and_constraints(void)
 {
     static const char *const names[4] = { "q16", "float", "double", "reference" };
-    csv dev, sum;
+    csv dev, sum, per;
     int s, v, f;
     csv_open(&dev, ACC_DIR, "deviation.csv", "scene,frame,q16_max,q16_rms,float_max,float_rms");
     csv_open(&sum, ACC_DIR, "constraints.csv",
              "scene,run,first_frame_over_1_unit,stick_max_units,stick_max_rel,stick_rms_rel");
+    csv_open(&per, ACC_DIR, "constraints-frames.csv", "scene,frame,run,stick_max_rel,stick_rms_rel");
     printf("\nDeviation from double (units) and stick error, %d frames, an impulse every %d\n", RUN_FRAMES,
            RUN_IMPULSE);
     printf("%-8s %-9s %10s %12s %12s %12s\n", "scene", "run", "first >1u", "stick max u", "stick max %",
@@ -272,7 +273,10 @@ static void deviation_and_constraints(void)
         }
         for (v = 0; v < 4; v++) {
             double rms = 0;
-            for (f = 0; f <= RUN_FRAMES; f++) rms = fmax(rms, r.stick_rms[v][f]);
+            for (f = 0; f <= RUN_FRAMES; f++) {
+                rms = fmax(rms, r.stick_rms[v][f]);
+                fprintf(per.f, "%s,%d,%s,%.6g,%.6g\n", scene_names[s], f, names[v], r.stick_rel[v][f], r.stick_rms[v][f]);
+            }
             fprintf(sum.f, "%s,%s,%d,%.6g,%.6g,%.6g\n", scene_names[s], names[v], v < 2 ? first[v] : -1,
                     worst(r.stick_max[v], RUN_FRAMES + 1), worst(r.stick_rel[v], RUN_FRAMES + 1), rms);
             printf("%-8s %-9s %10d %12.4f %12.4f %12.4f\n", scene_names[s], names[v], v < 2 ? first[v] : -1,
@@ -282,6 +286,7 @@ static void deviation_and_constraints(void)
     }
     csv_close(&dev);
     csv_close(&sum);
+    csv_close(&per);
 }
 
 static void energy(void)
