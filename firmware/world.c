@@ -119,11 +119,22 @@ static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
 
 /* The exact correction of link l (see relax_links): c v as
  * v (|v| - d) / |v| with one rounding (sc_muldiv), a square root and two
- * divisions. 0 for coincident points, which give no direction to push. */
+ * divisions. Coincident points give no direction to push along: they are
+ * pushed apart along one of the link's own, the same in every build (a
+ * stick of no length would otherwise stay so for good). 0 for a link of
+ * no length at rest. */
 static Q16_NOINLINE int exact_correction(const sim_link *l, scalar vx, scalar vy, scalar *cx, scalar *cy)
 {
     scalar len = v2_len(v2(vx, vy)), k;
-    if (len == 0) return 0;
+    if (len == 0) {
+        /* A direction of the link's own, from its point indices, so that a
+         * body collapsed to one point opens out instead of onto a line. */
+        uint32_t angle = ((uint32_t)l->a * 40503u + (uint32_t)l->b * 9973u) & (Q16_TURN - 1u);
+        k = sc_neg(sc_half(sc_mul(l->restitution, l->rest)));
+        *cx = sc_mul(k, sc_cos(angle));
+        *cy = sc_mul(k, sc_sin(angle));
+        return l->rest != 0;
+    }
     k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
     *cx = sc_muldiv(vx, k, len);
     *cy = sc_muldiv(vy, k, len);
@@ -336,8 +347,12 @@ void world_hit(sim_world *w, int b, int point, vec2 dv)
 {
     const sim_body *body = &w->body[b];
     vec2 c = world_centre(w, b), r;
-    scalar inertia = 0, torque;
+    scalar inertia = 0, torque, vmax = sc_mul(SIM_MAX_SPEED, w->scale);
     int i;
+    /* No blow is faster than the speed cap makes any motion (and so none
+     * can overflow the torque below: the stability maps found Q16.16's
+     * breaking at blows of 24,000 units a frame). */
+    dv = v2(sc_max(sc_neg(vmax), sc_min(vmax, dv.x)), sc_max(sc_neg(vmax), sc_min(vmax, dv.y)));
     for (i = body->first_point; i < body->first_point + body->npoints; i++) {
         vec2 a = v2_sub(w->pt[i].pos, c);
         a = v2(sc_mul(a.x, PER_ARM_UNIT), sc_mul(a.y, PER_ARM_UNIT));

@@ -90,7 +90,8 @@ void world_push_rigid(sim_world *w, int b, vec2 v, scalar spin);
 /* A blow to point `point` of body b, changing its momentum by n dv (n the
  * body's point count) as a rigid body would take it: the centre speeds up
  * by dv, and the body spins by (r x n dv) / I, r the point's arm from the
- * centre and I the sum of the squared arms. */
+ * centre and I the sum of the squared arms. Each axis of dv is capped at
+ * the speed cap (SIM_MAX_SPEED, scaled). */
 void world_hit(sim_world *w, int b, int point, vec2 dv);
 
 #endif

@@ -134,7 +134,7 @@ static void jacobi_limit_matches_theory_on_short_chains(void)
 
 /* ---- the toy's limits, through the three lab builds ---- */
 
-static void coincident_points_stay_finite_in_every_scalar(void)
+static void coincident_points_open_out_in_every_scalar(void)
 {
     int v;
     for (v = 0; v < 3; v++) {
@@ -142,8 +142,9 @@ static void coincident_points_stay_finite_in_every_scalar(void)
         all[v]->degenerate(LAB_DEGEN_COINCIDENT, 300, NULL, &p);
         CHECK_MSG(p.finite && !p.saturated && p.inside, "%s: finite %d saturated %d inside %d", all[v]->name,
                   p.finite, p.saturated, p.inside);
-        /* And never separate: a stick of no length gives no direction. */
-        CHECK_EQ(p.recovered, -1);
+        /* A stick of no length is pushed apart along a direction of its
+         * own (world.c), so a wheel collapsed to its hub opens out. */
+        CHECK_MSG(p.recovered >= 0 && p.recovered <= 5, "%s: recovered at frame %d", all[v]->name, p.recovered);
     }
 }
 
@@ -203,17 +204,17 @@ static void the_speed_cap_makes_any_speed_the_same(void)
     }
 }
 
-/* world_hit's torque, r x (7 dv) in 256-unit arms, saturates in Q16.16
- * past a blow of 23967 (r = 100 units, dv.x = blow / 2); the toy's is 10. */
-static void world_hit_saturates_past_a_blow_of_24000(void)
+/* world_hit caps each axis of a blow at the speed cap (24 units a frame),
+ * so every blow past it is the same, and none can overflow its torque
+ * (uncapped, Q16.16's broke past 24,000): Q16.16 follows double. */
+static void every_blow_past_the_cap_is_the_same(void)
 {
-    lab_probe q, d;
-    lab_api_q16.range_probe(LAB_RANGE_IMPULSE, 20000, 60, &q);
-    lab_api_double.range_probe(LAB_RANGE_IMPULSE, 20000, 60, &d);
-    CHECK_MSG(distance(&q, &d) < 1, "at 20000: %g units", distance(&q, &d));
+    lab_probe q, big, d;
     lab_api_q16.range_probe(LAB_RANGE_IMPULSE, 30000, 60, &q);
+    lab_api_q16.range_probe(LAB_RANGE_IMPULSE, 1e9, 60, &big);
     lab_api_double.range_probe(LAB_RANGE_IMPULSE, 30000, 60, &d);
-    CHECK_MSG(distance(&q, &d) > 10, "at 30000: %g units", distance(&q, &d));
+    CHECK_MSG(memcmp(q.xy, big.xy, sizeof q.xy) == 0 && !big.saturated, "q16: 30000 and 1e9 differ");
+    CHECK_MSG(distance(&q, &d) < 1, "at 30000: %g units from double", distance(&q, &d));
 }
 
 /* A point that moves by at most SIM_REST (1/256) in a frame is held: below
@@ -240,9 +241,9 @@ TEST_SUITE(stability,
            TEST(gauss_seidel_converges_at_1_and_diverges_past_2),
            TEST(jacobi_diverges_before_gauss_seidel),
            TEST(jacobi_limit_matches_theory_on_short_chains),
-           TEST(coincident_points_stay_finite_in_every_scalar),
+           TEST(coincident_points_open_out_in_every_scalar),
            TEST(a_wheel_folded_flat_unfolds_only_off_the_axes),
            TEST(q16_is_exact_under_translation_to_its_range),
            TEST(the_speed_cap_makes_any_speed_the_same),
-           TEST(world_hit_saturates_past_a_blow_of_24000),
+           TEST(every_blow_past_the_cap_is_the_same),
            TEST(below_scale_0_0195_the_hold_freezes_the_bodies));
