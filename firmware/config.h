@@ -14,14 +14,16 @@
 /* Verlet "friction": the fraction of last frame's motion kept (seed: 0.99). */
 #define SIM_DAMPING SC(0, 9900)
 /* Gauss-Seidel passes over the sticks per frame, at most (the passes stop
- * early once converged: SIM_CONVERGED). Chosen by the lab (make accuracy,
- * README "Speed against accuracy"): the cheapest configuration that keeps
- * every stick within 0.5 units under impulses every 1.5 s in every scene
- * but the ragdoll (which none of 102 keeps there: slams into the walls at
- * the speed cap), and chain and wheel sticks within 1% with an impulse
- * every 4 frames at every scale: 11 passes, 0.98% there; 10 reach 1.34%. */
+ * early once converged: SIM_CONVERGED). The lab's rule (make accuracy,
+ * README "Speed against accuracy": sticks within 0.5 units under impulses
+ * every 1.5 s in every scene but the ragdoll, which no configuration keeps
+ * there, and chain and wheel sticks within 1% with an impulse every 4
+ * frames) is met from 11 passes (0.98% there; 10 reach 1.34%). The stress
+ * test wants one more: at 11, Woody standing settled with a shin 1.01% to
+ * 1.05% short in 3 of 15,018 sequences (tests/stress.c keeps them); at 12,
+ * in none of them. */
 #ifndef SIM_ITERATIONS
-#define SIM_ITERATIONS 11
+#define SIM_ITERATIONS 12
 #endif
 
 /* The passes stop early once one moves no end of a stick by more than this,

@@ -511,6 +511,9 @@ static void choose(const candidate *c, int n)
     if (best) {
         printf("  chosen: %s: %.0f ns and %.1f solves a frame on average\n", describe(&best->spec),
                mean_ns(&best->ce), mean_of(best->ce.solves));
+        if (best->spec.iterations != SIM_ITERATIONS)
+            printf("  the firmware has %d passes (config.h): the stress test's settled bones need them\n",
+                   SIM_ITERATIONS);
         for (s = 0; s < SCENE_COUNT; s++)
             fprintf(out.f, "%s,%d,%s,%d,%d,%.6g,%.6g,%.6g,%.1f,%.2f\n", scene_names[s], reachable[s],
                     best->spec.solve == LINK_FAST ? "fast" : "exact", best->spec.iterations, best->spec.substeps,

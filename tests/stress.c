@@ -56,6 +56,12 @@ static const struct {
     { 197, 2000, "twisted torso (q16)" },
     /* bone, float and double only: the same knot. */
     { 272, 2000, "twisted torso (float, double)" },
+    /* bone: with 11 passes (SIM_ITERATIONS), Woody settled standing with a
+     * shin 1.01% (seed 1775, q16, scale 4/5), 1.02% and 1.05% (1107, 3429,
+     * double) short; 12 passes keep them within 1%. */
+    { 1775, 2000, "settled shin 1.01% short with 11 passes (q16)" },
+    { 1107, 2000, "settled shin 1.02% short with 11 passes (double)" },
+    { 3429, 2000, "settled shin 1.05% short with 11 passes (double)" },
     /* UBSan, Q16.16, RagDoll at scale level 1: signed overflow in
      * sc_link_fast (scalar.h), q16_shift_round(e, 12) * r = 32768 * 65536
      * for a stick (r = 1) about 22.5% long, where e rounds to 1/2 but

@@ -137,11 +137,13 @@ static double storm(int iterations)
     return m;
 }
 
-/* The default (config.h) meets the rule it was chosen by, and one pass
- * fewer does not: sticks within 0.5 units under the fixed script (three
+/* The default (config.h) meets the rule the lab chooses by, and two passes
+ * fewer do not: sticks within 0.5 units under the fixed script (three
  * seeds) in every scene but the ragdoll, within 1% in the storm; springs
- * whose stretch under a load changes by under 10% from 4 to 16 passes. */
-static void the_default_meets_its_rule_and_one_pass_less_does_not(void)
+ * whose stretch under a load changes by under 10% from 4 to 16 passes. One
+ * pass fewer meets the rule but not the stress test's settled bones
+ * (config.h; tests/stress.c keeps the sequences that show it). */
+static void the_default_meets_its_rule_and_two_passes_less_do_not(void)
 {
     static double stick[1801];
     double sag4, sag16, seed4, seed16, fewer;
@@ -159,9 +161,8 @@ static void the_default_meets_its_rule_and_one_pass_less_does_not(void)
         }
     }
     CHECK_MSG(storm(SIM_ITERATIONS) < 0.01, "storm: sticks off by %.2f%%", 100 * storm(SIM_ITERATIONS));
-    fewer = storm(SIM_ITERATIONS - 1);
-    CHECK_MSG(fewer >= 0.01, "storm with %d passes: %.2f%%, so the default is not the cheapest", SIM_ITERATIONS - 1,
-              100 * fewer);
+    fewer = storm(SIM_ITERATIONS - 2);
+    CHECK_MSG(fewer >= 0.01, "storm with %d passes: %.2f%%, within the rule", SIM_ITERATIONS - 2, 100 * fewer);
     sag4 = lab_api_q16.spring_sag(150, 4, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
     sag16 = lab_api_q16.spring_sag(150, 16, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
     CHECK_MSG(fabs(sag16 - sag4) < 0.1 * sag4, "springs: %.4f at 4 passes, %.4f at 16", sag4, sag16);
@@ -173,4 +174,4 @@ static void the_default_meets_its_rule_and_one_pass_less_does_not(void)
 
 TEST_SUITE(lab, TEST(each_build_against_itself_deviates_by_nothing), TEST(q16_creep_is_exactly_zero),
            TEST(free_fall_matches_the_closed_form), TEST(every_metric_is_finite),
-           TEST(the_default_meets_its_rule_and_one_pass_less_does_not));
+           TEST(the_default_meets_its_rule_and_two_passes_less_do_not));
