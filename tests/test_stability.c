@@ -176,7 +176,8 @@ static double distance(const lab_probe *a, const lab_probe *b)
 /* Q16.16 is exact under translation (only differences are multiplied) up
  * to its range: the wheel's far rim, 612 units past the offset, passes
  * 32767 between 32100 and 32200. Float's step between numbers grows with
- * the coordinate: at 10 million it is a unit, and the sticks break. */
+ * the coordinate: at 10 million it is a unit (a point ends up hundreds of
+ * units from double's), at 100 million 8, and the sticks break. */
 static void q16_is_exact_under_translation_to_its_range(void)
 {
     lab_probe a, b, f, d;
@@ -188,8 +189,10 @@ static void q16_is_exact_under_translation_to_its_range(void)
     CHECK(b.saturated);
     lab_api_float.range_probe(LAB_RANGE_COORD, 1e7, 600, &f);
     lab_api_double.range_probe(LAB_RANGE_COORD, 1e7, 600, &d);
-    CHECK_MSG(distance(&f, &d) > 1 && f.stick_end > 0.01, "float at 1e7: %g units off, sticks %g", distance(&f, &d),
-              f.stick_end);
+    CHECK_MSG(distance(&f, &d) > 1, "float at 1e7: %g units off", distance(&f, &d));
+    /* At 1e8 a float's step is 8 units: the 100-unit sticks cannot hold. */
+    lab_api_float.range_probe(LAB_RANGE_COORD, 1e8, 600, &f);
+    CHECK_MSG(f.stick_end > 0.01, "float at 1e8: sticks %g", f.stick_end);
 }
 
 /* Every speed past the cap (config.h SIM_MAX_SPEED, 24) is the same run. */
