@@ -141,17 +141,20 @@ static Q16_NOINLINE int exact_correction(const sim_link *l, scalar vx, scalar vy
     return 1;
 }
 
-/* A link update near the edges. The window is a wall of infinite mass: what
- * an end cannot move into it, the other end moves instead, so a body
+/* A link update near the edges, after the plain one put p0 and p1 where
+ * the correction takes them. The window is a wall of infinite mass: what
+ * an end could not move into it, the other end moves instead, so a body
  * pressed against an edge still gets its full correction (and every ball
- * stays inside). With both ends inside, this is the plain update. */
-static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1, scalar cx, scalar cy)
+ * stays inside). With both ends inside, this changes nothing. Sums of
+ * coordinates and corrections stay far inside the scalar's range. */
+static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
 {
-    vec2 a = v2(sc_sub_in(p0->pos.x, cx), sc_sub_in(p0->pos.y, cy));
-    vec2 held = v2_sub(inside(p0, a), a);
-    vec2 b = v2(sc_add(sc_add(p1->pos.x, cx), held.x), sc_add(sc_add(p1->pos.y, cy), held.y));
+    vec2 a = p0->pos, held0 = inside(p0, a), b;
+    held0 = v2(sc_sub_in(held0.x, a.x), sc_sub_in(held0.y, a.y));
+    b = v2(sc_add_in(p1->pos.x, held0.x), sc_add_in(p1->pos.y, held0.y));
     p1->pos = inside(p1, b);
-    p0->pos = inside(p0, v2_add(v2_add(a, held), v2_sub(p1->pos, b)));
+    p0->pos = inside(p0, v2(sc_add_in(sc_add_in(a.x, held0.x), sc_sub_in(p1->pos.x, b.x)),
+                            sc_add_in(sc_add_in(a.y, held0.y), sc_sub_in(p1->pos.y, b.y))));
 }
 
 /* One Gauss-Seidel pass over links [l, end) (seed, equation 5):
@@ -189,11 +192,7 @@ static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int
         p1->pos.y = sc_add_in(p1->pos.y, cy);
         out = out || !sc_between(p0->pos.y, in->lo, in->top) || !sc_between(p1->pos.y, in->lo, in->top);
         moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
-        if (out) { /* undone, and done again with the edges */
-            p0->pos = v2(sc_add_in(p0->pos.x, cx), sc_add_in(p0->pos.y, cy));
-            p1->pos = v2(sc_sub_in(p1->pos.x, cx), sc_sub_in(p1->pos.y, cy));
-            correct_at_edges(p0, p1, cx, cy);
-        }
+        if (out) correct_at_edges(p0, p1);
     }
     return moved;
 }
