@@ -10,6 +10,7 @@ void world_clear(sim_world *w, scalar scale)
     w->nbodies = 0;
     w->scale = scale;
     w->solves = 0;
+    w->widest = 0;
 }
 
 void world_begin_body(sim_world *w, body_kind kind)
@@ -30,6 +31,7 @@ uint8_t world_add_point(sim_world *w, vec2 p, scalar radius)
     q->pos = p;
     q->old = p;
     q->radius = radius;
+    w->widest = sc_max(w->widest, radius);
     w->body[w->nbodies - 1].npoints++;
     return w->npoints++;
 }
@@ -100,9 +102,7 @@ typedef struct { scalar lo, right, top; } inner_box;
 static inner_box inner_of(const sim_world *w)
 {
     inner_box in;
-    scalar r = 0;
-    int i;
-    for (i = 0; i < w->npoints; i++) r = sc_max(r, w->pt[i].radius);
+    scalar r = w->widest;
     in.lo = r;
     in.right = sc_sub(SC_INT(WORLD_W), r);
     in.top = sc_sub(SC_INT(WORLD_H), r);

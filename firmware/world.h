@@ -35,6 +35,7 @@ typedef struct sim_world {
     uint8_t npoints, nlinks, nbodies;
     scalar scale;         /* 1, 4/5 or 16/25: scales gravity */
     uint16_t solves;      /* link solves in the last step: its cost */
+    scalar widest;        /* the largest ball's radius (world_add_point) */
 } sim_world;
 
 _Static_assert(POOL_POINTS <= 255 && POOL_LINKS <= 255, "indices are uint8_t");
