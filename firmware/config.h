@@ -111,8 +111,11 @@
  * to every point of a body, units per frame at scale 1. */
 #define IMPULSE_SPEED SC_INT(10)
 
-/* Scale (seed, problem 5.1): factor 4/5 per press, from 1 down to 16/25. */
-#define SCALE_LEVELS 3
+/* Scale (seed, problem 5.1): factor 4/5 per press, from 1 down to 16/25.
+ * X(numerator, denominator, label), level 0 first. */
+#define SCALE_TABLE(X) X(1, 1, "1") X(4, 5, "4/5") X(16, 25, "16/25")
+#define SCALE_COUNT_ONE(n, d, label) + 1
+#define SCALE_LEVELS (0 SCALE_TABLE(SCALE_COUNT_ONE))
 
 /* Ragdoll AI timing, frames (seed: first try after 1.0 s, then every 0.4 to
  * 0.6 s at random). */

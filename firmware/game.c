@@ -5,13 +5,9 @@
 #include "render.h"
 #include "config.h"
 
-static const scalar scales[SCALE_LEVELS] = { SC_INT(1), SC_RATIO(4, 5), SC_RATIO(16, 25) };
-
-scalar game_scale(int level) { return scales[level]; }
-
 static void launch(game *g)
 {
-    scene_build(&g->world, (scene_id)g->scene, scales[g->scale_level]);
+    scene_build(&g->world, (scene_id)g->scene, scene_scale(g->scale_level));
     ragdoll_ai_reset(&g->ai);
 }
 
@@ -46,31 +42,31 @@ static uint8_t louder(uint8_t a, uint8_t b) { return a > b ? a : b; }
 
 game_events game_step(game *g, uint32_t buttons)
 {
-    game_events ev = { 0, 0, HAL_SOUND_NONE };
+    game_events ev = { 0, 0, SOUND_NONE };
     uint32_t pressed = buttons & ~g->held;
     sim_world *w = &g->world;
     int b;
     g->held = buttons;
 
-    if (pressed & HAL_BTN_QUIT) ev.quit = 1;
-    if (pressed & HAL_BTN_SCREENSHOT) ev.screenshot = 1;
-    if (pressed & HAL_BTN_HELP) g->help = (uint8_t)!g->help;
-    if (pressed & HAL_BTN_NEXT) {
+    if (pressed & BTN_QUIT) ev.quit = 1;
+    if (pressed & BTN_SCREENSHOT) ev.screenshot = 1;
+    if (pressed & BTN_HELP) g->help = (uint8_t)!g->help;
+    if (pressed & BTN_NEXT) {
         g->scene = (uint8_t)((g->scene + 1) % SCENE_COUNT);
         launch(g);
-    } else if (pressed & HAL_BTN_RESTART) {
+    } else if (pressed & BTN_RESTART) {
         launch(g);
     }
     /* Problem 5.1: 4/5 per press between 1 and 16/25, relaunching. */
-    if ((pressed & HAL_BTN_SCALE_UP) && g->scale_level > 0) {
+    if ((pressed & BTN_SCALE_UP) && g->scale_level > 0) {
         g->scale_level--;
         launch(g);
     }
-    if ((pressed & HAL_BTN_SCALE_DOWN) && g->scale_level < SCALE_LEVELS - 1) {
+    if ((pressed & BTN_SCALE_DOWN) && g->scale_level < SCALE_LEVELS - 1) {
         g->scale_level++;
         launch(g);
     }
-    if (pressed & HAL_BTN_IMPULSE) impulse(g);
+    if (pressed & BTN_IMPULSE) impulse(g);
 
     world_step(w, SIM_ITERATIONS);
     for (b = 0; b < w->nbodies; b++)
@@ -78,17 +74,17 @@ game_events game_step(game *g, uint32_t buttons)
 
     for (b = 0; b < w->nbodies; b++) {
         if (w->body[b].hit < sc_mul(SOUND_MIN_SPEED, w->scale)) continue;
-        ev.sound = louder(ev.sound, w->body[b].kind == BODY_SPRINGS ? HAL_SOUND_BOING
-                                    : w->body[b].kind == BODY_STICKS ? HAL_SOUND_THUMP
-                                                                     : HAL_SOUND_OW);
+        ev.sound = louder(ev.sound, w->body[b].kind == BODY_SPRINGS ? SOUND_BOING
+                                    : w->body[b].kind == BODY_STICKS ? SOUND_THUMP
+                                                                     : SOUND_OW);
     }
     for (b = 0; b < w->nbodies; b++) {
         if (w->body[b].kind != BODY_RAGDOLL) continue;
         switch (ragdoll_ai_step(&g->ai, w, b, &g->rng)) {
-        case AI_FLING: ev.sound = louder(ev.sound, HAL_SOUND_UMPH); break;
+        case AI_FLING: ev.sound = louder(ev.sound, SOUND_UMPH); break;
         case AI_HOP:
-        case AI_SHUFFLE: ev.sound = louder(ev.sound, HAL_SOUND_HOP); break;
-        case AI_OK: ev.sound = louder(ev.sound, HAL_SOUND_OK); break;
+        case AI_SHUFFLE: ev.sound = louder(ev.sound, SOUND_HOP); break;
+        case AI_OK: ev.sound = louder(ev.sound, SOUND_OK); break;
         case AI_NONE: break;
         }
     }
@@ -96,20 +92,21 @@ game_events game_step(game *g, uint32_t buttons)
     return ev;
 }
 
-void game_draw(const game *g, const hal_display_info *d)
+void game_draw(const game *g, const display *d)
 {
-    static const char *help[] = {
-        "Ball and Spring Toy",
-        "HELP        show or hide this",
-        "RESTART     restart this body",
-        "NEXT        next body type",
-        "IMPULSE     random impulse",
-        "SCREENSHOT  save a picture",
-        "SCALE UP    bigger (to 1)",
-        "SCALE DOWN  smaller (to 16/25)",
-        "QUIT        leave the toy",
+#define BUTTON_HELP(name, word, line) line,
+    static const char *const lines[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_HELP) };
+#undef BUTTON_HELP
+    /* Quitting comes last in the help, as it does in a menu. */
+    static const uint8_t order[BUTTON_COUNT] = {
+        BUTTON_INDEX_HELP, BUTTON_INDEX_RESTART, BUTTON_INDEX_NEXT, BUTTON_INDEX_IMPULSE,
+        BUTTON_INDEX_SCREENSHOT, BUTTON_INDEX_SCALE_UP, BUTTON_INDEX_SCALE_DOWN, BUTTON_INDEX_QUIT,
     };
-    render_frame(&g->world, d, help, g->help ? (int)(sizeof help / sizeof help[0]) : 0);
+    const char *help[1 + BUTTON_COUNT];
+    int i;
+    help[0] = "Ball and Spring Toy";
+    for (i = 0; i < BUTTON_COUNT; i++) help[1 + i] = lines[order[i]];
+    render_frame(&g->world, d, help, g->help ? 1 + BUTTON_COUNT : 0);
 }
 
 static uint32_t fnv_word(uint32_t h, uint32_t v)

@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include "world.h"
 #include "ragdoll.h"
-#include "../hal/hal.h"
+#include "io.h"
 
 typedef struct {
     sim_world world;
@@ -21,15 +21,12 @@ typedef struct {
 
 typedef struct {
     uint8_t quit, screenshot;
-    uint8_t sound;          /* hal_sound_id, the loudest of the frame */
+    uint8_t sound;          /* sound_id, the loudest of the frame */
 } game_events;
 
 void game_init(game *g, uint32_t seed, scene_id first);
 game_events game_step(game *g, uint32_t buttons);
-void game_draw(const game *g, const hal_display_info *d);
-
-/* The scale factor of a level: 1, 4/5, 16/25. */
-scalar game_scale(int level);
+void game_draw(const game *g, const display *d);
 
 /* FNV-1a 32 over the simulation state, serialised value by value so that
  * every platform gets the same number for the same run. */

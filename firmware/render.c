@@ -12,24 +12,24 @@
 typedef struct { int32_t x, y; } spt;
 
 typedef struct {
-    hal_display_info d;
+    display d;
     int y0, lines;            /* the band being drawn */
     int64_t s;                /* Q16.16 pixels per world unit */
     int32_t ox, oy;           /* offset of the world's top-left, in SUB */
 } canvas;
 
-static hal_pixel rgb(int r, int g, int b)
+static rgb565 rgb(int r, int g, int b)
 {
-    return (hal_pixel)(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3));
+    return (rgb565)(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3));
 }
 
 /* Blend colour c over the pixel with coverage a in 0..256. */
-static void blend(hal_pixel *px, hal_pixel c, int a)
+static void blend(rgb565 *px, rgb565 c, int a)
 {
     int r0 = *px >> 11, g0 = (*px >> 5) & 63, b0 = *px & 31;
     int r1 = c >> 11, g1 = (c >> 5) & 63, b1 = c & 31;
     if (a >= 256) { *px = c; return; }
-    *px = (hal_pixel)((((r0 * (256 - a) + r1 * a) >> 8) << 11) |
+    *px = (rgb565)((((r0 * (256 - a) + r1 * a) >> 8) << 11) |
                       (((g0 * (256 - a) + g1 * a) >> 8) << 5) |
                       ((b0 * (256 - a) + b1 * a) >> 8));
 }
@@ -72,7 +72,7 @@ static int box(const canvas *c, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
            y0 / SUB <= c->y0 + c->lines;
 }
 
-static hal_pixel *pixel(const canvas *c, int x, int y)
+static rgb565 *pixel(const canvas *c, int x, int y)
 {
     return &c->d.band[(y - c->y0) * c->d.width + x];
 }
@@ -80,7 +80,7 @@ static hal_pixel *pixel(const canvas *c, int x, int y)
 /* Ball materials: shading from a light up and to the left. */
 enum { MAT_STEEL, MAT_WOOD };
 
-static hal_pixel ball_shade(int mat, int32_t dx, int32_t dy, int32_t d, int32_t r)
+static rgb565 ball_shade(int mat, int32_t dx, int32_t dy, int32_t d, int32_t r)
 {
     /* distance from the highlight, a third of the radius up-left, in 0..256 */
     int32_t hx = dx + r / 3, hy = dy + r / 3;
@@ -122,7 +122,7 @@ static void disc(const canvas *c, spt p, int32_t r, int mat)
 
 /* A bar from a to b of half-width hw, antialiased; wooden bars get grain
  * along their length, plain ones are one colour. */
-static void bar(const canvas *c, spt a, spt b, int32_t hw, int wood, hal_pixel colour)
+static void bar(const canvas *c, spt a, spt b, int32_t hw, int wood, rgb565 colour)
 {
     int64_t ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
     int32_t len = isqrt(len2);
@@ -189,7 +189,7 @@ static void background(const canvas *c)
                      (int32_t)((q16_sin((uint32_t)(wx * 41 + 9000)) * 14) >> 16);
         int32_t gy = (int32_t)(c->oy + (((int64_t)(WORLD_H - gh) * SUB * c->s) >> 16)) / SUB;
         for (y = c->y0; y < c->y0 + c->lines; y++) {
-            hal_pixel *p = pixel(c, x, y);
+            rgb565 *p = pixel(c, x, y);
             if (y < gy) {
                 int t = clampi((int)((int64_t)(y * SUB - top) * 256 / (gy * SUB - top + 1)), 0, 256);
                 *p = rgb(80 + t * 110 / 256, 150 + t * 80 / 256, 225 + t * 25 / 256);
@@ -229,7 +229,7 @@ static void body(const canvas *c, const sim_world *w, const sim_body *b)
     }
 }
 
-static void text(const canvas *c, int x, int y, int k, const char *str, hal_pixel colour)
+static void text(const canvas *c, int x, int y, int k, const char *str, rgb565 colour)
 {
     int col, row, i;
     for (; *str; str++, x += (FONT_W + 1) * k) {
@@ -268,7 +268,7 @@ static void overlay(const canvas *c, const char *const *lines, int n)
         text(c, x0 + 4 * k, y0 + 4 * k + i * lh, k, lines[i], i == 0 ? rgb(255, 220, 120) : rgb(235, 235, 235));
 }
 
-void render_frame(const sim_world *w, const hal_display_info *d, const char *const *lines, int nlines)
+void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines)
 {
     canvas c;
     int64_t sx, sy;

@@ -4,10 +4,10 @@
 #define BS_RENDER_H
 
 #include "world.h"
-#include "../hal/hal.h"
+#include "io.h"
 
 /* Draws one frame on d, band by band; with nlines > 0 the help overlay
  * lists the lines. */
-void render_frame(const sim_world *w, const hal_display_info *d, const char *const *lines, int nlines);
+void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines);
 
 #endif

@@ -11,6 +11,16 @@ static const char *const labels[SCENE_COUNT] = { SCENE_TABLE(SCENE_LABEL) };
 
 const char *scene_label(scene_id s) { return labels[s]; }
 
+#define SCALE_FACTOR(n, d, label) SC_RATIO(n, d),
+#define SCALE_LABEL(n, d, label) label,
+static const scalar scales[SCALE_LEVELS] = { SCALE_TABLE(SCALE_FACTOR) };
+static const char *const scale_labels[SCALE_LEVELS] = { SCALE_TABLE(SCALE_LABEL) };
+#undef SCALE_FACTOR
+#undef SCALE_LABEL
+
+scalar scene_scale(int level) { return scales[level]; }
+const char *scene_scale_label(int level) { return scale_labels[level]; }
+
 /* A point at (cx, cy) + scale * (ox, oy), the offsets in whole units. */
 static vec2 at(vec2 c, scalar scale, scalar ox, scalar oy)
 {

@@ -47,6 +47,9 @@ struct sim_world;
 
 /* The scene's name as the seed writes it ("Chain2" ... "RagDoll"). */
 const char *scene_label(scene_id s);
+/* The scale factor of a level (config.h: 1, 4/5, 16/25), and its label. */
+scalar scene_scale(int level);
+const char *scene_scale_label(int level);
 /* Empties the world and builds scene s at the given scale (1, 4/5, 16/25). */
 void scene_build(struct sim_world *w, scene_id s, scalar scale);
 

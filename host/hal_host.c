@@ -11,18 +11,16 @@
 #include <sys/stat.h>
 #include <time.h>
 
-static hal_pixel *frame, *band;
+static rgb565 *frame, *band;
 static int fw, fh, band_lines = 16;
-static uint32_t buttons, seed = 1;
 static int paced;
 static const char *shot_dir = ".";
 static char shot_msg[4800];
 static int shot_failed;
-static hal_sound_id last_sound;
 
 int host_display_size(int w, int h)
 {
-    hal_pixel *f, *b;
+    rgb565 *f, *b;
     if (w == fw && h == fh && frame) return 0;
     f = malloc((size_t)w * (size_t)h * sizeof *f);
     b = malloc((size_t)w * (size_t)band_lines * sizeof *b);
@@ -48,7 +46,7 @@ int host_band_lines(int lines)
     return w ? host_display_size(w, h) : 0;
 }
 
-const hal_pixel *host_frame(void) { return frame; }
+const rgb565 *host_frame(void) { return frame; }
 int host_frame_width(void) { return fw; }
 
 static void flush(int y0, int lines)
@@ -56,16 +54,12 @@ static void flush(int y0, int lines)
     memcpy(frame + (size_t)y0 * (size_t)fw, band, (size_t)lines * (size_t)fw * sizeof *band);
 }
 
-hal_display_info hal_display(void)
+display hal_display(void)
 {
-    hal_display_info d = { fw, fh, band_lines, band, flush };
+    display d = { fw, fh, band_lines, band, flush };
     return d;
 }
 
-void host_set_buttons(uint32_t b) { buttons = b; }
-uint32_t hal_buttons(void) { return buttons; }
-void host_set_seed(uint32_t s) { seed = s; }
-uint32_t hal_seed(void) { return seed; }
 void host_set_paced(int p) { paced = p; }
 
 void hal_wait_frame(void)
@@ -82,17 +76,6 @@ void hal_wait_frame(void)
     }
     /* A resize signal cuts the sleep short: sleep again to the same deadline. */
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL) == EINTR) {}
-}
-
-void hal_sound(hal_sound_id s)
-{
-    if (s != HAL_SOUND_NONE) last_sound = s;
-}
-
-const char *host_last_sound(void)
-{
-    static const char *const names[] = { "-", "Thump", "Boing", "Umph", "Hop", "Ok", "Ow" };
-    return names[last_sound];
 }
 
 void host_set_screenshot_dir(const char *dir) { shot_dir = dir; }
@@ -135,4 +118,3 @@ void host_status_line(char *buf, size_t len, const char *info, int show_shot)
         snprintf(buf, len, "%s  %s", info, show_shot ? shot_msg : "h: help  q: quit");
 }
 
-void hal_log(const char *msg) { fprintf(stderr, "%s\n", msg); }

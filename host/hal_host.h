@@ -11,17 +11,14 @@
 int host_display_size(int w, int h);
 /* Lines per band (16 unless set); the frame must not depend on it. */
 int host_band_lines(int lines);
-const hal_pixel *host_frame(void);
+const rgb565 *host_frame(void);
 int host_frame_width(void);
 
-void host_set_buttons(uint32_t buttons);
-void host_set_seed(uint32_t seed);
 /* Live runs pace frames at 60 Hz; headless ones do not wait. */
 void host_set_paced(int paced);
 /* Where hal_screenshot() writes screenshot-NNN.png (never overwriting). */
 void host_set_screenshot_dir(const char *dir);
-/* The last sound's name, and the last screenshot's result line. */
-const char *host_last_sound(void);
+/* The last screenshot's result line. */
 const char *host_last_screenshot(void);
 /* 0 if the last hal_screenshot() wrote its file. */
 int host_screenshot_failed(void);

@@ -8,7 +8,7 @@
 #include "../firmware/game.h"
 #include "../firmware/scene.h"
 #include "../firmware/config.h"
-#include "../hal/crc32.h"
+#include "../firmware/crc32.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -49,7 +49,7 @@ static int die(const char *fmt, ...)
 /* Draws the toy on the host display at its present size. */
 static void draw(void)
 {
-    hal_display_info d = hal_display();
+    display d = hal_display();
     game_draw(&g, &d);
 }
 
@@ -87,7 +87,7 @@ static int listed(const cli_frames *l, uint32_t f)
 }
 
 /* --crc-at: the CRC-32 of the frame as drawn at --size, band by band in
- * order, the same fold the boards apply in hal/qemu/demo.c. */
+ * order, the same fold the boards apply in hal/programs/demo.c. */
 static int crc_at(uint32_t f)
 {
     if (!listed(&opt.crcs, f)) return 0;
@@ -126,7 +126,7 @@ static int needs_out_dir(void)
 {
     int k;
     for (k = 0; k < opt.script.n; k++)
-        if (opt.script.ev[k].buttons & HAL_BTN_SCREENSHOT) return 1;
+        if (opt.script.ev[k].buttons & BTN_SCREENSHOT) return 1;
     return opt.shots.n > 0;
 }
 
@@ -154,9 +154,7 @@ static int headless(void)
     if ((rc = shots_at(0)) != 0) return rc;
     for (f = 1; f <= opt.frames; f++) {
         game_events ev;
-        host_set_buttons(script_buttons_at(&opt.script, f));
-        ev = game_step(&g, hal_buttons());
-        hal_sound((hal_sound_id)ev.sound);
+        ev = game_step(&g, script_buttons_at(&opt.script, f));
         if (trace_file) trace_frame(f);
         if (ev.screenshot && screenshot() < 0) return die("%s", host_last_screenshot());
         if ((rc = shots_at(f)) != 0) return rc;
@@ -183,10 +181,13 @@ static double seconds(void)
 
 static int live(void)
 {
-    static const char *const scale_names[SCALE_LEVELS] = { "1", "4/5", "16/25" };
+#define SOUND_LABEL(name, label) label,
+    static const char *const sound_names[SOUND_COUNT] = { SOUND_TABLE(SOUND_LABEL) };
+#undef SOUND_LABEL
     char err[256], info[256], status[512];
     double fps_t0 = seconds(), phys_us = 0;
     int fps = 0, frames = 0, shot_shown = 0;
+    uint8_t sound = SOUND_NONE;
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
     host_set_paced(1);
     host_set_screenshot_dir(opt.out);
@@ -194,12 +195,12 @@ static int live(void)
         int cols, rows, w, h;
         double t0, t1;
         game_events ev;
-        host_set_buttons(term_read_buttons());
+        uint32_t buttons = term_read_buttons();
         t0 = seconds();
-        ev = game_step(&g, hal_buttons());
+        ev = game_step(&g, buttons);
         t1 = seconds();
         phys_us = phys_us * 0.9 + (t1 - t0) * 1e6 * 0.1;
-        hal_sound((hal_sound_id)ev.sound);
+        if (ev.sound != SOUND_NONE) sound = ev.sound;
         if (ev.quit) break;
         if (ev.screenshot) {
             screenshot(); /* a failure is shown, and the toy goes on */
@@ -212,8 +213,8 @@ static int live(void)
         } else {
             draw();
             snprintf(info, sizeof info, "%s  scale %s  %d fps  physics %.1f us  sound %s",
-                     scene_label((scene_id)g.scene), scale_names[g.scale_level], fps, phys_us,
-                     host_last_sound());
+                     scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_us,
+                     sound_names[sound]);
             host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);
         }
@@ -237,7 +238,6 @@ int main(int argc, char **argv)
         fprintf(stderr, "ballspring: %s\n", err);
         return 2;
     }
-    host_set_seed(opt.seed);
-    game_init(&g, hal_seed(), (scene_id)opt.scene);
+    game_init(&g, opt.seed, (scene_id)opt.scene);
     return opt.headless ? headless() : live();
 }

@@ -1,16 +1,17 @@
 /* script.c: parses button scripts. Every error names the item or line and
  * the column, and the script is left as it was before the failed call. */
 #include "script.h"
-#include "../hal/hal.h"
+#include "../firmware/io.h"
 
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
-static const char *const names[] = {
-    "help", "restart", "next", "impulse", "screenshot", "quit", "scale_up", "scale_down"
-};
+/* The words of the core's button table, in bit order. */
+#define BUTTON_WORD(name, word, help) word,
+static const char *const names[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_WORD) };
+#undef BUTTON_WORD
 
 uint32_t script_button(const char *name, size_t len)
 {

@@ -11,7 +11,7 @@
 
 typedef struct {
     uint32_t frame;    /* 1 is the first frame stepped */
-    uint32_t buttons;  /* HAL_BTN_* bits */
+    uint32_t buttons;  /* BTN_* bits */
 } script_event;
 
 typedef struct {
@@ -20,9 +20,9 @@ typedef struct {
     int next;          /* cursor for script_buttons_at */
 } script;
 
-/* The HAL_BTN_* bit for a lower-case button name of len chars, or 0. */
+/* The BTN_* bit for a lower-case button name of len chars, or 0. */
 uint32_t script_button(const char *name, size_t len);
-/* The lower-case name of a single HAL_BTN_* bit. */
+/* The lower-case name of a single BTN_* bit. */
 const char *script_button_name(uint32_t bit);
 
 /* Append the events of "F:button,F:button" to s. 0, or -1 with err set. */

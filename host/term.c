@@ -275,14 +275,14 @@ static uint32_t map_csi(const unsigned char *params, int np, unsigned char fin)
     /* Modifier variants (ESC [ 1 ; 2 A for Shift-Up, ...) map like the plain key. */
     switch (fin) {
     case 'A':
-        return HAL_BTN_SCALE_UP;
+        return BTN_SCALE_UP;
     case 'B':
-        return HAL_BTN_SCALE_DOWN;
+        return BTN_SCALE_DOWN;
     case '~':
-        return p1 == 11 ? HAL_BTN_HELP : 0;
+        return p1 == 11 ? BTN_HELP : 0;
     case 'P':
         /* xterm reports modified F1 as ESC [ 1 ; m P. */
-        return (p1 == 1 || p1 < 0) ? HAL_BTN_HELP : 0;
+        return (p1 == 1 || p1 < 0) ? BTN_HELP : 0;
     default:
         return 0;
     }
@@ -292,17 +292,17 @@ static uint32_t map_byte(unsigned char c)
 {
     switch (c) {
     case 'h': case 'H': case '?':
-        return HAL_BTN_HELP;
+        return BTN_HELP;
     case 0x7f: case 0x08: case 'r': case 'R':
-        return HAL_BTN_RESTART;
+        return BTN_RESTART;
     case '\r': case '\n': case 'n': case 'N':
-        return HAL_BTN_NEXT;
+        return BTN_NEXT;
     case ' ':
-        return HAL_BTN_IMPULSE;
+        return BTN_IMPULSE;
     case 'p': case 'P':
-        return HAL_BTN_SCREENSHOT;
+        return BTN_SCREENSHOT;
     case 'q': case 'Q':
-        return HAL_BTN_QUIT;
+        return BTN_QUIT;
     default:
         return 0;
     }
@@ -317,11 +317,11 @@ static int decode_escape(const unsigned char *b, int n, uint32_t *btn)
         if (n < 3)
             return 0;
         if (b[2] == 'P')
-            *btn |= HAL_BTN_HELP;
+            *btn |= BTN_HELP;
         else if (b[2] == 'A')
-            *btn |= HAL_BTN_SCALE_UP;
+            *btn |= BTN_SCALE_UP;
         else if (b[2] == 'B')
-            *btn |= HAL_BTN_SCALE_DOWN;
+            *btn |= BTN_SCALE_DOWN;
         return 3;
     }
     /* CSI. The Linux console sends F1..F5 as ESC [ [ A..E, which a plain CSI
@@ -330,7 +330,7 @@ static int decode_escape(const unsigned char *b, int n, uint32_t *btn)
         if (n < 4)
             return 0;
         if (b[3] == 'A')
-            *btn |= HAL_BTN_HELP;
+            *btn |= BTN_HELP;
         return 4;
     }
     int j = 2;
@@ -360,7 +360,7 @@ static uint32_t parse_input(const unsigned char *b, int n)
         } else if (i + 1 >= n || (b[i + 1] != '[' && b[i + 1] != 'O')) {
             /* A lone Esc, or Esc before an ordinary key (Alt+key): the byte
              * after it is then decoded on its own. */
-            btn |= HAL_BTN_QUIT;
+            btn |= BTN_QUIT;
             i++;
         } else {
             int used = decode_escape(b + i, n - i, &btn);
@@ -444,12 +444,12 @@ static char *put_goto(char *p, int row)
     return put_str(p, ";1H");
 }
 
-void term_draw(const uint16_t *rgb565, int w, int h, const char *status)
+void term_draw(const rgb565 *image, int w, int h, const char *status)
 {
     int cols, rows;
 
     term_size(&cols, &rows);
-    if (w < 0 || h < 0 || rgb565 == NULL)
+    if (w < 0 || h < 0 || image == NULL)
         w = h = 0;
     /* Clip defensively: with autowrap off, cells past the edge would all pile
      * up in the last column, and rows past the bottom would be lost anyway. */
@@ -489,7 +489,7 @@ void term_draw(const uint16_t *rgb565, int w, int h, const char *status)
     /* -1 = terminal state unknown/default, forcing the first escape. */
     long fg = -1, bg = -1;
     for (int ty = 0; ty < trows; ty++) {
-        const uint16_t *up = rgb565 + (size_t)(2 * ty) * (size_t)w;
+        const uint16_t *up = image + (size_t)(2 * ty) * (size_t)w;
         const uint16_t *lo = (2 * ty + 1 < h) ? up + w : NULL;
         p = put_goto(p, ty + 1);
         for (int x = 0; x < dw; x++) {

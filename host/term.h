@@ -5,8 +5,8 @@
 
 #include <stdint.h>
 
-/* Keys map to the logical buttons of hal/hal.h (HAL_BTN_*). */
-#include "../hal/hal.h"
+/* Keys map to the logical buttons of firmware/io.h (BTN_*). */
+#include "../firmware/io.h"
 
 /* Enters raw mode (no echo, non-canonical, non-blocking reads), the alternate
  * screen, hides the cursor, and installs handlers so that SIGINT/SIGTERM/SIGHUP
@@ -30,7 +30,7 @@ uint32_t term_read_buttons(void);
  * cell, two pixel rows per text row, then a one-row status line under it
  * (truncated to the terminal width; status may be NULL). The caller sizes the
  * image to fit: w <= cols, h <= 2*(rows-1); anything outside is clipped. */
-void term_draw(const uint16_t *rgb565, int w, int h, const char *status);
+void term_draw(const rgb565 *image, int w, int h, const char *status);
 
 /* Largest w x h with aspect aw:ah such that w <= cols, h <= 2*(rows-1) and h
  * is even. Yields 0x0 if nothing fits or the aspect is not positive. */

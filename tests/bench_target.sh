@@ -5,6 +5,8 @@
 # empty measurement, and prints a table; writes the CSV named first.
 # Usage: tests/bench_target.sh CSV IMAGE_DIR...   (IMAGE_DIR: cortex-m0-float ...)
 set -u
+# shellcheck source=tests/qemu_for.sh
+. "$(dirname "$0")/qemu_for.sh"
 csv=$1
 shift
 mkdir -p "$(dirname "$csv")"
@@ -15,12 +17,7 @@ for dir in "$@"; do
     port=${dir%-float}
     scalar=q16
     [ "$port" != "$dir" ] && scalar=float
-    case $port in
-    cortex-m0) qemu="qemu-system-arm -M microbit" ;;
-    cortex-m3) qemu="qemu-system-arm -M mps2-an385" ;;
-    cortex-m4) qemu="qemu-system-arm -M mps2-an386" ;;
-    riscv32) qemu="qemu-system-riscv32 -M virt -bios none" ;;
-    esac
+    qemu=$(qemu_for "$port") || exit 1
     # shellcheck disable=SC2086
     if ! timeout 600 $qemu -icount shift=0 -display none -monitor none -serial none \
         -semihosting-config enable=on,target=native -kernel "build/cross/$dir/bench.elf" > "$tmp" 2>&1; then

@@ -8,7 +8,7 @@
 #define _GNU_SOURCE   /* memfd_create */
 #include "../host/cli.h"
 #include "../firmware/scene.h"
-#include "../hal/hal.h"
+#include "../firmware/io.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -89,7 +89,7 @@ static void check_options(int argc, char **argv)
         const script_event *e = &o.script.ev[k];
         CHECK(e->frame >= 1 && (!o.headless || e->frame <= o.frames), "script frame %u", (unsigned)e->frame);
         CHECK(k == 0 || e[-1].frame <= e->frame, "script frames decrease at event %d", k);
-        CHECK(e->buttons != 0 && (e->buttons & (e->buttons - 1)) == 0 && e->buttons <= HAL_BTN_SCALE_DOWN,
+        CHECK(e->buttons != 0 && (e->buttons & (e->buttons - 1)) == 0 && e->buttons <= BTN_SCALE_DOWN,
               "script buttons %#x", (unsigned)e->buttons);
     }
     for (k = 1; k < argc; k++) {   /* the paths are argument words */

@@ -2,7 +2,7 @@
  * The first HEADER bytes pick the seed (0-3, little-endian), the scene (4),
  * presses of scale_down (5) and a display (6, 7: width and height less 1; 8:
  * band lines); every later byte is one frame's buttons (up to MAX_FRAMES,
- * HAL_BTN_* bits, so every combination is pressed). After each game_step:
+ * BTN_* bits, so every combination is pressed). After each game_step:
  * every ball wholly inside the window, the pool holding exactly the scene's
  * points, links and bodies, no coordinate at a Q16.16 saturation value, and
  * the events those of the buttons pressed. Last, one frame is drawn into a
@@ -62,14 +62,14 @@ static void step(uint32_t buttons)
     game_events ev = game_step(&g, buttons);
     frame++;
     CHECK(g.frame == frame, "frame %u counted as %u", frame, g.frame);
-    CHECK(ev.quit == !!(pressed & HAL_BTN_QUIT) && ev.screenshot == !!(pressed & HAL_BTN_SCREENSHOT) &&
-          ev.sound <= HAL_SOUND_OW, "frame %u: events %d %d %d for buttons %#x", frame, ev.quit,
+    CHECK(ev.quit == !!(pressed & BTN_QUIT) && ev.screenshot == !!(pressed & BTN_SCREENSHOT) &&
+          ev.sound <= SOUND_OW, "frame %u: events %d %d %d for buttons %#x", frame, ev.quit,
           ev.screenshot, ev.sound, (unsigned)buttons);
     check_world(&g, frame);
 }
 
 /* The display's flush: bands must come in order, cover it once, fit it. */
-static hal_display_info disp;
+static display disp;
 static int next_row;
 
 static void flush(int y0, int lines)
@@ -90,7 +90,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     frame = 0;
     check_world(&g, 0);
     for (k = 0; k < data[5] % SCALE_LEVELS; k++) {
-        step(HAL_BTN_SCALE_DOWN);
+        step(BTN_SCALE_DOWN);
         step(0);
     }
     for (i = HEADER; i < size && i < HEADER + MAX_FRAMES; i++) step(data[i]);

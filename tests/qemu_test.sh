@@ -10,14 +10,8 @@ passed=0 failed=0
 ok() { echo "ok   $1"; passed=$((passed + 1)); }
 bad() { echo "FAIL $1"; failed=$((failed + 1)); }
 
-qemu_for() {
-    case $1 in
-    cortex-m0) echo "qemu-system-arm -M microbit" ;;
-    cortex-m3) echo "qemu-system-arm -M mps2-an385" ;;
-    cortex-m4) echo "qemu-system-arm -M mps2-an386" ;;
-    riscv32) echo "qemu-system-riscv32 -M virt -bios none" ;;
-    esac
-}
+# shellcheck source=tests/qemu_for.sh
+. "$(dirname "$0")/qemu_for.sh"
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

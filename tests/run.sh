@@ -25,7 +25,7 @@ run build/test/smoke_float
 run build/test/smoke_double
 run build/test/smoke_exact
 run tests/cli.sh build/test/ballspring
-run tests/symbols.sh build/free/*.o
+run tests/symbols.sh build/obj/free/firmware/*.o
 run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; make stress runs more
 run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs longer
 # The boards under QEMU against the host (make qemu-test), then budgets.

@@ -163,32 +163,32 @@ static uint32_t next_buttons(stream *st)
     case R_SPARSE: b = rnd32(&st->rng) & rnd32(&st->rng) & rnd32(&st->rng); break;
     case R_STORM:
         r = rnd32(&st->rng) >> 24;
-        if (r < 120) b |= HAL_BTN_IMPULSE;
-        if (r >= 250) b |= HAL_BTN_SCALE_DOWN;
-        if (r >= 244 && r < 250) b |= HAL_BTN_SCALE_UP;
-        if (r == 243) b |= HAL_BTN_RESTART;
-        if (r == 242) b |= HAL_BTN_NEXT;
-        if (r == 241) b |= HAL_BTN_IMPULSE | HAL_BTN_SCALE_UP;
+        if (r < 120) b |= BTN_IMPULSE;
+        if (r >= 250) b |= BTN_SCALE_DOWN;
+        if (r >= 244 && r < 250) b |= BTN_SCALE_UP;
+        if (r == 243) b |= BTN_RESTART;
+        if (r == 242) b |= BTN_NEXT;
+        if (r == 241) b |= BTN_IMPULSE | BTN_SCALE_UP;
         b |= noise_bits(st);
         break;
-    case R_IMPULSE_HELD: b = HAL_BTN_IMPULSE | noise_bits(st); break;
-    case R_IMPULSE_ALT: b = (st->t % 2 == 0 ? HAL_BTN_IMPULSE : 0) | noise_bits(st); break;
-    case R_IMPULSE_EVERY: b = (st->t % st->n == 0 ? HAL_BTN_IMPULSE : 0) | noise_bits(st); break;
+    case R_IMPULSE_HELD: b = BTN_IMPULSE | noise_bits(st); break;
+    case R_IMPULSE_ALT: b = (st->t % 2 == 0 ? BTN_IMPULSE : 0) | noise_bits(st); break;
+    case R_IMPULSE_EVERY: b = (st->t % st->n == 0 ? BTN_IMPULSE : 0) | noise_bits(st); break;
     case R_SCALE_BURST:
         /* a press every gap frames (1: every other frame), either way, some
          * with an impulse on the same frame */
         if (st->t % (st->n + 1) == 0) {
             r = rnd32(&st->rng);
-            b = (r & 1 ? HAL_BTN_SCALE_UP : HAL_BTN_SCALE_DOWN) | (r & 6 ? 0 : HAL_BTN_IMPULSE);
-            if ((r & 0x18) == 0) b |= HAL_BTN_SCALE_UP | HAL_BTN_SCALE_DOWN;
+            b = (r & 1 ? BTN_SCALE_UP : BTN_SCALE_DOWN) | (r & 6 ? 0 : BTN_IMPULSE);
+            if ((r & 0x18) == 0) b |= BTN_SCALE_UP | BTN_SCALE_DOWN;
         }
         b |= noise_bits(st);
         break;
     case R_SCENE:
         if (st->t % (st->n + 1) == 0) {
             r = rnd32(&st->rng);
-            b = (r & 1 ? HAL_BTN_NEXT : HAL_BTN_RESTART) | (r & 6 ? 0 : HAL_BTN_IMPULSE);
-            if ((r & 0x18) == 0) b |= HAL_BTN_NEXT | HAL_BTN_RESTART;
+            b = (r & 1 ? BTN_NEXT : BTN_RESTART) | (r & 6 ? 0 : BTN_IMPULSE);
+            if ((r & 0x18) == 0) b |= BTN_NEXT | BTN_RESTART;
         }
         b |= noise_bits(st);
         break;
@@ -256,7 +256,7 @@ static void violation(int kind, const char *fmt, ...)
     printf("VIOLATION %s: seq %llu frame %u scene %s scale level %d (%.4f): ", kind_name[kind],
            (unsigned long long)cur_seed, (unsigned)cur_frame,
            g.scene < SCENE_COUNT ? scene_label((scene_id)g.scene) : "?", g.scale_level,
-           g.scale_level < SCALE_LEVELS ? d(game_scale(g.scale_level)) : -1.0);
+           g.scale_level < SCALE_LEVELS ? d(scene_scale(g.scale_level)) : -1.0);
     va_start(ap, fmt);
     vprintf(fmt, ap);
     va_end(ap);
@@ -284,9 +284,9 @@ static int check_pool(const sim_world *w)
                   w->nbodies, size_of[g.scene].points, size_of[g.scene].links, size_of[g.scene].bodies);
         return 0;
     }
-    if (w->scale != game_scale(g.scale_level)) {
+    if (w->scale != scene_scale(g.scale_level)) {
         violation(K_POOL, "world scale %.6f, level %d's is %.6f", d(w->scale), g.scale_level,
-                  d(game_scale(g.scale_level)));
+                  d(scene_scale(g.scale_level)));
         ok = 0;
     }
     for (b = 0; b < w->nbodies; b++) {
@@ -415,7 +415,7 @@ static void run_sequence(uint64_t seed, int frames, const char *note)
     for (f = 1; f <= frames; f++) {
         uint32_t b;
         /* The start scale, pressed as a player would: down, release. */
-        if (setup < 2 * level) b = setup++ % 2 == 0 ? HAL_BTN_SCALE_DOWN : 0;
+        if (setup < 2 * level) b = setup++ % 2 == 0 ? BTN_SCALE_DOWN : 0;
         else {
             b = next_buttons(&st);
             regime_frames[st.r]++;

@@ -38,7 +38,7 @@ static void next_walks_the_seed_order_and_wraps(void)
     for (i = 0; i < 8; i++) {
         CHECK_MSG(strcmp(scene_label((scene_id)g.scene), order[i]) == 0, "step %d: %s, not %s", i,
                   scene_label((scene_id)g.scene), order[i]);
-        game_step(&g, HAL_BTN_NEXT);
+        game_step(&g, BTN_NEXT);
         game_step(&g, 0);
     }
 }
@@ -47,10 +47,10 @@ static void a_held_button_acts_once(void)
 {
     int i;
     game_init(&g, 1, SCENE_chain2);
-    for (i = 0; i < 10; i++) game_step(&g, HAL_BTN_NEXT);
+    for (i = 0; i < 10; i++) game_step(&g, BTN_NEXT);
     CHECK_EQ(g.scene, SCENE_chain3);
     game_step(&g, 0);
-    game_step(&g, HAL_BTN_NEXT);
+    game_step(&g, BTN_NEXT);
     CHECK_EQ(g.scene, SCENE_chain4);
 }
 
@@ -59,11 +59,11 @@ static void scale_steps_by_four_fifths_between_one_and_16_25(void)
     /* Problem 5.1: down to 16/25 and no further, up to 1 and no further,
      * and each change relaunches the bodies at the new size. */
     static const int expect[] = { 1, 2, 2, 1, 0, 0 };
-    static const uint32_t press[] = { HAL_BTN_SCALE_DOWN, HAL_BTN_SCALE_DOWN, HAL_BTN_SCALE_DOWN,
-                                      HAL_BTN_SCALE_UP, HAL_BTN_SCALE_UP, HAL_BTN_SCALE_UP };
+    static const uint32_t press[] = { BTN_SCALE_DOWN, BTN_SCALE_DOWN, BTN_SCALE_DOWN,
+                                      BTN_SCALE_UP, BTN_SCALE_UP, BTN_SCALE_UP };
     int i;
-    CHECK_NEAR((double)game_scale(1) / 65536, 0.8, 1.0 / 65536);
-    CHECK_NEAR((double)game_scale(2) / 65536, 0.64, 1.0 / 65536);
+    CHECK_NEAR((double)scene_scale(1) / 65536, 0.8, 1.0 / 65536);
+    CHECK_NEAR((double)scene_scale(2) / 65536, 0.64, 1.0 / 65536);
     game_init(&g, 1, SCENE_wheel4);
     for (i = 0; i < 60; i++) game_step(&g, 0);
     for (i = 0; i < 6; i++) {
@@ -73,7 +73,7 @@ static void scale_steps_by_four_fifths_between_one_and_16_25(void)
         CHECK_EQ(g.scale_level, expect[i]);
         if (i == 1 || i == 4) {
             /* two frames after a relaunch: as built at that scale, two steps on */
-            scene_build(&fresh, SCENE_wheel4, game_scale(expect[i]));
+            scene_build(&fresh, SCENE_wheel4, scene_scale(expect[i]));
             world_step(&fresh, SIM_ITERATIONS);
             world_step(&fresh, SIM_ITERATIONS);
             CHECK(memcmp(fresh.pt, g.world.pt, sizeof fresh.pt[0] * fresh.npoints) == 0);
@@ -81,9 +81,9 @@ static void scale_steps_by_four_fifths_between_one_and_16_25(void)
     }
     /* sizes scale too: the wheel's radius at 16/25 */
     game_init(&g, 1, SCENE_wheel4);
-    game_step(&g, HAL_BTN_SCALE_DOWN);
+    game_step(&g, BTN_SCALE_DOWN);
     game_step(&g, 0);
-    game_step(&g, HAL_BTN_SCALE_DOWN);
+    game_step(&g, BTN_SCALE_DOWN);
     CHECK_NEAR((double)g.world.ln[4].rest / 65536, 0.64 * WHEEL_RADIUS, 0.01);
     CHECK_NEAR((double)g.world.pt[0].radius / 65536, 0.64 * 20, 0.001);
 }
@@ -92,14 +92,14 @@ static void requests_come_back_as_events(void)
 {
     game_events ev;
     game_init(&g, 1, SCENE_chain2);
-    ev = game_step(&g, HAL_BTN_QUIT | HAL_BTN_SCREENSHOT);
+    ev = game_step(&g, BTN_QUIT | BTN_SCREENSHOT);
     CHECK(ev.quit && ev.screenshot);
-    ev = game_step(&g, HAL_BTN_QUIT | HAL_BTN_SCREENSHOT);
+    ev = game_step(&g, BTN_QUIT | BTN_SCREENSHOT);
     CHECK(!ev.quit && !ev.screenshot);
-    game_step(&g, HAL_BTN_HELP);
+    game_step(&g, BTN_HELP);
     CHECK(g.help);
     game_step(&g, 0);
-    game_step(&g, HAL_BTN_HELP);
+    game_step(&g, BTN_HELP);
     CHECK(!g.help);
 }
 
@@ -111,8 +111,8 @@ static void landing_makes_the_material_sound(void)
     game_init(&g, 1, SCENE_chain3);
     for (f = 0; f < 120; f++) {
         game_events ev = game_step(&g, 0);
-        boing |= ev.sound == HAL_SOUND_BOING;
-        thump |= ev.sound == HAL_SOUND_THUMP;
+        boing |= ev.sound == SOUND_BOING;
+        thump |= ev.sound == SOUND_THUMP;
     }
     CHECK(boing || thump);
     CHECK(g.world.body[0].kind == BODY_SPRINGS && g.world.body[1].kind == BODY_STICKS);
@@ -122,7 +122,7 @@ static uint32_t run_hash(uint32_t seed, scene_id s)
 {
     int f;
     game_init(&g, seed, s);
-    for (f = 1; f <= 600; f++) game_step(&g, f == 60 || f == 300 ? HAL_BTN_IMPULSE : 0);
+    for (f = 1; f <= 600; f++) game_step(&g, f == 60 || f == 300 ? BTN_IMPULSE : 0);
     return game_hash(&g);
 }
 
@@ -152,22 +152,22 @@ static void the_hash_covers_the_state(void)
 
 static void draw(void)
 {
-    hal_display_info d = hal_display();
+    display d = hal_display();
     game_draw(&g, &d);
 }
 
-static hal_pixel at(int x, int y) { return host_frame()[y * host_frame_width() + x]; }
-static int red(hal_pixel p) { return p >> 11; }
-static int green(hal_pixel p) { return (p >> 5) & 63; }
-static int blue(hal_pixel p) { return p & 31; }
+static rgb565 at(int x, int y) { return host_frame()[y * host_frame_width() + x]; }
+static int red(rgb565 p) { return p >> 11; }
+static int green(rgb565 p) { return (p >> 5) & 63; }
+static int blue(rgb565 p) { return p & 31; }
 
 static void frames_do_not_depend_on_the_band_height(void)
 {
     static const int bands[] = { 1, 7, 16, 240 };
-    hal_pixel *first = malloc(320 * 240 * sizeof *first);
+    rgb565 *first = malloc(320 * 240 * sizeof *first);
     int i;
     game_init(&g, 1, SCENE_ragdoll);
-    game_step(&g, HAL_BTN_HELP);
+    game_step(&g, BTN_HELP);
     CHECK(first != NULL);
     for (i = 0; i < 4 && first; i++) {
         host_band_lines(bands[i]);
@@ -203,7 +203,7 @@ static void the_picture_shows_sky_ground_and_the_bodies(void)
             const sim_point *hub = &g.world.pt[k == 0 ? 4 : 9];
             int x = (int)((double)hub->pos.x / 65536 * 0.625);
             int y = (int)((768 - (double)hub->pos.y / 65536) * 0.625);
-            hal_pixel p = at(x, y);
+            rgb565 p = at(x, y);
             if (k == 0) /* steel: grey, all channels close */
                 CHECK(abs(red(p) * 2 - green(p)) < 12 && abs(blue(p) - red(p)) < 6);
             else /* wood: red over blue */

@@ -4,7 +4,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
 #include "../hal/hal.h"
-#include "../hal/crc32.h"
+#include "../firmware/crc32.h"
 #include "../firmware/scene.h"
 #include "../host/cli.h"
 #include "../host/hal_host.h"
@@ -56,24 +56,24 @@ static void inline_scripts_parse(void)
     CHECK_EQ(script_parse_inline(&sc, "60:impulse", err, sizeof err), 0);
     CHECK_EQ(sc.n, 1);
     CHECK_EQ(sc.ev[0].frame, 60);
-    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_IMPULSE);
+    CHECK_EQ(sc.ev[0].buttons, BTN_IMPULSE);
 
     script_reset();
     CHECK_EQ(script_parse_inline(&sc, "1:scale_down,60:impulse", err, sizeof err), 0);
     CHECK_EQ(sc.n, 2);
     CHECK_EQ(sc.ev[0].frame, 1);
-    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_SCALE_DOWN);
+    CHECK_EQ(sc.ev[0].buttons, BTN_SCALE_DOWN);
     CHECK_EQ(sc.ev[1].frame, 60);
-    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_IMPULSE);
+    CHECK_EQ(sc.ev[1].buttons, BTN_IMPULSE);
 
     /* Spaces before the frame (as after a comma in prose) are allowed. */
     script_reset();
     CHECK_EQ(script_parse_inline(&sc, " 5:help,  7:quit", err, sizeof err), 0);
     CHECK_EQ(sc.n, 2);
     CHECK_EQ(sc.ev[0].frame, 5);
-    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_HELP);
+    CHECK_EQ(sc.ev[0].buttons, BTN_HELP);
     CHECK_EQ(sc.ev[1].frame, 7);
-    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_QUIT);
+    CHECK_EQ(sc.ev[1].buttons, BTN_QUIT);
 
     /* The largest frame allowed is accepted. */
     script_reset();
@@ -86,16 +86,16 @@ static void inline_scripts_parse(void)
     CHECK_EQ(script_parse_inline(&sc, "2:next", err, sizeof err), 0);
     CHECK_EQ(script_parse_inline(&sc, "3:restart", err, sizeof err), 0);
     CHECK_EQ(sc.n, 2);
-    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_RESTART);
+    CHECK_EQ(sc.ev[1].buttons, BTN_RESTART);
 }
 
 /* Every name maps to its own HAL bit (taken from hal.h, not from script.c). */
 static void every_button_name(void)
 {
     static const struct { const char *name; uint32_t bit; } b[] = {
-        { "help", HAL_BTN_HELP }, { "restart", HAL_BTN_RESTART }, { "next", HAL_BTN_NEXT },
-        { "impulse", HAL_BTN_IMPULSE }, { "screenshot", HAL_BTN_SCREENSHOT }, { "quit", HAL_BTN_QUIT },
-        { "scale_up", HAL_BTN_SCALE_UP }, { "scale_down", HAL_BTN_SCALE_DOWN }
+        { "help", BTN_HELP }, { "restart", BTN_RESTART }, { "next", BTN_NEXT },
+        { "impulse", BTN_IMPULSE }, { "screenshot", BTN_SCREENSHOT }, { "quit", BTN_QUIT },
+        { "scale_up", BTN_SCALE_UP }, { "scale_down", BTN_SCALE_DOWN }
     };
     size_t i;
     for (i = 0; i < sizeof b / sizeof b[0]; i++) {
@@ -121,14 +121,14 @@ static void buttons_at_ors_same_frame(void)
     CHECK_EQ(script_parse_inline(&sc, "3:help,3:next,5:quit,9:impulse,9:impulse", err, sizeof err), 0);
     for (f = 1; f <= 12; f++) {
         uint32_t got = script_buttons_at(&sc, f);
-        want = f == 3 ? (HAL_BTN_HELP | HAL_BTN_NEXT) : f == 5 ? HAL_BTN_QUIT : f == 9 ? HAL_BTN_IMPULSE : 0;
+        want = f == 3 ? (BTN_HELP | BTN_NEXT) : f == 5 ? BTN_QUIT : f == 9 ? BTN_IMPULSE : 0;
         CHECK_MSG(got == want, "frame %u: got 0x%x, want 0x%x", f, got, want);
     }
     /* Skipping frames still finds later events (5 and 7 are never asked). */
     script_reset();
     CHECK_EQ(script_parse_inline(&sc, "5:help,7:quit,8:next", err, sizeof err), 0);
     CHECK_EQ(script_buttons_at(&sc, 2), 0);
-    CHECK_EQ(script_buttons_at(&sc, 8), HAL_BTN_NEXT);
+    CHECK_EQ(script_buttons_at(&sc, 8), BTN_NEXT);
     CHECK_EQ(script_buttons_at(&sc, 9), 0);
 }
 
@@ -144,7 +144,7 @@ static void expect_inline_error(const char *text, const char *part1, const char 
     rc = script_parse_inline(&sc, text, err, sizeof err);
     CHECK_MSG(rc == -1, "'%s' should be rejected, gave %d", text, rc);
     CHECK_MSG(sc.n == n0, "'%s': event count %d after a failed parse, want %d", text, sc.n, n0);
-    CHECK_MSG(sc.ev[0].frame == 1 && sc.ev[0].buttons == HAL_BTN_HELP, "'%s' clobbered event 0", text);
+    CHECK_MSG(sc.ev[0].frame == 1 && sc.ev[0].buttons == BTN_HELP, "'%s' clobbered event 0", text);
     if (part1) CHECK_STR_HAS(err, part1);
     if (part2) CHECK_STR_HAS(err, part2);
     if (part3) CHECK_STR_HAS(err, part3);
@@ -201,14 +201,14 @@ static void script_file_parses_comments_blanks_crlf(void)
     CHECK_MSG(script_parse_file(&sc, path, err, sizeof err) == 0, "%s", err);
     CHECK_EQ(sc.n, 4);
     CHECK_EQ(sc.ev[0].frame, 10);
-    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_HELP);
+    CHECK_EQ(sc.ev[0].buttons, BTN_HELP);
     CHECK_EQ(sc.ev[1].frame, 20);
-    CHECK_EQ(sc.ev[1].buttons, HAL_BTN_IMPULSE);
+    CHECK_EQ(sc.ev[1].buttons, BTN_IMPULSE);
     CHECK_EQ(sc.ev[2].frame, 20);
-    CHECK_EQ(sc.ev[2].buttons, HAL_BTN_NEXT);
+    CHECK_EQ(sc.ev[2].buttons, BTN_NEXT);
     CHECK_EQ(sc.ev[3].frame, 30);
-    CHECK_EQ(sc.ev[3].buttons, HAL_BTN_QUIT);
-    CHECK_EQ(script_buttons_at(&sc, 20), HAL_BTN_IMPULSE | HAL_BTN_NEXT);
+    CHECK_EQ(sc.ev[3].buttons, BTN_QUIT);
+    CHECK_EQ(script_buttons_at(&sc, 20), BTN_IMPULSE | BTN_NEXT);
     test_remove_tmpdir(names, 1);
 }
 
@@ -328,7 +328,7 @@ static void script_file_utf8_comments(void)
     script_reset();
     CHECK_MSG(script_parse_file(&sc, path, err, sizeof err) == 0, "%s", err);
     CHECK_EQ(sc.n, 1);
-    CHECK_EQ(sc.ev[0].buttons, HAL_BTN_HELP);
+    CHECK_EQ(sc.ev[0].buttons, BTN_HELP);
     test_remove_tmpdir(names, 1);
 }
 
@@ -400,10 +400,10 @@ static void cli_every_option(void)
     /* Inline and file events append in command-line order. */
     CHECK_EQ(opt.script.n, 3);
     CHECK_EQ(opt.script.ev[0].frame, 60);
-    CHECK_EQ(opt.script.ev[0].buttons, HAL_BTN_IMPULSE);
-    CHECK_EQ(opt.script.ev[1].buttons, HAL_BTN_NEXT);
+    CHECK_EQ(opt.script.ev[0].buttons, BTN_IMPULSE);
+    CHECK_EQ(opt.script.ev[1].buttons, BTN_NEXT);
     CHECK_EQ(opt.script.ev[2].frame, 500);
-    CHECK_EQ(opt.script.ev[2].buttons, HAL_BTN_QUIT);
+    CHECK_EQ(opt.script.ev[2].buttons, BTN_QUIT);
     for (i = 0; i < sizeof scenes / sizeof scenes[0]; i++) {
         CHECK_MSG(cli("--scene", scenes[i], NULL) == 0, "%s", err);
         CHECK_EQ(opt.scene, ids[i]);
@@ -869,7 +869,7 @@ static void png_write_file_and_failures(void)
 /* A small black frame, as if the core had drawn it. */
 static void draw_black(int w, int h)
 {
-    hal_display_info d;
+    display d;
     int y;
     CHECK_EQ(host_display_size(w, h), 0);
     d = hal_display();

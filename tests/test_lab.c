@@ -5,13 +5,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include "test.h"
-#include "../host/lab.h"
+#include "../host/lab/lab.h"
 #include "../firmware/config.h"
 #include "../firmware/scene.h"
 
 static const lab_api *const all[3] = { &lab_api_q16, &lab_api_float, &lab_api_double };
 
-/* The lab's fixed script (host/lab.c): an impulse every 1.5 s. */
+/* The lab's fixed script (host/lab/lab.c): an impulse every 1.5 s. */
 static lab_spec script(int scene, uint32_t seed, int frames)
 {
     lab_spec s;

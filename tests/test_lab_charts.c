@@ -2,7 +2,7 @@
  * with its title and series, the Pareto marks, and bad input refused. */
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
-#include "../host/lab_charts.h"
+#include "../host/lab/lab_charts.h"
 
 #include <errno.h>
 #include <fcntl.h>

@@ -84,7 +84,7 @@ static void free_fall_matches_the_closed_form(void)
      * sum), each within an LSB at these magnitudes, double that. */
     int level;
     for (level = 0; level < SCALE_LEVELS; level++) {
-        scalar scale = game_scale(level);
+        scalar scale = scene_scale(level);
         double gq = d(sc_mul(SIM_GRAVITY, scale)), c = d(SIM_DAMPING);
         int n;
         world_clear(&w, scale);
@@ -111,7 +111,7 @@ static void start(scene_id s, int level)
     int i;
     game_init(&g, 7, s);
     for (i = 0; i < level; i++) {
-        step(HAL_BTN_SCALE_DOWN);
+        step(BTN_SCALE_DOWN);
         step(0);
     }
 }
@@ -129,7 +129,7 @@ static void sticks_keep_their_length_and_springs_give(void)
             start((scene_id)s, level);
             for (f = 1; f <= 1200; f++) {
                 double st, sp;
-                step(f % 4 == 0 ? HAL_BTN_IMPULSE : 0);
+                step(f % 4 == 0 ? BTN_IMPULSE : 0);
                 st = strain(&g.world, 0);
                 sp = strain(&g.world, 1);
                 if (st > sticks) sticks = st;
@@ -158,7 +158,7 @@ static void the_ragdolls_bones_keep_their_length_standing(void)
         start(SCENE_ragdoll, level);
         for (f = 1; f <= 1260; f++) {
             double st;
-            step(f == 60 ? HAL_BTN_IMPULSE : 0);
+            step(f == 60 ? BTN_IMPULSE : 0);
             st = strain(&g.world, 0);
             if (f < 60 && st > early) early = st;
             if (f > 1200 && st > late) late = st;
@@ -180,10 +180,10 @@ static void no_point_leaves_the_window_in_a_storm(void)
             uint32_t r, b = 0;
             lcg = lcg * 1664525u + 1013904223u;
             r = lcg >> 24;
-            if (r < 120) b |= HAL_BTN_IMPULSE;
-            if (r >= 250) b |= HAL_BTN_SCALE_DOWN;
-            if (r >= 244 && r < 250) b |= HAL_BTN_SCALE_UP;
-            if (r == 243 && g.scene != SCENE_ragdoll) b |= HAL_BTN_RESTART;
+            if (r < 120) b |= BTN_IMPULSE;
+            if (r >= 250) b |= BTN_SCALE_DOWN;
+            if (r >= 244 && r < 250) b |= BTN_SCALE_UP;
+            if (r == 243 && g.scene != SCENE_ragdoll) b |= BTN_RESTART;
             b &= ~held; /* release before pressing again */
             held = b;
             step(b);

@@ -27,8 +27,8 @@ static int standing_tall(double scale)
  * buttons for frame f when the scale goes `level` steps down. */
 static uint32_t script(uint32_t f, int level)
 {
-    if ((f == 1 && level >= 1) || (f == 3 && level >= 2)) return HAL_BTN_SCALE_DOWN;
-    return f == 60 ? HAL_BTN_IMPULSE : 0;
+    if ((f == 1 && level >= 1) || (f == 3 && level >= 2)) return BTN_SCALE_DOWN;
+    return f == 60 ? BTN_IMPULSE : 0;
 }
 
 /* Runs the script to frame 1260 and judges the end. */
@@ -38,7 +38,7 @@ static int accepted(uint32_t seed, int level, double *sternum_off)
     game_init(&g, seed, SCENE_ragdoll);
     for (f = 1; f <= 1260; f++) game_step(&g, script(f, level));
     *sternum_off = u(part(RD_STERNUM)->pos.x) - WORLD_W / 2;
-    return g.scale_level == level && standing_tall(u(game_scale(level))) &&
+    return g.scale_level == level && standing_tall(u(scene_scale(level))) &&
            *sternum_off <= 200 && *sternum_off >= -200;
 }
 
@@ -75,7 +75,7 @@ static void the_impulse_knocks_him_down_first(void)
         uint32_t seed;
         int fell = 0;
         for (seed = 1; seed <= 10; seed++) {
-            double lowest = 1e9, scale = u(game_scale(level));
+            double lowest = 1e9, scale = u(scene_scale(level));
             uint32_t f;
             game_init(&g, seed, SCENE_ragdoll);
             for (f = 1; f <= 600; f++) {

@@ -4,8 +4,8 @@
 #include <math.h>
 #include <string.h>
 #include "test.h"
-#include "../host/lab.h"
-#include "../host/stability_kernels.h"
+#include "../host/lab/lab.h"
+#include "../host/lab/stability_kernels.h"
 
 static const lab_api *const all[3] = { &lab_api_q16, &lab_api_float, &lab_api_double };
 static const char *const scalar_names[2] = { "q16", "float" };

@@ -2,7 +2,7 @@
  * and a map contain, bad values skipped, tick labels, and file failures. */
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
-#include "../host/svg.h"
+#include "../host/lab/svg.h"
 
 #include <ctype.h>
 #include <errno.h>

@@ -2,7 +2,7 @@
  * M4F): copy .data, clear .bss, paint the stack, run the demo; semihosting
  * through BKPT 0xAB. The board folder supplies board_early_init. */
 #include <stdint.h>
-#include "../qemu/board.h"
+#include "../board.h"
 
 extern uint32_t __data_load[], __data_start[], __data_end[], __bss_start[], __bss_end[];
 int main(void);
@@ -48,7 +48,7 @@ void reset_handler(void)
     for (p = __bss_start; p < __bss_end; p++) *p = 0;
     /* Paint the stack below this frame, leaving a little headroom. */
     __asm__ volatile("mov %0, sp" : "=r"(sp));
-    for (p = board_stack_bottom; p < sp - 16; p++) *p = 0x5AC4C0DEu;
+    for (p = board_stack_bottom; p < sp - 16; p++) *p = BOARD_STACK_PAINT;
     board_exit(main());
 }
 

@@ -2,7 +2,7 @@
  * paint the stack, run the demo; semihosting through the slli/ebreak/srai
  * sequence the RISC-V semihosting spec defines. */
 #include <stdint.h>
-#include "../qemu/board.h"
+#include "../board.h"
 
 extern uint32_t __bss_start[], __bss_end[];
 int main(void);
@@ -43,6 +43,6 @@ void reset_c(void)
     /* QEMU loads .data in place (all of it is RAM); only .bss to clear. */
     for (p = __bss_start; p < __bss_end; p++) *p = 0;
     __asm__ volatile("mv %0, sp" : "=r"(sp));
-    for (p = board_stack_bottom; p < sp - 16; p++) *p = 0x5AC4C0DEu;
+    for (p = board_stack_bottom; p < sp - 16; p++) *p = BOARD_STACK_PAINT;
     board_exit(main());
 }

@@ -18,8 +18,8 @@
 #include <time.h>
 #include "lab.h"
 #include "lab_charts.h"
-#include "../firmware/config.h"
-#include "../firmware/scene.h"
+#include "../../firmware/config.h"
+#include "../../firmware/scene.h"
 
 static const lab_api *const variants[3] = { &lab_api_q16, &lab_api_float, &lab_api_double };
 enum { Q16, FLT, DBL };

@@ -7,9 +7,9 @@
 #include "lab.h"
 
 #define TWO_PI 6.283185307179586
-#include "../firmware/config.h"
-#include "../firmware/world.h"
-#include "../firmware/ragdoll.h"
+#include "../../firmware/config.h"
+#include "../../firmware/world.h"
+#include "../../firmware/ragdoll.h"
 
 #if SCALAR == SCALAR_Q16
 #define LAB_API lab_api_q16
@@ -27,8 +27,6 @@ static double to_d(scalar x) { return (double)x; }
 
 static sim_world world;
 
-static const scalar scales[SCALE_LEVELS] = { SC_INT(1), SC_RATIO(4, 5), SC_RATIO(16, 25) };
-
 static sim_solver solver_of(const lab_spec *sp)
 {
     sim_solver s = world_solver(sp->iterations);
@@ -43,7 +41,7 @@ static sim_solver solver_of(const lab_spec *sp)
 static void setup(const lab_spec *sp, q16_rng *rng)
 {
     int i;
-    scene_build(&world, (scene_id)sp->scene, scales[sp->scale_level]);
+    scene_build(&world, (scene_id)sp->scene, scene_scale(sp->scale_level));
     if (sp->spring_r > 0)
         for (i = 0; i < world.nlinks; i++)
             if (world.ln[i].restitution < STICK_RESTITUTION) world.ln[i].restitution = from_d(sp->spring_r);

@@ -9,7 +9,7 @@
  * and RISC-V semihosting specifications define them. */
 long board_semihost(int op, const void *arg);
 
-/* On it (hal/qemu/semihost.c): text out, numbers out, and the exit. */
+/* On it (hal/semihost.c): text out, numbers out, and the exit. */
 void board_write(const char *s);          /* SYS_WRITE0 */
 void board_put_dec(uint32_t v);
 void board_put_hex(uint32_t v);           /* eight lower-case digits */
@@ -22,7 +22,10 @@ uint32_t board_ticks(void);
 extern const uint32_t board_tick_mask;   /* the counter's width */
 void board_spin(uint32_t n);
 
-/* Where the stack may grow, for painting it and measuring the peak. */
+/* Where the stack may grow, for painting it and measuring the peak: the
+ * startup code fills it with BOARD_STACK_PAINT below its own frame, and the
+ * deepest word that lost the paint marks the peak. */
 extern uint32_t board_stack_bottom[], board_stack_top[];
+#define BOARD_STACK_PAINT 0x5AC4C0DEu
 
 #endif

@@ -1,8 +1,8 @@
 /* demo.c: the firmware's main loop on every QEMU board: the demo script
  * (compiled in from tests/demo.script), frame CRCs, the final hash and the
  * measured stack peak, all printed through semihosting. */
-#include "board.h"
-#include "../crc32.h"
+#include "../board.h"
+#include "../../firmware/crc32.h"
 #include "../hal.h"
 #include "demo_script.h"   /* generated from tests/demo.script: demo[] */
 #include "../../firmware/game.h"
@@ -15,9 +15,8 @@
 #define BAND_LINES 8
 
 static game g;
-static hal_pixel band[DISPLAY_W * BAND_LINES];
+static rgb565 band[DISPLAY_W * BAND_LINES];
 static uint32_t frame_crc;
-static uint32_t held;      /* demo buttons for this frame */
 
 static void flush(int y0, int lines)
 {
@@ -25,26 +24,20 @@ static void flush(int y0, int lines)
     frame_crc = crc32_add_pixels(frame_crc, band, (uint32_t)lines * DISPLAY_W);
 }
 
-hal_display_info hal_display(void)
+display hal_display(void)
 {
-    hal_display_info d = { DISPLAY_W, DISPLAY_H, BAND_LINES, band, flush };
+    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, band, flush };
     return d;
 }
 
-uint32_t hal_buttons(void) { return held; }
-uint32_t hal_seed(void) { return 1; }   /* the host's default seed */
-void hal_wait_frame(void) {}            /* no pacing: run as fast as it can */
-void hal_sound(hal_sound_id s) { (void)s; }
-void hal_screenshot(void) {}
-void hal_log(const char *msg) { board_write(msg); board_write("\n"); }
+/* The host's default seed, so that the host's run with no --seed is this one. */
+#define DEMO_SEED 1
 
-/* The stack is painted at reset (startup code); the deepest word that lost
- * the paint marks the peak. */
-#define STACK_PAINT 0x5AC4C0DEu
+/* The deepest stack word that lost the startup code's paint marks the peak. */
 static uint32_t stack_peak(void)
 {
     const uint32_t *p = board_stack_bottom;
-    while (p < board_stack_top && *p == STACK_PAINT) p++;
+    while (p < board_stack_top && *p == BOARD_STACK_PAINT) p++;
     return (uint32_t)((board_stack_top - p) * 4);
 }
 
@@ -52,14 +45,14 @@ int main(void)
 {
     uint32_t f;
     int next = 0;
-    game_init(&g, hal_seed(), SCENE_chain2);
+    game_init(&g, DEMO_SEED, SCENE_chain2);
     /* The frame limit is the watchdog: the loop ends whatever the script. */
     for (f = 1; f <= DEMO_FRAMES; f++) {
-        hal_display_info d;
+        display d;
         game_events ev;
-        held = 0;
-        while (next < DEMO_EVENTS && demo[next].frame == f) held |= demo[next++].buttons;
-        ev = game_step(&g, hal_buttons());
+        uint32_t buttons = 0;
+        while (next < DEMO_EVENTS && demo[next].frame == f) buttons |= demo[next++].buttons;
+        ev = game_step(&g, buttons);
         if (f == 1 || f % DEMO_CRC_EVERY == 0) {
             d = hal_display();
             frame_crc = crc32_begin();

@@ -5,7 +5,7 @@
 
 #include <math.h>
 #include <stdint.h>
-#include "../firmware/q16.h"
+#include "../../firmware/q16.h"
 
 #define PI 3.14159265358979323846
 

@@ -3,7 +3,7 @@
  * drawn 320 x 240 frame, in timer ticks, with the calibration and the
  * empty-measurement overhead that tests/bench_target.sh turns into
  * instructions. */
-#include "board.h"
+#include "../board.h"
 #include "../hal.h"
 #include "../../firmware/game.h"
 #include "../../firmware/scene.h"
@@ -15,22 +15,16 @@
 #define BENCH_DRAWS 3
 
 static game g;
-static hal_pixel band[DISPLAY_W * BAND_LINES];
+static rgb565 band[DISPLAY_W * BAND_LINES];
 
 static void flush(int y0, int lines) { (void)y0; (void)lines; }
 
-hal_display_info hal_display(void)
+display hal_display(void)
 {
-    hal_display_info d = { DISPLAY_W, DISPLAY_H, BAND_LINES, band, flush };
+    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, band, flush };
     return d;
 }
 
-uint32_t hal_buttons(void) { return 0; }
-uint32_t hal_seed(void) { return 1; }
-void hal_wait_frame(void) {}
-void hal_sound(hal_sound_id s) { (void)s; }
-void hal_screenshot(void) {}
-void hal_log(const char *msg) { board_write(msg); board_write("\n"); }
 
 static void line(const char *what, const char *scene, uint32_t ticks, uint32_t count)
 {
@@ -107,11 +101,11 @@ int main(void)
     line("empty", "-", total, 1000);
     ops();
     for (s = 0; s < SCENE_COUNT; s++) {
-        hal_display_info d = hal_display();
+        display d = hal_display();
         uint32_t f, draw = 0, peak = 0, t;
         game_init(&g, 1, (scene_id)s);
         for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
-            uint32_t b = f % 120 == 60 ? HAL_BTN_IMPULSE : 0;
+            uint32_t b = f % 120 == 60 ? BTN_IMPULSE : 0;
             t0 = board_ticks();
             game_step(&g, b);
             t = since(t0);
