@@ -5,30 +5,26 @@
 
 #include "scalar.h"
 
-/* World (seed: the window is 1024 x 768, y points up). */
+/* World (docs/toy.md: the window is 1024 x 768, y points up). */
 #define WORLD_W 1024
 #define WORLD_H 768
 
-/* Gravity, units per frame per frame at scale 1 (seed: y -= 0.2). */
+/* Gravity, units per frame per frame at scale 1 (docs/toy.md: y -= 0.2). */
 #define SIM_GRAVITY SC(0, 2000)
-/* Verlet "friction": the fraction of last frame's motion kept (seed: 0.99). */
+/* Verlet "friction": the fraction of last frame's motion kept (docs/toy.md: 0.99). */
 #define SIM_DAMPING SC(0, 9900)
 /* Gauss-Seidel passes over the sticks per frame, at most (the passes stop
- * early once converged: SIM_CONVERGED). The lab's rule (make accuracy,
- * README "Speed against accuracy": sticks within 0.5 units under impulses
- * every 1.5 s in every scene but the ragdoll, which no configuration keeps
- * there, and chain and wheel sticks within 1% with an impulse every 4
- * frames) is met from 11 passes (0.98% there; 10 reach 1.34%). The stress
- * test wants one more: at 11, Woody standing settled with a shin 1.01% to
- * 1.05% short in 3 of 15,018 sequences (tests/stress.c keeps them); at 12,
- * in none of them. */
+ * early once converged: SIM_CONVERGED). The fewest that meet the lab's rule
+ * (make accuracy) and keep every settled bone of the stress test within 1%
+ * (make stress); the figures for each count are in the README, "Speed
+ * against accuracy". */
 #ifndef SIM_ITERATIONS
 #define SIM_ITERATIONS 12
 #endif
 
 /* The passes stop early once one moves no end of a stick by more than this,
  * units per axis: the sticks have converged, and the passes left would
- * move them by less than the settle holds (SIM_REST below). 0 runs every
+ * move them by less than the settle holds (SIM_SETTLE below). 0 runs every
  * pass. */
 #ifndef SIM_CONVERGED
 #define SIM_CONVERGED SC_RATIO(1, 64)
@@ -45,7 +41,7 @@
 
 /* When springs are relaxed (world.h): SPRINGS_ONCE, one pass per frame
  * before the sticks, so that their stiffness is the restitution per frame
- * whatever the number of passes; or SPRINGS_EACH_PASS, the seed's, in
+ * whatever the number of passes; or SPRINGS_EACH_PASS, the original's, in
  * every pass with the sticks. */
 #define SPRINGS_ONCE 0
 #define SPRINGS_EACH_PASS 1
@@ -75,16 +71,16 @@
  * come in steps of about 25 LSB on a 100-unit link). Measured at rest in
  * every scene and scale: a hold of 64 LSB still crept, 128 held; 256 for
  * margin, 0.004 units a frame, far below what shows. */
-#define SIM_REST SC_RATIO(1, 256)
+#define SIM_SETTLE SC_RATIO(1, 256)
 
-/* Ball radii, units at scale 1 (measured off the seed's pictures: balls about
+/* Ball radii, units at scale 1 (measured off the original's pictures: balls about
  * 40 units across, the ragdoll's head about twice that). */
 #define BALL_RADIUS SC_INT(20)
 #define HEAD_RADIUS SC_INT(36)
 
-/* Restitution r of the relaxation c = r (1 - d / |v|) (seed: sticks are 1,
+/* Restitution r of the relaxation c = r (1 - d / |v|) (docs/toy.md: sticks are 1,
  * springs below 1). A spring's r is per frame (SPRINGS_ONCE): the share of
- * its stretch it takes back each frame. Chosen by eye with the seed's model
+ * its stretch it takes back each frame. Chosen by eye with the original's model
  * first, 0.03 in each of 12 passes, which is 1 - 0.97^12 = 0.306 a frame:
  * soft enough to squash visibly on impact, stiff enough to spring back
  * within a second. */
@@ -97,6 +93,20 @@
 /* Body sizes, units at scale 1 (measured off initial-layouts.png). */
 #define CHAIN_LINK_LENGTH 150
 #define WHEEL_RADIUS 100
+/* Woody (docs/toy.md): neck, torso (sternum to hips), collar bone, pelvis,
+ * every limb segment, and how far the elbows and feet stick out. In whole
+ * units, the upper arm drops 98 (sqrt(100^2 - 15^2) = 98.9, rounded down)
+ * and the knees stand out 2 of the feet's 5. */
+#define RAGDOLL_NECK 78
+#define RAGDOLL_TORSO 170
+#define RAGDOLL_COLLAR_W 90
+#define RAGDOLL_COLLAR_H 40
+#define RAGDOLL_PELVIS_W 42
+#define RAGDOLL_LIMB 100
+#define RAGDOLL_ELBOW_OUT 15
+#define RAGDOLL_FOOT_OUT 5
+#define RAGDOLL_ARM_DROP 98
+#define RAGDOLL_KNEE_OUT 2
 /* Chains start tilted, rising to the right, by this angle (turn units). */
 #define CHAIN_TILT (Q16_TURN / 12u)
 /* Where bodies start: the spring body at a third of the width, the stick body
@@ -107,17 +117,17 @@
 /* The ragdoll starts standing, his feet this high (scaled) off the ground. */
 #define RAGDOLL_DROP 40
 
-/* The random impulse (seed: a fixed magnitude, angle in [0, pi]): speed given
+/* The random impulse (docs/toy.md: a fixed magnitude, angle in [0, pi]): speed given
  * to every point of a body, units per frame at scale 1. */
 #define IMPULSE_SPEED SC_INT(10)
 
-/* Scale (seed, problem 5.1): factor 4/5 per press, from 1 down to 16/25.
+/* Scale (docs/toy.md, the exercise): factor 4/5 per press, from 1 down to 16/25.
  * X(numerator, denominator, label), level 0 first. */
 #define SCALE_TABLE(X) X(1, 1, "1") X(4, 5, "4/5") X(16, 25, "16/25")
 #define SCALE_COUNT_ONE(n, d, label) + 1
 #define SCALE_LEVELS (0 SCALE_TABLE(SCALE_COUNT_ONE))
 
-/* Ragdoll AI timing, frames (seed: first try after 1.0 s, then every 0.4 to
+/* Ragdoll AI timing, frames (docs/toy.md: first try after 1.0 s, then every 0.4 to
  * 0.6 s at random). */
 #define AI_FIRST_WAIT 60
 #define AI_RETRY_MIN 24

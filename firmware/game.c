@@ -13,7 +13,7 @@ static void launch(game *g)
 
 void game_init(game *g, uint32_t seed, scene_id first)
 {
-    q16_rng_seed(&g->rng, seed);
+    rng_seed(&g->rng, seed);
     g->frame = 0;
     g->held = 0;
     g->scene = (uint8_t)first;
@@ -22,19 +22,9 @@ void game_init(game *g, uint32_t seed, scene_id first)
     launch(g);
 }
 
-/* Space (seed): every body is hit at a random angle in [0, pi], upwards,
- * at a random one of its balls, so that it flies off spinning (and Woody
- * is knocked over rather than lifted bodily). */
 static void impulse(game *g)
 {
-    sim_world *w = &g->world;
-    scalar speed = sc_mul(IMPULSE_SPEED, w->scale);
-    int b;
-    for (b = 0; b < w->nbodies; b++) {
-        uint32_t a = (uint32_t)q16_rng_range(&g->rng, 0, (int32_t)(Q16_TURN / 2u));
-        int at = (int)q16_rng_range(&g->rng, 0, w->body[b].npoints - 1);
-        world_hit(w, b, at, v2(sc_mul(speed, sc_cos(a)), sc_mul(speed, sc_sin(a))));
-    }
+    scene_impulse(&g->world, &g->rng, sc_mul(IMPULSE_SPEED, g->world.scale));
     ragdoll_ai_reset(&g->ai);
 }
 

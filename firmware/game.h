@@ -11,7 +11,7 @@
 typedef struct {
     sim_world world;
     ragdoll_ai ai;
-    q16_rng rng;
+    rng_state rng;
     uint32_t frame;         /* frames stepped since init */
     uint32_t held;          /* buttons held last frame, to see presses */
     uint8_t scene;          /* scene_id */

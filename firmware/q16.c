@@ -1,5 +1,5 @@
-/* q16.c: the heavier Q16.16 operations: integer square roots and the sine
- * table. Integer-only; the table was computed as round(sin(i*pi/512)*65536). */
+/* q16.c: the heavier Q16.16 operations: integer square roots, the sine table
+ * (a quarter wave in Q14.18) and the CORDIC arctangent. Integer-only. */
 #include "q16.h"
 
 uint32_t q16_isqrt64(uint64_t n)

@@ -123,6 +123,24 @@ static inline q16 q16_muldiv(q16 a, q16 b, q16 c)
     return q16_quot(q16_mag(p), q16_mag(c), (p < 0) != (c < 0) && p != 0);
 }
 
+/* x / 2^n rounded to nearest (halves up), for x + 2^(n-1) within int32_t:
+ * floor by complementing, which GCC compiles to one arithmetic shift. */
+static inline Q16_INLINE int32_t q16_shift_round(int32_t x, unsigned n)
+{
+    int32_t y = (int32_t)((uint32_t)x + (1u << (n - 1)));
+    return y >= 0 ? y >> n : ~(~y >> n);
+}
+
+/* v * m / 2^16, rounded, for Q16 v (|v| < 2048 units) and unsigned m below
+ * 2^16 in 32-bit products: v is split into its high and low 16 bits so
+ * that each product fits. */
+static inline Q16_INLINE int32_t q16_split_mul_u(int32_t v, uint32_t m)
+{
+    int32_t lo = (int32_t)((uint32_t)v & 0xFFFFu);
+    int32_t hi = (v - lo) / 65536; /* exact: v - lo is a multiple of 2^16 */
+    return hi * (int32_t)m + (int32_t)(((uint32_t)lo * m + 0x8000u) >> 16);
+}
+
 /* Heavy operations, in q16.c. */
 
 /* floor(sqrt(n)) and the correctly rounded sqrt of a 64-bit integer. */
@@ -152,40 +170,6 @@ int32_t q16_atan2(q16 y, q16 x);
 static inline q16 q16_turn_to_rad(int32_t a)
 {
     return q16_sat(q16_asr64((int64_t)a * 105414358 + (1 << 23), 24));
-}
-
-/* xorshift32 (Marsaglia 2003): deterministic on every platform. */
-typedef struct { uint32_t s; } q16_rng;
-
-/* Seeds 1, 2, 3 differ in few bits, and xorshift's first outputs would show
- * it: a multiply-xorshift finaliser spreads every bit of the seed first. */
-static inline void q16_rng_seed(q16_rng *r, uint32_t seed)
-{
-    uint32_t x = seed + 0x9E3779B9u;
-    x = (x ^ (x >> 16)) * 0x7FEB352Du;
-    x = (x ^ (x >> 15)) * 0x846CA68Bu;
-    x ^= x >> 16;
-    r->s = x ? x : 0x9E3779B9u; /* zero is xorshift's one fixed point */
-}
-
-static inline uint32_t q16_rng_next(q16_rng *r)
-{
-    uint32_t x = r->s;
-    x ^= x << 13;
-    x ^= x >> 17;
-    x ^= x << 5;
-    r->s = x;
-    return x;
-}
-
-/* Uniform integer in [lo, hi] (lo <= hi) by multiply-high, no modulo bias to
- * speak of. Unsigned arithmetic: any span, even the full 32 bits, is safe. */
-static inline int32_t q16_rng_range(q16_rng *r, int32_t lo, int32_t hi)
-{
-    uint32_t span = (uint32_t)hi - (uint32_t)lo + 1u; /* 0 means 2^32 */
-    uint32_t x = q16_rng_next(r);
-    uint32_t off = span ? (uint32_t)(((uint64_t)x * span) >> 32) : x;
-    return (int32_t)((int64_t)lo + (int64_t)off);
 }
 
 #endif

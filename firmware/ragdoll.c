@@ -36,7 +36,7 @@ static int down(const sim_world *w, int b, int part)
     return sc_sub(pos(w, b, part).y, ball_r(w, b)) <= ball_r(w, b);
 }
 
-/* Underside between 1.5 R and 3 R above the bottom (seed: tipping). */
+/* Underside between 1.5 R and 3 R above the bottom (docs/toy.md: tipping). */
 static int raised(const sim_world *w, int b, int part)
 {
     scalar r = ball_r(w, b);
@@ -70,7 +70,7 @@ ragdoll_pose ragdoll_pose_of(const sim_world *w, int b)
     if (down(w, b, RD_RHAND) && down(w, b, RD_RELBOW)) return POSE_ON_RIGHT_SIDE;
     if (lfoot && raised(w, b, RD_RFOOT)) return POSE_TIPPING_LEFT;
     if (rfoot && raised(w, b, RD_LFOOT)) return POSE_TIPPING_RIGHT;
-    /* Beyond the seed: both feet down but leaning is tipping too, so that he
+    /* Beyond the original: both feet down but leaning is tipping too, so that he
      * hops back rather than flinging himself from his feet. */
     if (lfoot && rfoot && within(tilt, AI_TIP_LIMIT))
         return tilt < 0 ? POSE_TIPPING_LEFT : POSE_TIPPING_RIGHT;
@@ -119,7 +119,7 @@ static scalar drift_home(const sim_world *w, int b)
     return sc_max(sc_neg(cap), sc_min(cap, v));
 }
 
-ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng)
+ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, rng_state *rng)
 {
     scalar off, reach;
     ragdoll_action act = AI_NONE;
@@ -164,6 +164,6 @@ ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng
         ai->content = 0;
         break;
     }
-    if (act != AI_NONE || ai->content) ai->wait = (int16_t)q16_rng_range(rng, AI_RETRY_MIN, AI_RETRY_MAX);
+    if (act != AI_NONE || ai->content) ai->wait = (int16_t)rng_range(rng, AI_RETRY_MIN, AI_RETRY_MAX);
     return act;
 }

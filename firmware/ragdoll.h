@@ -1,4 +1,4 @@
-/* ragdoll.h: Woody's point names and his rule-based AI (seed, FACTS.md):
+/* ragdoll.h: Woody's point names and his rule-based AI (docs/toy.md):
  * predicates on where his hands, elbows and feet are; impulses as actions. */
 #ifndef BS_RAGDOLL_H
 #define BS_RAGDOLL_H
@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include "world.h"
 
-/* Point order of FACTS.md (the trace relies on it). */
+/* Point order of the original (docs/toy.md; the trace relies on it). */
 enum {
     RD_HEAD, RD_STERNUM, RD_LSHLDR, RD_RSHLDR, RD_LELBOW, RD_RELBOW,
     RD_LHAND, RD_RHAND, RD_LHIP, RD_RHIP, RD_LKNEE, RD_RKNEE,
@@ -45,6 +45,6 @@ ragdoll_pose ragdoll_pose_of(const sim_world *w, int b);
 /* Start (or restart, after an outside impulse) the first-attempt wait. */
 void ragdoll_ai_reset(ragdoll_ai *ai);
 /* One frame of AI: when the wait is over, look and act. Returns what it did. */
-ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, q16_rng *rng);
+ragdoll_action ragdoll_ai_step(ragdoll_ai *ai, sim_world *w, int b, rng_state *rng);
 
 #endif

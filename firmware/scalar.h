@@ -54,63 +54,6 @@ static inline int32_t sc_floor(scalar a) { return q16_floor(a); }
 /* Raw bits for hashing: the Q16.16 word itself. */
 static inline uint32_t sc_bits(scalar a) { return (uint32_t)a; }
 
-/* The fast link solve (world.c) in 32-bit multiplies only, for cores whose
- * 64-bit arithmetic is a library call (Cortex-M0: no long multiply, no
- * divide). A link keeps 2^20 / d, its rest length's reciprocal in Q20,
- * rounded (to 13 bits on a 150-unit link: its sticks settle within
- * 0.007% of their length); 0 (links under 16 units) means "always solve
- * exactly". */
-typedef uint32_t sc_inv;
-static inline sc_inv sc_inv_of(scalar d)
-{
-    return d >= SC_INT(16) ? (uint32_t)((((uint64_t)1 << 36) + (uint64_t)d / 2) / (uint64_t)d) : 0;
-}
-
-/* x / 2^n rounded to nearest (halves up), for x + 2^(n-1) within int32_t:
- * floor by complementing, which GCC compiles to one arithmetic shift. */
-static inline Q16_INLINE int32_t q16_shift_round(int32_t x, unsigned n)
-{
-    int32_t y = (int32_t)((uint32_t)x + (1u << (n - 1)));
-    return y >= 0 ? y >> n : ~(~y >> n);
-}
-
-/* v * m / 2^16, rounded, for Q16 v (|v| < 2048 units) and unsigned m below
- * 2^16 in 32-bit products: v is split into its high and low 16 bits so
- * that each product fits. */
-static inline Q16_INLINE int32_t q16_split_mul_u(int32_t v, uint32_t m)
-{
-    int32_t lo = (int32_t)((uint32_t)v & 0xFFFFu);
-    int32_t hi = (v - lo) / 65536; /* exact: v - lo is a multiple of 2^16 */
-    return hi * (int32_t)m + (int32_t)(((uint32_t)lo * m + 0x8000u) >> 16);
-}
-
-/* The fast link solve, first order (world.c): k = r e / 4 with
- * e = |v|^2 / d^2 - 1, from u = v / d in Q20, rounded to Q14 for the
- * squares so that each fits 32 bits (to 1e-4 in e). Declines |e| > 1/2
- * (a link 29% short or 22% long), and links under 16 or over 512 units. */
-#define SC_INV_MIN 2048u /* 2^20 / 512 */
-static inline Q16_INLINE int sc_link_fast(scalar vx, scalar vy, sc_inv inv, scalar r, scalar *kx, scalar *ky)
-{
-    int32_t ux, uy, e, k;
-    if (inv < SC_INV_MIN) return 0;
-    ux = q16_split_mul_u(vx, inv); /* v / d in Q20 */
-    uy = q16_split_mul_u(vy, inv);
-    if (ux < 0) ux = -ux;
-    if (uy < 0) uy = -uy;
-    if (ux >= 2 << 20 || uy >= 2 << 20) return 0;
-    ux = (ux + 32) >> 6; /* Q14, below 2^15 */
-    uy = (uy + 32) >> 6;
-    e = (int32_t)((uint32_t)ux * (uint32_t)ux + (uint32_t)uy * (uint32_t)uy - (1u << 28)); /* Q28 */
-    /* |e| < 1/2, short of it by enough that e in Q16 stays below 2^15 and
-     * its product with r <= 1 fits (the stress test found e = 1/2 overflowing). */
-    if (e >= (1 << 27) - (1 << 11) || e <= -((1 << 27) - (1 << 11))) return 0;
-    k = q16_shift_round(q16_shift_round(e, 12) * r, 18); /* r e / 4, Q16 */
-    /* |v| < 1.23 d < 630 units and |k| <= 1/8: v in Q8 times k fits. */
-    *kx = q16_shift_round(q16_shift_round(vx, 8) * k, 8);
-    *ky = q16_shift_round(q16_shift_round(vy, 8) * k, 8);
-    return 1;
-}
-
 #elif SCALAR == SCALAR_FLOAT || SCALAR == SCALAR_DOUBLE
 
 #if SCALAR == SCALAR_FLOAT
@@ -147,22 +90,6 @@ static inline scalar sc_add_in(scalar a, scalar b) { return a + b; }
 static inline scalar sc_sub_in(scalar a, scalar b) { return a - b; }
 static inline int sc_between(scalar x, scalar lo, scalar hi) { return x >= lo && x <= hi; }
 
-typedef scalar sc_inv; /* 1 / d */
-static inline sc_inv sc_inv_of(scalar d) { return d >= 16 ? 1 / d : 0; }
-
-/* The fast link solve, the same steps as the Q16.16 one in floating point. */
-static inline Q16_INLINE int sc_link_fast(scalar vx, scalar vy, sc_inv inv, scalar r, scalar *kx, scalar *ky)
-{
-    scalar ux = vx * inv, uy = vy * inv, e, k;
-    if (inv < (scalar)1 / 512 || ux >= 2 || ux <= -2 || uy >= 2 || uy <= -2) return 0;
-    e = ux * ux + uy * uy - 1;
-    if (e > (scalar)0.5 || e < (scalar)-0.5) return 0;
-    k = r * e / 4;
-    *kx = vx * k;
-    *ky = vy * k;
-    return 1;
-}
-
 static inline scalar sc_from_q16(q16 a) { return (scalar)a / (scalar)65536; }
 /* Saturating, like the Q16.16 arithmetic (and a cast out of range is UB). */
 static inline q16 sc_to_q16(scalar a)
@@ -198,6 +125,8 @@ static inline scalar sc_cos(uint32_t angle) { return sc_from_q16(q16_cos(angle))
 
 static inline Q16_INLINE scalar sc_min(scalar a, scalar b) { return a < b ? a : b; }
 static inline Q16_INLINE scalar sc_max(scalar a, scalar b) { return a > b ? a : b; }
+/* a held within [lo, hi] (lo <= hi). */
+static inline Q16_INLINE scalar sc_clamp(scalar a, scalar lo, scalar hi) { return sc_max(lo, sc_min(hi, a)); }
 
 typedef struct { scalar x, y; } vec2;
 

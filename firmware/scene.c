@@ -1,13 +1,16 @@
 /* scene.c: builders for chains, wheels and the ragdoll, shared by the toy,
- * the tests and the labs. Sizes are the seed's, times the scale factor. */
+ * the tests and the labs. Sizes are the original's (config.h), times the scale factor. */
 #include "scene.h"
 #include "world.h"
 #include "ragdoll.h"
 #include "config.h"
 
-#define SCENE_LABEL(id, label, points, links, bodies) label,
+#define SCENE_LABEL(id, label, shape, n) label,
+#define SCENE_FORM(id, label, shape, n) { SHAPE_##shape, n },
 static const char *const labels[SCENE_COUNT] = { SCENE_TABLE(SCENE_LABEL) };
+static const struct { uint8_t shape, n; } forms[SCENE_COUNT] = { SCENE_TABLE(SCENE_FORM) };
 #undef SCENE_LABEL
+#undef SCENE_FORM
 
 const char *scene_label(scene_id s) { return labels[s]; }
 
@@ -63,18 +66,22 @@ static void wheel(sim_world *w, body_kind kind, int n, vec2 c, scalar scale,
     for (i = 0; i < n; i++) world_add_link(w, (uint8_t)(first + i), hub, restitution);
 }
 
-/* Woody, from FACTS.md: torso 170, collar bone 90 wide and 40 high, pelvis 42
- * wide, limb segments 100, neck 78, elbows out 15, feet out 5. Offsets from
- * the sternum, x to the left limbs negative, in point order. */
+/* Woody's points (config.h's dimensions), offsets from the sternum, x to
+ * the left limbs negative, in point order. */
+#define SHOULDER_X (RAGDOLL_COLLAR_W / 2)
+#define HIP_X (RAGDOLL_PELVIS_W / 2)
+#define ELBOW_Y (-RAGDOLL_COLLAR_H - RAGDOLL_ARM_DROP)
 static const int16_t woody_layout[RAGDOLL_POINTS][2] = {
-    { 0, 78 },                  /* head: the neck */
-    { 0, 0 },                   /* sternum */
-    { -45, -40 }, { 45, -40 },  /* shoulders: collar bone 90 x 40 */
-    { -60, -138 }, { 60, -138 },/* elbows: out 15, upper arm 100 */
-    { -45, -238 }, { 45, -238 },/* hands: forearm 100 */
-    { -21, -170 }, { 21, -170 },/* hips: torso 170, pelvis 42 */
-    { -23, -270 }, { 23, -270 },/* knees: thigh 100 */
-    { -26, -370 }, { 26, -370 },/* feet: shin 100, out 5 in all */
+    { 0, RAGDOLL_NECK },                                          /* head */
+    { 0, 0 },                                                     /* sternum */
+    { -SHOULDER_X, -RAGDOLL_COLLAR_H }, { SHOULDER_X, -RAGDOLL_COLLAR_H },
+    { -SHOULDER_X - RAGDOLL_ELBOW_OUT, ELBOW_Y }, { SHOULDER_X + RAGDOLL_ELBOW_OUT, ELBOW_Y },
+    { -SHOULDER_X, ELBOW_Y - RAGDOLL_LIMB }, { SHOULDER_X, ELBOW_Y - RAGDOLL_LIMB }, /* hands */
+    { -HIP_X, -RAGDOLL_TORSO }, { HIP_X, -RAGDOLL_TORSO },
+    { -HIP_X - RAGDOLL_KNEE_OUT, -RAGDOLL_TORSO - RAGDOLL_LIMB },  /* knees */
+    { HIP_X + RAGDOLL_KNEE_OUT, -RAGDOLL_TORSO - RAGDOLL_LIMB },
+    { -HIP_X - RAGDOLL_FOOT_OUT, -RAGDOLL_TORSO - 2 * RAGDOLL_LIMB }, /* feet */
+    { HIP_X + RAGDOLL_FOOT_OUT, -RAGDOLL_TORSO - 2 * RAGDOLL_LIMB },
 };
 
 /* Bones are sticks; the stance springs hold the elbows, knees, hips, head
@@ -125,19 +132,35 @@ void scene_build(sim_world *w, scene_id s, scalar scale)
 {
     vec2 left = v2(SC_INT(START_LEFT_X), SC_INT(START_Y));
     vec2 right = v2(SC_INT(START_RIGHT_X), SC_INT(START_Y));
-    int n;
+    int n = forms[s].n;
     world_clear(w, scale);
-    if (s == SCENE_ragdoll) {
+    switch ((scene_shape)forms[s].shape) {
+    case SHAPE_RAGDOLL: {
         /* the sternum above the ground: legs and torso, a foot, the drop */
         scalar h = sc_mul(sc_add(SC_INT(RAGDOLL_DROP - woody_layout[RD_LFOOT][1]), BALL_RADIUS), scale);
         ragdoll(w, v2(SC_INT(WORLD_W / 2), h), scale);
-    } else if (s <= SCENE_chain4) {
-        n = 2 + (int)(s - SCENE_chain2);
+        break;
+    }
+    case SHAPE_CHAIN:
         chain(w, BODY_SPRINGS, n, left, scale, SPRING_RESTITUTION);
         chain(w, BODY_STICKS, n, right, scale, STICK_RESTITUTION);
-    } else {
-        n = 4 + (int)(s - SCENE_wheel4);
+        break;
+    case SHAPE_WHEEL:
         wheel(w, BODY_SPRINGS, n, left, scale, SPRING_RESTITUTION);
         wheel(w, BODY_STICKS, n, right, scale, STICK_RESTITUTION);
+        break;
+    }
+}
+
+/* The random impulse (docs/toy.md): every body is hit at a random angle in
+ * [0, pi], upwards, at a random one of its balls, so that it flies off
+ * spinning (and Woody is knocked over rather than lifted bodily). */
+void scene_impulse(sim_world *w, rng_state *rng, scalar speed)
+{
+    int b;
+    for (b = 0; b < w->nbodies; b++) {
+        uint32_t a = (uint32_t)rng_range(rng, 0, (int32_t)(Q16_TURN / 2u));
+        int at = (int)rng_range(rng, 0, w->body[b].npoints - 1);
+        world_hit(w, b, at, v2(sc_mul(speed, sc_cos(a)), sc_mul(speed, sc_sin(a))));
     }
 }

@@ -1,5 +1,5 @@
 /* world.c: the physics of the toy, written once against scalar.h so that it
- * builds as Q16.16, float or double. Every formula is from the seed. */
+ * builds as Q16.16, float or double. Every formula is the original's (docs/toy.md). */
 #include "world.h"
 #include "config.h"
 
@@ -46,18 +46,24 @@ void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution)
     l->a = a;
     l->b = b;
     l->rest = v2_len(v2_sub(w->pt[a].pos, w->pt[b].pos));
-    l->inv_rest = sc_inv_of(l->rest);
+    l->inv_rest = link_inv_of(l->rest);
     l->restitution = restitution;
     body->nlinks++;
 }
 
-/* Bounce one coordinate off the edge at `edge` (lo: the point must stay at or
- * above it; otherwise at or below). Time of impact, as the seed's original
- * does: put the point where its path met the edge, and reflect the motion by
- * reflecting the old position. Returns the impact speed, 0 if none. */
-static scalar bounce(scalar *pos, scalar *old, scalar *opos, scalar *oold,
-                     scalar edge, int lo, scalar slow)
+/* A point's coordinate on an axis (0: x, 1: y), to write each edge's
+ * bounce once for both axes. */
+static scalar *coord(vec2 *v, int axis) { return axis ? &v->y : &v->x; }
+
+/* Bounce p's coordinate on `axis` off the edge at `edge` (lo: the point
+ * must stay at or above it; otherwise at or below). Time of impact, as the
+ * original does: put the point where its path met the edge, and reflect
+ * the motion by reflecting the old position. Returns the impact speed, 0 if
+ * none. */
+static scalar bounce(sim_point *p, int axis, scalar edge, int lo, scalar slow)
 {
+    scalar *pos = coord(&p->pos, axis), *old = coord(&p->old, axis);
+    scalar *opos = coord(&p->pos, !axis), *oold = coord(&p->old, !axis);
     scalar v = sc_sub(*pos, *old);
     scalar ov = sc_sub(*opos, *oold);
     int crossed = lo ? *pos < edge : *pos > edge;
@@ -85,12 +91,10 @@ static scalar collide(sim_point *p, scalar slow)
     if (sc_between(p->pos.x, r, sc_sub_in(SC_INT(WORLD_W), r)) &&
         sc_between(p->pos.y, r, sc_sub_in(SC_INT(WORLD_H), r)))
         return 0; /* the common case: nothing crossed */
-    hy = bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x, r, 1, slow);
-    hy = sc_max(hy, bounce(&p->pos.y, &p->old.y, &p->pos.x, &p->old.x,
-                           sc_sub(SC_INT(WORLD_H), r), 0, slow));
-    hx = bounce(&p->pos.x, &p->old.x, &p->pos.y, &p->old.y, r, 1, slow);
-    hx = sc_max(hx, bounce(&p->pos.x, &p->old.x, &p->pos.y, &p->old.y,
-                           sc_sub(SC_INT(WORLD_W), r), 0, slow));
+    hy = bounce(p, 1, r, 1, slow);
+    hy = sc_max(hy, bounce(p, 1, sc_sub(SC_INT(WORLD_H), r), 0, slow));
+    hx = bounce(p, 0, r, 1, slow);
+    hx = sc_max(hx, bounce(p, 0, sc_sub(SC_INT(WORLD_W), r), 0, slow));
     return sc_max(hx, hy);
 }
 
@@ -113,8 +117,7 @@ static inner_box inner_of(const sim_world *w)
 static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
 {
     scalar r = p->radius;
-    return v2(sc_min(sc_max(q.x, r), sc_sub(SC_INT(WORLD_W), r)),
-              sc_min(sc_max(q.y, r), sc_sub(SC_INT(WORLD_H), r)));
+    return v2(sc_clamp(q.x, r, sc_sub(SC_INT(WORLD_W), r)), sc_clamp(q.y, r, sc_sub(SC_INT(WORLD_H), r)));
 }
 
 /* The exact correction of link l (see relax_links): c v as
@@ -157,7 +160,7 @@ static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
                             sc_add_in(sc_add_in(a.y, held0.y), sc_sub_in(p1->pos.y, b.y))));
 }
 
-/* One Gauss-Seidel pass over links [l, end) (seed, equation 5):
+/* One Gauss-Seidel pass over links [l, end) (docs/toy.md):
  * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
  * Fast, while the link is within about 12% of its length: with
  * e = |v|^2 / d^2 - 1, 1 - d/|v| = 1 - (1 + e)^(-1/2) = e/2 - 3e^2/8 + ...,
@@ -180,7 +183,7 @@ static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int
         scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y);
         scalar cx, cy;
         int out;
-        if (!(fast && sc_link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
+        if (!(fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
             !exact_correction(l, vx, vy, &cx, &cy))
             continue;
         /* The common case: both ends stay in the inner box. Moved first and
@@ -197,45 +200,79 @@ static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int
     return moved;
 }
 
-/* A point that moved by no more than SIM_REST in a coordinate this frame
+/* A point that moved by no more than SIM_SETTLE in a coordinate this frame
  * stays where it was. At rest, gravity and the rounding of the link solve
  * can otherwise settle into small cycles that never die out (creep; the
  * figures are in config.h). Motion this slow does not show. */
-static void settle(sim_point *p, scalar rest)
+static void settle(sim_point *p, scalar hold)
 {
     scalar dx = sc_sub(p->pos.x, p->old.x), dy = sc_sub(p->pos.y, p->old.y), r = p->radius;
     /* A bounce reflects the old position beyond the edge: never held there. */
-    if (sc_between(dx, sc_neg(rest), rest) && sc_between(p->old.x, r, sc_sub(SC_INT(WORLD_W), r)))
+    if (sc_between(dx, sc_neg(hold), hold) && sc_between(p->old.x, r, sc_sub(SC_INT(WORLD_W), r)))
         p->pos.x = p->old.x;
-    if (sc_between(dy, sc_neg(rest), rest) && sc_between(p->old.y, r, sc_sub(SC_INT(WORLD_H), r)))
+    if (sc_between(dy, sc_neg(hold), hold) && sc_between(p->old.y, r, sc_sub(SC_INT(WORLD_H), r)))
         p->pos.y = p->old.y;
 }
 
-/* One Verlet step of the world with its collisions and relaxation; the
- * arguments are per step (a frame's, or a substep's). The bodies' fastest
- * impacts add to body->hit. */
-static void step(sim_world *w, const sim_solver *s, scalar g, scalar damping, scalar vmax, scalar slow,
-                 scalar still, scalar rest)
+/* What one Verlet step moves by: a frame's values, or a substep's. */
+typedef struct {
+    scalar gravity;   /* units per step per step, scaled */
+    scalar damping;   /* share of the motion kept per step */
+    scalar vmax;      /* the speed cap, units per step per axis, scaled */
+    scalar slow;      /* impacts slower than this do not bounce, scaled */
+    scalar still;     /* the relaxation's early stop, units per step */
+    scalar settle;    /* motion per step held still */
+} step_rates;
+
+/* The solver's per-frame values for steps of 1/n frame: gravity acts n^2
+ * times less per step, speeds and thresholds are n times less, and the
+ * damping per step is 1 - (1 - d) / n (to first order in 1 - d, d^(1/n)).
+ * One step a frame takes them as they are, with no division. */
+static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
+{
+    step_rates r;
+    r.gravity = sc_mul(s->gravity, w->scale);
+    r.vmax = sc_mul(SIM_MAX_SPEED, w->scale);
+    r.slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
+    r.damping = s->damping;
+    r.still = s->still;
+    r.settle = s->settle;
+    if (n > 1) {
+        scalar ns = SC_INT(n);
+        r.gravity = sc_div(r.gravity, sc_mul(ns, ns));
+        r.vmax = sc_div(r.vmax, ns);
+        r.slow = sc_div(r.slow, ns);
+        r.still = sc_div(r.still, ns);
+        r.settle = sc_div(r.settle, ns);
+        r.damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), r.damping), ns));
+    }
+    return r;
+}
+
+/* One Verlet step of the world with its collisions and relaxation. The
+ * bodies' fastest impacts add to body->hit. */
+static void step(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     int fast = s->solve == LINK_FAST;
+    scalar vmax = r->vmax, least = sc_neg(vmax);
     inner_box in;
     int i, b, it;
 
     for (i = 0; i < w->npoints; i++) {
-        /* Verlet with friction (seed): s' = s + 0.99 (s - s_old) + a, the
-         * motion capped per axis. The damping product rounds towards zero
-         * so that motion dies out exactly. */
+        /* Verlet with friction (the original): s' = s + 0.99 (s - s_old) + a,
+         * the motion capped per axis. The damping product rounds towards
+         * zero so that motion dies out exactly. */
         sim_point *p = &w->pt[i];
         vec2 d = v2_sub(p->pos, p->old);
-        d = v2(sc_max(sc_neg(vmax), sc_min(vmax, d.x)), sc_max(sc_neg(vmax), sc_min(vmax, d.y)));
+        d = v2(sc_clamp(d.x, least, vmax), sc_clamp(d.y, least, vmax));
         p->old = p->pos;
-        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, damping));
-        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, damping)), g);
+        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, r->damping));
+        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, r->damping)), r->gravity);
     }
     for (b = 0; b < w->nbodies; b++) {
         sim_body *body = &w->body[b];
         for (i = body->first_point; i < body->first_point + body->npoints; i++)
-            body->hit = sc_max(body->hit, collide(&w->pt[i], slow));
+            body->hit = sc_max(body->hit, collide(&w->pt[i], r->slow));
     }
     in = inner_of(w);
     /* Bodies share no links, so relaxing them one after another is the
@@ -249,43 +286,28 @@ static void step(sim_world *w, const sim_solver *s, scalar g, scalar damping, sc
         w->solves = (uint16_t)(w->solves + (sticks - first));
         for (it = 0; it < s->iterations; it++) {
             w->solves = (uint16_t)(w->solves + (end - sticks));
-            if (!relax_links(w, sticks, end, fast, &in, still)) break;
+            if (!relax_links(w, sticks, end, fast, &in, r->still)) break;
         }
     }
-    for (i = 0; i < w->npoints; i++) settle(&w->pt[i], rest);
+    for (i = 0; i < w->npoints; i++) settle(&w->pt[i], r->settle);
 }
 
 void world_solve(sim_world *w, const sim_solver *s)
 {
-    scalar g = sc_mul(s->gravity, w->scale);
-    scalar vmax = sc_mul(SIM_MAX_SPEED, w->scale);
-    scalar slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
-    int b, n = s->substeps > 1 ? s->substeps : 1;
-
+    int b, k, n = s->substeps > 1 ? s->substeps : 1;
+    step_rates r = rates_of(w, s, n);
     for (b = 0; b < w->nbodies; b++) w->body[b].hit = 0;
     w->solves = 0;
-    if (n == 1) {
-        step(w, s, g, s->damping, vmax, slow, s->still, s->rest);
-        return;
-    }
-    {
-        /* Substeps of 1/n frame: gravity acts n^2 times less per step,
-         * speeds and thresholds are n times less, and the damping per step
-         * is 1 - (1 - d) / n (to first order in 1 - d, d^(1/n)). */
-        scalar ns = SC_INT(n);
-        scalar gs = sc_div(g, sc_mul(ns, ns)), vs = sc_div(vmax, ns), ss = sc_div(slow, ns);
-        scalar still = sc_div(s->still, ns), rest = sc_div(s->rest, ns);
-        scalar damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), s->damping), ns));
-        int k;
-        for (k = 0; k < n; k++) step(w, s, gs, damping, vs, ss, still, rest);
-        for (b = 0; b < w->nbodies; b++) w->body[b].hit = sc_mul(w->body[b].hit, ns);
-    }
+    for (k = 0; k < n; k++) step(w, s, &r);
+    /* Impacts in units per frame, whatever the step. */
+    if (n > 1)
+        for (b = 0; b < w->nbodies; b++) w->body[b].hit = sc_mul(w->body[b].hit, SC_INT(n));
 }
 
 sim_solver world_solver(int iterations)
 {
     sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING,
-                     SIM_REST };
+                     SIM_SETTLE };
     return s;
 }
 
@@ -351,7 +373,7 @@ void world_hit(sim_world *w, int b, int point, vec2 dv)
     /* No blow is faster than the speed cap makes any motion (and so none
      * can overflow the torque below: the stability maps found Q16.16's
      * breaking at blows of 24,000 units a frame). */
-    dv = v2(sc_max(sc_neg(vmax), sc_min(vmax, dv.x)), sc_max(sc_neg(vmax), sc_min(vmax, dv.y)));
+    dv = v2(sc_clamp(dv.x, sc_neg(vmax), vmax), sc_clamp(dv.y, sc_neg(vmax), vmax));
     for (i = body->first_point; i < body->first_point + body->npoints; i++) {
         vec2 a = v2_sub(w->pt[i].pos, c);
         a = v2(sc_mul(a.x, PER_ARM_UNIT), sc_mul(a.y, PER_ARM_UNIT));

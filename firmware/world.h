@@ -4,7 +4,7 @@
 #define BS_WORLD_H
 
 #include <stdint.h>
-#include "scalar.h"
+#include "link.h"
 #include "scene.h"
 
 typedef enum { BODY_SPRINGS, BODY_STICKS, BODY_RAGDOLL } body_kind;
@@ -17,7 +17,7 @@ typedef struct {
 typedef struct {
     uint8_t a, b;         /* point indices */
     scalar rest;          /* rest length d */
-    sc_inv inv_rest;      /* 1 / d, for the fast solve */
+    link_inv inv_rest;    /* 1 / d, for the fast solve (link.h) */
     scalar restitution;   /* r: 1 for a stick, below 1 for a spring */
 } sim_link;
 
@@ -50,7 +50,7 @@ void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution);
 /* How a frame's links are relaxed. Springs are soft: one pass per frame,
  * before the sticks, gives them a stiffness that does not depend on how
  * many passes the sticks get (their restitution is then per frame). The
- * seed's model relaxes them in every pass with the sticks, which makes
+ * original's model relaxes them in every pass with the sticks, which makes
  * their stiffness 1 - (1 - r)^n for n passes; it is kept for the labs. */
 typedef struct {
     uint8_t iterations;   /* Gauss-Seidel passes over the sticks */
@@ -63,7 +63,7 @@ typedef struct {
                            * that still moves something */
     scalar gravity;       /* units per frame per frame at scale 1 */
     scalar damping;       /* share of the motion kept per frame, at most 1 */
-    scalar rest;          /* motion per frame held still (settle); 0: none */
+    scalar settle;        /* motion per frame held still (settle); 0: none */
 } sim_solver;
 
 /* One frame: move every point, bounce it off the edges, then relax the

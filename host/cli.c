@@ -56,9 +56,11 @@ static int frames(cli_frames *l, const char *name, int i, const char *v, char *e
     }
 }
 
-#define SCENE_NAME(id, label, points, links, bodies) #id,
+#define SCENE_NAME(id, label, shape, n) #id,
 static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_NAME) };
 #undef SCENE_NAME
+#define SCENE_NAME(id, label, shape, n) " " #id
+#define SCENE_NAMES SCENE_TABLE(SCENE_NAME) /* " chain2 chain3 ...", for messages */
 
 int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
 {
@@ -111,8 +113,8 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
             int s;
             for (s = 0; s < SCENE_COUNT && strcmp(v, scene_names[s]) != 0; s++) {}
             if (s == SCENE_COUNT)
-                return fail(err, errlen, "argument %d: unknown scene '%s' (expected chain2 chain3 "
-                            "chain4 wheel4 wheel5 wheel6 ragdoll)", i, v);
+                return fail(err, errlen, "argument %d: unknown scene '%s' (expected%s)", i, v,
+                            SCENE_NAMES);
             o->scene = s;
         } else if (strcmp(a, "--script") == 0) {
             char msg[400];

@@ -1,4 +1,4 @@
-/* cli.h: the host program's command line (the contract in DESIGN.md), parsed
+/* cli.h: the host program's command line (the contract in README.md), parsed
  * into one struct; every bad argument is named with its position. */
 #ifndef BS_CLI_H
 #define BS_CLI_H

@@ -1,5 +1,5 @@
 /* main.c: the host toy. Live in the terminal, or headless with a script,
- * trace, hash and screenshots (the command line of DESIGN.md). */
+ * trace, hash and screenshots (the command line of README.md). */
 #define _POSIX_C_SOURCE 200809L
 #include "cli.h"
 #include "hal_host.h"
@@ -9,6 +9,7 @@
 #include "../firmware/scene.h"
 #include "../firmware/config.h"
 #include "../firmware/crc32.h"
+#include "units.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -53,8 +54,6 @@ static void draw(void)
     game_draw(&g, &d);
 }
 
-static double world_units(scalar s) { return (double)s / 65536.0; }
-
 static void trace_frame(uint32_t f)
 {
     const sim_world *w = &g.world;
@@ -63,7 +62,7 @@ static void trace_frame(uint32_t f)
         for (i = 0; i < w->body[b].npoints; i++) {
             const sim_point *p = &w->pt[w->body[b].first_point + i];
             fprintf(trace_file, "%u,%d,%d,%.5f,%.5f,%.5f\n", (unsigned)f, b, i,
-                    world_units(p->pos.x), world_units(p->pos.y), world_units(p->radius));
+                    units(p->pos.x), units(p->pos.y), units(p->radius));
         }
 }
 

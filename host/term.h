@@ -36,4 +36,4 @@ void term_draw(const rgb565 *image, int w, int h, const char *status);
  * is even. Yields 0x0 if nothing fits or the aspect is not positive. */
 void term_fit(int cols, int rows, int aw, int ah, int *w, int *h);
 
-#endif /* HOST_TERM_H */
+#endif

@@ -24,7 +24,8 @@
 
 enum { HEADER = 9, MAX_FRAMES = 4096 };
 
-#define SCENE_SIZE(id, label, points, links, bodies) { points, links, bodies },
+#define SCENE_SIZE(id, label, shape, n) \
+    { SCENE_POINTS_OF(shape, n), SCENE_LINKS_OF(shape, n), SCENE_BODIES_OF(shape, n) },
 static const struct { int points, links, bodies; } size_of[SCENE_COUNT] = { SCENE_TABLE(SCENE_SIZE) };
 #undef SCENE_SIZE
 

@@ -1,6 +1,6 @@
 /* stress.c: seeded random button sequences driving the firmware's own game
  * loop, every frame checked against the invariants the core promises at any
- * input a HAL can deliver (issue 5). Built as Q16.16, float and double, each
+ * input a HAL can deliver. Built as Q16.16, float and double, each
  * under ASan and UBSan (Makefile: build/test/stress*).
  *
  * Usage: build/test/stress [SEQUENCES] [FRAMES] [FIRST_SEED]
@@ -27,6 +27,7 @@
  * to find; they abort, and the SIGABRT handler names the sequence and frame. */
 #include "../firmware/game.h"
 #include "../firmware/config.h"
+#include "../host/units.h"
 
 #include <math.h>
 #include <signal.h>
@@ -63,12 +64,12 @@ static const struct {
     { 1107, 2000, "settled shin 1.02% short with 11 passes (double)" },
     { 3429, 2000, "settled shin 1.05% short with 11 passes (double)" },
     /* UBSan, Q16.16, RagDoll at scale level 1: signed overflow in
-     * sc_link_fast (scalar.h), q16_shift_round(e, 12) * r = 32768 * 65536
+     * link_fast (link.h), q16_shift_round(e, 12) * r = 32768 * 65536
      * for a stick (r = 1) about 22.5% long, where e rounds to 1/2 but
      * passes the e <= 1/2 test. */
-    { 200, 1298, "q16 overflow in sc_link_fast" },
-    { 2433, 1738, "q16 overflow in sc_link_fast" },
-    { 4918, 1867, "q16 overflow in sc_link_fast" },
+    { 200, 1298, "q16 overflow in link_fast" },
+    { 2433, 1738, "q16 overflow in link_fast" },
+    { 4918, 1867, "q16 overflow in link_fast" },
     { 0, 0, NULL },
 };
 
@@ -79,7 +80,8 @@ static const struct {
 enum { K_WINDOW, K_FINITE, K_POOL, K_STICK, K_BONE, KINDS };
 static const char *const kind_name[KINDS] = { "window", "finite", "pool", "stick", "bone" };
 
-#define SCENE_SIZE(id, label, points, links, bodies) { points, links, bodies },
+#define SCENE_SIZE(id, label, shape, n) \
+    { SCENE_POINTS_OF(shape, n), SCENE_LINKS_OF(shape, n), SCENE_BODIES_OF(shape, n) },
 static const struct { int points, links, bodies; } size_of[SCENE_COUNT] = { SCENE_TABLE(SCENE_SIZE) };
 #undef SCENE_SIZE
 
@@ -201,15 +203,6 @@ static uint32_t next_buttons(stream *st)
 
 /* ------------------------------------------------------------- checks ----- */
 
-static double d(scalar s)
-{
-#if SCALAR == SCALAR_Q16
-    return (double)s / 65536.0;
-#else
-    return (double)s;
-#endif
-}
-
 static int bad_value(scalar v)
 {
 #if SCALAR == SCALAR_Q16
@@ -227,8 +220,8 @@ static int bad_value(scalar v)
 static int twisted(const sim_world *w, int b)
 {
     const sim_point *p = &w->pt[w->body[b].first_point];
-    double sx = d(p[RD_RSHLDR].pos.x) - d(p[RD_LSHLDR].pos.x), sy = d(p[RD_RSHLDR].pos.y) - d(p[RD_LSHLDR].pos.y);
-    double hx = d(p[RD_RHIP].pos.x) - d(p[RD_LHIP].pos.x), hy = d(p[RD_RHIP].pos.y) - d(p[RD_LHIP].pos.y);
+    double sx = units(p[RD_RSHLDR].pos.x) - units(p[RD_LSHLDR].pos.x), sy = units(p[RD_RSHLDR].pos.y) - units(p[RD_LSHLDR].pos.y);
+    double hx = units(p[RD_RHIP].pos.x) - units(p[RD_LHIP].pos.x), hy = units(p[RD_RHIP].pos.y) - units(p[RD_LHIP].pos.y);
     return sx * hx + sy * hy < 0;
 }
 
@@ -256,7 +249,7 @@ static void violation(int kind, const char *fmt, ...)
     printf("VIOLATION %s: seq %llu frame %u scene %s scale level %d (%.4f): ", kind_name[kind],
            (unsigned long long)cur_seed, (unsigned)cur_frame,
            g.scene < SCENE_COUNT ? scene_label((scene_id)g.scene) : "?", g.scale_level,
-           g.scale_level < SCALE_LEVELS ? d(scene_scale(g.scale_level)) : -1.0);
+           g.scale_level < SCALE_LEVELS ? units(scene_scale(g.scale_level)) : -1.0);
     va_start(ap, fmt);
     vprintf(fmt, ap);
     va_end(ap);
@@ -285,8 +278,8 @@ static int check_pool(const sim_world *w)
         return 0;
     }
     if (w->scale != scene_scale(g.scale_level)) {
-        violation(K_POOL, "world scale %.6f, level %d's is %.6f", d(w->scale), g.scale_level,
-                  d(scene_scale(g.scale_level)));
+        violation(K_POOL, "world scale %.6f, level %d's is %.6f", units(w->scale), g.scale_level,
+                  units(scene_scale(g.scale_level)));
         ok = 0;
     }
     for (b = 0; b < w->nbodies; b++) {
@@ -325,19 +318,19 @@ static void check_frame(int quiet)
         const sim_point *pt = &w->pt[i];
         scalar r = pt->radius;
         if (bad_value(pt->pos.x) || bad_value(pt->pos.y) || bad_value(pt->old.x) || bad_value(pt->old.y)) {
-            violation(K_FINITE, "point %d at (%.6g, %.6g), old (%.6g, %.6g)", i, d(pt->pos.x), d(pt->pos.y),
-                      d(pt->old.x), d(pt->old.y));
+            violation(K_FINITE, "point %d at (%.6g, %.6g), old (%.6g, %.6g)", i, units(pt->pos.x), units(pt->pos.y),
+                      units(pt->old.x), units(pt->old.y));
             continue;
         }
         /* As world.c's inside(): r <= x <= W - r, r <= y <= H - r. */
         if (!(pt->pos.x >= r && pt->pos.x <= sc_sub(SC_INT(WORLD_W), r) && pt->pos.y >= r &&
               pt->pos.y <= sc_sub(SC_INT(WORLD_H), r)))
             violation(K_WINDOW, "point %d at (%.6f, %.6f), old (%.6f, %.6f), radius %.6f: outside "
-                      "[r, %d - r] x [r, %d - r]", i, d(pt->pos.x), d(pt->pos.y), d(pt->old.x), d(pt->old.y),
-                      d(r), WORLD_W, WORLD_H);
+                      "[r, %d - r] x [r, %d - r]", i, units(pt->pos.x), units(pt->pos.y), units(pt->old.x), units(pt->old.y),
+                      units(r), WORLD_W, WORLD_H);
     }
     for (b = 0; b < w->nbodies; b++)
-        if (bad_value(w->body[b].hit)) violation(K_FINITE, "body %d: impact speed %.6g", b, d(w->body[b].hit));
+        if (bad_value(w->body[b].hit)) violation(K_FINITE, "body %d: impact speed %.6g", b, units(w->body[b].hit));
 
     for (b = 0; b < w->nbodies; b++) {
         const sim_body *body = &w->body[b];
@@ -352,17 +345,17 @@ static void check_frame(int quiet)
             const sim_link *l = &w->ln[i];
             double dx, dy, len, strain;
             if (l->restitution != STICK_RESTITUTION) continue;
-            dx = d(w->pt[l->a].pos.x) - d(w->pt[l->b].pos.x);
-            dy = d(w->pt[l->a].pos.y) - d(w->pt[l->b].pos.y);
+            dx = units(w->pt[l->a].pos.x) - units(w->pt[l->b].pos.x);
+            dy = units(w->pt[l->a].pos.y) - units(w->pt[l->b].pos.y);
             len = sqrt(dx * dx + dy * dy);
-            strain = fabs(len - d(l->rest)) / d(l->rest);
+            strain = fabs(len - units(l->rest)) / units(l->rest);
             if (strain > worst_any[g.scene]) worst_any[g.scene] = strain;
             if (quiet < SETTLE_FRAMES) continue;
             if (strain > worst_settled[g.scene]) worst_settled[g.scene] = strain;
             if (bone && strain > worst_bone_pose[pose]) worst_bone_pose[pose] = strain;
             if (!(strain <= STICK_TOLERANCE))
                 violation(bone ? K_BONE : K_STICK, "link %d (points %d-%d) length %.6f, rest %.6f, strain "
-                          "%.5f > %.2f, %d frames quiet%s%s", i, l->a, l->b, len, d(l->rest), strain,
+                          "%.5f > %.2f, %d frames quiet%s%s", i, l->a, l->b, len, units(l->rest), strain,
                           STICK_TOLERANCE, quiet, bone ? ", " : "", bone ? pose_name[pose] : "");
         }
     }

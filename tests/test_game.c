@@ -14,7 +14,7 @@ static game g, h;
 static void the_pool_fits_the_largest_scene_exactly(void)
 {
     /* Independently of the table: Wheel6 is two wheels of 7 points and 12
-     * links; the ragdoll has 14 points (FACTS.md) and 32 links. */
+     * links; the ragdoll has 14 points (docs/toy.md) and 32 links. */
     static const int points[SCENE_COUNT] = { 4, 6, 8, 10, 12, 14, 14 };
     static const int links[SCENE_COUNT] = { 2, 4, 6, 16, 20, 24, 32 };
     int s;

@@ -1,4 +1,4 @@
-/* test_lab.c: the lab's invariants (issue "speed against accuracy", item 7)
+/* test_lab.c: the lab's invariants 
  * and the firmware default it chose, through the three lab_api builds. No
  * timings: only what must hold whatever the machine. */
 #include <math.h>
@@ -116,7 +116,7 @@ static void every_metric_is_finite(void)
 }
 
 /* The largest chain or wheel stick error, relative, with an impulse every
- * 4 frames for 20 s at every scale (issue 2's demand). */
+ * 4 frames for 20 s at every scale . */
 static double storm(int iterations)
 {
     static double rel[1201];
@@ -166,10 +166,10 @@ static void the_default_meets_its_rule_and_two_passes_less_do_not(void)
     sag4 = lab_api_q16.spring_sag(150, 4, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
     sag16 = lab_api_q16.spring_sag(150, 16, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
     CHECK_MSG(fabs(sag16 - sag4) < 0.1 * sag4, "springs: %.4f at 4 passes, %.4f at 16", sag4, sag16);
-    /* The seed's model, 0.03 in every pass, fails the same rule. */
+    /* The original's model, 0.03 in every pass, fails the same rule. */
     seed4 = lab_api_q16.spring_sag(150, 4, SPRINGS_EACH_PASS, 0.03, 600);
     seed16 = lab_api_q16.spring_sag(150, 16, SPRINGS_EACH_PASS, 0.03, 600);
-    CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "seed's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
+    CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "the original's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
 }
 
 TEST_SUITE(lab, TEST(each_build_against_itself_deviates_by_nothing), TEST(q16_creep_is_exactly_zero),

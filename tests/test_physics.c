@@ -5,20 +5,12 @@
 #include "../firmware/game.h"
 #include "../firmware/scene.h"
 #include "../firmware/config.h"
+#include "../host/units.h"
 
 #include <math.h>
 
 static game g;
 static sim_world w;
-
-static double d(scalar s)
-{
-#if SCALAR == SCALAR_Q16
-    return (double)s / 65536.0;
-#else
-    return (double)s;
-#endif
-}
 
 /* One least significant bit of the scalar, in world units, near 1000. */
 #if SCALAR == SCALAR_Q16
@@ -31,9 +23,9 @@ static double d(scalar s)
 
 static double link_strain(const sim_world *wo, const sim_link *l)
 {
-    double dx = d(wo->pt[l->a].pos.x) - d(wo->pt[l->b].pos.x);
-    double dy = d(wo->pt[l->a].pos.y) - d(wo->pt[l->b].pos.y);
-    return fabs(sqrt(dx * dx + dy * dy) - d(l->rest)) / d(l->rest);
+    double dx = units(wo->pt[l->a].pos.x) - units(wo->pt[l->b].pos.x);
+    double dy = units(wo->pt[l->a].pos.y) - units(wo->pt[l->b].pos.y);
+    return fabs(sqrt(dx * dx + dy * dy) - units(l->rest)) / units(l->rest);
 }
 
 /* Largest |length - rest| / rest over the sticks (springs = 0) or the links
@@ -64,7 +56,7 @@ static int inside(const sim_world *wo)
     int i;
     for (i = 0; i < wo->npoints; i++) {
         const sim_point *p = &wo->pt[i];
-        if (!isfinite(d(p->pos.x)) || !isfinite(d(p->pos.y)) || p->pos.x < p->radius ||
+        if (!isfinite(units(p->pos.x)) || !isfinite(units(p->pos.y)) || p->pos.x < p->radius ||
             p->pos.y < p->radius || p->pos.x > sc_sub(SC_INT(WORLD_W), p->radius) ||
             p->pos.y > sc_sub(SC_INT(WORLD_H), p->radius))
             return 0;
@@ -85,7 +77,7 @@ static void free_fall_matches_the_closed_form(void)
     int level;
     for (level = 0; level < SCALE_LEVELS; level++) {
         scalar scale = scene_scale(level);
-        double gq = d(sc_mul(SIM_GRAVITY, scale)), c = d(SIM_DAMPING);
+        double gq = units(sc_mul(SIM_GRAVITY, scale)), c = units(SIM_DAMPING);
         int n;
         world_clear(&w, scale);
         world_begin_body(&w, BODY_STICKS);
@@ -94,11 +86,11 @@ static void free_fall_matches_the_closed_form(void)
             double drop = gq / (1 - c) * (n - c * (1 - pow(c, n)) / (1 - c));
             double bound = (SCALAR == SCALAR_Q16 ? n * (n + 1) / 2.0 : n * (n + 1.0)) * LSB;
             world_step(&w, SIM_ITERATIONS);
-            CHECK_NEAR(d(w.pt[0].pos.y), 700 - drop, bound);
-            CHECK(d(w.pt[0].pos.x) == 300);
+            CHECK_NEAR(units(w.pt[0].pos.y), 700 - drop, bound);
+            CHECK(units(w.pt[0].pos.x) == 300);
         }
         /* and it did fall far: over 300 units (times the scale) in 85 frames */
-        CHECK(700 - d(w.pt[0].pos.y) > 300 * d(scale));
+        CHECK(700 - units(w.pt[0].pos.y) > 300 * units(scale));
     }
 }
 
@@ -201,7 +193,7 @@ static void a_body_at_rest_does_not_creep(void)
      * motions are held); double by under 1e-3 units. Float has too few bits
      * at these coordinates for the hold (its spacing near 700 is 6e-5, more
      * than the 1.5e-5 held): it must only stay under the 1 unit that would
-     * show (the lab of issue "speed against accuracy" measures it). */
+     * show (make accuracy measures it). */
     int s, level;
     for (level = 0; level < SCALE_LEVELS; level++)
     for (s = 0; s < SCENE_COUNT; s++) {
@@ -217,8 +209,8 @@ static void a_body_at_rest_does_not_creep(void)
         for (f = 0; f < 600; f++) {
             step(0);
             for (i = 0; i < g.world.npoints; i++) {
-                double m = fabs(d(g.world.pt[i].pos.x) - d(before[i][0])) +
-                           fabs(d(g.world.pt[i].pos.y) - d(before[i][1]));
+                double m = fabs(units(g.world.pt[i].pos.x) - units(before[i][0])) +
+                           fabs(units(g.world.pt[i].pos.y) - units(before[i][1]));
                 if (m > moved) moved = m;
             }
         }
@@ -245,7 +237,7 @@ static void coincident_points_stay_finite(void)
     for (f = 0; f < 3000; f++) world_step(&w, SIM_ITERATIONS);
     CHECK(inside(&w));
     CHECK(w.pt[0].pos.x == w.pt[1].pos.x && w.pt[0].pos.y == w.pt[1].pos.y);
-    CHECK(d(w.pt[0].pos.y) == d(BALL_RADIUS)); /* came to rest on the floor */
+    CHECK(units(w.pt[0].pos.y) == units(BALL_RADIUS)); /* came to rest on the floor */
 }
 
 static void a_bounce_reflects_at_the_time_of_impact(void)
@@ -260,11 +252,11 @@ static void a_bounce_reflects_at_the_time_of_impact(void)
     world_step(&w, SIM_ITERATIONS);
     /* it moved by 0.99 * (4, -8) + (0, -0.2) = (3.96, -8.12): it reached
      * y = 20 after 4 / 8.12 of the step, at x = 400 + 3.96 * 4 / 8.12 */
-    CHECK_NEAR(d(w.pt[0].pos.y), 20, 2 * LSB);
-    CHECK_NEAR(d(w.pt[0].pos.x), 400 + 3.96 * 4 / 8.12, 64 * LSB);
-    CHECK_NEAR(d(w.pt[0].pos.y) - d(w.pt[0].old.y), 8.12, 64 * LSB);
-    CHECK_NEAR(d(w.pt[0].pos.x) - d(w.pt[0].old.x), 3.96, 64 * LSB);
-    CHECK_NEAR(d(w.body[0].hit), 8.12, 64 * LSB);
+    CHECK_NEAR(units(w.pt[0].pos.y), 20, 2 * LSB);
+    CHECK_NEAR(units(w.pt[0].pos.x), 400 + 3.96 * 4 / 8.12, 64 * LSB);
+    CHECK_NEAR(units(w.pt[0].pos.y) - units(w.pt[0].old.y), 8.12, 64 * LSB);
+    CHECK_NEAR(units(w.pt[0].pos.x) - units(w.pt[0].old.x), 3.96, 64 * LSB);
+    CHECK_NEAR(units(w.body[0].hit), 8.12, 64 * LSB);
 }
 
 static void the_fast_link_solve_follows_its_formula(void)
@@ -288,27 +280,27 @@ static void the_fast_link_solve_follows_its_formula(void)
 #if SCALAR == SCALAR_Q16
         scalar vx = (scalar)lround(rest * stretch * cos(ang) * 65536), vy = (scalar)lround(rest * stretch * sin(ang) * 65536);
         scalar sd = (scalar)lround(rest * 65536), sr = (scalar)lround(r * 65536);
-        double di = fabs((double)sc_inv_of(sd) * (double)sd / 68719476736.0 - 1);
+        double di = fabs((double)link_inv_of(sd) * (double)sd / 68719476736.0 - 1);
         double quant = r * (0.625 * di + 2.5e-5) + 1e-5; /* of k */
 #else
         scalar vx = (scalar)(rest * stretch * cos(ang)), vy = (scalar)(rest * stretch * sin(ang)), sd = (scalar)rest, sr = (scalar)r;
         double quant = 1e-6;
 #endif
-        double len = sqrt(d(vx) * d(vx) + d(vy) * d(vy)), e = len * len / (d(sd) * d(sd)) - 1;
+        double len = sqrt(units(vx) * units(vx) + units(vy) * units(vy)), e = len * len / (units(sd) * units(sd)) - 1;
         scalar kx, ky;
-        int fast = sc_link_fast(vx, vy, sc_inv_of(sd), sr, &kx, &ky);
+        int fast = link_fast(vx, vy, link_inv_of(sd), sr, &kx, &ky);
         if (e < -0.51 || e > 0.51) {
             CHECK_MSG(!fast, "e = %.3f: the fast solve should decline", e);
             declined += !fast;
         } else if (e > -0.49 && e < 0.49) {
-            double k = d(sr) * e / 4, bound = quant * len + 2 * LSB;
+            double k = units(sr) * e / 4, bound = quant * len + 2 * LSB;
             CHECK_MSG(fast, "e = %.3f: the fast solve declined", e);
             if (fast) {
-                double exact = d(sr) * (1 - d(sd) / len) / 2;
+                double exact = units(sr) * (1 - units(sd) / len) / 2;
                 used++;
-                CHECK_NEAR(d(kx), k * d(vx), bound);
-                CHECK_NEAR(d(ky), k * d(vy), bound);
-                CHECK_MSG(fabs(k - exact) <= 0.078 * d(sr), "e = %.3f: remainder %.4f", e, fabs(k - exact));
+                CHECK_NEAR(units(kx), k * units(vx), bound);
+                CHECK_NEAR(units(ky), k * units(vy), bound);
+                CHECK_MSG(fabs(k - exact) <= 0.078 * units(sr), "e = %.3f: remainder %.4f", e, fabs(k - exact));
                 if (fabs(k - exact) > worst_exact) worst_exact = fabs(k - exact);
             }
         }

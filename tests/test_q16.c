@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
 #include "../firmware/q16.h"
+#include "../firmware/rng.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -21,7 +22,7 @@ __extension__ typedef unsigned __int128 u128;
 
 static const double PI = 3.14159265358979323846;
 
-/* ---- the test's own input generator (independent of q16_rng) ---- */
+/* ---- the test's own input generator (independent of rng) ---- */
 
 /* splitmix64: a different generator from the code under test, so a flaw in
  * xorshift32 cannot hide a flaw in the inputs. */
@@ -691,18 +692,18 @@ static uint32_t xorshift32(uint32_t x)
 static void rng_is_deterministic_xorshift32(void)
 {
     static const uint32_t seeds[] = { 0, 1, 2, 3, 0x9E3779B9u, 0xFFFFFFFFu, 12345 };
-    q16_rng a, b;
+    rng_state a, b;
     size_t k;
     int i;
     for (k = 0; k < sizeof seeds / sizeof seeds[0]; k++) {
         uint32_t prev = 0;
         int zeros = 0;
-        q16_rng_seed(&a, seeds[k]);
-        q16_rng_seed(&b, seeds[k]);
+        rng_seed(&a, seeds[k]);
+        rng_seed(&b, seeds[k]);
         for (i = 0; i < 1000; i++) {
-            uint32_t x = q16_rng_next(&a);
+            uint32_t x = rng_next(&a);
             /* The same seed gives the same sequence... */
-            CHECK_MSG(q16_rng_next(&b) == x, "seed %u twice differs at draw %d", seeds[k], i);
+            CHECK_MSG(rng_next(&b) == x, "seed %u twice differs at draw %d", seeds[k], i);
             /* ...each draw is the xorshift32 step of the one before... */
             if (i > 0) CHECK_MSG(x == xorshift32(prev), "seed %u draw %d: %u is not xorshift32(%u)", seeds[k], i, x, prev);
             /* ...and no seed (0 included) lands on the fixed point 0. */
@@ -714,9 +715,9 @@ static void rng_is_deterministic_xorshift32(void)
     /* Different seeds, even neighbours, give different sequences. */
     for (k = 0; k + 1 < sizeof seeds / sizeof seeds[0]; k++) {
         int same = 0;
-        q16_rng_seed(&a, seeds[k]);
-        q16_rng_seed(&b, seeds[k + 1]);
-        for (i = 0; i < 100; i++) same += q16_rng_next(&a) == q16_rng_next(&b);
+        rng_seed(&a, seeds[k]);
+        rng_seed(&b, seeds[k + 1]);
+        for (i = 0; i < 100; i++) same += rng_next(&a) == rng_next(&b);
         CHECK_MSG(same < 5, "seeds %u and %u agree on %d of 100 draws", seeds[k], seeds[k + 1], same);
     }
 }
@@ -726,29 +727,29 @@ static void rng_range_bounds_and_uniformity(void)
     static const int32_t ranges[][2] = { { 0, 15 }, { 3, 5 }, { -2, 2 }, { 7, 7 }, { 24, 36 },
                                          { 0, 32768 }, { -1000000, 1000000 }, { INT32_MAX - 3, INT32_MAX },
                                          { INT32_MIN, INT32_MIN + 3 } };
-    q16_rng r;
+    rng_state r;
     size_t k;
     int i;
     long count[16] = { 0 };
     double chi2 = 0;
-    q16_rng_seed(&r, 12345);
+    rng_seed(&r, 12345);
     for (k = 0; k < sizeof ranges / sizeof ranges[0]; k++) {
         int32_t lo = ranges[k][0], hi = ranges[k][1];
         int out = 0, hit_lo = 0, hit_hi = 0;
         for (i = 0; i < 100000; i++) {
-            int32_t v = q16_rng_range(&r, lo, hi);
+            int32_t v = rng_range(&r, lo, hi);
             out += v < lo || v > hi;
             hit_lo |= v == lo;
             hit_hi |= v == hi;
         }
-        CHECK_MSG(out == 0, "q16_rng_range(%d, %d): %d of 100000 draws outside", lo, hi, out);
-        if ((int64_t)hi - lo < 100) CHECK_MSG(hit_lo && hit_hi, "q16_rng_range(%d, %d) misses an end", lo, hi);
+        CHECK_MSG(out == 0, "rng_range(%d, %d): %d of 100000 draws outside", lo, hi, out);
+        if ((int64_t)hi - lo < 100) CHECK_MSG(hit_lo && hit_hi, "rng_range(%d, %d) misses an end", lo, hi);
     }
     /* Chi-square over 16 buckets (15 degrees of freedom: mean 15, and 60 is
      * far past the 0.9999 quantile, about 45) for [0, 15]. */
-    for (i = 0; i < 160000; i++) count[q16_rng_range(&r, 0, 15)]++;
+    for (i = 0; i < 160000; i++) count[rng_range(&r, 0, 15)]++;
     for (i = 0; i < 16; i++) chi2 += (count[i] - 10000.0) * (count[i] - 10000.0) / 10000.0;
-    fprintf(stderr, "    q16_rng_range(0, 15): chi-square %.2f over 16 buckets (bound 60)\n", chi2);
+    fprintf(stderr, "    rng_range(0, 15): chi-square %.2f over 16 buckets (bound 60)\n", chi2);
     CHECK_MSG(chi2 < 60, "chi-square %.2f", chi2);
 }
 
@@ -772,12 +773,12 @@ static void rng_range_wide_spans(void)
             return;
         }
         if (pid == 0) {
-            q16_rng r;
+            rng_state r;
             int i, below_mid = 0;
             int64_t mid = ((int64_t)lo + hi) / 2;
-            q16_rng_seed(&r, 99);
+            rng_seed(&r, 99);
             for (i = 0; i < 10000; i++) {
-                int32_t v = q16_rng_range(&r, lo, hi);
+                int32_t v = rng_range(&r, lo, hi);
                 if (v < lo || v > hi) _exit(3);
                 below_mid += v < mid;
             }
@@ -786,7 +787,7 @@ static void rng_range_wide_spans(void)
         }
         waitpid(pid, &status, 0);
         CHECK_MSG(WIFEXITED(status) && WEXITSTATUS(status) == 0,
-                  "q16_rng_range(%d, %d): child %s %d (3: out of range, 4: not uniform, 1 or signal: UB abort)",
+                  "rng_range(%d, %d): child %s %d (3: out of range, 4: not uniform, 1 or signal: UB abort)",
                   lo, hi, WIFEXITED(status) ? "exited" : "killed by signal",
                   WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
     }

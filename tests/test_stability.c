@@ -35,7 +35,7 @@ static void damped_explicit_euler_holds_below_the_root_of_the_loss(void)
     }
 }
 
-/* A single oscillator (n = 1: omega = sqrt(2 k)) under the seed's Verlet
+/* A single oscillator (n = 1: omega = sqrt(2 k)) under the original's Verlet
  * and symplectic Euler: stable up to omega dt = 2, beyond it the roots of
  * l^2 - (2 - (w dt)^2) l + 1 leave the unit circle. */
 static void verlet_on_one_oscillator_holds_to_omega_dt_2(void)
@@ -220,7 +220,7 @@ static void every_blow_past_the_cap_is_the_same(void)
     CHECK_MSG(distance(&q, &d) < 1, "at 30000: %g units from double", distance(&q, &d));
 }
 
-/* A point that moves by at most SIM_REST (1/256) in a frame is held: below
+/* A point that moves by at most SIM_SETTLE (1/256) in a frame is held: below
  * scale 1/(256 x 0.2) = 0.0195 gravity's first frame is under it, and the
  * bodies hang in the air for good. */
 static void below_scale_0_0195_the_hold_freezes_the_bodies(void)

@@ -24,8 +24,9 @@
 static const lab_api *const variants[3] = { &lab_api_q16, &lab_api_float, &lab_api_double };
 enum { Q16, FLT, DBL };
 
-static const char *const scene_names[SCENE_COUNT] = { "Chain2", "Chain3", "Chain4", "Wheel4",
-                                                      "Wheel5", "Wheel6", "RagDoll" };
+#define SCENE_LABEL(id, label, shape, n) label,
+static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_LABEL) };
+#undef SCENE_LABEL
 
 /* The fixed script of every accuracy run: 30 s with an impulse every 1.5 s. */
 #define RUN_FRAMES 1800
@@ -345,7 +346,7 @@ static void creep_and_fall(void)
 #define SWEEP_SEEDS 3
 typedef struct { double err[SCENE_COUNT], ns[SCENE_COUNT], solves[SCENE_COUNT]; } cost_error;
 
-/* The toy's other demand on the sticks (issue 2): chains and wheels within
+/* The toy's other demand on the sticks: chains and wheels within
  * 1% of their length with an impulse every 4 frames for 20 s, at every
  * scale. The largest relative error over the scales, scene s. */
 #define STORM_LIMIT 0.01
@@ -424,7 +425,7 @@ static void put(csv *c, int v, const lab_spec *spec, const cost_error *ce)
 
 /* The firmware default, chosen from the Q16.16 runs (its scalar): the
  * cheapest variant whose stick error stays under 0.5 units in every scene
- * (issue "speed against accuracy", item 6; the spring half of the rule is
+ * (the spring half of the rule is
  * springs(): once a frame, their stretch does not depend on the passes). */
 #define STICK_LIMIT 0.5
 typedef struct { lab_spec spec; cost_error ce; double storm[SCENE_COUNT]; } candidate;
@@ -579,7 +580,7 @@ static void sweep(void)
     choose(q, nq);
 }
 
-/* The seed's springs inside every pass with r = 0.03, the same with the
+/* The original's springs inside every pass with r = 0.03, the same with the
  * position-based dynamics correction r' = 1 - (1 - R)^(1/n) for the frame's
  * stiffness R = 1 - 0.97^12, and the firmware's: once a frame, R. */
 static void springs(void)

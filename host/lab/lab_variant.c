@@ -10,19 +10,14 @@
 #include "../../firmware/config.h"
 #include "../../firmware/world.h"
 #include "../../firmware/ragdoll.h"
+#include "../units.h"
 
 #if SCALAR == SCALAR_Q16
 #define LAB_API lab_api_q16
-static scalar from_d(double x) { return (scalar)llround(x * 65536.0); }
-static double to_d(scalar x) { return x / 65536.0; }
 #elif SCALAR == SCALAR_FLOAT
 #define LAB_API lab_api_float
-static scalar from_d(double x) { return (scalar)x; }
-static double to_d(scalar x) { return (double)x; }
 #else
 #define LAB_API lab_api_double
-static scalar from_d(double x) { return (scalar)x; }
-static double to_d(scalar x) { return (double)x; }
 #endif
 
 static sim_world world;
@@ -33,35 +28,30 @@ static sim_solver solver_of(const lab_spec *sp)
     s.solve = (uint8_t)sp->solve;
     s.springs = (uint8_t)sp->springs;
     s.substeps = (uint8_t)(sp->substeps > 1 ? sp->substeps : 1);
-    s.still = from_d(sp->still);
-    if (sp->no_hold) s.rest = 0;
+    s.still = from_units(sp->still);
+    if (sp->no_hold) s.settle = 0;
     return s;
 }
 
-static void setup(const lab_spec *sp, q16_rng *rng)
+static void setup(const lab_spec *sp, rng_state *rng)
 {
     int i;
     scene_build(&world, (scene_id)sp->scene, scene_scale(sp->scale_level));
     if (sp->spring_r > 0)
         for (i = 0; i < world.nlinks; i++)
-            if (world.ln[i].restitution < STICK_RESTITUTION) world.ln[i].restitution = from_d(sp->spring_r);
-    q16_rng_seed(rng, sp->seed);
+            if (world.ln[i].restitution < STICK_RESTITUTION) world.ln[i].restitution = from_units(sp->spring_r);
+    rng_seed(rng, sp->seed);
 }
 
-/* The toy's impulse (game.c): every body hit at a random ball, at a random
- * angle in [0, pi]; with substeps, velocities are per substep. */
-static void impulse(const lab_spec *sp, q16_rng *rng)
+/* The toy's impulse (scene_impulse); with substeps, velocities are per
+ * substep. */
+static void impulse(const lab_spec *sp, rng_state *rng)
 {
-    scalar speed = sc_div(sc_mul(IMPULSE_SPEED, world.scale), SC_INT(sp->substeps > 1 ? sp->substeps : 1));
-    int b;
-    for (b = 0; b < world.nbodies; b++) {
-        uint32_t a = (uint32_t)q16_rng_range(rng, 0, (int32_t)(Q16_TURN / 2u));
-        int at = (int)q16_rng_range(rng, 0, world.body[b].npoints - 1);
-        world_hit(&world, b, at, v2(sc_mul(speed, sc_cos(a)), sc_mul(speed, sc_sin(a))));
-    }
+    scalar per_step = SC_INT(sp->substeps > 1 ? sp->substeps : 1);
+    scene_impulse(&world, rng, sc_div(sc_mul(IMPULSE_SPEED, world.scale), per_step));
 }
 
-static void frame(const lab_spec *sp, const sim_solver *s, q16_rng *rng, int f)
+static void frame(const lab_spec *sp, const sim_solver *s, rng_state *rng, int f)
 {
     int b;
     if (sp->impulse_every > 0 && f % sp->impulse_every == sp->impulse_every / 2) impulse(sp, rng);
@@ -72,7 +62,7 @@ static void frame(const lab_spec *sp, const sim_solver *s, q16_rng *rng, int f)
 
 static double dist(int a, int b)
 {
-    return hypot(to_d(world.pt[a].pos.x) - to_d(world.pt[b].pos.x), to_d(world.pt[a].pos.y) - to_d(world.pt[b].pos.y));
+    return hypot(units(world.pt[a].pos.x) - units(world.pt[b].pos.x), units(world.pt[a].pos.y) - units(world.pt[b].pos.y));
 }
 
 static void record(lab_trace *t, int f)
@@ -81,12 +71,12 @@ static void record(lab_trace *t, int f)
     int i, nsticks = 0;
     if (t->xy)
         for (i = 0; i < world.npoints; i++) {
-            t->xy[((size_t)f * (size_t)world.npoints + (size_t)i) * 2] = to_d(world.pt[i].pos.x);
-            t->xy[((size_t)f * (size_t)world.npoints + (size_t)i) * 2 + 1] = to_d(world.pt[i].pos.y);
+            t->xy[((size_t)f * (size_t)world.npoints + (size_t)i) * 2] = units(world.pt[i].pos.x);
+            t->xy[((size_t)f * (size_t)world.npoints + (size_t)i) * 2 + 1] = units(world.pt[i].pos.y);
         }
     for (i = 0; i < world.nlinks; i++) {
         const sim_link *l = &world.ln[i];
-        double rest = to_d(l->rest), err = fabs(dist(l->a, l->b) - rest);
+        double rest = units(l->rest), err = fabs(dist(l->a, l->b) - rest);
         if (l->restitution == STICK_RESTITUTION) {
             smax = fmax(smax, err);
             srel = fmax(srel, err / rest);
@@ -106,7 +96,7 @@ static void record(lab_trace *t, int f)
 static int run(const lab_spec *sp, lab_trace *t)
 {
     sim_solver s = solver_of(sp);
-    q16_rng rng;
+    rng_state rng;
     int f;
     setup(sp, &rng);
     record(t, 0);
@@ -120,12 +110,12 @@ static int run(const lab_spec *sp, lab_trace *t)
 static double bench(const lab_spec *sp)
 {
     sim_solver s = solver_of(sp);
-    q16_rng rng;
+    rng_state rng;
     double sum = 0;
     int f, i;
     setup(sp, &rng);
     for (f = 1; f <= sp->frames; f++) frame(sp, &s, &rng, f);
-    for (i = 0; i < world.npoints; i++) sum += to_d(world.pt[i].pos.x) + to_d(world.pt[i].pos.y);
+    for (i = 0; i < world.npoints; i++) sum += units(world.pt[i].pos.x) + units(world.pt[i].pos.y);
     return sum;
 }
 
@@ -134,8 +124,8 @@ static double kinetic(void)
     double e = 0;
     int i;
     for (i = 0; i < world.npoints; i++) {
-        double vx = to_d(world.pt[i].pos.x) - to_d(world.pt[i].old.x);
-        double vy = to_d(world.pt[i].pos.y) - to_d(world.pt[i].old.y);
+        double vx = units(world.pt[i].pos.x) - units(world.pt[i].old.x);
+        double vy = units(world.pt[i].pos.y) - units(world.pt[i].old.y);
         e += (vx * vx + vy * vy) / 2;
     }
     return e;
@@ -154,9 +144,9 @@ static void spin(int spokes, double turn_per_frame, int frames, int iterations, 
     world_begin_body(&world, BODY_STICKS);
     for (i = 0; i < spokes; i++) {
         double a = TWO_PI * i / spokes;
-        world_add_point(&world, v2(from_d(cx + r * cos(a)), from_d(cy + r * sin(a))), BALL_RADIUS);
+        world_add_point(&world, v2(from_units(cx + r * cos(a)), from_units(cy + r * sin(a))), BALL_RADIUS);
     }
-    world_add_point(&world, v2(from_d(cx), from_d(cy)), BALL_RADIUS);
+    world_add_point(&world, v2(from_units(cx), from_units(cy)), BALL_RADIUS);
     for (i = 0; i < spokes; i++) {
         world_add_link(&world, (uint8_t)i, (uint8_t)((i + 1) % spokes), STICK_RESTITUTION);
         world_add_link(&world, (uint8_t)i, (uint8_t)spokes, STICK_RESTITUTION);
@@ -164,7 +154,7 @@ static void spin(int spokes, double turn_per_frame, int frames, int iterations, 
     /* Spinning at turn_per_frame radians a frame: old = pos rotated back. */
     for (i = 0; i < spokes; i++) {
         double a = TWO_PI * i / spokes - turn_per_frame;
-        world.pt[i].old = v2(from_d(cx + r * cos(a)), from_d(cy + r * sin(a)));
+        world.pt[i].old = v2(from_units(cx + r * cos(a)), from_units(cy + r * sin(a)));
     }
     energy[0] = kinetic();
     for (f = 1; f <= frames; f++) {
@@ -177,26 +167,26 @@ static void creep(int scene, int settle, int frames, double out[4])
 {
     lab_spec sp = { 0 };
     sim_solver s;
-    q16_rng rng;
+    rng_state rng;
     double x0[POOL_POINTS], y0[POOL_POINTS];
     int f, i;
     sp.scene = scene;
     sp.iterations = SIM_ITERATIONS;
     sp.solve = SIM_LINK_SOLVE;
     sp.springs = SIM_SPRINGS;
-    sp.still = to_d(SIM_CONVERGED);
+    sp.still = units(SIM_CONVERGED);
     s = solver_of(&sp);
     setup(&sp, &rng);
     for (f = 0; f < settle; f++) world_solve(&world, &s);
     for (i = 0; i < world.npoints; i++) {
-        x0[i] = to_d(world.pt[i].pos.x);
-        y0[i] = to_d(world.pt[i].pos.y);
+        x0[i] = units(world.pt[i].pos.x);
+        y0[i] = units(world.pt[i].pos.y);
     }
     out[0] = out[1] = out[2] = out[3] = 0;
     for (f = 0; f < frames; f++) {
         world_solve(&world, &s);
         for (i = 0; i < world.npoints; i++) {
-            double dx = to_d(world.pt[i].pos.x) - x0[i], dy = to_d(world.pt[i].pos.y) - y0[i];
+            double dx = units(world.pt[i].pos.x) - x0[i], dy = units(world.pt[i].pos.y) - y0[i];
             out[0] = fmax(out[0], dx);
             out[1] = fmax(out[1], 0.0 - dx); /* 0 - 0 is +0, where -0 prints as -0 */
             out[2] = fmax(out[2], dy);
@@ -208,17 +198,17 @@ static void creep(int scene, int settle, int frames, double out[4])
 static double free_fall(double y0, int frames)
 {
     sim_solver s = world_solver(SIM_ITERATIONS);
-    double g = to_d(SIM_GRAVITY), d = to_d(SIM_DAMPING), y = y0, v = 0, worst = 0;
+    double g = units(SIM_GRAVITY), d = units(SIM_DAMPING), y = y0, v = 0, worst = 0;
     int f;
     world_clear(&world, SC_INT(1));
     world_begin_body(&world, BODY_STICKS);
-    world_add_point(&world, v2(SC_INT(WORLD_W / 2), from_d(y0)), BALL_RADIUS);
+    world_add_point(&world, v2(SC_INT(WORLD_W / 2), from_units(y0)), BALL_RADIUS);
     for (f = 1; f <= frames; f++) {
         world_solve(&world, &s);
         v = d * v - g; /* the recurrence in exact arithmetic */
         y += v;
-        if (y < to_d(BALL_RADIUS)) break;
-        worst = fmax(worst, fabs(to_d(world.pt[0].pos.y) - y));
+        if (y < units(BALL_RADIUS)) break;
+        worst = fmax(worst, fabs(units(world.pt[0].pos.y) - y));
     }
     return worst;
 }
@@ -233,8 +223,8 @@ static double spring_sag(double length, int iterations, int springs, double r, i
     world_clear(&world, SC_INT(1));
     world_begin_body(&world, BODY_SPRINGS);
     world_add_point(&world, v2(x, BALL_RADIUS), BALL_RADIUS);
-    world_add_point(&world, v2(x, sc_add(BALL_RADIUS, from_d(length))), BALL_RADIUS);
-    world_add_link(&world, 0, 1, from_d(r));
+    world_add_point(&world, v2(x, sc_add(BALL_RADIUS, from_units(length))), BALL_RADIUS);
+    world_add_link(&world, 0, 1, from_units(r));
     for (f = 0; f < frames; f++) world_solve(&world, &s);
     return (length - dist(0, 1)) / length;
 }
@@ -275,7 +265,7 @@ static double stick_error(void)
     int i;
     for (i = 0; i < world.nlinks; i++) {
         const sim_link *l = &world.ln[i];
-        double rest = to_d(l->rest), err = fabs(dist(l->a, l->b) - rest);
+        double rest = units(l->rest), err = fabs(dist(l->a, l->b) - rest);
         if (l->restitution != STICK_RESTITUTION) continue;
         if (!(err == err)) return NAN; /* fmax would drop it */
         m = fmax(m, rest >= 1 ? err / rest : err);
@@ -293,8 +283,8 @@ static void probe_run(const sim_solver *s, int frames, double ox, double oy, dou
     out->npoints = world.npoints;
     out->finite = 1;
     for (i = 0; i < world.npoints; i++) {
-        x0[i] = to_d(world.pt[i].pos.x);
-        y0[i] = to_d(world.pt[i].pos.y);
+        x0[i] = units(world.pt[i].pos.x);
+        y0[i] = units(world.pt[i].pos.y);
     }
     for (f = 0; f <= frames; f++) {
         double e;
@@ -303,7 +293,7 @@ static void probe_run(const sim_solver *s, int frames, double ox, double oy, dou
         if (err) err[f] = e;
         if (!(e <= 0.01)) last_bad = f;
         for (i = 0; i < world.npoints; i++) {
-            double x = to_d(world.pt[i].pos.x), y = to_d(world.pt[i].pos.y);
+            double x = units(world.pt[i].pos.x), y = units(world.pt[i].pos.y);
             if (!isfinite(x) || !isfinite(y)) out->finite = 0;
             if (at_end(world.pt[i].pos.x) || at_end(world.pt[i].pos.y)) out->saturated = 1;
             out->moved = fmax(out->moved, hypot(x - x0[i], y - y0[i]));
@@ -313,7 +303,7 @@ static void probe_run(const sim_solver *s, int frames, double ox, double oy, dou
     out->stick_end = stick_error();
     out->inside = 1;
     for (i = 0; i < world.npoints; i++) {
-        double x = to_d(world.pt[i].pos.x), y = to_d(world.pt[i].pos.y), r = to_d(world.pt[i].radius);
+        double x = units(world.pt[i].pos.x), y = units(world.pt[i].pos.y), r = units(world.pt[i].radius);
         out->xy[2 * i] = x - ox;
         out->xy[2 * i + 1] = y - oy;
         if (!(x >= r && x <= WORLD_W - r && y >= r && y <= WORLD_H - r)) out->inside = 0;

@@ -1,5 +1,5 @@
 /* stability.c: make stability: where the integrators, the relaxations and
- * Q16.16 itself break (issue 5, item 1). Each part writes a CSV to
+ * Q16.16 itself break. Each part writes a CSV to
  * build/stability/ with a copy beside its SVG maps or charts in docs/, and
  * prints its boundary figures. The kernels are in stability_kernels.c; the
  * range and degenerate probes run the firmware's world through lab_api. */
@@ -108,7 +108,7 @@ static void write_chart(const char *name, const svg_chart *c, const svg_series *
 
 static const char *const int_names[STAB_INTEGRATORS] = { "euler", "symplectic", "verlet" };
 static const char *const int_titles[STAB_INTEGRATORS] = { "Explicit Euler", "Symplectic Euler",
-                                                          "The seed's Verlet" };
+                                                          "The original's Verlet" };
 static const char *const energy_names[3] = { "stable", "grows", "blows_up" };
 
 /* Linear theory on the highest mode, d = 1 - loss: explicit Euler's

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdint.h>
 #include "../../firmware/q16.h"
+#include "../../firmware/rng.h"
 
 #define PI 3.14159265358979323846
 
@@ -28,10 +29,10 @@ double stab_chain_mode(int n) { return 2 * sin(n * PI / (2.0 * (n + 1))); }
 /* The same start for both scalars: raw Q16.16 displacements. */
 static void chain_start(int n, q16 *x)
 {
-    q16_rng rng;
+    rng_state rng;
     int i;
-    q16_rng_seed(&rng, 5);
-    for (i = 0; i < n; i++) x[i] = q16_rng_range(&rng, -10 * Q16_ONE, 10 * Q16_ONE);
+    rng_seed(&rng, 5);
+    for (i = 0; i < n; i++) x[i] = rng_range(&rng, -10 * Q16_ONE, 10 * Q16_ONE);
 }
 
 /* Energy of displacements x and velocities v, the walls at 0. */
@@ -172,12 +173,12 @@ double stab_jacobi_limit(int links) { return 2 / (1 + cos(PI / (links + 1))); }
 /* The same start for both scalars: raw Q16.16 coordinates. */
 static void relax_start(int links, q16 *px, q16 *py)
 {
-    q16_rng rng;
+    rng_state rng;
     int i;
-    q16_rng_seed(&rng, 11);
+    rng_seed(&rng, 11);
     for (i = 0; i <= links; i++) {
-        px[i] = q16_add(q16_of(i * STAB_LINK_LENGTH), q16_rng_range(&rng, -30 * Q16_ONE, 30 * Q16_ONE));
-        py[i] = q16_rng_range(&rng, -30 * Q16_ONE, 30 * Q16_ONE);
+        px[i] = q16_add(q16_of(i * STAB_LINK_LENGTH), rng_range(&rng, -30 * Q16_ONE, 30 * Q16_ONE));
+        py[i] = rng_range(&rng, -30 * Q16_ONE, 30 * Q16_ONE);
     }
 }
 

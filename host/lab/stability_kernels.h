@@ -12,7 +12,7 @@ typedef enum { STAB_Q16, STAB_FLOAT, STAB_SCALARS } stab_scalar;
  * a share d of the velocity: the toy's friction, 0.99 (config.h).
  *   explicit Euler:   x' = x + v,            v' = d v + a(x)
  *   symplectic Euler: v' = d v + a(x),       x' = x + v'
- *   the seed's Verlet: x' = x + d (x - x_old) + a(x)
+ *   the original's Verlet: x' = x + d (x - x_old) + a(x)
  * With v = x - x_old the last two are the same recurrence. */
 typedef enum { STAB_EULER, STAB_SYMPLECTIC, STAB_VERLET, STAB_INTEGRATORS } stab_integrator;
 typedef enum { STAB_STABLE, STAB_GROWS, STAB_BLOWS_UP } stab_energy_class;
@@ -43,7 +43,7 @@ stab_chain_result stab_chain(stab_integrator m, stab_scalar s, int n, double ome
 /* links sticks of the toy's link length (150 units) joining links + 1
  * points, each point moved off the straight line by a seeded perturbation
  * of up to 30 units in x and y. One pass corrects every stick by
- * c = omega (1 - d/|v|) (seed, equation 5), half to each end:
+ * c = omega (1 - d/|v|) (docs/toy.md), half to each end:
  *   Jacobi: all corrections from the positions before the pass, summed;
  *   Gauss-Seidel: one stick after another, in order, as the toy does. */
 typedef enum { STAB_JACOBI, STAB_GAUSS_SEIDEL, STAB_RELAXERS } stab_relaxer;
