@@ -4,22 +4,8 @@
 # Usage (from make test): tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY PORT...
 set -u
 cd "$(dirname "$0")/.."
-total_passed=0 total_failed=0
-run() {
-    local out
-    echo "== $*"
-    out=$("$@" 2>&1)
-    echo "$out"
-    local last
-    last=$(printf '%s\n' "$out" | grep -E '^[0-9]+ passed, [0-9]+ failed$' | tail -n 1)
-    if [ -z "$last" ]; then
-        echo "FAIL $1 printed no result line"
-        total_failed=$((total_failed + 1))
-        return
-    fi
-    total_passed=$((total_passed + $(echo "$last" | awk '{print $1}')))
-    total_failed=$((total_failed + $(echo "$last" | awk '{print $3}')))
-}
+# shellcheck source=tests/tally.sh
+. tests/tally.sh
 run build/test/unit
 run build/test/smoke_float
 run build/test/smoke_double
@@ -33,5 +19,4 @@ frames=$1 every=$2
 shift 2
 run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@"
 run tests/cross_checks.sh "$@"
-echo "$total_passed passed, $total_failed failed"
-[ "$total_failed" -eq 0 ]
+total
