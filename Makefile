@@ -39,7 +39,7 @@ TOY_SRC  = host/main.c host/term.c
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c tests/test_q16.c tests/test_physics.c \
-           tests/test_ragdoll.c tests/test_game.c tests/test_host.c tests/test_svg.c \
+           tests/test_ragdoll.c tests/test_game.c tests/test_render.c tests/test_host.c tests/test_svg.c \
            tests/test_lab_charts.c tests/test_lab.c tests/test_stability.c
 SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c
 # The lab's physics in three scalars, combined objects (rules under "lab").

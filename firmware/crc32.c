@@ -1,5 +1,5 @@
-/* crc32.c: CRC-32 over bytes and over RGB565 pixels, shared by the boards'
- * display HAL and the host's --crc-at, so their frame checksums agree. */
+/* crc32.c: CRC-32 over bytes, RGB565 pixels and flushed rectangles, shared
+ * by the boards' displays and the host's --crc-at, so their checksums agree. */
 #include "crc32.h"
 
 static uint32_t crc32_byte(uint32_t crc, uint8_t b)
@@ -23,4 +23,15 @@ uint32_t crc32_add_pixels(uint32_t crc, const uint16_t *px, size_t n)
         crc = crc32_byte(crc, (uint8_t)(*px++ >> 8));
     }
     return crc;
+}
+
+uint32_t crc32_add_area(uint32_t crc, int x, int y, int w, int h, const uint16_t *px)
+{
+    uint16_t head[4];
+    head[0] = (uint16_t)x;
+    head[1] = (uint16_t)y;
+    head[2] = (uint16_t)w;
+    head[3] = (uint16_t)h;
+    crc = crc32_add_pixels(crc, head, 4);
+    return crc32_add_pixels(crc, px, (size_t)w * (size_t)h);
 }

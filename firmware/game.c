@@ -9,6 +9,7 @@ static void launch(game *g)
 {
     scene_build(&g->world, (scene_id)g->scene, scene_scale(g->scale_level));
     ragdoll_ai_reset(&g->ai);
+    render_forget(&g->drawn);
 }
 
 void game_init(game *g, uint32_t seed, scene_id first)
@@ -82,7 +83,7 @@ game_events game_step(game *g, uint32_t buttons)
     return ev;
 }
 
-void game_draw(const game *g, const display *d)
+void game_draw(game *g, const display *d)
 {
 #define BUTTON_HELP(name, word, line) line,
     static const char *const lines[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_HELP) };
@@ -96,8 +97,10 @@ void game_draw(const game *g, const display *d)
     int i;
     help[0] = "Ball and Spring Toy";
     for (i = 0; i < BUTTON_COUNT; i++) help[1 + i] = lines[order[i]];
-    render_frame(&g->world, d, help, g->help ? 1 + BUTTON_COUNT : 0);
+    render_frame(&g->world, d, help, g->help ? 1 + BUTTON_COUNT : 0, &g->drawn);
 }
+
+void game_redraw(game *g) { render_forget(&g->drawn); }
 
 static uint32_t fnv_word(uint32_t h, uint32_t v)
 {

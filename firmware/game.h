@@ -7,6 +7,7 @@
 #include "world.h"
 #include "ragdoll.h"
 #include "io.h"
+#include "render.h"
 
 typedef struct {
     sim_world world;
@@ -17,6 +18,7 @@ typedef struct {
     uint8_t scene;          /* scene_id */
     uint8_t scale_level;    /* 0: 1, 1: 4/5, 2: 16/25 */
     uint8_t help;           /* overlay shown */
+    render_memory drawn;    /* the last frame drawn, to draw only changes */
 } game;
 
 typedef struct {
@@ -26,7 +28,12 @@ typedef struct {
 
 void game_init(game *g, uint32_t seed, scene_id first);
 game_events game_step(game *g, uint32_t buttons);
-void game_draw(const game *g, const display *d);
+/* Draws what changed on d since the last game_draw (everything after init,
+ * a new scene, a restart, a scale change, a new display size, or
+ * game_redraw). */
+void game_draw(game *g, const display *d);
+/* Makes the next game_draw draw the whole frame. */
+void game_redraw(game *g);
 
 /* FNV-1a 32 over the simulation state, serialised value by value so that
  * every platform gets the same number for the same run. */

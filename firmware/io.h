@@ -10,13 +10,15 @@ typedef uint16_t rgb565;
 
 /* The display as the core draws on it: its size, a caller-owned band buffer
  * of band_lines full-width rows (so no platform needs a whole frame in
- * RAM), and the flush that takes a drawn band: `lines` rows for display
- * rows y0 .. y0 + lines - 1. The core is handed this and calls nothing by
- * name, so its objects link against no platform symbol at all. */
+ * RAM), and the flush that takes a drawn rectangle: w x h pixels at (x, y),
+ * row after row, w to a row, at the start of the band (h <= band_lines). A
+ * panel with its own frame memory gets only the pixels that changed. The
+ * core is handed this and calls nothing by name, so its objects link
+ * against no platform symbol at all. */
 typedef struct {
     int width, height, band_lines;
     rgb565 *band;
-    void (*flush)(int y0, int lines);
+    void (*flush)(int x, int y, int w, int h);
 } display;
 
 /* The logical buttons, one table for every place that names them: the bit

@@ -13,7 +13,8 @@ typedef struct { int32_t x, y; } spt;
 
 typedef struct {
     display d;
-    int y0, lines;            /* the band being drawn */
+    int x0, x1;               /* the columns being drawn, x0 <= x < x1 */
+    int y0, lines;            /* the rows being drawn */
     int64_t s;                /* Q16.16 pixels per world unit */
     int32_t ox, oy;           /* offset of the world's top-left, in SUB */
 } canvas;
@@ -64,17 +65,17 @@ static int32_t to_px_len(const canvas *c, scalar len)
 static int box(const canvas *c, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
                int *px0, int *py0, int *px1, int *py1)
 {
-    *px0 = clampi(x0 / SUB - 1, 0, c->d.width - 1);
-    *px1 = clampi(x1 / SUB + 1, 0, c->d.width - 1);
+    *px0 = clampi(x0 / SUB - 1, c->x0, c->x1 - 1);
+    *px1 = clampi(x1 / SUB + 1, c->x0, c->x1 - 1);
     *py0 = clampi(y0 / SUB - 1, c->y0, c->y0 + c->lines - 1);
     *py1 = clampi(y1 / SUB + 1, c->y0, c->y0 + c->lines - 1);
-    return x1 >= 0 && x0 / SUB <= c->d.width && y1 / SUB >= c->y0 &&
-           y0 / SUB <= c->y0 + c->lines;
+    return x1 / SUB + 1 >= c->x0 && x0 / SUB - 1 < c->x1 && y1 / SUB + 1 >= c->y0 &&
+           y0 / SUB - 1 < c->y0 + c->lines;
 }
 
 static rgb565 *pixel(const canvas *c, int x, int y)
 {
-    return &c->d.band[(y - c->y0) * c->d.width + x];
+    return &c->d.band[(y - c->y0) * (c->x1 - c->x0) + (x - c->x0)];
 }
 
 /* Ball materials: shading from a light up and to the left. */
@@ -182,7 +183,7 @@ static void background(const canvas *c)
 {
     int x, y;
     int32_t top = c->oy, bottom = c->oy + WORLD_H * (int32_t)((c->s * SUB) >> 16);
-    for (x = 0; x < c->d.width; x++) {
+    for (x = c->x0; x < c->x1; x++) {
         /* ground height in world units: 150 plus a slow wave */
         int64_t wx = (int64_t)(x * SUB - c->ox) * 65536 / (c->s * SUB);
         int32_t gh = 150 + (int32_t)((q16_sin((uint32_t)(wx * 96)) * 24) >> 16) +
@@ -240,50 +241,191 @@ static void text(const canvas *c, int x, int y, int k, const char *str, rgb565 c
             bits = font_row(*str, row / k);
             for (col = 0; col < FONT_W * k; col++) {
                 i = x + col;
-                if (i >= 0 && i < c->d.width && (bits >> (FONT_W - 1 - col / k)) & 1u)
+                if (i >= c->x0 && i < c->x1 && (bits >> (FONT_W - 1 - col / k)) & 1u)
                     *pixel(c, i, py) = colour;
             }
         }
     }
 }
 
-static void overlay(const canvas *c, const char *const *lines, int n)
+/* Where the help overlay goes for these lines: its box, in pixels. */
+static render_area overlay_box(const display *d, const char *const *lines, int n, int *k, int *lh)
 {
-    int k = c->d.height >= 480 ? 2 : 1;
-    int lh = (FONT_H + 3) * k, longest = 0, i, x, y;
-    int w, h, x0, y0;
+    int longest = 0, i;
+    render_area a;
+    *k = d->height >= 480 ? 2 : 1;
+    *lh = (FONT_H + 3) * *k;
     for (i = 0; i < n; i++) {
         int len = 0;
         while (lines[i][len]) len++;
         if (len > longest) longest = len;
     }
-    w = longest * (FONT_W + 1) * k + 8 * k;
-    h = n * lh + 6 * k;
-    x0 = (c->d.width - w) / 2;
-    y0 = (c->d.height - h) / 2;
-    for (y = clampi(y0, c->y0, c->y0 + c->lines); y < clampi(y0 + h, c->y0, c->y0 + c->lines); y++)
-        for (x = clampi(x0, 0, c->d.width); x < clampi(x0 + w, 0, c->d.width); x++)
-            blend(pixel(c, x, y), rgb(16, 20, 40), 200);
-    for (i = 0; i < n; i++)
-        text(c, x0 + 4 * k, y0 + 4 * k + i * lh, k, lines[i], i == 0 ? rgb(255, 220, 120) : rgb(235, 235, 235));
+    a.w = (int16_t)(longest * (FONT_W + 1) * *k + 8 * *k);
+    a.h = (int16_t)(n * *lh + 6 * *k);
+    a.x = (int16_t)((d->width - a.w) / 2);
+    a.y = (int16_t)((d->height - a.h) / 2);
+    return a;
 }
 
-void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines)
+static void overlay(const canvas *c, const char *const *lines, int n)
+{
+    int k, lh, i, x, y;
+    render_area a = overlay_box(&c->d, lines, n, &k, &lh);
+    for (y = clampi(a.y, c->y0, c->y0 + c->lines); y < clampi(a.y + a.h, c->y0, c->y0 + c->lines); y++)
+        for (x = clampi(a.x, c->x0, c->x1); x < clampi(a.x + a.w, c->x0, c->x1); x++)
+            blend(pixel(c, x, y), rgb(16, 20, 40), 200);
+    for (i = 0; i < n; i++)
+        text(c, a.x + 4 * k, a.y + 4 * k + i * lh, k, lines[i], i == 0 ? rgb(255, 220, 120) : rgb(235, 235, 235));
+}
+
+void render_forget(render_memory *m) { m->width = 0; }
+
+/* Area a within the display (empty if it misses it). */
+static render_area clip(const display *d, render_area a)
+{
+    int x0 = clampi(a.x, 0, d->width), y0 = clampi(a.y, 0, d->height);
+    int x1 = clampi(a.x + a.w, 0, d->width), y1 = clampi(a.y + a.h, 0, d->height);
+    render_area c = { (int16_t)x0, (int16_t)y0, (int16_t)(x1 > x0 ? x1 - x0 : 0), (int16_t)(y1 > y0 ? y1 - y0 : 0) };
+    return c;
+}
+
+/* floor(a / SUB) for any sign. */
+static int32_t floor_px(int32_t a) { return a >= 0 ? a / SUB : -((SUB - 1 - a) / SUB); }
+
+/* The pixels body b can touch, from its points on screen (s, r): each
+ * point's box widened by the body's largest ball (a bar or coil from a big
+ * ball keeps the big ball's width up to the small one) and two pixels of
+ * antialiasing, clipped to the display. */
+static render_area body_box(const display *d, const spt *s, const int32_t *r, int n)
+{
+    int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN, big = 0;
+    render_area a;
+    int i;
+    if (n == 0) x0 = y0 = x1 = y1 = 0;
+    for (i = 0; i < n; i++) big = r[i] > big ? r[i] : big;
+    for (i = 0; i < n; i++) {
+        x0 = s[i].x < x0 ? s[i].x : x0;
+        y0 = s[i].y < y0 ? s[i].y : y0;
+        x1 = s[i].x > x1 ? s[i].x : x1;
+        y1 = s[i].y > y1 ? s[i].y : y1;
+    }
+    x0 = clampi(floor_px(x0 - big) - 2, 0, d->width);
+    y0 = clampi(floor_px(y0 - big) - 2, 0, d->height);
+    x1 = clampi(floor_px(x1 + big) + 3, 0, d->width);
+    y1 = clampi(floor_px(y1 + big) + 3, 0, d->height);
+    a.x = (int16_t)x0;
+    a.y = (int16_t)y0;
+    a.w = (int16_t)(x1 > x0 ? x1 - x0 : 0);
+    a.h = (int16_t)(y1 > y0 ? y1 - y0 : 0);
+    return a;
+}
+
+static int touch(render_area a, render_area b)
+{
+    return a.x <= b.x + b.w && b.x <= a.x + a.w && a.y <= b.y + b.h && b.y <= a.y + a.h;
+}
+
+static render_area join(render_area a, render_area b)
+{
+    int x0 = a.x < b.x ? a.x : b.x, y0 = a.y < b.y ? a.y : b.y;
+    int x1 = a.x + a.w > b.x + b.w ? a.x + a.w : b.x + b.w;
+    int y1 = a.y + a.h > b.y + b.h ? a.y + a.h : b.y + b.h;
+    render_area j = { (int16_t)x0, (int16_t)y0, (int16_t)(x1 - x0), (int16_t)(y1 - y0) };
+    return j;
+}
+
+/* Adds area a to the list, merged with every area it overlaps or touches,
+ * as often as the merges make new overlaps; an empty area adds nothing. */
+static void invalidate(render_memory *m, render_area a)
+{
+    int i;
+    if (a.w <= 0 || a.h <= 0) return;
+    for (i = 0; i < m->nareas;) {
+        if (touch(m->area[i], a)) {
+            a = join(m->area[i], a);
+            m->area[i] = m->area[--m->nareas];
+            i = 0;
+        } else {
+            i++;
+        }
+    }
+    m->area[m->nareas++] = a;
+}
+
+/* Draws area a of the frame, band by band of its width. */
+static void draw_area(canvas *c, const sim_world *w, render_area a, const char *const *lines, int nlines)
+{
+    int b;
+    c->x0 = a.x;
+    c->x1 = a.x + a.w;
+    for (c->y0 = a.y; c->y0 < a.y + a.h; c->y0 += c->d.band_lines) {
+        c->lines = a.y + a.h - c->y0 < c->d.band_lines ? a.y + a.h - c->y0 : c->d.band_lines;
+        background(c);
+        for (b = 0; b < w->nbodies; b++) body(c, w, &w->body[b]);
+        if (nlines > 0) overlay(c, lines, nlines);
+        c->d.flush(c->x0, c->y0, a.w, c->lines);
+    }
+}
+
+void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines, render_memory *m)
 {
     canvas c;
     int64_t sx, sy;
-    int b;
+    int b, i, k, lh, full;
+    spt s[POOL_POINTS];
+    int32_t r[POOL_POINTS];
+    render_area box[POOL_BODIES], overlay = { 0, 0, 0, 0 };
     c.d = *d;
     sx = ((int64_t)c.d.width << 16) / WORLD_W;
     sy = ((int64_t)c.d.height << 16) / WORLD_H;
     c.s = sx < sy ? sx : sy;
     c.ox = (int32_t)(((int64_t)c.d.width * SUB - ((WORLD_W * SUB * c.s) >> 16)) / 2);
     c.oy = (int32_t)(((int64_t)c.d.height * SUB - ((WORLD_H * SUB * c.s) >> 16)) / 2);
-    for (c.y0 = 0; c.y0 < c.d.height; c.y0 += c.d.band_lines) {
-        c.lines = c.d.height - c.y0 < c.d.band_lines ? c.d.height - c.y0 : c.d.band_lines;
-        background(&c);
-        for (b = 0; b < w->nbodies; b++) body(&c, w, &w->body[b]);
-        if (nlines > 0) overlay(&c, lines, nlines);
-        c.d.flush(c.y0, c.lines);
+    for (i = 0; i < w->npoints; i++) {
+        s[i] = to_screen(&c, w->pt[i].pos);
+        r[i] = to_px_len(&c, w->pt[i].radius);
     }
+    for (b = 0; b < w->nbodies; b++)
+        box[b] = body_box(d, s + w->body[b].first_point, r + w->body[b].first_point, w->body[b].npoints);
+    if (nlines > 0) overlay = clip(d, overlay_box(d, lines, nlines, &k, &lh));
+
+    /* Everything, unless this display showed these bodies last time: then
+     * each body that moved (its old place and its new), and the overlay if
+     * it came or went. */
+    full = m->width != d->width || m->height != d->height || m->npoints != w->npoints ||
+           m->nbodies != w->nbodies;
+    m->nareas = 0;
+    if (full) {
+        render_area all = { 0, 0, (int16_t)d->width, (int16_t)d->height };
+        invalidate(m, all);
+    } else {
+        for (b = 0; b < w->nbodies; b++) {
+            const sim_body *body = &w->body[b];
+            int moved = 0;
+            for (i = body->first_point; i < body->first_point + body->npoints; i++)
+                moved |= s[i].x != m->sx[i] || s[i].y != m->sy[i] || r[i] != m->sr[i];
+            if (!moved) continue;
+            invalidate(m, m->box[b]);
+            invalidate(m, box[b]);
+        }
+        if (m->help != (nlines > 0)) invalidate(m, nlines > 0 ? overlay : m->overlay);
+    }
+    m->pixels = 0;
+    for (i = 0; i < m->nareas; i++) {
+        draw_area(&c, w, m->area[i], lines, nlines);
+        m->pixels += (uint32_t)m->area[i].w * (uint32_t)m->area[i].h;
+    }
+    /* What this frame showed, for the next. */
+    m->width = (int16_t)d->width;
+    m->height = (int16_t)d->height;
+    m->npoints = w->npoints;
+    m->nbodies = w->nbodies;
+    for (i = 0; i < w->npoints; i++) {
+        m->sx[i] = s[i].x;
+        m->sy[i] = s[i].y;
+        m->sr[i] = r[i];
+    }
+    for (b = 0; b < w->nbodies; b++) m->box[b] = box[b];
+    m->help = nlines > 0;
+    m->overlay = overlay;
 }

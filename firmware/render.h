@@ -1,13 +1,39 @@
-/* render.h: draws the world into the HAL's band buffer, band by band, scaled
- * from 1024 x 768 world units to whatever size the display reports. */
+/* render.h: draws the world into the display's band buffer, only where the
+ * picture changed, scaled from 1024 x 768 world units to the display. */
 #ifndef BS_RENDER_H
 #define BS_RENDER_H
 
 #include "world.h"
 #include "io.h"
 
-/* Draws one frame on d, band by band; with nlines > 0 the help overlay
- * lists the lines. */
-void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines);
+/* A rectangle of display pixels. */
+typedef struct { int16_t x, y, w, h; } render_area;
+
+/* At most: the old and new places of every body, and the help overlay. */
+#define RENDER_AREAS (2 * POOL_BODIES + 1)
+
+/* What the renderer remembers of the frame it drew last, to draw the next
+ * one where it differs and nowhere else. */
+typedef struct {
+    int16_t width, height;          /* of the display; 0: draw everything */
+    uint8_t npoints, nbodies, help; /* of the world, and the overlay shown */
+    int32_t sx[POOL_POINTS], sy[POOL_POINTS], sr[POOL_POINTS]; /* each ball on screen */
+    render_area box[POOL_BODIES];   /* the pixels each body covered */
+    render_area overlay;            /* and the overlay */
+    render_area area[RENDER_AREAS]; /* what the last draw flushed, in order */
+    uint8_t nareas;
+    uint32_t pixels;                /* pixels the last draw flushed */
+} render_memory;
+
+/* Makes the next frame draw everything (a new scene, a new display). */
+void render_forget(render_memory *m);
+
+/* Draws on d what changed since the frame m remembers (everything after
+ * render_forget, or on a display of another size), in rectangles of at
+ * most d->band_lines rows each handed to d->flush, and remembers this one.
+ * With nlines > 0 the help overlay lists the lines. A frame drawn so over
+ * the last one is the same picture as one drawn whole. */
+void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines,
+                  render_memory *m);
 
 #endif

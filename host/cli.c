@@ -70,6 +70,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->scene = SCENE_chain2;
     o->seed = 1;
     o->hash = 0;
+    o->redraw_full = 0;
     o->trace = NULL;
     o->out = ".";
     o->shots.n = 0;
@@ -86,7 +87,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                     strcmp(a, "--seed") == 0 || strcmp(a, "--script") == 0 ||
                     strcmp(a, "--script-file") == 0 || strcmp(a, "--trace") == 0 ||
                     strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--crc-at") == 0 ||
-                    strcmp(a, "--out") == 0 ||
+                    strcmp(a, "--out") == 0 || strcmp(a, "--redraw") == 0 ||
                     strcmp(a, "--size") == 0;
         if (takes && !v) return fail(err, errlen, "argument %d: %s needs a value", i, a);
         if (strcmp(a, "--headless") == 0) {
@@ -128,6 +129,10 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
             o->trace = v;
         } else if (strcmp(a, "--out") == 0) {
             o->out = v;
+        } else if (strcmp(a, "--redraw") == 0) {
+            if (strcmp(v, "full") != 0 && strcmp(v, "changed") != 0)
+                return fail(err, errlen, "argument %d: --redraw '%s' is not 'full' or 'changed'", i, v);
+            o->redraw_full = strcmp(v, "full") == 0;
         } else if (strcmp(a, "--size") == 0) {
             const char *p;
             uint64_t w, h;

@@ -27,6 +27,7 @@ typedef struct {
     cli_frames shots;         /* --screenshot-at */
     cli_frames crcs;          /* --crc-at: print the frame's CRC-32 */
     int width, height;
+    int redraw_full;          /* --redraw full: every frame drawn whole */
     script script;
 } cli_options;
 

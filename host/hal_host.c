@@ -1,8 +1,9 @@
-/* hal_host.c: hal/hal.h on a PC. The core's bands are copied into a whole
- * frame, which the terminal view and the PNG writer read. */
+/* hal_host.c: hal/hal.h on a PC. The rectangles the core flushes are copied
+ * into a whole frame, which the terminal view and the PNG writer read. */
 #define _POSIX_C_SOURCE 200809L
 #include "hal_host.h"
 #include "png.h"
+#include "../firmware/crc32.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -12,7 +13,10 @@
 #include <time.h>
 
 static rgb565 *frame, *band;
-static int fw, fh, band_lines = 16;
+/* 8 lines, as the boards have: the frame's CRC covers each flush, so the
+ * host's --crc-at and the boards fold the same rectangles. */
+static int fw, fh, band_lines = 8;
+static uint32_t flushed_crc, flushed_pixels;
 static int paced;
 static const char *shot_dir = ".";
 static char shot_msg[4800];
@@ -35,7 +39,7 @@ int host_display_size(int w, int h)
     band = b;
     fw = w;
     fh = h;
-    return 0;
+    return 1;
 }
 
 int host_band_lines(int lines)
@@ -43,16 +47,29 @@ int host_band_lines(int lines)
     int w = fw, h = fh;
     band_lines = lines;
     fw = fh = 0; /* force the buffers to be made again */
-    return w ? host_display_size(w, h) : 0;
+    return w ? host_display_size(w, h) : 0; /* 1: a new frame */
 }
 
 const rgb565 *host_frame(void) { return frame; }
 int host_frame_width(void) { return fw; }
 
-static void flush(int y0, int lines)
+static void flush(int x, int y, int w, int h)
 {
-    memcpy(frame + (size_t)y0 * (size_t)fw, band, (size_t)lines * (size_t)fw * sizeof *band);
+    int row;
+    for (row = 0; row < h; row++)
+        memcpy(frame + (size_t)(y + row) * (size_t)fw + (size_t)x, band + (size_t)row * (size_t)w,
+               (size_t)w * sizeof *band);
+    flushed_crc = crc32_add_area(flushed_crc, x, y, w, h, band);
+    flushed_pixels += (uint32_t)w * (uint32_t)h;
 }
+
+void host_flushed_reset(void)
+{
+    flushed_crc = crc32_begin();
+    flushed_pixels = 0;
+}
+uint32_t host_flushed_crc(void) { return crc32_end(flushed_crc); }
+uint32_t host_flushed_pixels(void) { return flushed_pixels; }
 
 display hal_display(void)
 {

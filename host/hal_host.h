@@ -7,11 +7,19 @@
 #include <stdint.h>
 #include "../hal/hal.h"
 
-/* Size the display (and its frame). Returns 0, or -1 if out of memory. */
+/* Size the display (and its frame). Returns 0 if it was that size already,
+ * 1 if its frame is new (to be drawn whole: game_redraw), -1 if out of
+ * memory. */
 int host_display_size(int w, int h);
-/* Lines per band (16 unless set); the frame must not depend on it. */
+/* Lines per band (8 unless set); the frame must not depend on it. */
 int host_band_lines(int lines);
 const rgb565 *host_frame(void);
+/* What the core flushed since host_flushed_reset(): the CRC-32 the boards
+ * print for a frame (crc32_add_area over each flush, in order), and the
+ * pixel count. */
+void host_flushed_reset(void);
+uint32_t host_flushed_crc(void);
+uint32_t host_flushed_pixels(void);
 int host_frame_width(void);
 
 /* Live runs pace frames at 60 Hz; headless ones do not wait. */

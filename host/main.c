@@ -8,7 +8,6 @@
 #include "../firmware/game.h"
 #include "../firmware/scene.h"
 #include "../firmware/config.h"
-#include "../firmware/crc32.h"
 #include "units.h"
 
 #include <errno.h>
@@ -47,11 +46,29 @@ static int die(const char *fmt, ...)
     return 2;
 }
 
-/* Draws the toy on the host display at its present size. */
-static void draw(void)
+/* The frame last drawn, its size and what its draw flushed: a frame asked
+ * for twice (a screenshot and a CRC at one frame) is drawn once. */
+static uint32_t drawn_frame = UINT32_MAX, drawn_crc;
+static int drawn_w, drawn_h;
+
+/* Draws the toy at w x h: what changed since the last draw, or all of it
+ * with --redraw full or on a new frame buffer. Returns 0, or -1 if out of
+ * memory. */
+static int draw(int w, int h)
 {
-    display d = hal_display();
+    display d;
+    int made = host_display_size(w, h);
+    if (made < 0) return -1;
+    if (g.frame == drawn_frame && w == drawn_w && h == drawn_h && made == 0) return 0;
+    if (made || opt.redraw_full) game_redraw(&g);
+    d = hal_display();
+    host_flushed_reset();
     game_draw(&g, &d);
+    drawn_frame = g.frame;
+    drawn_w = w;
+    drawn_h = h;
+    drawn_crc = host_flushed_crc();
+    return 0;
 }
 
 static void trace_frame(uint32_t f)
@@ -69,11 +86,10 @@ static void trace_frame(uint32_t f)
 /* Draws the current state at --size and writes it as a PNG at path. */
 static int shoot(const char *path, char *err, size_t errlen)
 {
-    if (host_display_size(opt.width, opt.height) < 0) {
+    if (draw(opt.width, opt.height) < 0) {
         snprintf(err, errlen, "out of memory for a %dx%d frame", opt.width, opt.height);
         return -1;
     }
-    draw();
     return png_write(path, host_frame(), opt.width, opt.height, err, errlen);
 }
 
@@ -85,16 +101,14 @@ static int listed(const cli_frames *l, uint32_t f)
     return 0;
 }
 
-/* --crc-at: the CRC-32 of the frame as drawn at --size, band by band in
- * order, the same fold the boards apply in hal/programs/demo.c. */
+/* --crc-at: the CRC-32 of what the frame's draw at --size flushed, each
+ * rectangle's place and pixels in order, as the boards fold their flushes
+ * (hal/programs/demo.c). */
 static int crc_at(uint32_t f)
 {
     if (!listed(&opt.crcs, f)) return 0;
-    if (host_display_size(opt.width, opt.height) < 0) return die("out of memory");
-    draw();
-    printf("crc %u %08x\n", (unsigned)f,
-           (unsigned)crc32_end(crc32_add_pixels(crc32_begin(), host_frame(),
-                                                (size_t)opt.width * (size_t)opt.height)));
+    if (draw(opt.width, opt.height) < 0) return die("out of memory");
+    printf("crc %u %08x\n", (unsigned)f, (unsigned)drawn_crc);
     return 0;
 }
 
@@ -112,11 +126,10 @@ static int shots_at(uint32_t f)
  * the HAL, which keeps the result line. Returns 0, or -1 if it failed. */
 static int screenshot(void)
 {
-    if (host_display_size(opt.width, opt.height) < 0) {
+    if (draw(opt.width, opt.height) < 0) {
         host_screenshot_error("out of memory for the screenshot");
         return -1;
     }
-    draw();
     hal_screenshot();
     return host_screenshot_failed() ? -1 : 0;
 }
@@ -184,7 +197,7 @@ static int live(void)
     static const char *const sound_names[SOUND_COUNT] = { SOUND_TABLE(SOUND_LABEL) };
 #undef SOUND_LABEL
     char err[256], info[256], status[512];
-    double fps_t0 = seconds(), phys_us = 0;
+    double fps_t0 = seconds(), phys_us = 0, phys_shown = 0;
     int fps = 0, frames = 0, shot_shown = 0;
     uint8_t sound = SOUND_NONE;
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
@@ -207,20 +220,22 @@ static int live(void)
         }
         term_size(&cols, &rows);
         term_fit(cols, rows, 4, 3, &w, &h);
-        if (w < 4 || h < 4 || host_display_size(w, h) < 0) {
+        if (w < 4 || h < 4 || draw(w, h) < 0) {
             term_draw(NULL, 0, 0, "terminal too small");
         } else {
-            draw();
             snprintf(info, sizeof info, "%s  scale %s  %d fps  physics %.1f us  sound %s",
-                     scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_us,
+                     scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_shown,
                      sound_names[sound]);
             host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);
         }
         if (shot_shown > 0) shot_shown--;
         frames++;
+        /* Once a second, so that the status line (and what the terminal is
+         * sent) changes no more often. */
         if (t1 - fps_t0 >= 1.0) {
             fps = frames;
+            phys_shown = phys_us;
             frames = 0;
             fps_t0 = t1;
         }

@@ -51,6 +51,14 @@ static int g_carry_len;
 static char *g_frame;
 static size_t g_frame_cap;
 static int g_last_cols = -1, g_last_rows = -1, g_last_w = -1, g_last_h = -1;
+/* What each cell shows now (colours of its upper and lower half, packed by
+ * cell_of), so that a frame sends only the cells that changed; and the
+ * status line last sent. */
+static uint32_t *g_cells;
+static size_t g_cells_cap;
+static char *g_status;
+static size_t g_status_cap;
+static long long g_bytes;                   /* written, for term_bytes_written */
 
 /* write() the whole buffer, retrying on EINTR (SIGWINCH can interrupt) and
  * partial writes; gives up silently on real errors such as a hung-up tty. */
@@ -436,13 +444,26 @@ static char *put_rgb(char *p, uint16_t c)
     return put_uint(p, (b << 3) | (b >> 2));
 }
 
-static char *put_goto(char *p, int row)
+static char *put_goto(char *p, int row, int col)
 {
     *p++ = '\x1b';
     *p++ = '[';
     p = put_uint(p, (unsigned)row);
-    return put_str(p, ";1H");
+    *p++ = ';';
+    p = put_uint(p, (unsigned)col);
+    *p++ = 'H';
+    return p;
 }
+
+/* A cell as one word: the upper colour, and the lower one or "none" (the
+ * odd last row, on the default background). Never 0xFFFFFFFF, which marks
+ * a cell whose content is unknown. */
+static uint32_t cell_of(uint16_t up, long lo)
+{
+    return (uint32_t)up << 17 | (lo < 0 ? 0x10000u : (uint32_t)lo);
+}
+
+long long term_bytes_written(void) { return g_bytes; }
 
 void term_draw(const rgb565 *image, int w, int h, const char *status)
 {
@@ -459,9 +480,9 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         trows = rows - 1 > 0 ? rows - 1 : 0;
     size_t slen = status ? strlen(status) : 0;
 
-    /* Worst case per cell: "\x1b[38;2;255;255;255;48;2;255;255;255m" (36) plus
-     * the 3-byte glyph; per row a cursor move; status bytes copied verbatim. */
-    size_t need = (size_t)dw * (size_t)trows * 40 + (size_t)trows * 16 + slen + 128;
+    /* Worst case per cell: a cursor move (12), "\x1b[38;2;255;255;255;48;2;
+     * 255;255;255m" (36) and the 3-byte glyph; status bytes copied verbatim. */
+    size_t need = (size_t)dw * (size_t)trows * 52 + (size_t)trows * 16 + slen + 128;
     if (need > g_frame_cap) {
         char *nb = realloc(g_frame, need);
         if (nb == NULL)
@@ -476,7 +497,17 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
     p = put_str(p, "\x1b[?2026h");
 
     /* A resize (or a changed image size) leaves old cells where this frame
-     * will not paint, so wipe once; otherwise just overwrite in place. */
+     * will not paint, so wipe once and send every cell; otherwise only the
+     * cells whose colours changed. */
+    size_t ncells = (size_t)dw * (size_t)trows;
+    if (ncells > g_cells_cap) {
+        uint32_t *nc = realloc(g_cells, ncells * sizeof *nc);
+        if (nc == NULL)
+            return;
+        g_cells = nc;
+        g_cells_cap = ncells;
+        g_redraw = 1;
+    }
     if (g_redraw || cols != g_last_cols || rows != g_last_rows || w != g_last_w || h != g_last_h) {
         g_redraw = 0;
         p = put_str(p, "\x1b[0m\x1b[2J");
@@ -484,6 +515,9 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         g_last_rows = rows;
         g_last_w = w;
         g_last_h = h;
+        memset(g_cells, 0xFF, ncells * sizeof *g_cells);
+        if (g_status)
+            g_status[0] = '\x01'; /* no status line matches: send it again */
     }
 
     /* -1 = terminal state unknown/default, forcing the first escape. */
@@ -491,10 +525,16 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
     for (int ty = 0; ty < trows; ty++) {
         const uint16_t *up = image + (size_t)(2 * ty) * (size_t)w;
         const uint16_t *lo = (2 * ty + 1 < h) ? up + w : NULL;
-        p = put_goto(p, ty + 1);
+        int at = -1;   /* the column the cursor is at in this row, if known */
         for (int x = 0; x < dw; x++) {
             long want_fg = up[x];
             long want_bg = lo ? lo[x] : -2;   /* -2: odd last row, default background */
+            uint32_t cell = cell_of(up[x], want_bg);
+            if (g_cells[(size_t)ty * (size_t)dw + (size_t)x] == cell)
+                continue;
+            g_cells[(size_t)ty * (size_t)dw + (size_t)x] = cell;
+            if (at != x)
+                p = put_goto(p, ty + 1, x + 1);
             int cf = want_fg != fg, cb = want_bg != bg;
             if (cf || cb) {
                 p = put_str(p, "\x1b[");
@@ -517,17 +557,27 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
                 bg = want_bg;
             }
             p = put_str(p, "\xe2\x96\x80");   /* U+2580 UPPER HALF BLOCK */
+            at = x + 1;
         }
     }
 
-    /* Status line: erase first (erasing after a full-width line would wipe
-     * the last character), then the text cut to the width. Control bytes
-     * become '?' so they cannot move the cursor or start escapes; UTF-8 is
-     * passed through, one column per character (wide glyphs are not
-     * special-cased). */
-    p = put_goto(p, trows + 1);
-    p = put_str(p, "\x1b[0m\x1b[K");
-    if (status) {
+    /* Status line, when it changed: erase first (erasing after a
+     * full-width line would wipe the last character), then the text cut to
+     * the width. Control bytes become '?' so they cannot move the cursor or
+     * start escapes; UTF-8 is passed through, one column per character
+     * (wide glyphs are not special-cased). */
+    const char *shown = status ? status : "";
+    if (g_status == NULL || strcmp(g_status, shown) != 0) {
+        if (slen + 1 > g_status_cap) {
+            char *ns = realloc(g_status, slen + 1);
+            if (ns == NULL)
+                return;
+            g_status = ns;
+            g_status_cap = slen + 1;
+        }
+        memcpy(g_status, shown, slen + 1);
+        p = put_goto(p, trows + 1, 1);
+        p = put_str(p, "\x1b[0m\x1b[K");
         int col = 0;
         for (size_t i = 0; i < slen; i++) {
             unsigned char c = (unsigned char)status[i];
@@ -541,6 +591,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         }
     }
     p = put_str(p, "\x1b[?2026l");
+    g_bytes += (long long)(p - g_frame);
     write_all(g_frame, (size_t)(p - g_frame));
 }
 

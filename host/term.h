@@ -27,10 +27,13 @@ void term_size(int *cols, int *rows);
 uint32_t term_read_buttons(void);
 
 /* Draws a w x h RGB565 image (row-major, top row first) from the top-left
- * cell, two pixel rows per text row, then a one-row status line under it
+ * cell, two pixel rows per text row, sending only the cells that changed
+ * since the last call, then a one-row status line under it (when it changed)
  * (truncated to the terminal width; status may be NULL). The caller sizes the
  * image to fit: w <= cols, h <= 2*(rows-1); anything outside is clipped. */
 void term_draw(const rgb565 *image, int w, int h, const char *status);
+/* Bytes term_draw has written so far (the live view reports its rate). */
+long long term_bytes_written(void);
 
 /* Largest w x h with aspect aw:ah such that w <= cols, h <= 2*(rows-1) and h
  * is even. Yields 0x0 if nothing fits or the aspect is not positive. */

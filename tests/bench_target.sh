@@ -29,11 +29,13 @@ for dir in "$@"; do
     awk -v core="$port" -v scalar="$scalar" '
         $1 == "calib" { per = $4 / $3 }             # instructions per tick
         $1 == "empty" { empty = $3 / $4 }           # ticks per empty measurement
-        $1 == "step" || $1 == "peak" || $1 == "draw" || $1 == "op" {
+        $1 == "step" || $1 == "peak" || $1 == "draw" || $1 == "changed" || $1 == "op" {
             n = ($3 / $4 - empty) * per
-            what = $1 == "step" ? "physics" : $1 == "peak" ? "physics-peak" : $1 == "draw" ? "render" : "op"
+            what = $1 == "step" ? "physics" : $1 == "peak" ? "physics-peak" : $1 == "draw" ? "render" : \
+                   $1 == "changed" ? "render-changed" : "op"
             printf "%s,%s,%s,%s,%.0f\n", core, scalar, $2, what, n
-        }' "$tmp" >> "$csv.tmp"
+        }
+        $1 == "pixels" { printf "%s,%s,%s,pixels-changed,%.0f\n", core, scalar, $2, $3 / $4 }' "$tmp" >> "$csv.tmp"
 done
 mv "$csv.tmp" "$csv"
 # The table: one row per scene and what, one column per core and scalar.

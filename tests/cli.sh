@@ -226,6 +226,23 @@ if [ "$n" = 2 ]; then ok "screenshot_only_two_files"; else fail "screenshot_only
 if ! cmp -s "$tmp/shots/frame-000000.png" "$tmp/shots/frame-000010.png"; then ok "screenshot_frames_differ"
 else fail "screenshot_frames_differ" "frame 0 and frame 10 are the same image"; fi
 
+# Drawn as changes (the default) or whole, the same pictures, byte for byte:
+# impulses, the help shown and hidden, a scale change, the next scene.
+mkdir "$tmp/full-shots" "$tmp/changed-shots"
+R=(--headless --frames 420 --scene chain4 --size 200x150 --screenshot-at 1,29,60,95,130,200,260,331,420
+   --script 30:impulse,61:help,96:help,150:scale_down,200:impulse,250:next,330:help,400:restart)
+run "${R[@]}" --out "$tmp/full-shots" --redraw full
+rfull=$rc
+run "${R[@]}" --out "$tmp/changed-shots" --redraw changed
+differ=
+for p in "$tmp/full-shots"/*.png; do
+    cmp -s "$p" "$tmp/changed-shots/$(basename "$p")" || differ="$differ $(basename "$p")"
+done
+if [ "$rfull" = 0 ] && [ "$rc" = 0 ] && [ "$(ls "$tmp/full-shots" | wc -l)" = 9 ] && [ -z "$differ" ]; then
+    ok "redraw_full_and_changed_same_pictures"
+else fail "redraw_full_and_changed_same_pictures" "status $rfull/$rc, differ:${differ:- none}"; fi
+expect_error "error_redraw_value" "--redraw 'some' is not 'full' or 'changed'" --headless --frames 10 --redraw some "${T[@]}"
+
 # Disk full: the .tmp beside the target is a symlink to /dev/full.
 if [ -w /dev/full ]; then
     mkdir "$tmp/full"

@@ -69,16 +69,17 @@ static void step(uint32_t buttons)
     check_world(&g, frame);
 }
 
-/* The display's flush: bands must come in order, cover it once, fit it. */
+/* The display's flush: every rectangle inside the display and the band, and
+ * a first frame that covers the display once. */
 static display disp;
-static int next_row;
+static long flushed;
 
-static void flush(int y0, int lines)
+static void flush(int x, int y, int w, int h)
 {
-    CHECK(y0 == next_row && lines >= 1 && lines <= disp.band_lines && y0 + lines <= disp.height,
-          "flush of rows %d..%d on a %dx%d display in bands of %d, row %d expected", y0,
-          y0 + lines - 1, disp.width, disp.height, disp.band_lines, next_row);
-    next_row = y0 + lines;
+    CHECK(x >= 0 && y >= 0 && w >= 1 && h >= 1 && h <= disp.band_lines && x + w <= disp.width &&
+          y + h <= disp.height, "flush of %dx%d at %d,%d on a %dx%d display in bands of %d", w, h, x, y,
+          disp.width, disp.height, disp.band_lines);
+    flushed += (long)w * h;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -101,9 +102,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     disp.band_lines = 1 + data[8] % 16;
     disp.band = malloc((size_t)disp.width * (size_t)disp.band_lines * sizeof *disp.band);
     disp.flush = flush;
-    next_row = 0;
+    flushed = 0;
     game_draw(&g, &disp);
-    CHECK(next_row == disp.height, "drawing stopped at row %d of %d", next_row, disp.height);
+    CHECK(flushed == (long)disp.width * disp.height, "the first frame flushed %ld pixels of %dx%d", flushed,
+          disp.width, disp.height);
+    /* The same frame again: nothing changed, nothing flushed. */
+    flushed = 0;
+    game_draw(&g, &disp);
+    CHECK(flushed == 0, "an unchanged frame flushed %ld pixels", flushed);
     free(disp.band);
     return 0;
 }

@@ -150,9 +150,11 @@ static void the_hash_covers_the_state(void)
     CHECK(game_hash(&h) != a);
 }
 
+/* The whole frame, whatever was drawn before. */
 static void draw(void)
 {
     display d = hal_display();
+    game_redraw(&g);
     game_draw(&g, &d);
 }
 
@@ -171,14 +173,14 @@ static void frames_do_not_depend_on_the_band_height(void)
     CHECK(first != NULL);
     for (i = 0; i < 4 && first; i++) {
         host_band_lines(bands[i]);
-        CHECK_EQ(host_display_size(320, 240), 0);
+        CHECK(host_display_size(320, 240) >= 0);
         draw();
         if (i == 0) memcpy(first, host_frame(), 320 * 240 * sizeof *first);
         else CHECK_MSG(memcmp(first, host_frame(), 320 * 240 * sizeof *first) == 0,
                        "bands of %d lines drew another picture", bands[i]);
     }
     free(first);
-    host_band_lines(16);
+    host_band_lines(8);
 }
 
 static void the_picture_shows_sky_ground_and_the_bodies(void)
@@ -187,10 +189,10 @@ static void the_picture_shows_sky_ground_and_the_bodies(void)
     int i;
     game_init(&g, 1, SCENE_wheel4);
     for (i = 0; i < 4; i++) {
-        CHECK_EQ(host_display_size(sizes[i][0], sizes[i][1]), 0);
+        CHECK(host_display_size(sizes[i][0], sizes[i][1]) >= 0);
         draw(); /* any size draws, under ASan */
     }
-    CHECK_EQ(host_display_size(640, 480), 0);
+    CHECK(host_display_size(640, 480) >= 0);
     draw();
     /* sky at the top: blue above red */
     CHECK(blue(at(5, 5)) * 2 > red(at(5, 5)));

@@ -1,6 +1,7 @@
 /* bench.c: the firmware's benchmark on every QEMU board: the cost of a
- * physics frame (step and AI) in each scene, mean and slowest, and of a
- * drawn 320 x 240 frame, in timer ticks, with the calibration and the
+ * physics frame (step and AI) in each scene, mean and slowest, of a whole
+ * 320 x 240 frame, and of drawing only what changed each frame with the
+ * pixels that flushes, in timer ticks, with the calibration and the
  * empty-measurement overhead that tests/bench_target.sh turns into
  * instructions. */
 #include "../board.h"
@@ -17,7 +18,13 @@
 static game g;
 static rgb565 band[DISPLAY_W * BAND_LINES];
 
-static void flush(int y0, int lines) { (void)y0; (void)lines; }
+static uint32_t flushed; /* pixels, as a panel would be sent them */
+static void flush(int x, int y, int w, int h)
+{
+    (void)x;
+    (void)y;
+    flushed += (uint32_t)w * (uint32_t)h;
+}
 
 display hal_display(void)
 {
@@ -102,7 +109,7 @@ int main(void)
     ops();
     for (s = 0; s < SCENE_COUNT; s++) {
         display d = hal_display();
-        uint32_t f, draw = 0, peak = 0, t;
+        uint32_t f, draw = 0, changed = 0, pixels = 0, peak = 0, t;
         game_init(&g, 1, (scene_id)s);
         for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
             uint32_t b = f % 120 == 60 ? BTN_IMPULSE : 0;
@@ -111,7 +118,15 @@ int main(void)
             t = since(t0);
             total += t;
             if (t > peak) peak = t;
+            /* Every frame drawn as a board with a panel would: what changed. */
+            flushed = 0;
+            t0 = board_ticks();
+            game_draw(&g, &d);
+            changed += since(t0);
+            pixels += flushed;
+            /* And now and then the whole frame, after the changes. */
             if (f % (BENCH_FRAMES / BENCH_DRAWS) == 0) {
+                game_redraw(&g);
                 t0 = board_ticks();
                 game_draw(&g, &d);
                 draw += since(t0);
@@ -120,6 +135,8 @@ int main(void)
         line("step", scene_label((scene_id)s), total, BENCH_FRAMES);
         line("peak", scene_label((scene_id)s), peak, 1);
         line("draw", scene_label((scene_id)s), draw, BENCH_DRAWS);
+        line("changed", scene_label((scene_id)s), changed, BENCH_FRAMES);
+        line("pixels", scene_label((scene_id)s), pixels, BENCH_FRAMES);
     }
     board_exit(0);
     return 0;

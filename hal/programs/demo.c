@@ -18,10 +18,9 @@ static game g;
 static rgb565 band[DISPLAY_W * BAND_LINES];
 static uint32_t frame_crc;
 
-static void flush(int y0, int lines)
+static void flush(int x, int y, int w, int h)
 {
-    (void)y0; /* bands come in order, top to bottom */
-    frame_crc = crc32_add_pixels(frame_crc, band, (uint32_t)lines * DISPLAY_W);
+    frame_crc = crc32_add_area(frame_crc, x, y, w, h, band);
 }
 
 display hal_display(void)
