@@ -39,7 +39,7 @@ TOY_SRC  = host/main.c host/term.c
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c tests/test_q16.c tests/test_physics.c \
-           tests/test_ragdoll.c tests/test_game.c tests/test_render.c tests/test_host.c tests/test_svg.c \
+           tests/test_ragdoll.c tests/test_game.c tests/test_render.c tests/test_grab.c tests/test_host.c tests/test_svg.c \
            tests/test_lab_charts.c tests/test_lab.c tests/test_stability.c
 SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c
 # The lab's physics in three scalars, combined objects (rules under "lab").
@@ -81,7 +81,7 @@ $(BIN): $(call obj,host,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
 # exact link solve.
 build/test/ballspring: $(call obj,san,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
 	$(call link,$(CC),$(SAN))
-build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
+build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
 	$(call link,$(CC),$(SAN)) -lm
 build/test/smoke_float: $(call obj,san-float,$(FW_SRC) $(SMOKE_SRC))
 	$(call link,$(CC),$(SAN)) -lm

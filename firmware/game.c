@@ -20,6 +20,9 @@ void game_init(game *g, uint32_t seed, scene_id first)
     g->scene = (uint8_t)first;
     g->scale_level = 0;
     g->help = 0;
+    g->pointer_down = 0;
+    g->pointer_was_down = 0;
+    g->pointer_at = v2(0, 0);
     launch(g);
 }
 
@@ -30,6 +33,63 @@ static void impulse(game *g)
 }
 
 static uint8_t louder(uint8_t a, uint8_t b) { return a > b ? a : b; }
+
+void game_point_world(game *g, vec2 at, int down)
+{
+    g->pointer_at = at;
+    g->pointer_down = (uint8_t)(down != 0);
+}
+
+void game_point(game *g, const display *d, const pointer *p)
+{
+    if (p) game_point_world(g, render_world_at(d, p->x, p->y), p->down);
+    else g->pointer_down = 0;
+}
+
+/* The ball nearest to `at` whose centre is within twice its radius, or
+ * WORLD_NONE. */
+static int nearest_ball(const sim_world *w, vec2 at)
+{
+    int i, best = (int)WORLD_NONE;
+    scalar best_d = 0;
+    for (i = 0; i < w->npoints; i++) {
+        scalar d = v2_len(v2_sub(w->pt[i].pos, at));
+        if (d <= sc_add(w->pt[i].radius, w->pt[i].radius) && (best == (int)WORLD_NONE || d < best_d)) {
+            best = i;
+            best_d = d;
+        }
+    }
+    return best;
+}
+
+/* The body point i belongs to. */
+static int body_of(const sim_world *w, int i)
+{
+    int b = 0;
+    while (b + 1 < w->nbodies && i >= w->body[b + 1].first_point) b++;
+    return b;
+}
+
+/* A press grabs, a release lets go (a relaunch has let go already); while
+ * held, the ball is where the pointer is. Woody waits in a hand, and after
+ * it starts over as after a knock. */
+static void grab(game *g)
+{
+    sim_world *w = &g->world;
+    int pressed = g->pointer_down && !g->pointer_was_down;
+    g->pointer_was_down = g->pointer_down;
+    if (pressed) {
+        int i = nearest_ball(w, g->pointer_at);
+        if (i != (int)WORLD_NONE) world_hold(w, i, g->pointer_at);
+    } else if (!g->pointer_down && w->held != WORLD_NONE) {
+        if (w->body[body_of(w, w->held)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
+        world_release(w);
+    }
+    if (w->held != WORLD_NONE) {
+        world_hold(w, w->held, g->pointer_at);
+        if (w->body[body_of(w, w->held)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
+    }
+}
 
 game_events game_step(game *g, uint32_t buttons)
 {
@@ -58,6 +118,7 @@ game_events game_step(game *g, uint32_t buttons)
         launch(g);
     }
     if (pressed & BTN_IMPULSE) impulse(g);
+    grab(g);
 
     world_step(w, SIM_ITERATIONS);
     for (b = 0; b < w->nbodies; b++)
@@ -122,6 +183,9 @@ uint32_t game_hash(const game *g)
     h = fnv_word(h, g->scale_level);
     h = fnv_word(h, g->rng.s);
     h = fnv_word(h, (uint32_t)(int32_t)g->ai.wait);
+    h = fnv_word(h, g->pointer_down | (uint32_t)g->pointer_was_down << 1 | (uint32_t)g->world.held << 8);
+    h = fnv_word(h, sc_bits(g->pointer_at.x));
+    h = fnv_word(h, sc_bits(g->pointer_at.y));
     for (i = 0; i < w->npoints; i++) {
         h = fnv_word(h, sc_bits(w->pt[i].pos.x));
         h = fnv_word(h, sc_bits(w->pt[i].pos.y));

@@ -18,6 +18,9 @@ typedef struct {
     uint8_t scene;          /* scene_id */
     uint8_t scale_level;    /* 0: 1, 1: 4/5, 2: 16/25 */
     uint8_t help;           /* overlay shown */
+    uint8_t pointer_down;   /* the pointer pressed, this frame and the last */
+    uint8_t pointer_was_down;
+    vec2 pointer_at;        /* where, in world units */
     render_memory drawn;    /* the last frame drawn, to draw only changes */
 } game;
 
@@ -28,6 +31,14 @@ typedef struct {
 
 void game_init(game *g, uint32_t seed, scene_id first);
 game_events game_step(game *g, uint32_t buttons);
+
+/* The pointer for the next game_step: pressed (or not) at pixel p of d,
+ * mapped to the world as the drawing maps it; NULL: no pointer. A press
+ * grabs the nearest ball within twice its radius, which then follows the
+ * pointer until it is let go, and keeps its last motion (a throw). */
+void game_point(game *g, const display *d, const pointer *p);
+/* The same at a world position (units, y up), as scripts give it. */
+void game_point_world(game *g, vec2 at, int down);
 /* Draws what changed on d since the last game_draw (everything after init,
  * a new scene, a restart, a scale change, a new display size, or
  * game_redraw). */

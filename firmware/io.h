@@ -21,6 +21,14 @@ typedef struct {
     void (*flush)(int x, int y, int w, int h);
 } display;
 
+/* A pointer (a mouse, a touch screen) as a platform reports it each frame:
+ * where it is in display pixels, and whether it is pressed. A platform
+ * without one reports none. */
+typedef struct {
+    int x, y;
+    uint8_t down;
+} pointer;
+
 /* The logical buttons, one table for every place that names them: the bit
  * (in this order), the word scripts use, and the help line. X(NAME, word,
  * help). */

@@ -280,6 +280,28 @@ static void overlay(const canvas *c, const char *const *lines, int n)
 
 void render_forget(render_memory *m) { m->width = 0; }
 
+/* The world fitted to the display, its aspect kept, and centred. */
+static void fit(canvas *c, const display *d)
+{
+    int64_t sx = ((int64_t)d->width << 16) / WORLD_W, sy = ((int64_t)d->height << 16) / WORLD_H;
+    c->d = *d;
+    c->s = sx < sy ? sx : sy;
+    c->ox = (int32_t)(((int64_t)d->width * SUB - ((WORLD_W * SUB * c->s) >> 16)) / 2);
+    c->oy = (int32_t)(((int64_t)d->height * SUB - ((WORLD_H * SUB * c->s) >> 16)) / 2);
+}
+
+vec2 render_world_at(const display *d, int px, int py)
+{
+    canvas c;
+    int64_t x, y;
+    fit(&c, d);
+    /* to_screen backwards, from the pixel's centre: SUB on screen, then
+     * Q16.16 units (2^16 / SUB = 2^12 per SUB of the world). */
+    x = (((int64_t)px * SUB + SUB_HALF - c.ox) * ((int64_t)1 << 28)) / c.s;
+    y = (int64_t)WORLD_H * 65536 - (((int64_t)py * SUB + SUB_HALF - c.oy) * ((int64_t)1 << 28)) / c.s;
+    return v2(sc_from_q16(q16_sat(x)), sc_from_q16(q16_sat(y)));
+}
+
 /* Area a within the display (empty if it misses it). */
 static render_area clip(const display *d, render_area a)
 {
@@ -370,17 +392,11 @@ static void draw_area(canvas *c, const sim_world *w, render_area a, const char *
 void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines, render_memory *m)
 {
     canvas c;
-    int64_t sx, sy;
     int b, i, k, lh, full;
     spt s[POOL_POINTS];
     int32_t r[POOL_POINTS];
     render_area box[POOL_BODIES], overlay = { 0, 0, 0, 0 };
-    c.d = *d;
-    sx = ((int64_t)c.d.width << 16) / WORLD_W;
-    sy = ((int64_t)c.d.height << 16) / WORLD_H;
-    c.s = sx < sy ? sx : sy;
-    c.ox = (int32_t)(((int64_t)c.d.width * SUB - ((WORLD_W * SUB * c.s) >> 16)) / 2);
-    c.oy = (int32_t)(((int64_t)c.d.height * SUB - ((WORLD_H * SUB * c.s) >> 16)) / 2);
+    fit(&c, d);
     for (i = 0; i < w->npoints; i++) {
         s[i] = to_screen(&c, w->pt[i].pos);
         r[i] = to_px_len(&c, w->pt[i].radius);

@@ -28,6 +28,10 @@ typedef struct {
 /* Makes the next frame draw everything (a new scene, a new display). */
 void render_forget(render_memory *m);
 
+/* The world position (units, y up) that pixel (px, py) of d shows: the
+ * drawing's fit-and-centre transform backwards. */
+vec2 render_world_at(const display *d, int px, int py);
+
 /* Draws on d what changed since the frame m remembers (everything after
  * render_forget, or on a display of another size), in rectangles of at
  * most d->band_lines rows each handed to d->flush, and remembers this one.

@@ -11,7 +11,17 @@ void world_clear(sim_world *w, scalar scale)
     w->scale = scale;
     w->solves = 0;
     w->widest = 0;
+    w->held = WORLD_NONE;
+    w->held_at = v2(0, 0);
 }
+
+void world_hold(sim_world *w, int point, vec2 at)
+{
+    w->held = (uint8_t)point;
+    w->held_at = at;
+}
+
+void world_release(sim_world *w) { w->held = WORLD_NONE; }
 
 void world_begin_body(sim_world *w, body_kind kind)
 {
@@ -171,8 +181,22 @@ static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
  * exact solve. The rare paths are out of line, so that the common one keeps
  * its values in the registers of a small core. Returns whether any end
  * moved by more than `still` in a coordinate. */
-static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in,
-                       scalar still)
+/* A link with one end held (the pointer's grab: infinite mass): the other
+ * end takes the whole correction, and stays in the window. c is the share
+ * p0 would lose and p1 gain. */
+static Q16_NOINLINE void relax_held(sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy)
+{
+    sim_point *free = p0_held ? p1 : p0;
+    scalar kx = sc_add_in(cx, cx), ky = sc_add_in(cy, cy);
+    if (!p0_held) {
+        kx = sc_neg(kx);
+        ky = sc_neg(ky);
+    }
+    free->pos = inside(free, v2(sc_add_in(free->pos.x, kx), sc_add_in(free->pos.y, ky)));
+}
+
+static inline Q16_INLINE int relax_run(sim_world *w, const sim_link *l, const sim_link *end, int fast,
+                                       const inner_box *in, scalar still, int held)
 {
     scalar least = sc_neg(still);
     int moved = 0;
@@ -186,6 +210,11 @@ static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int
         if (!(fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
             !exact_correction(l, vx, vy, &cx, &cy))
             continue;
+        if (held >= 0 && (l->a == held || l->b == held)) {
+            moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
+            relax_held(p0, p1, l->a == held, cx, cy);
+            continue;
+        }
         /* The common case: both ends stay in the inner box. Moved first and
          * checked after, one axis at a time, which keeps few values live. */
         p0->pos.x = sc_sub_in(p0->pos.x, cx);
@@ -198,6 +227,20 @@ static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int
         if (out) correct_at_edges(p0, p1);
     }
     return moved;
+}
+
+/* The passes of every frame: no end held, so no test for one. */
+static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in,
+                       scalar still)
+{
+    return relax_run(w, l, end, fast, in, still, -1);
+}
+
+/* The passes while the pointer holds point `held`. */
+static Q16_NOINLINE int relax_links_held(sim_world *w, const sim_link *l, const sim_link *end, int fast,
+                                         const inner_box *in, scalar still, int held)
+{
+    return relax_run(w, l, end, fast, in, still, held);
 }
 
 /* A point that moved by no more than SIM_SETTLE in a coordinate this frame
@@ -269,6 +312,16 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
         p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, r->damping));
         p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, r->damping)), r->gravity);
     }
+    /* A held point goes where it is held, inside the window, as fast as the
+     * speed cap lets any point go (a pointer can jump across the window in
+     * a frame; what the ball pulls could not follow). pos - old is then its
+     * motion, which a release keeps. */
+    if (w->held != WORLD_NONE) {
+        sim_point *p = &w->pt[w->held];
+        vec2 to = inside(p, w->held_at);
+        p->pos = v2(sc_add(p->old.x, sc_clamp(sc_sub(to.x, p->old.x), least, vmax)),
+                    sc_add(p->old.y, sc_clamp(sc_sub(to.y, p->old.y), least, vmax)));
+    }
     for (b = 0; b < w->nbodies; b++) {
         sim_body *body = &w->body[b];
         for (i = body->first_point; i < body->first_point + body->npoints; i++)
@@ -281,15 +334,20 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
         const sim_body *body = &w->body[b];
         const sim_link *first = &w->ln[body->first_link], *end = first + body->nlinks;
         const sim_link *sticks = first + body->nsprings;
+        int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
         if (s->springs == SPRINGS_EACH_PASS) sticks = first;
+        else if (held) relax_links_held(w, first, sticks, fast, &in, 0, w->held);
         else relax_links(w, first, sticks, fast, &in, 0);
         w->solves = (uint16_t)(w->solves + (sticks - first));
         for (it = 0; it < s->iterations; it++) {
             w->solves = (uint16_t)(w->solves + (end - sticks));
-            if (!relax_links(w, sticks, end, fast, &in, r->still)) break;
+            if (!(held ? relax_links_held(w, sticks, end, fast, &in, r->still, w->held)
+                       : relax_links(w, sticks, end, fast, &in, r->still)))
+                break;
         }
     }
-    for (i = 0; i < w->npoints; i++) settle(&w->pt[i], r->settle);
+    for (i = 0; i < w->npoints; i++)
+        if (i != w->held) settle(&w->pt[i], r->settle);
 }
 
 void world_solve(sim_world *w, const sim_solver *s)

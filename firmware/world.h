@@ -36,7 +36,11 @@ typedef struct sim_world {
     scalar scale;         /* 1, 4/5 or 16/25: scales gravity */
     uint16_t solves;      /* link solves in the last step: its cost */
     scalar widest;        /* the largest ball's radius (world_add_point) */
+    uint8_t held;         /* the point a pointer holds, or WORLD_NONE */
+    vec2 held_at;         /* where it holds it */
 } sim_world;
+
+#define WORLD_NONE 255u
 
 _Static_assert(POOL_POINTS <= 255 && POOL_LINKS <= 255, "indices are uint8_t");
 
@@ -73,6 +77,12 @@ void world_solve(sim_world *w, const sim_solver *s);
 sim_solver world_solver(int iterations);
 /* world_solve with world_solver(iterations). */
 void world_step(sim_world *w, int iterations);
+
+/* Holds `point` at `at` (a grab: it goes there each step, inside the
+ * window, as a point of infinite mass: the links it pulls move their other
+ * ends only), until world_release; its motion then carries on. */
+void world_hold(sim_world *w, int point, vec2 at);
+void world_release(sim_world *w);
 
 /* A point's velocity in units per frame: Verlet's pos - old. */
 vec2 world_velocity(const sim_world *w, int point);

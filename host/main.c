@@ -166,7 +166,11 @@ static int headless(void)
     if ((rc = shots_at(0)) != 0) return rc;
     for (f = 1; f <= opt.frames; f++) {
         game_events ev;
-        ev = game_step(&g, script_buttons_at(&opt.script, f));
+        script_step st = script_at(&opt.script, f);
+        /* A pointer event holds until the next one. */
+        if (st.pointer == SCRIPT_DRAG) game_point_world(&g, v2(sc_from_q16(st.x), sc_from_q16(st.y)), 1);
+        if (st.pointer == SCRIPT_RELEASE) game_point_world(&g, g.pointer_at, 0);
+        ev = game_step(&g, st.buttons);
         if (trace_file) trace_frame(f);
         if (ev.screenshot && screenshot() < 0) return die("%s", host_last_screenshot());
         if ((rc = shots_at(f)) != 0) return rc;
@@ -198,7 +202,7 @@ static int live(void)
 #undef SOUND_LABEL
     char err[256], info[256], status[512];
     double fps_t0 = seconds(), phys_us = 0, phys_shown = 0;
-    int fps = 0, frames = 0, shot_shown = 0;
+    int fps = 0, frames = 0, shot_shown = 0, pic_w = 0, pic_h = 0;
     uint8_t sound = SOUND_NONE;
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
     host_set_paced(1);
@@ -207,9 +211,16 @@ static int live(void)
         int cols, rows, w, h;
         double t0, t1;
         game_events ev;
-        uint32_t buttons = term_read_buttons();
+        term_input in = term_read_input();
+        if (in.mouse && pic_w > 0) {
+            /* A cell is a pixel across and two down (half blocks): the
+             * pointer is at the cell's upper half, on the picture last drawn. */
+            display d = { pic_w, pic_h, 0, NULL, NULL };
+            pointer p = { in.col, 2 * in.row, (uint8_t)in.down };
+            game_point(&g, &d, &p);
+        }
         t0 = seconds();
-        ev = game_step(&g, buttons);
+        ev = game_step(&g, in.buttons);
         t1 = seconds();
         phys_us = phys_us * 0.9 + (t1 - t0) * 1e6 * 0.1;
         if (ev.sound != SOUND_NONE) sound = ev.sound;
@@ -228,6 +239,8 @@ static int live(void)
                      sound_names[sound]);
             host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);
+            pic_w = w;
+            pic_h = h;
         }
         if (shot_shown > 0) shot_shown--;
         frames++;

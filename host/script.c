@@ -2,6 +2,7 @@
  * the column, and the script is left as it was before the failed call. */
 #include "script.h"
 #include "../firmware/io.h"
+#include "../firmware/config.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -12,6 +13,8 @@
 #define BUTTON_WORD(name, word, help) word,
 static const char *const names[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_WORD) };
 #undef BUTTON_WORD
+#define BUTTON_WORD(name, word, help) " " word
+#define BUTTON_WORDS BUTTON_TABLE(BUTTON_WORD) /* " help restart ...", for messages */
 
 uint32_t script_button(const char *name, size_t len)
 {
@@ -37,14 +40,41 @@ static void fail(char *err, size_t errlen, const char *fmt, ...)
     va_end(ap);
 }
 
-/* Parses "F" then a separator then a button from p (up to end). Returns 0 or
- * -1 with a message that starts with `where` and gives the column. */
-static int parse_event(script *s, const char *p, const char *end, char sep, const char *where,
-                       const char *line, char *err, size_t errlen)
+/* A coordinate "D[.D...]" (units, up to 9 decimals) at p, within [0, hi]
+ * units, as Q16.16 rounded to nearest. Returns the end, or NULL. */
+static const char *coordinate(const char *p, const char *end, uint32_t hi, int32_t *q)
 {
-    const char *q = p;
+    uint64_t whole = 0, frac = 0, scale = 1;
+    const char *start = p;
+    for (; p < end && *p >= '0' && *p <= '9'; p++) {
+        whole = whole * 10 + (uint64_t)(*p - '0');
+        if (whole > hi) return NULL;
+    }
+    if (p == start) return NULL;
+    if (p < end && *p == '.') {
+        const char *d = ++p;
+        for (; p < end && *p >= '0' && *p <= '9'; p++) {
+            if (scale == 1000000000u) return NULL;
+            frac = frac * 10 + (uint64_t)(*p - '0');
+            scale *= 10;
+        }
+        if (p == d) return NULL;
+    }
+    whole = whole * 65536 + (frac * 65536 + scale / 2) / scale;
+    if (whole > (uint64_t)hi * 65536) return NULL;
+    *q = (int32_t)whole;
+    return p;
+}
+
+/* Parses "F" then ':' or spaces, then a button, "drag X Y" or "release",
+ * from p (up to end). Returns 0 or -1 with a message that starts with
+ * `where` and gives the column. */
+static int parse_event(script *s, const char *p, const char *end, const char *where, const char *line,
+                       char *err, size_t errlen)
+{
+    const char *q = p, *word;
     uint64_t f = 0;
-    uint32_t bit;
+    script_event ev = { 0, 0, SCRIPT_BUTTONS, 0, 0 };
     while (q < end && (*q == ' ' || *q == '\t')) q++;
     p = q; /* columns below point at the frame number itself */
     if (q == end || *q < '0' || *q > '9') {
@@ -65,28 +95,55 @@ static int parse_event(script *s, const char *p, const char *end, char sep, cons
              where, (int)(p - line) + 1);
         return -1;
     }
-    if (sep == ':') {
-        if (q == end || *q != ':') {
-            fail(err, errlen, "%s, column %d: expected ':' after the frame number", where,
-                 (int)(q - line) + 1);
-            return -1;
-        }
+    /* "F:name" or "F name", in a file and inline alike. */
+    if (q < end && *q == ':') {
         q++;
-    } else {
-        if (q == end || (*q != ' ' && *q != '\t')) {
-            fail(err, errlen, "%s, column %d: expected a space after the frame number", where,
-                 (int)(q - line) + 1);
-            return -1;
-        }
+    } else if (q < end && (*q == ' ' || *q == '\t')) {
         while (q < end && (*q == ' ' || *q == '\t')) q++;
+    } else {
+        fail(err, errlen, "%s, column %d: expected ':' or a space after the frame number", where,
+             (int)(q - line) + 1);
+        return -1;
     }
     while (end > q && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\r')) end--;
-    bit = script_button(q, (size_t)(end - q));
-    if (!bit) {
-        fail(err, errlen, "%s, column %d: unknown button '%.*s' (expected one of help restart "
-             "next impulse screenshot quit scale_up scale_down)", where, (int)(q - line) + 1,
-             (int)(end - q), q);
-        return -1;
+    for (word = q; q < end && *q != ' ' && *q != '\t'; q++) {}
+    if (q - word == 4 && memcmp(word, "drag", 4) == 0) {
+        /* drag X Y: the pointer pressed (or moved) at world units (X, Y) */
+        int k;
+        ev.kind = SCRIPT_DRAG;
+        for (k = 0; k < 2; k++) {
+            const char *at, *num;
+            if (q == end || (*q != ' ' && *q != '\t')) {
+                fail(err, errlen, "%s, column %d: drag wants X and Y in units (drag X Y)", where,
+                     (int)(q - line) + 1);
+                return -1;
+            }
+            while (q < end && (*q == ' ' || *q == '\t')) q++;
+            num = q;
+            while (q < end && *q != ' ' && *q != '\t') q++;
+            at = coordinate(num, q, k == 0 ? WORLD_W : WORLD_H, k == 0 ? &ev.x : &ev.y);
+            if (num == q || at != q) {
+                fail(err, errlen, "%s, column %d: drag %s '%.*s' is not a number of units from 0 to %d "
+                     "(decimals allowed)", where, (int)(num - line) + 1, k == 0 ? "X" : "Y",
+                     (int)(q - num), num, k == 0 ? WORLD_W : WORLD_H);
+                return -1;
+            }
+        }
+        while (q < end && (*q == ' ' || *q == '\t')) q++;
+        if (q != end) {
+            fail(err, errlen, "%s, column %d: unexpected '%.*s' after drag X Y", where, (int)(q - line) + 1,
+                 (int)(end - q), q);
+            return -1;
+        }
+    } else if (q - word == 7 && memcmp(word, "release", 7) == 0 && q == end) {
+        ev.kind = SCRIPT_RELEASE;
+    } else {
+        ev.buttons = script_button(word, (size_t)(end - word));
+        if (!ev.buttons) {
+            fail(err, errlen, "%s, column %d: unknown button '%.*s' (expected one of%s, or drag X Y, "
+                 "release)", where, (int)(word - line) + 1, (int)(end - word), word, BUTTON_WORDS);
+            return -1;
+        }
     }
     if (s->n > 0 && f < s->ev[s->n - 1].frame) {
         fail(err, errlen, "%s, column %d: frame %u comes before frame %u above it (frames must "
@@ -98,9 +155,8 @@ static int parse_event(script *s, const char *p, const char *end, char sep, cons
         fail(err, errlen, "%s: more than %d events", where, SCRIPT_MAX_EVENTS);
         return -1;
     }
-    s->ev[s->n].frame = (uint32_t)f;
-    s->ev[s->n].buttons = bit;
-    s->n++;
+    ev.frame = (uint32_t)f;
+    s->ev[s->n++] = ev;
     return 0;
 }
 
@@ -113,7 +169,7 @@ int script_parse_inline(script *s, const char *text, char *err, size_t errlen)
         const char *end = strchr(p, ',');
         if (!end) end = p + strlen(p);
         snprintf(where, sizeof where, "--script item %d", item);
-        if (parse_event(s, p, end, ':', where, text, err, errlen) < 0) {
+        if (parse_event(s, p, end, where, text, err, errlen) < 0) {
             s->n = n0;
             return -1;
         }
@@ -183,7 +239,7 @@ int script_parse_file(script *s, const char *path, char *err, size_t errlen)
         if (hash) *hash = '\0';
         while (*p == ' ' || *p == '\t' || *p == '\r') p++;
         if (!*p) continue;
-        if (parse_event(s, line, line + strlen(line), ' ', where, line, err, errlen) < 0) goto bad;
+        if (parse_event(s, line, line + strlen(line), where, line, err, errlen) < 0) goto bad;
     }
     if (ferror(f)) {
         fail(err, errlen, "cannot read script file %s: %s", path, strerror(errno));
@@ -197,10 +253,19 @@ bad:
     return -1;
 }
 
-uint32_t script_buttons_at(script *s, uint32_t f)
+script_step script_at(script *s, uint32_t f)
 {
-    uint32_t bits = 0;
+    script_step st = { 0, SCRIPT_BUTTONS, 0, 0 };
     while (s->next < s->n && s->ev[s->next].frame < f) s->next++;
-    while (s->next < s->n && s->ev[s->next].frame == f) bits |= s->ev[s->next++].buttons;
-    return bits;
+    for (; s->next < s->n && s->ev[s->next].frame == f; s->next++) {
+        const script_event *e = &s->ev[s->next];
+        st.buttons |= e->buttons;
+        if (e->kind != SCRIPT_BUTTONS) {
+            /* the last pointer event of the frame is where it ends up */
+            st.pointer = e->kind;
+            st.x = e->x;
+            st.y = e->y;
+        }
+    }
+    return st;
 }

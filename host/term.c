@@ -1,5 +1,6 @@
-/* term.c - PC host terminal front end: raw-mode keyboard to logical buttons and
- * flicker-free drawing of an RGB565 framebuffer with 24-bit colour half blocks. */
+/* term.c - PC host terminal front end: raw-mode keyboard and mouse to logical
+ * buttons and a pointer, and flicker-free drawing of an RGB565 framebuffer
+ * with 24-bit colour half blocks. */
 
 /* termios extras, sigaction and TIOCGWINSZ are POSIX/BSD, not ISO C. */
 #define _POSIX_C_SOURCE 200809L
@@ -18,11 +19,15 @@
 
 /* Enter: alternate screen so the user's scrollback survives, hidden cursor,
  * autowrap off so writing the last column (or the bottom-right cell) can never
- * scroll the screen, then a clean page. */
-static const char SEQ_ENTER[] = "\x1b[?1049h\x1b[?25l\x1b[?7l\x1b[0m\x1b[2J\x1b[H";
+ * scroll the screen, mouse reports of presses, drags and releases (1000,
+ * 1002) in SGR form (1006, which terminals without it ignore), then a clean
+ * page. */
+static const char SEQ_ENTER[] =
+    "\x1b[?1049h\x1b[?25l\x1b[?7l\x1b[?1000h\x1b[?1002h\x1b[?1006h\x1b[0m\x1b[2J\x1b[H";
 /* Leave: a leading ESC aborts any escape sequence a signal cut in half, end
  * any synchronized-update block, then undo SEQ_ENTER in reverse. */
-static const char SEQ_LEAVE[] = "\x1b\x1b[?2026l\x1b[0m\x1b[?7h\x1b[?25h\x1b[?1049l";
+static const char SEQ_LEAVE[] =
+    "\x1b\x1b[?2026l\x1b[0m\x1b[?1006l\x1b[?1002l\x1b[?1000l\x1b[?7h\x1b[?25h\x1b[?1049l";
 
 /* Signals whose default action would kill us with the terminal still raw. */
 static const int EXIT_SIGNALS[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT };
@@ -276,6 +281,41 @@ static int csi_first_param(const unsigned char *p, int n)
     return v;
 }
 
+/* An SGR mouse report, ESC [ < b ; x ; y M (pressed, or moved while
+ * pressed) or m (released), into in; anything else of the form (other
+ * buttons, the wheel, missing numbers) is ignored. */
+static void map_mouse(const unsigned char *params, int np, unsigned char fin, term_input *in)
+{
+    int v[3] = { 0, 0, 0 }, k = 0, digits = 0;
+    for (int i = 1; i < np; i++) {
+        if (params[i] >= '0' && params[i] <= '9') {
+            if (v[k] > 100000)
+                return;
+            v[k] = v[k] * 10 + (params[i] - '0');
+            digits++;
+        } else if (params[i] == ';' && digits > 0 && k < 2) {
+            k++;
+            digits = 0;
+        } else {
+            return;
+        }
+    }
+    if (k != 2 || digits == 0 || v[1] < 1 || v[2] < 1)
+        return;
+    /* The left button only: 0 pressed, 32 moved with it held. */
+    if ((v[0] & ~32) != 0)
+        return;
+    in->mouse = 1;
+    in->col = v[1] - 1;
+    in->row = v[2] - 1;
+    if (fin == 'M') {
+        in->down = 1;
+    } else {
+        in->down = 0;
+        in->released = 1;
+    }
+}
+
 static uint32_t map_csi(const unsigned char *params, int np, unsigned char fin)
 {
     int p1 = csi_first_param(params, np);
@@ -318,8 +358,9 @@ static uint32_t map_byte(unsigned char c)
 
 /* Decodes the escape sequence at b[0] (b[0] == ESC, n >= 2, b[1] is '[' or
  * 'O'). Returns the bytes consumed, or 0 if the sequence is cut off. */
-static int decode_escape(const unsigned char *b, int n, uint32_t *btn)
+static int decode_escape(const unsigned char *b, int n, term_input *in)
 {
+    uint32_t *btn = &in->buttons;
     if (b[1] == 'O') {
         /* SS3: F1 and the arrows in application-cursor mode. */
         if (n < 3)
@@ -351,27 +392,49 @@ static int decode_escape(const unsigned char *b, int n, uint32_t *btn)
         return 0;
     if (b[j] < 0x40 || b[j] > 0x7e)
         return j;   /* malformed: drop the prefix, re-decode the odd byte */
-    *btn |= map_csi(b + 2, pend - 2, b[j]);
+    if (pend > 2 && b[2] == '<' && (b[j] == 'M' || b[j] == 'm') && j == pend)
+        map_mouse(b + 2, pend - 2, b[j], in);
+    else
+        *btn |= map_csi(b + 2, pend - 2, b[j]);
     return j + 1;
 }
 
-/* Decodes b[0..n); an escape sequence cut off at the end is saved in g_carry. */
-static uint32_t parse_input(const unsigned char *b, int n)
+/* Decodes b[0..n); an escape sequence cut off at the end is saved in g_carry.
+ * A press and a release in one read report the press now and the release
+ * at the next read, so that the quickest click still reaches a frame. */
+term_input term_parse(const unsigned char *bytes, int count)
 {
-    uint32_t btn = 0;
-    int i = 0;
+    term_input in = { 0, 0, 0, 0, 0, 0 };
+    int i = 0, n;
+    static term_input pending;   /* a release held back for the next read */
+    unsigned char b[CARRY_MAX + 4096];
 
+    /* What the last call left cut off comes first. */
+    n = g_carry_len;
+    memcpy(b, g_carry, (size_t)n);
+    g_carry_len = 0;
+    if (count > (int)sizeof b - n)
+        count = (int)sizeof b - n;
+    memcpy(b + n, bytes, (size_t)count);
+    n += count;
+
+    if (pending.mouse) {
+        in = pending;
+        in.buttons = 0;
+        pending.mouse = 0;
+    }
     while (i < n) {
         if (b[i] != 0x1b) {
-            btn |= map_byte(b[i]);
+            in.buttons |= map_byte(b[i]);
             i++;
         } else if (i + 1 >= n || (b[i + 1] != '[' && b[i + 1] != 'O')) {
             /* A lone Esc, or Esc before an ordinary key (Alt+key): the byte
              * after it is then decoded on its own. */
-            btn |= BTN_QUIT;
+            in.buttons |= BTN_QUIT;
             i++;
         } else {
-            int used = decode_escape(b + i, n - i, &btn);
+            term_input was = in;
+            int used = decode_escape(b + i, n - i, &in);
             if (used == 0) {
                 if (n - i <= CARRY_MAX) {
                     memcpy(g_carry, b + i, (size_t)(n - i));
@@ -379,24 +442,33 @@ static uint32_t parse_input(const unsigned char *b, int n)
                 }
                 break;
             }
+            /* Released after a press in this same read: report the press. */
+            if (in.mouse && !in.down && was.mouse && was.down && !was.released) {
+                pending = in;
+                pending.buttons = 0;
+                in.down = 1;
+                in.col = was.col;
+                in.row = was.row;
+                in.released = 0;
+            }
             i += used;
         }
     }
-    return btn;
+    in.released = 0;
+    return in;
 }
 
-uint32_t term_read_buttons(void)
+term_input term_read_input(void)
 {
-    unsigned char buf[CARRY_MAX + 4096];
+    unsigned char buf[4096];
     int n, got = 0;
+    term_input none = { 0, 0, 0, 0, 0, 0 };
 
     /* Without raw mode read() would block until a whole line is typed. */
     if (!g_active)
-        return 0;
+        return none;
 
-    n = g_carry_len;
-    memcpy(buf, g_carry, (size_t)n);
-    g_carry_len = 0;
+    n = 0;
     while (n < (int)sizeof buf) {
         ssize_t r = read(STDIN_FILENO, buf + n, sizeof buf - (size_t)n);
         if (r < 0 && errno == EINTR)
@@ -407,10 +479,11 @@ uint32_t term_read_buttons(void)
         got = 1;
     }
     /* A partial sequence that gained nothing over a whole poll interval is
-     * not going to complete (e.g. Alt+[ typed by hand): discard it. */
+     * not going to complete (e.g. Alt+[ typed by hand): discard it. A
+     * release held back from the last read still comes. */
     if (!got)
-        return 0;
-    return parse_input(buf, n);
+        g_carry_len = 0;
+    return term_parse(buf, n);
 }
 
 static char *put_str(char *p, const char *s)

@@ -22,9 +22,23 @@ void term_close(void);
 /* Current terminal size in character cells; falls back to 80x24. */
 void term_size(int *cols, int *rows);
 
-/* Reads all pending input without blocking and returns the logical buttons
- * pressed since the last call (0 if the terminal is not open). */
-uint32_t term_read_buttons(void);
+/* What the terminal was given since the last read: the logical buttons
+ * pressed, and the mouse's last report (the left button: pressed, dragged or
+ * released), in 0-based character cells. */
+typedef struct {
+    uint32_t buttons;
+    int mouse;           /* a mouse report came */
+    int col, row;        /* where */
+    int down;            /* the left button is held */
+    int released;        /* (while decoding: a release came) */
+} term_input;
+
+/* Reads all pending input without blocking (nothing if the terminal is not
+ * open). */
+term_input term_read_input(void);
+/* The decoding term_read_input does, on bytes given: keys and SGR mouse
+ * reports; a sequence cut off at the end waits for the next call's bytes. */
+term_input term_parse(const unsigned char *b, int n);
 
 /* Draws a w x h RGB565 image (row-major, top row first) from the top-left
  * cell, two pixel rows per text row, sending only the cells that changed

@@ -29,10 +29,11 @@ for dir in "$@"; do
     awk -v core="$port" -v scalar="$scalar" '
         $1 == "calib" { per = $4 / $3 }             # instructions per tick
         $1 == "empty" { empty = $3 / $4 }           # ticks per empty measurement
-        $1 == "step" || $1 == "peak" || $1 == "draw" || $1 == "changed" || $1 == "op" {
+        $1 == "step" || $1 == "peak" || $1 == "draw" || $1 == "changed" || $1 == "op" || $1 ~ /^grab/ {
             n = ($3 / $4 - empty) * per
             what = $1 == "step" ? "physics" : $1 == "peak" ? "physics-peak" : $1 == "draw" ? "render" : \
-                   $1 == "changed" ? "render-changed" : "op"
+                   $1 == "changed" ? "render-changed" : $1 == "grab" ? "physics-held" : \
+                   $1 == "grabpeak" ? "physics-held-peak" : "op"
             printf "%s,%s,%s,%s,%.0f\n", core, scalar, $2, what, n
         }
         $1 == "pixels" { printf "%s,%s,%s,pixels-changed,%.0f\n", core, scalar, $2, $3 / $4 }' "$tmp" >> "$csv.tmp"

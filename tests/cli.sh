@@ -123,6 +123,11 @@ expect_error "error_screenshot_bad_item" "item 2" --headless --frames 50 --scree
 expect_error "error_screenshot_frame_huge" "item 1 '99999999999999999999'" --headless --frames 50 --screenshot-at 99999999999999999999 "${T[@]}"
 expect_error "error_screenshot_decreasing" "item 2: frame 3 comes before frame 5" --headless --frames 50 --screenshot-at 5,3 --out "$tmp/eshots" --trace "$tmp/e.csv"
 expect_error "error_crc_decreasing" "--crc-at item 3: frame 2 comes before frame 9" --headless --frames 50 --crc-at 1,9,2 "${T[@]}"
+expect_error "error_drag_no_y" "item 2, column 17: drag wants X and Y" --headless --frames 10 --script "5:help,6:drag 10" "${T[@]}"
+expect_error "error_drag_word" "X 'left'" --headless --frames 10 --script "6:drag left 20" "${T[@]}"
+expect_error "error_drag_outside" "from 0 to 768" --headless --frames 10 --script "6:drag 20 800" "${T[@]}"
+printf '5 help\n6 drag 10 20\n7 drag 10 y\n' >"$tmp/drag.txt"
+expect_error "error_drag_in_file" "$tmp/drag.txt:3, column 11: drag Y 'y'" --headless --frames 10 --script-file "$tmp/drag.txt" "${T[@]}"
 expect_error "error_script_file_missing" "$tmp/nope.txt" --headless --frames 10 --script-file "$tmp/nope.txt" "${T[@]}"
 expect_error "error_script_file_binary" "$tmp/elf.bin" --headless --frames 10 --script-file "$tmp/elf.bin" "${T[@]}"
 expect_error "error_script_file_nul_bytes" "$tmp/nul.txt" --headless --frames 30 --script-file "$tmp/nul.txt" "${T[@]}"
@@ -276,9 +281,28 @@ else
     echo "note: no script(1); live screenshot check skipped"
 fi
 
+# ---- the pointer in scripts ----
+
+# A grab changes the run; a release with nothing pressed changes nothing;
+# "F:name" and "F name" are one syntax, inline and in files.
+run --headless --frames 300 --scene chain4 --hash
+none=$(cat "$tmp/out")
+run --headless --frames 300 --scene chain4 --script "1:drag 488 318,2:drag 700 690,200:release" --hash
+grabbed=$(cat "$tmp/out") grc=$rc
+run --headless --frames 300 --scene chain4 --script "1 drag 488.0 318,2 drag 700 690.000,200 release" --hash
+spaced=$(cat "$tmp/out")
+run --headless --frames 300 --scene chain4 --script "100:release" --hash
+if [ "$grc" = 0 ] && [ "$grabbed" != "$none" ] && [ "$spaced" = "$grabbed" ] && [ "$(cat "$tmp/out")" = "$none" ]; then
+    ok "script_pointer_events"
+else fail "script_pointer_events" "status $grc: none '$none', grabbed '$grabbed', spaced '$spaced', release '$(cat "$tmp/out")'"; fi
+# Pressed in empty sky, nothing is grabbed, but the pointer is in the hash.
+run --headless --frames 300 --scene chain4 --script "1:drag 512 700" --hash
+if [ "$(cat "$tmp/out")" != "$none" ]; then ok "hash_covers_the_pointer"
+else fail "hash_covers_the_pointer" "a press in the sky left the hash at '$none'"; fi
+
 # ---- script file against inline ----
 
-printf '# the same as --script 60:impulse,120:scale_down,300:impulse\n\n60 impulse\n   # indented comment\n\t\n120\tscale_down   # trailing\r\n300 impulse\n' >"$tmp/s.txt"
+printf '# the same as --script 60:impulse,120:scale_down,300:impulse\n\n60 impulse\n   # indented comment\n\t\n120\tscale_down   # trailing\r\n300:impulse\n' >"$tmp/s.txt"
 run --headless --frames 600 --scene ragdoll --seed 9 --script-file "$tmp/s.txt" --hash
 fh=$(cat "$tmp/out") frc=$rc
 run --headless --frames 600 --scene ragdoll --seed 9 --script 60:impulse,120:scale_down,300:impulse --hash

@@ -1,8 +1,10 @@
 /* fuzz_core.c: libFuzzer harness for the Q16.16 core fed arbitrary buttons.
  * The first HEADER bytes pick the seed (0-3, little-endian), the scene (4),
  * presses of scale_down (5) and a display (6, 7: width and height less 1; 8:
- * band lines); every later byte is one frame's buttons (up to MAX_FRAMES,
- * BTN_* bits, so every combination is pressed). After each game_step:
+ * band lines); every later pair of bytes is one frame (up to MAX_FRAMES): its
+ * buttons (BTN_* bits, so every combination is pressed) and the pointer (0:
+ * up; else pressed at a point of a 16 x 16 grid over the window and around
+ * it, so presses, drags, throws and releases all come). After each game_step:
  * every ball wholly inside the window, the pool holding exactly the scene's
  * points, links and bodies, no coordinate at a Q16.16 saturation value, and
  * the events those of the buttons pressed. Last, one frame is drawn into a
@@ -95,7 +97,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         step(BTN_SCALE_DOWN);
         step(0);
     }
-    for (i = HEADER; i < size && i < HEADER + MAX_FRAMES; i++) step(data[i]);
+    for (i = HEADER; i + 1 < size && i < HEADER + 2 * MAX_FRAMES; i += 2) {
+        int p = data[i + 1];
+        game_point_world(&g, v2(SC_INT((p & 15) * 80 - 88), SC_INT((p >> 4) * 60 - 66)), p != 0);
+        step(data[i]);
+    }
 
     disp.width = 1 + data[6];
     disp.height = 1 + data[7];

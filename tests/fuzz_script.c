@@ -4,7 +4,7 @@
  * adding events whose frames are 1..SCRIPT_MAX_FRAME, never decrease and hold
  * one known button, or fails with a message that starts with where it failed
  * (the item, or the file and line) and leaves the script as it was. Last,
- * script_buttons_at must return what the events say, frame by frame. */
+ * script_at must return what the events say, frame by frame. */
 #define _GNU_SOURCE   /* memfd_create */
 #include "../host/script.h"
 
@@ -25,7 +25,8 @@
 
 static script s;   /* 512 KB: too big for the stack */
 
-/* The events from `from` on are sorted by frame, in range, one known button. */
+/* The events from `from` on are sorted by frame, in range, each one known
+ * button or a pointer event (a drag inside the window, a release). */
 static void check_events(int from)
 {
     int i;
@@ -36,6 +37,14 @@ static void check_events(int from)
               (unsigned)s.ev[i].frame);
         CHECK(i == 0 || s.ev[i - 1].frame <= s.ev[i].frame, "event %d: frame %u after %u", i,
               (unsigned)s.ev[i].frame, (unsigned)s.ev[i - 1].frame);
+        if (s.ev[i].kind != SCRIPT_BUTTONS) {
+            CHECK(b == 0 && (s.ev[i].kind == SCRIPT_RELEASE ||
+                             (s.ev[i].x >= 0 && s.ev[i].x <= 1024 * 65536 && s.ev[i].y >= 0 &&
+                              s.ev[i].y <= 768 * 65536)),
+                  "event %d: pointer event %d at %d, %d with buttons %#x", i, s.ev[i].kind, s.ev[i].x, s.ev[i].y,
+                  (unsigned)b);
+            continue;
+        }
         CHECK(b != 0 && (b & (b - 1)) == 0 && strcmp(script_button_name(b), "?") != 0,
               "event %d: buttons %#x", i, (unsigned)b);
         CHECK(script_button(script_button_name(b), strlen(script_button_name(b))) == b,
@@ -89,9 +98,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (i = 0, last = 0; i < s.n; last = f) {
         uint32_t want = 0;
         f = s.ev[i].frame;
-        if (f - 1 > last) CHECK(script_buttons_at(&s, f - 1) == 0, "frame %u: buttons without events", f - 1);
-        for (; i < s.n && s.ev[i].frame == f; i++) want |= s.ev[i].buttons;
-        CHECK(script_buttons_at(&s, f) == want, "frame %u: buttons other than the events'", f);
+        script_step st;
+        int pointer = SCRIPT_BUTTONS;
+        f = s.ev[i].frame;
+        if (f - 1 > last) {
+            st = script_at(&s, f - 1);
+            CHECK(st.buttons == 0 && st.pointer == SCRIPT_BUTTONS, "frame %u: events without events", f - 1);
+        }
+        for (; i < s.n && s.ev[i].frame == f; i++) {
+            want |= s.ev[i].buttons;
+            if (s.ev[i].kind != SCRIPT_BUTTONS) pointer = s.ev[i].kind;
+        }
+        st = script_at(&s, f);
+        CHECK(st.buttons == want && st.pointer == pointer, "frame %u: events other than the script's", f);
     }
     free(text);
     return 0;

@@ -201,6 +201,60 @@ static uint32_t next_buttons(stream *st)
     return b;
 }
 
+/* --------------------------------------------------------- the pointer ---- */
+
+static game g;
+
+/* A hand on the pointer, on a random stream of its own (so the buttons'
+ * sequences are those of the stress test before the pointer came): idle,
+ * or for a stretch pressing on a ball (or anywhere), dragging it slowly or
+ * flinging it, off the window too, and letting go. */
+typedef struct {
+    uint64_t rng;
+    int left;       /* frames left in this stretch */
+    int active;     /* this stretch uses the pointer */
+    int down;
+    int fling;      /* this stretch drags fast */
+    double x, y;    /* units */
+} hand;
+
+static int pointer_frames;
+
+static void next_pointer(hand *h)
+{
+    if (h->left-- <= 0) {
+        h->active = rnd(&h->rng, 0, 2) == 0;
+        h->fling = rnd(&h->rng, 0, 3) == 0;
+        h->left = rnd(&h->rng, 10, 600);
+        if (!h->active && h->down) {
+            h->down = 0;
+            game_point_world(&g, g.pointer_at, 0);
+        }
+    }
+    if (!h->active) return;
+    pointer_frames++;
+    if (!h->down && rnd(&h->rng, 0, 15) == 0) {
+        /* on a ball, most often; anywhere, sometimes */
+        if (rnd(&h->rng, 0, 3) != 0 && g.world.npoints > 0) {
+            const sim_point *p = &g.world.pt[rnd(&h->rng, 0, g.world.npoints - 1)];
+            h->x = units(p->pos.x) + rnd(&h->rng, -20, 20);
+            h->y = units(p->pos.y) + rnd(&h->rng, -20, 20);
+        } else {
+            h->x = rnd(&h->rng, -100, WORLD_W + 100);
+            h->y = rnd(&h->rng, -100, WORLD_H + 100);
+        }
+        h->down = 1;
+    } else if (h->down) {
+        int step = h->fling ? 80 : 6;
+        h->x += rnd(&h->rng, -step, step);
+        h->y += rnd(&h->rng, -step, step);
+        if (h->x < -300 || h->x > WORLD_W + 300) h->x = WORLD_W / 2;
+        if (h->y < -300 || h->y > WORLD_H + 300) h->y = WORLD_H / 2;
+        if (rnd(&h->rng, 0, 90) == 0) h->down = 0;
+    }
+    game_point_world(&g, v2(from_units(h->x), from_units(h->y)), h->down);
+}
+
 /* ------------------------------------------------------------- checks ----- */
 
 static int bad_value(scalar v)
@@ -225,7 +279,6 @@ static int twisted(const sim_world *w, int b)
     return sx * hx + sy * hy < 0;
 }
 
-static game g;
 static uint64_t cur_seed;      /* the sequence now running, for messages */
 static const char *cur_note;   /* and what it found, if a regression */
 static uint32_t cur_frame;
@@ -391,10 +444,13 @@ static long long failed_sequences;
 static void run_sequence(uint64_t seed, int frames, const char *note)
 {
     stream st;
+    hand h;
     uint32_t game_seed;
     int scene, level, f, quiet = 0, setup = 0;
     memset(&st, 0, sizeof st);
+    memset(&h, 0, sizeof h);
     st.rng = seed;
+    h.rng = seed ^ 0x5DEECE66Du;
     game_seed = rnd32(&st.rng);
     scene = rnd(&st.rng, 0, SCENE_COUNT - 1);
     level = rnd(&st.rng, 0, SCALE_LEVELS - 1);
@@ -414,8 +470,11 @@ static void run_sequence(uint64_t seed, int frames, const char *note)
             regime_frames[st.r]++;
         }
         cur_frame = (uint32_t)f;
+        /* The regressions replay the sequences that found them, untouched. */
+        if (!note) next_pointer(&h);
         game_step(&g, b);
-        quiet = b ? 0 : quiet + 1;
+        /* Quiet: no button held and nothing held by the pointer. */
+        quiet = b || g.pointer_down ? 0 : quiet + 1;
         check_frame(quiet);
     }
     frames_run += frames;
@@ -468,6 +527,7 @@ int main(int argc, char **argv)
     printf("  frames by regime:");
     for (i = 0; i < REGIMES; i++)
         printf(" %s %.1f%%", regime_name[i], regime_total ? 100.0 * (double)regime_frames[i] / (double)regime_total : 0);
+    printf("\n  frames with the pointer in play: %.1f%%", frames_run ? 100.0 * pointer_frames / (double)frames_run : 0);
     printf("\n  settled stick strain, worst (settled frames; worst at any frame):\n");
     for (i = 0; i < SCENE_COUNT; i++)
         printf("    %-8s %.5f (%lld; %.4f)\n", scene_label((scene_id)i), worst_settled[i], settled_frames[i],

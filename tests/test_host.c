@@ -10,6 +10,7 @@
 #include "../host/hal_host.h"
 #include "../host/png.h"
 #include "../host/script.h"
+#include "../host/term.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -120,16 +121,16 @@ static void buttons_at_ors_same_frame(void)
     script_reset();
     CHECK_EQ(script_parse_inline(&sc, "3:help,3:next,5:quit,9:impulse,9:impulse", err, sizeof err), 0);
     for (f = 1; f <= 12; f++) {
-        uint32_t got = script_buttons_at(&sc, f);
+        uint32_t got = script_at(&sc, f).buttons;
         want = f == 3 ? (BTN_HELP | BTN_NEXT) : f == 5 ? BTN_QUIT : f == 9 ? BTN_IMPULSE : 0;
         CHECK_MSG(got == want, "frame %u: got 0x%x, want 0x%x", f, got, want);
     }
     /* Skipping frames still finds later events (5 and 7 are never asked). */
     script_reset();
     CHECK_EQ(script_parse_inline(&sc, "5:help,7:quit,8:next", err, sizeof err), 0);
-    CHECK_EQ(script_buttons_at(&sc, 2), 0);
-    CHECK_EQ(script_buttons_at(&sc, 8), BTN_NEXT);
-    CHECK_EQ(script_buttons_at(&sc, 9), 0);
+    CHECK_EQ(script_at(&sc, 2).buttons, 0);
+    CHECK_EQ(script_at(&sc, 8).buttons, BTN_NEXT);
+    CHECK_EQ(script_at(&sc, 9).buttons, 0);
 }
 
 /* text must fail; the message must contain every part given. */
@@ -180,6 +181,123 @@ static void malformed_inline_scripts(void)
     CHECK_EQ(sc.n, 1);
 }
 
+/* "F:name" and "F name" alike, inline and in files; pointer events. */
+static void both_forms_and_pointer_events(void)
+{
+    static const char text[] = "10:help\n20 drag 512 384.5\n21:drag 0.25 768\n 30 release\n";
+    static const char *const names[] = { "forms.txt" };
+    script_step st;
+    script_reset();
+    CHECK_MSG(script_parse_inline(&sc, "5 impulse,6:next, 7  drag 100 200.125,8:release", err, sizeof err) == 0,
+              "%s", err);
+    CHECK_EQ(sc.n, 4);
+    CHECK_EQ(sc.ev[0].buttons, BTN_IMPULSE);
+    CHECK_EQ(sc.ev[1].buttons, BTN_NEXT);
+    CHECK_EQ(sc.ev[2].kind, SCRIPT_DRAG);
+    CHECK_EQ(sc.ev[2].x, 100 * 65536);
+    CHECK_EQ(sc.ev[2].y, 200 * 65536 + 8192);
+    CHECK_EQ(sc.ev[2].buttons, 0);
+    CHECK_EQ(sc.ev[3].kind, SCRIPT_RELEASE);
+    st = script_at(&sc, 7);
+    CHECK(st.pointer == SCRIPT_DRAG && st.x == 100 * 65536 && st.buttons == 0);
+    st = script_at(&sc, 8);
+    CHECK_EQ(st.pointer, SCRIPT_RELEASE);
+    if (test_make_tmpdir("host") < 0) return;
+    script_reset();
+    CHECK_MSG(script_parse_file(&sc, write_tmp("forms.txt", text, sizeof text - 1), err, sizeof err) == 0, "%s",
+              err);
+    CHECK_EQ(sc.n, 4);
+    CHECK_EQ(sc.ev[0].buttons, BTN_HELP);
+    CHECK(sc.ev[1].kind == SCRIPT_DRAG && sc.ev[1].x == 512 * 65536 && sc.ev[1].y == 384 * 65536 + 32768);
+    /* 0.25 exactly; the window's far edge is in range */
+    CHECK(sc.ev[2].kind == SCRIPT_DRAG && sc.ev[2].x == 16384 && sc.ev[2].y == 768 * 65536);
+    CHECK_EQ(sc.ev[3].kind, SCRIPT_RELEASE);
+    test_remove_tmpdir(names, 1);
+    /* Two pointer events in one frame: the last is where it ends up. */
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "4:drag 1 2,4:drag 3 4", err, sizeof err), 0);
+    st = script_at(&sc, 4);
+    CHECK(st.pointer == SCRIPT_DRAG && st.x == 3 * 65536 && st.y == 4 * 65536);
+    /* Decimals round to the nearest 1/65536. */
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "1:drag 0.000007 0.99999999", err, sizeof err), 0);
+    CHECK_EQ(sc.ev[0].x, 0);
+    CHECK_EQ(sc.ev[0].y, 65536);
+}
+
+static void malformed_pointer_events(void)
+{
+    expect_inline_error("5:drag", "item 1", "column 7", "drag X Y");
+    expect_inline_error("5:drag 10", "item 1", "column 10", "drag X Y");
+    expect_inline_error("5:drag ten 20", "item 1", "column 8", "X 'ten'");
+    expect_inline_error("5:drag 10 2x", "item 1", "column 11", "Y '2x'");
+    expect_inline_error("5:drag 1025 20", "item 1", "column 8", "from 0 to 1024");
+    expect_inline_error("5:drag 10 768.001", "item 1", "column 11", "from 0 to 768");
+    expect_inline_error("5:drag -1 20", "item 1", "column 8", "'-1'");
+    expect_inline_error("5:drag 1. 20", "item 1", "column 8", "'1.'");
+    expect_inline_error("5:drag .5 20", "item 1", "column 8", "'.5'");
+    expect_inline_error("5:drag 1 2 3", "item 1", "column 12", "after drag X Y");
+    expect_inline_error("5:release now", "item 1", "column 3", "'release now'");
+    expect_inline_error("5:drag 1.1234567890 2", "item 1", "column 8", NULL);
+}
+
+/* ---- the terminal's keys and mouse reports ---- */
+
+static term_input feed(const char *bytes)
+{
+    return term_parse((const unsigned char *)bytes, (int)strlen(bytes));
+}
+
+static void terminal_mouse_reports(void)
+{
+    term_input in;
+    in = feed(" ");
+    CHECK(in.buttons == BTN_IMPULSE && !in.mouse);
+    /* Pressed at cell (12, 7) (1-based in the report), dragged, released. */
+    in = feed("\x1b[<0;12;7M");
+    CHECK(in.mouse && in.down && in.col == 11 && in.row == 6 && in.buttons == 0);
+    in = feed("\x1b[<32;40;3M");
+    CHECK(in.mouse && in.down && in.col == 39 && in.row == 2);
+    in = feed("\x1b[<0;41;3m");
+    CHECK(in.mouse && !in.down && in.col == 40);
+    /* Keys and a report in one read. */
+    in = feed("n\x1b[<0;5;5Mq");
+    CHECK(in.buttons == (BTN_NEXT | BTN_QUIT) && in.mouse && in.down && in.col == 4);
+    feed("\x1b[<0;5;5m");
+    /* A click within one read: the press now, the release next time. */
+    in = feed("\x1b[<0;9;9M\x1b[<0;9;9m");
+    CHECK(in.mouse && in.down && in.col == 8);
+    in = feed("");
+    CHECK(in.mouse && !in.down && in.col == 8);
+    in = feed("");
+    CHECK(!in.mouse);
+    /* Cut off anywhere, it completes with the next bytes. */
+    in = feed("\x1b[<0;2");
+    CHECK(!in.mouse && in.buttons == 0);
+    in = feed("0;30M");
+    CHECK(in.mouse && in.down && in.col == 19 && in.row == 29);
+    in = feed("\x1b[");
+    CHECK(!in.mouse && in.buttons == 0);
+    in = feed("<0;20;30m");
+    CHECK(in.mouse && !in.down);
+    /* Not the left button, the wheel, or malformed: no pointer, and no key
+     * from the bytes of the report either. */
+    static const char *const bad[] = {
+        "\x1b[<2;5;5M", "\x1b[<1;5;5M", "\x1b[<64;5;5M", "\x1b[<65;5;5M", "\x1b[<0;5M", "\x1b[<0;;5M",
+        "\x1b[<;5;5M", "\x1b[<0;5;5;5M", "\x1b[<0;0;5M", "\x1b[<0;99999999999;5M", "\x1b[<0;5;5X",
+        "\x1b[0;5;5M", "\x1b[<0:5;5M",
+    };
+    size_t k;
+    for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        in = feed(bad[k]);
+        CHECK_MSG(!in.mouse && in.buttons == 0, "bad report %zu: mouse %d, buttons %#x", k, in.mouse,
+                  (unsigned)in.buttons);
+    }
+    /* Letters where the numbers go end the sequence; what follows is keys. */
+    in = feed("\x1b[<0;a;bM");
+    CHECK(!in.mouse);
+}
+
 /* ---- script files ---- */
 
 static void script_file_parses_comments_blanks_crlf(void)
@@ -208,7 +326,7 @@ static void script_file_parses_comments_blanks_crlf(void)
     CHECK_EQ(sc.ev[2].buttons, BTN_NEXT);
     CHECK_EQ(sc.ev[3].frame, 30);
     CHECK_EQ(sc.ev[3].buttons, BTN_QUIT);
-    CHECK_EQ(script_buttons_at(&sc, 20), BTN_IMPULSE | BTN_NEXT);
+    CHECK_EQ(script_at(&sc, 20).buttons, BTN_IMPULSE | BTN_NEXT);
     test_remove_tmpdir(names, 1);
 }
 
@@ -966,7 +1084,8 @@ TEST_SUITE(host,
            TEST(inline_scripts_parse),
            TEST(every_button_name),
            TEST(buttons_at_ors_same_frame),
-           TEST(malformed_inline_scripts),
+           TEST(malformed_inline_scripts), TEST(both_forms_and_pointer_events),
+           TEST(malformed_pointer_events), TEST(terminal_mouse_reports),
            TEST(script_file_parses_comments_blanks_crlf),
            TEST(script_file_errors),
            TEST(script_file_missing_or_unreadable),

@@ -138,6 +138,25 @@ int main(void)
         line("changed", scene_label((scene_id)s), changed, BENCH_FRAMES);
         line("pixels", scene_label((scene_id)s), pixels, BENCH_FRAMES);
     }
+    /* Woody held by the head and swung to and fro by the pointer. */
+    {
+        uint32_t f, peak = 0, t;
+        game_init(&g, 1, SCENE_ragdoll);
+        for (f = 0; f < 120; f++) game_step(&g, 0);
+        game_point_world(&g, g.world.pt[RD_HEAD].pos, 1);
+        for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
+            /* 300 units up and 200 to either side, a swing every 4 s */
+            int32_t side = (int32_t)(f % 240) - 120;
+            game_point_world(&g, v2(SC_INT(512 + (side < 0 ? -side : side) * 2 - 120), SC_INT(700)), 1);
+            t0 = board_ticks();
+            game_step(&g, 0);
+            t = since(t0);
+            total += t;
+            if (t > peak) peak = t;
+        }
+        line("grab", "RagDoll", total, BENCH_FRAMES);
+        line("grabpeak", "RagDoll", peak, 1);
+    }
     board_exit(0);
     return 0;
 }
