@@ -1,0 +1,403 @@
+// hal.js: the browser's half of the web board: it loads the core (web.c as
+// WebAssembly), runs it live on the canvas, or as a self-test (?demo, ?frames=N).
+'use strict';
+
+(function () {
+    const STEP_MS = 1000 / 60;            // the core's fixed step
+    const MAX_CATCH_UP_MS = 250;          // after a stall, drop time rather than race
+    const MAX_FRAME = 100000000;          // host/script.h SCRIPT_MAX_FRAME
+    const MAX_EVENTS = 65536;             // host/script.h SCRIPT_MAX_EVENTS
+    const MAX_CRC_FRAMES = 256;           // host/cli.h CLI_MAX_FRAMES
+    const DEMO_FRAMES = 1800, DEMO_CRC_EVERY = 180;   // the boards' demo (Makefile)
+    const SOUNDS = ['none', 'Thump', 'Boing', 'Umph', 'Hop', 'Ok', 'Ow'];   // hal_sound_id
+    const SCALES = ['1', '4/5', '16/25'];
+
+    const $ = (id) => document.getElementById(id);
+
+    // ---- the core -------------------------------------------------------
+    let core, memory;
+
+    function cString(ptr) {
+        const bytes = new Uint8Array(memory.buffer, ptr);
+        let n = 0;
+        while (bytes[n] !== 0) n++;
+        return new TextDecoder().decode(bytes.subarray(0, n));
+    }
+
+    let canvas, ctx;
+    // The core's flush, for a live frame: the band, widened to RGBA by web.c,
+    // goes straight from the module's memory to the canvas.
+    function putBand(y0, lines) {
+        const bytes = new Uint8ClampedArray(memory.buffer, core.rgba(), canvas.width * lines * 4);
+        ctx.putImageData(new ImageData(bytes, canvas.width, lines), 0, y0);
+    }
+
+    async function loadCore() {
+        const text = $('core').textContent.replace(/\s+/g, '');
+        const bin = atob(text);
+        const bytes = new Uint8Array(bin.length);
+        for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+        const { instance } = await WebAssembly.instantiate(bytes, { env: { band: putBand } });
+        core = instance.exports;
+        memory = core.memory;
+    }
+
+    function table(count, name, value) {
+        const t = new Map();
+        for (let i = 0; i < count; i++) t.set(cString(name(i)), value(i));
+        return t;
+    }
+
+    // ---- parameters, with the host's checks and messages ------------------
+    // Each message is the host's (host/cli.c, host/script.c) less its
+    // "argument N: " and the dashes of the option's name, so the test can
+    // hold the two side by side.
+    class ParamError extends Error {}
+
+    // A decimal number in [lo, hi], digits only (as host/cli.c number()).
+    function wholeNumber(s, lo, hi) {
+        if (!/^[0-9]+$/.test(s)) return null;
+        let x = 0;
+        for (const c of s) {
+            x = x * 10 + (c.charCodeAt(0) - 48);
+            if (x > hi) return null;
+        }
+        return x < lo ? null : x;
+    }
+
+    const utf8 = new TextEncoder(), fromUtf8 = new TextDecoder();
+    const isBlank = (b) => b === 0x20 || b === 0x09;
+    const isDigit = (b) => b >= 0x30 && b <= 0x39;
+
+    // One "F:button" (sep ':') or "F button" (sep ' ') item from bytes
+    // [p, end) of text, whose columns count from lineStart (host/script.c
+    // parse_event). Appends {frame, bit} to events.
+    function parseEvent(events, text, p, end, sep, where, lineStart, buttons) {
+        const col = (i) => i - lineStart + 1;
+        const str = (a, b) => fromUtf8.decode(text.subarray(a, b));
+        let q = p, f = 0;
+        while (q < end && isBlank(text[q])) q++;
+        p = q;
+        if (q === end || !isDigit(text[q]))
+            throw new ParamError(`${where}, column ${col(q)}: expected a frame number, found '${str(q, end)}'`);
+        for (; q < end && isDigit(text[q]); q++) {
+            f = f * 10 + (text[q] - 0x30);
+            if (f > MAX_FRAME)
+                throw new ParamError(`${where}, column ${col(p)}: frame number is over the limit ${MAX_FRAME}`);
+        }
+        if (f === 0)
+            throw new ParamError(`${where}, column ${col(p)}: frame 0 is before the first frame (frames start at 1)`);
+        if (sep === ':') {
+            if (q === end || text[q] !== 0x3a)
+                throw new ParamError(`${where}, column ${col(q)}: expected ':' after the frame number`);
+            q++;
+        } else {
+            if (q === end || !isBlank(text[q]))
+                throw new ParamError(`${where}, column ${col(q)}: expected a space after the frame number`);
+            while (q < end && isBlank(text[q])) q++;
+        }
+        while (end > q && (isBlank(text[end - 1]) || text[end - 1] === 0x0d)) end--;
+        const name = str(q, end), bit = buttons.get(name);
+        if (bit === undefined)
+            throw new ParamError(`${where}, column ${col(q)}: unknown button '${name}' (expected one of ` +
+                                 `${[...buttons.keys()].join(' ')})`);
+        const last = events[events.length - 1];
+        if (last && f < last.frame)
+            throw new ParamError(`${where}, column ${col(p)}: frame ${f} comes before frame ${last.frame} ` +
+                                 'above it (frames must not decrease)');
+        if (events.length === MAX_EVENTS) throw new ParamError(`${where}: more than ${MAX_EVENTS} events`);
+        events.push({ frame: f, bit });
+    }
+
+    // "F:button,F:button" as --script takes it.
+    function parseInline(s, buttons) {
+        const text = utf8.encode(s), events = [];
+        for (let p = 0, item = 1; ; item++) {
+            let end = text.indexOf(0x2c, p);
+            if (end < 0) end = text.length;
+            parseEvent(events, text, p, end, ':', `script item ${item}`, 0, buttons);
+            if (end === text.length) return events;
+            p = end + 1;
+        }
+    }
+
+    // One "F button" a line, '#' to the end of a line a comment (the demo).
+    function parseFile(name, s, buttons) {
+        const events = [];
+        s.split('\n').forEach((line, i) => {
+            const text = utf8.encode(line.replace(/#.*/, ''));
+            if (text.every((b) => isBlank(b) || b === 0x0d)) return;
+            parseEvent(events, text, 0, text.length, ' ', `${name}:${i + 1}`, 0, buttons);
+        });
+        return events;
+    }
+
+    // "F[,F...]", as --crc-at takes it.
+    function parseFrames(v, name) {
+        const list = [];
+        v.split(',').forEach((item, i) => {
+            if (list.length === MAX_CRC_FRAMES)
+                throw new ParamError(`${name} lists more than ${MAX_CRC_FRAMES} frames`);
+            const x = wholeNumber(item, 0, MAX_FRAME);
+            if (x === null)
+                throw new ParamError(`${name} item ${i + 1} '${item}' is not a frame number from 0 to ${MAX_FRAME}`);
+            const last = list[list.length - 1];
+            if (list.length && x < last)
+                throw new ParamError(`${name} item ${i + 1}: frame ${x} comes before frame ${last} ` +
+                                     '(frames must not decrease)');
+            list.push(x);
+        });
+        return list;
+    }
+
+    // The query string as a run: scene, seed, and for a self-test frames,
+    // script, crc-at, size (or demo). Throws ParamError on the first bad one.
+    function parseRun(query, buttons, scenes) {
+        const run = { scene: 0, seed: 1, frames: 0, events: [], crcs: null, width: 640, height: 480, test: false };
+        let demo = false, script = false;
+        for (const [key, v] of new URLSearchParams(query)) {
+            if (key === 'demo') {
+                demo = true;
+                run.test = true;
+            } else if (key === 'frames') {
+                run.frames = wholeNumber(v, 1, MAX_FRAME);
+                if (run.frames === null)
+                    throw new ParamError(`frames '${v}' is not a whole number from 1 to ${MAX_FRAME}`);
+                run.test = true;
+            } else if (key === 'seed') {
+                run.seed = wholeNumber(v, 0, 4294967295);
+                if (run.seed === null)
+                    throw new ParamError(`seed '${v}' is not a whole number from 0 to 4294967295`);
+            } else if (key === 'scene') {
+                if (!scenes.has(v))
+                    throw new ParamError(`unknown scene '${v}' (expected ${[...scenes.keys()].join(' ')})`);
+                run.scene = scenes.get(v);
+            } else if (key === 'script') {
+                run.events = run.events.concat(parseInline(v, buttons));
+                script = true;
+            } else if (key === 'crc-at') {
+                run.crcs = (run.crcs || []).concat(parseFrames(v, 'crc-at'));
+            } else if (key === 'size') {
+                const m = /^([^x]*)x(.*)$/.exec(v);
+                const w = m && wholeNumber(m[1], 1, core.max_side()), h = m && wholeNumber(m[2], 1, core.max_side());
+                if (!w || !h)
+                    throw new ParamError(`size '${v}' is not WxH with each side from 1 to ${core.max_side()}`);
+                run.width = w;
+                run.height = h;
+            } else {
+                throw new ParamError(`unknown parameter '${key}' (expected demo scene seed frames script crc-at size)`);
+            }
+        }
+        if (demo) {
+            if (script) throw new ParamError('demo runs its own script: give demo or script, not both');
+            run.events = parseFile('demo.script', $('demo-script').textContent, buttons);
+            if (!run.frames) run.frames = DEMO_FRAMES;
+        }
+        if (!run.test && (script || run.crcs))
+            throw new ParamError('script and crc-at need frames=N (or demo): they are for a self-test');
+        if (!run.test) return run;
+        const last = run.events[run.events.length - 1];
+        if (last && last.frame > run.frames)
+            throw new ParamError(`script frame ${last.frame} is beyond frames ${run.frames}`);
+        if (run.crcs) {
+            const over = run.crcs.find((f) => f > run.frames);
+            if (over !== undefined) throw new ParamError(`crc-at frame ${over} is beyond frames ${run.frames}`);
+        } else {
+            // As the boards' demo: the first frame and every 180th.
+            run.crcs = [1];
+            for (let f = DEMO_CRC_EVERY; f <= run.frames; f += DEMO_CRC_EVERY) run.crcs.push(f);
+        }
+        return run;
+    }
+
+    const hex = (x) => (x >>> 0).toString(16).padStart(8, '0');
+
+    // ---- the self-test: the host's headless loop (host/main.c) ------------
+    function selfTest(run) {
+        const crcAt = new Set(run.crcs), out = [];
+        let stepMs = 0, drawMs = 0, draws = 0, next = 0, f;
+        const crc = (frame) => {
+            if (!crcAt.has(frame)) return;
+            const t0 = performance.now();
+            const c = core.draw(run.width, run.height, 0);
+            drawMs += performance.now() - t0;
+            draws++;
+            out.push(`crc ${frame} ${hex(c)}`);
+        };
+        core.init(run.seed, run.scene);
+        crc(0);
+        for (f = 1; f <= run.frames; f++) {
+            let held = 0;
+            while (next < run.events.length && run.events[next].frame === f) held |= run.events[next++].bit;
+            const t0 = performance.now();
+            const ev = core.step(held);
+            stepMs += performance.now() - t0;
+            crc(f);
+            if (ev & 1) break;   // quit
+        }
+        out.push(`hash ${hex(core.hash())}`);
+        const stepped = Math.min(f, run.frames);
+        $('timing').textContent = `physics ${(stepMs * 1000 / stepped).toFixed(2)} us/frame over ${stepped} frames, ` +
+            `draw ${draws ? (drawMs / draws).toFixed(2) : 0} ms/frame at ${run.width}x${run.height} over ${draws} frames`;
+        return out.join('\n');
+    }
+
+    // ---- live ---------------------------------------------------------------
+    // The terminal's keys (host/term.c), by KeyboardEvent.key.
+    const KEYS = {
+        F1: 'help', h: 'help', H: 'help', '?': 'help',
+        Backspace: 'restart', r: 'restart', R: 'restart',
+        Enter: 'next', n: 'next', N: 'next',
+        ' ': 'impulse',
+        p: 'screenshot', P: 'screenshot',
+        Escape: 'quit', q: 'quit', Q: 'quit',
+        ArrowUp: 'scale_up', ArrowDown: 'scale_down',
+    };
+
+    function live(run, buttons) {
+        const status = $('status');
+        let held = 0;        // buttons down now (keys and on-screen buttons)
+        let pressed = 0;     // down since the last step, so a tap between steps counts
+        let last = null, acc = 0, stopped = false, shots = 0, sound = 'none';
+        let physUs = 0, drawMs = 0, fps = 0, draws = 0, fpsT0 = null, dirty = true;
+
+        core.init(run.seed, run.scene);
+
+        const press = (bit) => { held |= bit; pressed |= bit; };
+        const release = (bit) => { held &= ~bit; };
+        addEventListener('keydown', (e) => {
+            const name = KEYS[e.key];
+            if (!name || e.ctrlKey || e.metaKey || e.altKey) return;
+            e.preventDefault();
+            if (!e.repeat) press(buttons.get(name));
+        });
+        addEventListener('keyup', (e) => { if (KEYS[e.key]) release(buttons.get(KEYS[e.key])); });
+        addEventListener('blur', () => { held = 0; });
+        for (const b of document.querySelectorAll('#pad button')) {
+            const bit = buttons.get(b.dataset.button);
+            b.addEventListener('pointerdown', (e) => { e.preventDefault(); press(bit); });
+            for (const up of ['pointerup', 'pointercancel', 'pointerleave']) b.addEventListener(up, () => release(bit));
+        }
+
+        // The canvas at the device's pixel ratio, within the core's largest side.
+        function fit() {
+            const dpr = window.devicePixelRatio || 1, r = canvas.getBoundingClientRect();
+            let w = Math.max(1, Math.round(r.width * dpr)), h = Math.max(1, Math.round(r.height * dpr));
+            const k = Math.min(1, core.max_side() / w, core.max_side() / h);
+            w = Math.max(1, Math.floor(w * k));
+            h = Math.max(1, Math.floor(h * k));
+            if (w !== canvas.width || h !== canvas.height) {
+                canvas.width = w;
+                canvas.height = h;
+                dirty = true;
+            }
+        }
+        addEventListener('resize', () => { fit(); if (!stopped) requestAnimationFrame(frame); });
+
+        function screenshot() {
+            const name = `screenshot-${String(++shots).padStart(3, '0')}.png`;
+            canvas.toBlob((blob) => {
+                const a = document.createElement('a');
+                a.href = URL.createObjectURL(blob);
+                a.download = name;
+                a.click();
+                setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+            });
+        }
+
+        function draw() {
+            const t0 = performance.now();
+            canvas.dataset.crc = hex(core.draw(canvas.width, canvas.height, 1));
+            drawMs = drawMs * 0.9 + (performance.now() - t0) * 0.1;
+            draws++;
+            dirty = false;
+        }
+
+        function showStatus() {
+            status.textContent = `${cString(core.scene_label(core.scene()))}  scale ${SCALES[core.scale_level()]}  ` +
+                `${fps} fps  physics ${physUs.toFixed(1)} us  draw ${drawMs.toFixed(1)} ms  ` +
+                `${canvas.width}x${canvas.height}  sound ${sound}`;
+        }
+
+        // The display's refresh paces drawing only: the core steps at 60 Hz
+        // of elapsed time, however often this runs.
+        function frame(now) {
+            if (stopped || document.hidden) return;
+            if (last === null) last = now;
+            acc += Math.min(now - last, MAX_CATCH_UP_MS);
+            last = now;
+            while (acc >= STEP_MS) {
+                acc -= STEP_MS;
+                const t0 = performance.now();
+                const ev = core.step(held | pressed);
+                physUs = physUs * 0.9 + (performance.now() - t0) * 1000 * 0.1;
+                pressed = 0;
+                dirty = true;
+                if (ev >> 8 & 0xff) sound = SOUNDS[ev >> 8 & 0xff] || '?';
+                if (ev & 2) screenshot();
+                if (ev & 1) {
+                    stopped = true;
+                    status.textContent = 'stopped (quit): reload the page to start again';
+                    return;
+                }
+            }
+            if (dirty) draw();
+            if (fpsT0 === null) fpsT0 = now;
+            if (now - fpsT0 >= 1000) {
+                fps = Math.round(draws * 1000 / (now - fpsT0));
+                draws = 0;
+                fpsT0 = now;
+            }
+            showStatus();
+            requestAnimationFrame(frame);
+        }
+
+        // Hidden, the toy stops; back, it goes on from where it was.
+        document.addEventListener('visibilitychange', () => {
+            last = null;
+            fpsT0 = null;
+            draws = 0;
+            if (!document.hidden && !stopped) requestAnimationFrame(frame);
+        });
+        fit();
+        draw();
+        showStatus();
+        requestAnimationFrame(frame);
+    }
+
+    async function main() {
+        const result = $('result');
+        canvas = $('screen');
+        ctx = canvas.getContext('2d');
+        try {
+            await loadCore();
+        } catch (e) {
+            $('status').textContent = result.textContent = `cannot start the core: ${e.message}`;
+            result.hidden = false;
+            result.dataset.state = 'error';
+            return;
+        }
+        const buttons = table(core.button_count(), core.button_name, core.button_bit);
+        const scenes = table(core.scene_count(), core.scene_name, (i) => i);
+        let run;
+        try {
+            run = parseRun(location.search, buttons, scenes);
+        } catch (e) {
+            if (!(e instanceof ParamError)) throw e;
+            document.body.classList.add('test');
+            result.textContent = e.message;
+            result.dataset.state = 'error';
+            return;
+        }
+        if (!run.test) {
+            live(run, buttons);
+            return;
+        }
+        document.body.classList.add('test');
+        result.textContent = 'running';
+        result.textContent = selfTest(run);
+        result.dataset.state = 'done';
+    }
+
+    main();
+})();

@@ -1,0 +1,36 @@
+# web.mk: the browser port: the firmware as WebAssembly (clang and wasm-ld,
+# no C library), inlined with hal/web/hal.js into one page, and its test.
+#   make web       build/web/index.html, one file that runs from file://
+#   make web-test  headless Chromium against the host, bit for bit
+#   make web-shot  docs/web.png, the live page in headless Chromium
+
+WASM_CC ?= clang
+WASM_LD ?= wasm-ld
+# Bulk memory turns the compiler's struct copies and clears into
+# memory.copy and memory.fill, so the module needs no memcpy or memset.
+WASM_FLAGS = $(CSTD) --target=wasm32 -O2 -ffreestanding -nostdlib -mbulk-memory
+WEB_SRC = $(FW_SRC) hal/crc32.c hal/web/web.c
+WEB_OBJ = $(patsubst %.c,build/web/obj/%.o,$(WEB_SRC))
+WEB_PAGE = build/web/index.html
+# What make test needs built for tests/web_test.sh.
+WEB_TEST_DEPS = $(WEB_PAGE)
+
+.PHONY: web web-test web-shot
+web: $(WEB_PAGE)
+
+build/web/obj/%.o: %.c $(HDRS)
+	@mkdir -p $(dir $@)
+	$(WASM_CC) $(WASM_FLAGS) -c -o $@ $<
+
+# Only the names web.c exports (export_name) leave the module.
+build/web/core.wasm: $(WEB_OBJ)
+	$(WASM_LD) --no-entry --strip-all --gc-sections -o $@ $(WEB_OBJ)
+
+$(WEB_PAGE): hal/web/index.html build/web/core.wasm hal/web/hal.js tests/demo.script hal/web/page.sh
+	hal/web/page.sh hal/web/index.html build/web/core.wasm hal/web/hal.js tests/demo.script $@
+
+web-test: $(WEB_PAGE) $(BIN)
+	tests/web_test.sh $(WEB_PAGE) $(BIN)
+
+web-shot: $(WEB_PAGE)
+	node tests/web_test.js shot $(WEB_PAGE) docs/web.png
