@@ -71,8 +71,8 @@ TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/t
             build/test/smoke_exact
 
 test:
-	rm -rf build/test build/free build/cross
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(STRESS_BINS) $(FREE_OBJ) $(CROSS_ELF)
+	rm -rf build/test build/free build/cross build/web
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(STRESS_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # One picture per body type, each from a headless run at the frame named

@@ -33,4 +33,4 @@ web-test: $(WEB_PAGE) $(BIN)
 	tests/web_test.sh $(WEB_PAGE) $(BIN)
 
 web-shot: $(WEB_PAGE)
-	node tests/web_test.js shot $(WEB_PAGE) docs/web.png
+	tests/web_test.sh --shot $(WEB_PAGE) docs/web.png

@@ -1,0 +1,324 @@
+// web_test.js: drives the page in a running headless Chromium over the
+// DevTools protocol (node's built-ins only) and checks it against the host.
+// Usage: node tests/web_test.js test PORT_FILE PAGE HOST
+//        node tests/web_test.js shot PORT_FILE PAGE OUT.png
+'use strict';
+const crypto = require('crypto');
+const fs = require('fs');
+const http = require('http');
+const path = require('path');
+const { execFileSync, spawnSync } = require('child_process');
+
+// ---- a WebSocket client, as much of RFC 6455 as the protocol needs -------
+function connect(url) {
+    return new Promise((resolve, reject) => {
+        const u = new URL(url);
+        const req = http.request({
+            host: u.hostname, port: u.port, path: u.pathname,
+            headers: {
+                Connection: 'Upgrade', Upgrade: 'websocket', 'Sec-WebSocket-Version': '13',
+                'Sec-WebSocket-Key': crypto.randomBytes(16).toString('base64'),
+            },
+        });
+        req.on('upgrade', (res, socket) => resolve(socket));
+        req.on('response', (res) => reject(new Error(`no WebSocket upgrade: HTTP ${res.statusCode}`)));
+        req.on('error', reject);
+        req.end();
+    });
+}
+
+// A client's frames are masked (RFC 6455 5.3); text, in one frame.
+function frame(opcode, payload) {
+    const n = payload.length, mask = crypto.randomBytes(4);
+    let head;
+    if (n < 126) {
+        head = Buffer.from([0x80 | opcode, 0x80 | n]);
+    } else if (n < 65536) {
+        head = Buffer.from([0x80 | opcode, 0x80 | 126, n >> 8, n & 255]);
+    } else {
+        head = Buffer.alloc(10);
+        head[0] = 0x80 | opcode;
+        head[1] = 0x80 | 127;
+        head.writeBigUInt64BE(BigInt(n), 2);
+    }
+    const body = Buffer.alloc(n);
+    for (let i = 0; i < n; i++) body[i] = payload[i] ^ mask[i & 3];
+    return Buffer.concat([head, mask, body]);
+}
+
+// The protocol's messages: commands by id, events to whoever waits on them.
+class Session {
+    constructor(socket) {
+        this.socket = socket;
+        this.id = 0;
+        this.pending = new Map();
+        this.buf = Buffer.alloc(0);
+        this.parts = [];
+        socket.on('data', (d) => this.receive(d));
+        socket.on('close', () => {
+            for (const { reject } of this.pending.values()) reject(new Error('the browser closed the connection'));
+        });
+    }
+
+    receive(data) {
+        this.buf = Buffer.concat([this.buf, data]);
+        for (;;) {
+            if (this.buf.length < 2) return;
+            const fin = this.buf[0] & 0x80, opcode = this.buf[0] & 15;
+            let n = this.buf[1] & 127, at = 2;
+            if (n === 126) {
+                if (this.buf.length < 4) return;
+                n = this.buf.readUInt16BE(2);
+                at = 4;
+            } else if (n === 127) {
+                if (this.buf.length < 10) return;
+                n = Number(this.buf.readBigUInt64BE(2));
+                at = 10;
+            }
+            if (this.buf.length < at + n) return;
+            const payload = this.buf.subarray(at, at + n);
+            this.buf = this.buf.subarray(at + n);
+            if (opcode === 9) this.socket.write(frame(10, payload));   // ping: pong
+            if (opcode === 8) this.socket.end();
+            if (opcode !== 0 && opcode !== 1 && opcode !== 2) continue;
+            this.parts.push(Buffer.from(payload));
+            if (!fin) continue;
+            const msg = JSON.parse(Buffer.concat(this.parts).toString('utf8'));
+            this.parts = [];
+            if (msg.id !== undefined && this.pending.has(msg.id)) {
+                const { resolve, reject, method } = this.pending.get(msg.id);
+                this.pending.delete(msg.id);
+                if (msg.error) reject(new Error(`${method}: ${msg.error.message}`));
+                else resolve(msg.result);
+            }
+        }
+    }
+
+    send(method, params = {}, sessionId) {
+        const id = ++this.id;
+        const msg = { id, method, params };
+        if (sessionId) msg.sessionId = sessionId;
+        this.socket.write(frame(1, Buffer.from(JSON.stringify(msg))));
+        return new Promise((resolve, reject) => this.pending.set(id, { resolve, reject, method }));
+    }
+
+    close() { this.socket.destroy(); }
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// ---- the page -------------------------------------------------------------
+class Page {
+    constructor(cdp, sessionId, file) {
+        this.cdp = cdp;
+        this.sid = sessionId;
+        this.base = 'file://' + path.resolve(file);
+    }
+
+    send(method, params) { return this.cdp.send(method, params, this.sid); }
+
+    async eval(expr) {
+        const r = await this.send('Runtime.evaluate', { expression: expr, returnByValue: true });
+        if (r.exceptionDetails) throw new Error(`in the page: ${r.exceptionDetails.text} ${expr.slice(0, 60)}`);
+        return r.result.value;
+    }
+
+    // Waits until expr is truthy in the page; its value, or null after ms.
+    async until(expr, ms) {
+        for (const t0 = Date.now(); Date.now() - t0 < ms; await sleep(50)) {
+            const v = await this.eval(expr).catch(() => null);
+            if (v) return v;
+        }
+        return null;
+    }
+
+    async open(query) {
+        await this.send('Page.navigate', { url: this.base + query });
+        // about:blank or the page before may answer first: wait for this one.
+        await this.until(`location.search === ${JSON.stringify(query)} && document.readyState === 'complete'`, 10000);
+    }
+
+    // A self-test's #result once it has finished: {state, text}.
+    async result(query) {
+        await this.open(query);
+        const r = await this.until(`(() => { const r = document.getElementById('result');
+            return r.dataset.state && { state: r.dataset.state, text: r.textContent,
+                timing: document.getElementById('timing').textContent }; })()`, 60000);
+        return r || { state: 'timeout', text: '' };
+    }
+}
+
+// In the page: the canvas read back, its RGBA narrowed to RGB565 and
+// folded with the CRC-32 the core uses (hal/crc32.c), and its colours.
+const CANVAS_PROBE = `(() => {
+    const c = document.getElementById('screen');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const colours = new Set();
+    let crc = 0xffffffff;
+    const add = (b) => { crc ^= b; for (let k = 0; k < 8; k++) crc = (crc >>> 1) ^ (0xedb88320 & -(crc & 1)); };
+    for (let i = 0; i < d.length; i += 4) {
+        const p = ((d[i] >> 3) << 11) | ((d[i + 1] >> 2) << 5) | (d[i + 2] >> 3);
+        if (colours.size < 1000) colours.add(p);
+        add(p & 255);
+        add(p >> 8);
+    }
+    return { width: c.width, height: c.height, css: [innerWidth, innerHeight], dpr: devicePixelRatio,
+             colours: colours.size, crc: ((~crc) >>> 0).toString(16).padStart(8, '0'), core: c.dataset.crc,
+             status: document.getElementById('status').textContent };
+})()`;
+
+// ---- the checks -------------------------------------------------------------
+let passed = 0, failed = 0;
+function check(ok, what, detail) {
+    if (ok) {
+        passed++;
+        console.log(`ok   ${what}`);
+    } else {
+        failed++;
+        console.log(`FAIL ${what}${detail ? `\n     ${detail.replace(/\n/g, '\n     ')}` : ''}`);
+    }
+}
+
+function host(bin, args) {
+    const r = spawnSync(bin, args, { encoding: 'utf8' });
+    return { status: r.status, out: r.stdout.trim(), err: r.stderr.trim() };
+}
+
+const everyFrames = (frames, every) => [1, ...Array.from({ length: Math.floor(frames / every) }, (_, i) => (i + 1) * every)];
+
+// Good runs: the page's query, and the same run on the host's command line.
+function goodRuns() {
+    const demoCrcs = everyFrames(1800, 180).join(',');
+    return [
+        { name: 'the demo', query: '?demo',
+          args: ['--frames', '1800', '--script-file', 'tests/demo.script', '--crc-at', demoCrcs] },
+        { name: 'Woody, seed 7, 320x240, from frame 0',
+          query: '?scene=ragdoll&seed=7&frames=600&script=' + encodeURIComponent('100:impulse,300:impulse,400:help') +
+                 '&crc-at=0,1,300,450,600&size=320x240',
+          args: ['--scene', 'ragdoll', '--seed', '7', '--frames', '600', '--script', '100:impulse,300:impulse,400:help',
+                 '--crc-at', '0,1,300,450,600', '--size', '320x240'] },
+        { name: 'Wheel6, the largest seed, scaled down and up, an odd size',
+          query: '?scene=wheel6&seed=4294967295&frames=500&script=' +
+                 encodeURIComponent('20:scale_down,21:scale_down,200:impulse,300:scale_up, 350:next ,351:restart') +
+                 '&crc-at=60,240,400,500&size=1023x577',
+          args: ['--scene', 'wheel6', '--seed', '4294967295', '--frames', '500', '--script',
+                 '20:scale_down,21:scale_down,200:impulse,300:scale_up, 350:next ,351:restart',
+                 '--crc-at', '60,240,400,500', '--size', '1023x577'] },
+        { name: 'Chain4 with the default CRC frames (1 and every 180th)', query: '?scene=chain4&seed=0&frames=540',
+          args: ['--scene', 'chain4', '--seed', '0', '--frames', '540', '--crc-at', everyFrames(540, 180).join(',')] },
+        { name: 'quit ends the run where the host ends it', query: '?frames=300&script=150:quit&crc-at=100,150,200',
+          args: ['--frames', '300', '--script', '150:quit', '--crc-at', '100,150,200'] },
+    ];
+}
+
+// Bad parameters: the page's message must be the host's for the same
+// argument (less "argument N: " and the option's dashes).
+const BAD = [
+    ['frames', '0'], ['frames', '12x'], ['seed', '4294967296'], ['seed', '-1'], ['scene', 'box'],
+    ['script', '10:jump'], ['script', '20:next,10:next'], ['script', '0:help'], ['script', '5-help'],
+    ['script', '10:help,'], ['script', '100000001:help'], ['size', '0x10'], ['size', '640x'],
+    ['crc-at', '5,3'], ['crc-at', '1,x'],
+];
+
+async function selfTests(page, bin) {
+    for (const run of goodRuns()) {
+        const want = host(bin, ['--headless', '--hash', ...run.args]);
+        const got = await page.result(run.query);
+        const lines = want.out.split('\n').length;
+        check(want.status === 0 && got.state === 'done' && got.text === want.out && lines >= 3,
+              `${run.name}: ${lines} lines as the host prints them (${run.query.slice(0, 60)})`,
+              `host (exit ${want.status}):\n${want.out}\n${want.err}\npage (${got.state}):\n${got.text}`);
+        if (run.query === '?demo') console.log(`     chromium: ${got.timing}`);
+    }
+    for (const [key, value] of BAD) {
+        const frames = key === 'frames' ? [] : ['frames', '1000'];
+        const want = host(bin, ['--headless', ...frames.map((a, i) => (i ? a : `--${a}`)), `--${key}`, value]);
+        const expect = want.err.replace(/^ballspring: (argument \d+: )?/, '').replace(/--/g, '');
+        const got = await page.result('?' + new URLSearchParams([...(frames.length ? [frames] : []), [key, value]]));
+        check(want.status === 2 && got.state === 'error' && got.text === expect,
+              `${key}=${value}: "${got.text}"`, `host (exit ${want.status}): ${want.err}\npage (${got.state}): ${got.text}`);
+    }
+    // Checks after the whole command line, which the host makes too.
+    for (const [query, args] of [
+        ['?frames=100&script=500:next', ['--frames', '100', '--script', '500:next']],
+        ['?frames=100&crc-at=50,200', ['--frames', '100', '--crc-at', '50,200']],
+    ]) {
+        const want = host(bin, ['--headless', ...args]);
+        const expect = want.err.replace(/^ballspring: /, '').replace(/--/g, '');
+        const got = await page.result(query);
+        check(want.status === 2 && got.state === 'error' && got.text === expect, `${query}: "${got.text}"`,
+              `host (exit ${want.status}): ${want.err}\npage: ${got.text}`);
+    }
+    // What only the page takes: its message names the parameter.
+    for (const [query, name] of [['?speed=2', 'speed'], ['?demo&script=1:help', 'script'], ['?script=1:help', 'script']]) {
+        const got = await page.result(query);
+        check(got.state === 'error' && got.text.includes(name), `${query}: "${got.text}"`, `page: ${got.text}`);
+    }
+}
+
+const KEY = {
+    n: { key: 'n', code: 'KeyN', text: 'n', windowsVirtualKeyCode: 78 },
+    ArrowDown: { key: 'ArrowDown', code: 'ArrowDown', windowsVirtualKeyCode: 40 },
+};
+async function press(page, name) {
+    await page.send('Input.dispatchKeyEvent', { type: 'keyDown', ...KEY[name] });
+    await page.send('Input.dispatchKeyEvent', { type: 'keyUp', ...KEY[name] });
+}
+
+async function liveTests(page) {
+    await page.send('Emulation.setDeviceMetricsOverride', { width: 800, height: 600, deviceScaleFactor: 2, mobile: false });
+    await page.open('');
+    const started = await page.until(`/fps/.test(document.getElementById('status').textContent)`, 10000);
+    check(started, 'live: the status line comes up');
+    await sleep(2500);   // a few seconds of live drawing
+    const c = await page.eval(CANVAS_PROBE);
+    check(c.width === 1600 && c.height === 1200, `live: the canvas is ${c.width}x${c.height} for an 800x600 window at ` +
+          `pixel ratio ${c.dpr}`);
+    check(c.colours >= 16 && c.crc === c.core, `live: the canvas shows the core's last frame (${c.colours}+ colours, ` +
+          `CRC ${c.crc} read back, ${c.core} drawn)`, JSON.stringify(c));
+    check(/^Chain2 /.test(c.status), `live: status "${c.status}"`);
+    console.log(`     live status at 1600x1200: ${c.status}`);
+    await press(page, 'n');
+    const next = await page.until(`document.getElementById('status').textContent.startsWith('Chain3 ')`, 10000);
+    check(next, 'live: the key n (DevTools Input.dispatchKeyEvent) brings the next body, Chain3');
+    await press(page, 'ArrowDown');
+    const down = await page.until(`document.getElementById('status').textContent.includes('scale 4/5')`, 10000);
+    check(down, 'live: the down arrow scales to 4/5');
+    const after = await page.eval(CANVAS_PROBE);
+    check(after.crc === after.core && after.crc !== c.crc, `live: the canvas changed with them and still shows the ` +
+          `core's frame (${after.crc})`, JSON.stringify(after));
+}
+
+async function main() {
+    const [mode, portFile, file, arg] = process.argv.slice(2);
+    const [port, wsPath] = fs.readFileSync(portFile, 'utf8').trim().split('\n');
+    const cdp = new Session(await connect(`ws://127.0.0.1:${port}${wsPath}`));
+    const { targetId } = await cdp.send('Target.createTarget', { url: 'about:blank' });
+    const { sessionId } = await cdp.send('Target.attachToTarget', { targetId, flatten: true });
+    const page = new Page(cdp, sessionId, file);
+    if (mode === 'shot') {
+        await page.send('Emulation.setDeviceMetricsOverride', { width: 960, height: 600, deviceScaleFactor: 1, mobile: false });
+        await page.open('?scene=ragdoll');
+        await sleep(6000);   // Woody on his feet
+        const { data } = await page.send('Page.captureScreenshot', { format: 'png' });
+        fs.writeFileSync(arg + '.tmp', Buffer.from(data, 'base64'));
+        fs.renameSync(arg + '.tmp', arg);
+        console.log(`${arg}: ${await page.eval(`document.getElementById('status').textContent`)}`);
+    } else {
+        const wasm = fs.readFileSync(path.join(path.dirname(file), 'core.wasm'));
+        const imports = WebAssembly.Module.imports(new WebAssembly.Module(wasm));
+        check(imports.length === 1 && imports[0].module === 'env' && imports[0].name === 'band',
+              `the module (${wasm.length} bytes) imports only the band flush`, JSON.stringify(imports));
+        await selfTests(page, arg);
+        await liveTests(page);
+        console.log(`${passed} passed, ${failed} failed`);
+    }
+    cdp.close();
+    process.exitCode = failed ? 1 : 0;
+}
+
+main().catch((e) => {
+    console.log(`FAIL ${e.message}`);
+    console.log(`${passed} passed, ${failed + 1} failed`);
+    process.exit(1);
+});
