@@ -1,6 +1,7 @@
 // web_test.js: drives the page in a running headless Chromium over the
 // DevTools protocol (node's built-ins only) and checks it against the host.
 // Usage: node tests/web_test.js test PORT_FILE PAGE HOST
+//        node tests/web_test.js bench PORT_FILE PAGE HOST
 //        node tests/web_test.js shot PORT_FILE PAGE OUT.png
 'use strict';
 const crypto = require('crypto');
@@ -289,6 +290,45 @@ async function liveTests(page) {
           `core's frame (${after.crc})`, JSON.stringify(after));
 }
 
+// ---- the benchmark (make web-bench): no assertions, the best of five -------
+function hostSeconds(bin, args) {
+    let best = Infinity;
+    for (let k = 0; k < 5; k++) {
+        const t0 = process.hrtime.bigint();
+        execFileSync(bin, ['--headless', ...args], { stdio: 'ignore' });
+        best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e9);
+    }
+    return best;
+}
+
+async function bench(page, bin) {
+    // The demo, drawn at 640x480 on 256 of its frames (the most --crc-at takes).
+    const crcs = Array.from({ length: 256 }, (_, i) => 7 * i + 1).join(',');
+    const demo = ['--frames', '1800', '--script-file', 'tests/demo.script'];
+    let phys = Infinity, draw = Infinity;
+    for (let k = 0; k < 5; k++) {
+        const r = await page.result(`?demo&crc-at=${crcs}`);
+        const m = /physics ([0-9.]+) us\/frame .* draw ([0-9.]+) ms\/frame/.exec(r.timing);
+        if (!m) throw new Error(`no timing from the page: ${r.text} ${r.timing}`);
+        phys = Math.min(phys, +m[1]);
+        draw = Math.min(draw, +m[2]);
+    }
+    // The host's process start-up is taken out with a one-frame run.
+    const start = hostSeconds(bin, ['--frames', '1']);
+    const run = hostSeconds(bin, demo);
+    const drawn = hostSeconds(bin, [...demo, '--crc-at', crcs]);
+    console.log('the demo (1800 frames), best of five   physics us/frame   draw ms/frame (640x480)');
+    console.log(`chromium (wasm)                        ${phys.toFixed(2).padStart(16)}   ${draw.toFixed(2).padStart(13)}`);
+    console.log(`host (${path.basename(bin)})${' '.repeat(Math.max(1, 32 - path.basename(bin).length))}` +
+                `${((run - start) * 1e6 / 1799).toFixed(2).padStart(16)}   ${((drawn - run) * 1e3 / 256).toFixed(2).padStart(13)}`);
+    for (const [w, h, dpr] of [[960, 600, 1], [800, 600, 2]]) {
+        await page.send('Emulation.setDeviceMetricsOverride', { width: w, height: h, deviceScaleFactor: dpr, mobile: false });
+        await page.open('?scene=ragdoll');
+        await sleep(5000);
+        console.log(`live, ${w}x${h} at pixel ratio ${dpr}: ${await page.eval(`document.getElementById('status').textContent`)}`);
+    }
+}
+
 async function main() {
     const [mode, portFile, file, arg] = process.argv.slice(2);
     const [port, wsPath] = fs.readFileSync(portFile, 'utf8').trim().split('\n');
@@ -304,6 +344,8 @@ async function main() {
         fs.writeFileSync(arg + '.tmp', Buffer.from(data, 'base64'));
         fs.renameSync(arg + '.tmp', arg);
         console.log(`${arg}: ${await page.eval(`document.getElementById('status').textContent`)}`);
+    } else if (mode === 'bench') {
+        await bench(page, arg);
     } else {
         const wasm = fs.readFileSync(path.join(path.dirname(file), 'core.wasm'));
         const imports = WebAssembly.Module.imports(new WebAssembly.Module(wasm));

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # web_test.sh: the web page in headless Chromium against the host program
 # (tests/web_test.js), or its live screenshot; the browser is always stopped.
-# Usage: tests/web_test.sh PAGE HOST_PROGRAM | tests/web_test.sh --shot PAGE OUT.png
+# Usage: tests/web_test.sh PAGE HOST_PROGRAM
+#        tests/web_test.sh --bench PAGE HOST_PROGRAM | --shot PAGE OUT.png
 set -u
 cd "$(dirname "$0")/.."
-if [ "$1" = --shot ]; then mode=shot page=$2 arg=$3; else mode=test page=$1 arg=$2; fi
+case $1 in
+--shot|--bench) mode=${1#--} page=$2 arg=$3 ;;
+*) mode=test page=$1 arg=$2 ;;
+esac
 tmp=$(mktemp -d)
 browser=
 stop() {

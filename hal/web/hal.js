@@ -215,7 +215,7 @@
     // ---- the self-test: the host's headless loop (host/main.c) ------------
     function selfTest(run) {
         const crcAt = new Set(run.crcs), out = [];
-        let stepMs = 0, drawMs = 0, draws = 0, next = 0, f;
+        let stepMs, drawMs = 0, draws = 0, next = 0, f;
         const crc = (frame) => {
             if (!crcAt.has(frame)) return;
             const t0 = performance.now();
@@ -226,15 +226,17 @@
         };
         core.init(run.seed, run.scene);
         crc(0);
+        // The clock is coarse (100 us or so) beside a step: the whole loop
+        // is timed, and the drawing taken out of it.
+        const t0 = performance.now(), drawn0 = drawMs;
         for (f = 1; f <= run.frames; f++) {
             let held = 0;
             while (next < run.events.length && run.events[next].frame === f) held |= run.events[next++].bit;
-            const t0 = performance.now();
             const ev = core.step(held);
-            stepMs += performance.now() - t0;
             crc(f);
             if (ev & 1) break;   // quit
         }
+        stepMs = performance.now() - t0 - (drawMs - drawn0);
         out.push(`hash ${hex(core.hash())}`);
         const stepped = Math.min(f, run.frames);
         $('timing').textContent = `physics ${(stepMs * 1000 / stepped).toFixed(2)} us/frame over ${stepped} frames, ` +
@@ -259,7 +261,10 @@
         let held = 0;        // buttons down now (keys and on-screen buttons)
         let pressed = 0;     // down since the last step, so a tap between steps counts
         let last = null, acc = 0, stopped = false, shots = 0, sound = 'none';
-        let physUs = 0, drawMs = 0, fps = 0, draws = 0, fpsT0 = null, dirty = true;
+        // Shown each second for the second before: a step is a few us, under
+        // the browser's coarse clock, so only the sum over many means much.
+        let physUs = 0, drawMs = 0, fps = 0, fpsT0 = null, dirty = true;
+        let draws = 0, drawSum = 0, steps = 0, stepSum = 0;
 
         core.init(run.seed, run.scene);
 
@@ -308,7 +313,7 @@
         function draw() {
             const t0 = performance.now();
             canvas.dataset.crc = hex(core.draw(canvas.width, canvas.height, 1));
-            drawMs = drawMs * 0.9 + (performance.now() - t0) * 0.1;
+            drawSum += performance.now() - t0;
             draws++;
             dirty = false;
         }
@@ -330,7 +335,8 @@
                 acc -= STEP_MS;
                 const t0 = performance.now();
                 const ev = core.step(held | pressed);
-                physUs = physUs * 0.9 + (performance.now() - t0) * 1000 * 0.1;
+                stepSum += performance.now() - t0;
+                steps++;
                 pressed = 0;
                 dirty = true;
                 if (ev >> 8 & 0xff) sound = SOUNDS[ev >> 8 & 0xff] || '?';
@@ -345,7 +351,9 @@
             if (fpsT0 === null) fpsT0 = now;
             if (now - fpsT0 >= 1000) {
                 fps = Math.round(draws * 1000 / (now - fpsT0));
-                draws = 0;
+                if (draws) drawMs = drawSum / draws;
+                if (steps) physUs = stepSum * 1000 / steps;
+                draws = drawSum = steps = stepSum = 0;
                 fpsT0 = now;
             }
             showStatus();
@@ -356,7 +364,7 @@
         document.addEventListener('visibilitychange', () => {
             last = null;
             fpsT0 = null;
-            draws = 0;
+            draws = drawSum = steps = stepSum = 0;
             if (!document.hidden && !stopped) requestAnimationFrame(frame);
         });
         fit();

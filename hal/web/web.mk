@@ -2,6 +2,7 @@
 # no C library), inlined with hal/web/hal.js into one page, and its test.
 #   make web       build/web/index.html, one file that runs from file://
 #   make web-test  headless Chromium against the host, bit for bit
+#   make web-bench physics and drawing per frame, page against host; live fps
 #   make web-shot  docs/web.png, the live page in headless Chromium
 
 WASM_CC ?= clang
@@ -15,7 +16,7 @@ WEB_PAGE = build/web/index.html
 # What make test needs built for tests/web_test.sh.
 WEB_TEST_DEPS = $(WEB_PAGE)
 
-.PHONY: web web-test web-shot
+.PHONY: web web-test web-bench web-shot
 web: $(WEB_PAGE)
 
 build/web/obj/%.o: %.c $(HDRS)
@@ -31,6 +32,9 @@ $(WEB_PAGE): hal/web/index.html build/web/core.wasm hal/web/hal.js tests/demo.sc
 
 web-test: $(WEB_PAGE) $(BIN)
 	tests/web_test.sh $(WEB_PAGE) $(BIN)
+
+web-bench: $(WEB_PAGE) $(BIN)
+	tests/web_test.sh --bench $(WEB_PAGE) $(BIN)
 
 web-shot: $(WEB_PAGE)
 	tests/web_test.sh --shot $(WEB_PAGE) docs/web.png
