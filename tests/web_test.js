@@ -288,6 +288,11 @@ async function liveTests(page) {
     const after = await page.eval(CANVAS_PROBE);
     check(after.crc === after.core && after.crc !== c.crc, `live: the canvas changed with them and still shows the ` +
           `core's frame (${after.crc})`, JSON.stringify(after));
+    await page.send('Emulation.setDeviceMetricsOverride', { width: 500, height: 700, deviceScaleFactor: 1, mobile: false });
+    const resized = await page.until(`document.getElementById('screen').width === 500`, 10000);
+    const portrait = await page.eval(CANVAS_PROBE);
+    check(resized && portrait.height === 700 && portrait.crc === portrait.core,
+          `live: resized to a 500x700 window, the canvas follows and shows the core's frame`, JSON.stringify(portrait));
 }
 
 // ---- the benchmark (make web-bench): no assertions, the best of five -------

@@ -297,7 +297,17 @@
                 dirty = true;
             }
         }
-        addEventListener('resize', () => { fit(); if (!stopped) requestAnimationFrame(frame); });
+        // One frame callback pending at most, whatever asks for it.
+        let scheduled = false;
+        const schedule = () => {
+            if (scheduled || stopped || document.hidden) return;
+            scheduled = true;
+            requestAnimationFrame(frame);
+        };
+        addEventListener('resize', () => {
+            fit();
+            if (dirty && !stopped) draw();
+        });
 
         function screenshot() {
             const name = `screenshot-${String(++shots).padStart(3, '0')}.png`;
@@ -327,6 +337,7 @@
         // The display's refresh paces drawing only: the core steps at 60 Hz
         // of elapsed time, however often this runs.
         function frame(now) {
+            scheduled = false;
             if (stopped || document.hidden) return;
             if (last === null) last = now;
             acc += Math.min(now - last, MAX_CATCH_UP_MS);
@@ -357,7 +368,7 @@
                 fpsT0 = now;
             }
             showStatus();
-            requestAnimationFrame(frame);
+            schedule();
         }
 
         // Hidden, the toy stops; back, it goes on from where it was.
@@ -365,12 +376,12 @@
             last = null;
             fpsT0 = null;
             draws = drawSum = steps = stepSum = 0;
-            if (!document.hidden && !stopped) requestAnimationFrame(frame);
+            schedule();
         });
         fit();
         draw();
         showStatus();
-        requestAnimationFrame(frame);
+        schedule();
     }
 
     async function main() {
