@@ -84,13 +84,16 @@ EXPORT(step) uint32_t web_step(uint32_t buttons_held)
     return (uint32_t)ev.quit | (uint32_t)ev.screenshot << 1 | (uint32_t)ev.sound << 8;
 }
 
-/* Draws the frame at w x h (clamped to 1 .. WEB_MAX_SIDE by the caller),
- * to the canvas or only into the CRC; returns the frame's CRC-32. */
+static int clamp_side(int v) { return v < 1 ? 1 : v > WEB_MAX_SIDE ? WEB_MAX_SIDE : v; }
+
+/* Draws the frame at w x h (the page keeps within 1 .. WEB_MAX_SIDE; the
+ * band's bound is kept here too), to the canvas or only into the CRC;
+ * returns the frame's CRC-32. */
 EXPORT(draw) uint32_t web_draw(int w, int h, int canvas)
 {
     hal_display_info d;
-    width = w;
-    height = h;
+    width = clamp_side(w);
+    height = clamp_side(h);
     to_canvas = canvas;
     frame_crc = crc32_begin();
     d = hal_display();
