@@ -120,7 +120,10 @@ class Page {
 
     async eval(expr) {
         const r = await this.send('Runtime.evaluate', { expression: expr, returnByValue: true });
-        if (r.exceptionDetails) throw new Error(`in the page: ${r.exceptionDetails.text} ${expr.slice(0, 60)}`);
+        if (r.exceptionDetails) {
+            const e = r.exceptionDetails;
+            throw new Error(`in the page: ${e.exception ? e.exception.description : e.text} (${expr.slice(0, 60)})`);
+        }
         return r.result.value;
     }
 
@@ -134,9 +137,13 @@ class Page {
     }
 
     async open(query) {
+        // The page before may answer first, even for the same address: it is
+        // marked, and the new document is the one without the mark.
+        await this.eval('window.__left = true');
         await this.send('Page.navigate', { url: this.base + query });
-        // about:blank or the page before may answer first: wait for this one.
-        await this.until(`location.search === ${JSON.stringify(query)} && document.readyState === 'complete'`, 10000);
+        const ok = await this.until(`!window.__left && location.search === ${JSON.stringify(query)} && ` +
+                                    `document.readyState === 'complete'`, 10000);
+        if (!ok) throw new Error(`the page ${query || 'without parameters'} did not load`);
     }
 
     // A self-test's #result once it has finished: {state, text}.
@@ -334,6 +341,61 @@ async function bench(page, bin) {
     }
 }
 
+// The display's clock, played by the test: requestAnimationFrame and
+// document.hidden replaced before the page's script runs, so frames come
+// at the times given here, none of them real.
+const FAKE_DISPLAY = `(() => {
+    let queue = [], hidden = false;
+    window.requestAnimationFrame = (cb) => queue.push(cb);
+    Object.defineProperty(Document.prototype, 'hidden', { get: () => hidden });
+    window.__display = {
+        frame(t) { const q = queue; queue = []; q.forEach((cb) => cb(t)); return q.length; },
+        hide(h) { hidden = h; document.dispatchEvent(new Event('visibilitychange')); },
+    };
+})()`;
+
+// Steps the core made while the fake display showed frames at hz for ten
+// seconds after a frame at t0 (and a millisecond more, so rounding cannot
+// cost a step). What the time before left over is less than a step: 600
+// or 601.
+async function stepsOver(page, t0, hz) {
+    return page.eval(`(() => {
+        __display.frame(${t0});
+        const before = +document.getElementById('screen').dataset.frame;
+        for (let k = 1; k <= 10 * ${hz}; k++) __display.frame(${t0} + k * 1000 / ${hz} + (k === 10 * ${hz} ? 1 : 0));
+        return +document.getElementById('screen').dataset.frame - before;
+    })()`);
+}
+
+async function pacingTests(page) {
+    await page.send('Page.enable');
+    const { identifier } = await page.send('Page.addScriptToEvaluateOnNewDocument', { source: FAKE_DISPLAY });
+    await page.open('');
+    await page.until(`/fps/.test(document.getElementById('status').textContent)`, 10000);
+    let t = 1000;
+    for (const hz of [60, 120, 144, 30]) {
+        const n = await stepsOver(page, t, hz);
+        check(n === 600 || n === 601, `pacing: ten seconds of a ${hz} Hz display are 600 steps of the toy (${n})`);
+        t += 11000;
+    }
+    const gap = await page.eval(`(() => { const f0 = +document.getElementById('screen').dataset.frame;
+        __display.frame(${t - 999}); __display.frame(${t + 60000});
+        return +document.getElementById('screen').dataset.frame - f0; })()`);
+    // 250 ms are 15 steps; what was left over before may add up to one, and
+    // a leftover of nothing may lose one to rounding.
+    check(gap >= 14 && gap <= 16, `pacing: after a minute's stall, 250 ms are made up, not the minute (${gap} steps)`);
+    const hidden = await page.eval(`(() => { const f0 = +document.getElementById('screen').dataset.frame;
+        __display.hide(true);
+        let called = 0;
+        for (let k = 1; k <= 60; k++) called += __display.frame(${t + 60000} + k * 1000 / 60);
+        __display.hide(false);
+        for (let k = 0; k <= 60; k++) __display.frame(${t + 70000} + k * 1000 / 60 + (k === 60 ? 1 : 0));
+        return [called, +document.getElementById('screen').dataset.frame - f0]; })()`);
+    check(hidden[0] <= 1 && (hidden[1] === 60 || hidden[1] === 61), `pacing: hidden for a second, the toy waits; shown again, it goes on ` +
+          `at 60 steps a second (${hidden[1]} steps for the two seconds)`, JSON.stringify(hidden));
+    await page.send('Page.removeScriptToEvaluateOnNewDocument', { identifier });
+}
+
 async function main() {
     const [mode, portFile, file, arg] = process.argv.slice(2);
     const [port, wsPath] = fs.readFileSync(portFile, 'utf8').trim().split('\n');
@@ -358,6 +420,7 @@ async function main() {
               `the module (${wasm.length} bytes) imports only the band flush`, JSON.stringify(imports));
         await selfTests(page, arg);
         await liveTests(page);
+        await pacingTests(page);
         console.log(`${passed} passed, ${failed} failed`);
     }
     cdp.close();

@@ -322,7 +322,10 @@
 
         function draw() {
             const t0 = performance.now();
+            // What is on the canvas, for a test to read: the frame's CRC-32
+            // and the core's frame number.
             canvas.dataset.crc = hex(core.draw(canvas.width, canvas.height, 1));
+            canvas.dataset.frame = core.frame();
             drawSum += performance.now() - t0;
             draws++;
             dirty = false;

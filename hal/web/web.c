@@ -102,5 +102,6 @@ EXPORT(draw) uint32_t web_draw(int w, int h, int canvas)
 }
 
 EXPORT(hash) uint32_t web_hash(void) { return game_hash(&g); }
+EXPORT(frame) uint32_t web_frame(void) { return g.frame; }
 EXPORT(scene) int web_scene(void) { return g.scene; }
 EXPORT(scale_level) int web_scale_level(void) { return g.scale_level; }
