@@ -5,6 +5,10 @@
 #        tests/web_test.sh --bench PAGE HOST_PROGRAM | --shot PAGE OUT.png
 set -u
 cd "$(dirname "$0")/.."
+if [ $# -lt 2 ] || { [ "${1#--}" != "$1" ] && [ $# -lt 3 ]; }; then
+    echo "usage: tests/web_test.sh PAGE HOST_PROGRAM | --bench PAGE HOST_PROGRAM | --shot PAGE OUT.png" >&2
+    exit 2
+fi
 case $1 in
 --shot|--bench) mode=${1#--} page=$2 arg=$3 ;;
 *) mode=test page=$1 arg=$2 ;;

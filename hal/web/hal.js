@@ -394,10 +394,7 @@
         try {
             await loadCore();
         } catch (e) {
-            $('status').textContent = result.textContent = `cannot start the core: ${e.message}`;
-            result.hidden = false;
-            result.dataset.state = 'error';
-            return;
+            throw new Error(`cannot start the core: ${e.message}`);
         }
         const buttons = table(core.button_count(), core.button_name, core.button_bit);
         const scenes = table(core.scene_count(), core.scene_name, (i) => i);
@@ -405,7 +402,7 @@
         try {
             run = parseRun(location.search, buttons, scenes);
         } catch (e) {
-            if (!(e instanceof ParamError)) throw e;
+            if (!(e instanceof ParamError)) throw e;   // shown by main's caller
             document.body.classList.add('test');
             result.textContent = e.message;
             result.dataset.state = 'error';
@@ -421,5 +418,11 @@
         result.dataset.state = 'done';
     }
 
-    main();
+    // Whatever else goes wrong is shown too, never a blank page.
+    main().catch((e) => {
+        const result = $('result');
+        document.body.classList.add('test');
+        result.textContent = `the page failed: ${e.message}`;
+        result.dataset.state = 'error';
+    });
 })();
