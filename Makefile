@@ -13,6 +13,8 @@
 #   make stability  the stability maps and charts in docs/
 #   make stress     the long randomised run of the core, three scalars
 #   make fuzz       the libFuzzer harnesses, FUZZ_SECONDS (60) each
+#   make web        the toy as one web page, build/web/index.html
+#   make web-test   that page in headless Chromium against the host
 #   make docs       screenshots of every body type into docs/
 #   make clean      removes build/
 #
@@ -102,7 +104,7 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # ---------------------------------------------------------------- docs ----
@@ -267,5 +269,8 @@ STRESS_SEQUENCES ?= 5000
 STRESS_FRAMES ?= 2000
 stress: build/test/stress build/test/stress_float build/test/stress_double
 	tests/stress.sh $(STRESS_SEQUENCES) $(STRESS_SEQUENCES) $(STRESS_FRAMES)
+
+# The browser port: make web, make web-test (hal/web/web.mk).
+include hal/web/web.mk
 
 -include $(shell find build -name '*.d' 2>/dev/null)

@@ -1,0 +1,130 @@
+/* web.c: the browser as one more board: the core's display and buttons for a
+ * canvas, exported to the page's script (hal/web/hal.js), which owns the loop. */
+#include "../hal.h"
+#include "../../firmware/crc32.h"
+#include "../../firmware/game.h"
+#include "../../firmware/scene.h"
+
+#define EXPORT(name) __attribute__((export_name(#name)))
+#define IMPORT(name) __attribute__((import_module("env"), import_name(#name)))
+
+/* The widest canvas the page may ask for (it clamps to this), and the band:
+ * 8 rows of 4096 pixels, as the boards and the host have (the frame CRC
+ * covers each flush), 64 KB, plus the same band as RGBA for the canvas. */
+#define WEB_MAX_SIDE 4096
+#define WEB_BAND_LINES 8
+
+static game g;
+static rgb565 band[WEB_MAX_SIDE * WEB_BAND_LINES];
+static uint32_t rgba[WEB_MAX_SIDE * WEB_BAND_LINES];
+static int width = 640, height = 480;
+static uint32_t frame_crc;
+static int to_canvas;   /* 1: each rectangle goes to the canvas; 0: it is folded into the CRC */
+
+/* The page puts the RGBA rectangle w x h at (x, y) of the canvas (hal.js). */
+IMPORT(rect) void js_rect(int x, int y, int w, int h);
+
+/* Every flushed rectangle is folded into the frame's CRC, as the boards and
+ * the host do (hal/programs/demo.c, host --crc-at), so any frame drawn can be
+ * checked. Live, it is also widened to 8-bit RGBA, alpha opaque, bytes in
+ * canvas order: the canvas keeps the rest of the picture. */
+static void flush(int x, int y, int w, int h)
+{
+    int i, n = w * h;
+    frame_crc = crc32_add_area(frame_crc, x, y, w, h, band);
+    if (!to_canvas) return;
+    for (i = 0; i < n; i++) {
+        uint32_t p = band[i], r = p >> 11, gr = (p >> 5) & 63u, b = p & 31u;
+        r = (r << 3) | (r >> 2);
+        gr = (gr << 2) | (gr >> 4);
+        b = (b << 3) | (b >> 2);
+        rgba[i] = 0xFF000000u | (b << 16) | (gr << 8) | r;
+    }
+    js_rect(x, y, w, h);
+}
+
+display hal_display(void)
+{
+    display d = { width, height, WEB_BAND_LINES, band, flush };
+    return d;
+}
+/* The rest of hal.h is the page's: it owns time and pictures. */
+
+/* The core's tables of names, for the page's keys, script items, scene
+ * check and status line. */
+#define BUTTON_WORD(name, word, help) word,
+static const char *const button_words[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_WORD) };
+#undef BUTTON_WORD
+#define SCENE_NAME(id, label, shape, n) #id,
+static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_NAME) };
+#undef SCENE_NAME
+#define SOUND_LABEL(name, label) label,
+static const char *const sound_labels[SOUND_COUNT] = { SOUND_TABLE(SOUND_LABEL) };
+#undef SOUND_LABEL
+
+EXPORT(button_count) int web_button_count(void) { return BUTTON_COUNT; }
+EXPORT(button_name) const char *web_button_name(int i) { return button_words[i]; }
+EXPORT(button_bit) uint32_t web_button_bit(int i) { return 1u << i; }
+EXPORT(sound_name) const char *web_sound_name(int i) { return sound_labels[i]; }
+EXPORT(scene_count) int web_scene_count(void) { return SCENE_COUNT; }
+EXPORT(scene_name) const char *web_scene_name(int i) { return scene_names[i]; }
+EXPORT(scene_label) const char *web_scene_label(int i) { return scene_label((scene_id)i); }
+EXPORT(max_side) int web_max_side(void) { return WEB_MAX_SIDE; }
+EXPORT(rgba) uint32_t *web_rgba(void) { return rgba; }
+
+EXPORT(init) void web_init(uint32_t seed, int scene) { game_init(&g, seed, (scene_id)scene); }
+
+/* One 60 Hz step. The events come back packed: bit 0 quit, bit 1
+ * screenshot, bits 8..15 the sound. */
+EXPORT(step) uint32_t web_step(uint32_t buttons_held)
+{
+    game_events ev = game_step(&g, buttons_held);
+    return (uint32_t)ev.quit | (uint32_t)ev.screenshot << 1 | (uint32_t)ev.sound << 8;
+}
+
+static int clamp_side(int v) { return v < 1 ? 1 : v > WEB_MAX_SIDE ? WEB_MAX_SIDE : v; }
+
+/* The pointer for the next step: pressed or not at canvas pixel (x, y) of a
+ * w x h canvas; or at a world position in Q16.16 units, as scripts give it;
+ * or let go where it is. */
+EXPORT(point) void web_point(int x, int y, int down, int w, int h)
+{
+    display d = { w, h, 0, 0, 0 };
+    pointer p = { x, y, (uint8_t)(down != 0) };
+    game_point(&g, &d, &p);
+}
+EXPORT(point_world) void web_point_world(int32_t x, int32_t y, int down)
+{
+    game_point_world(&g, v2(sc_from_q16(x), sc_from_q16(y)), down);
+}
+EXPORT(point_release) void web_point_release(void) { game_point_world(&g, g.pointer_at, 0); }
+
+/* Draws what changed since the last draw at w x h (all of it on a new size
+ * or after redraw; the page keeps within 1 .. WEB_MAX_SIDE, and so does
+ * this), to the canvas or only into the CRC; returns the CRC-32 of what it
+ * flushed, as the host's --crc-at prints it. */
+EXPORT(redraw) void web_redraw(void) { game_redraw(&g); }
+EXPORT(draw) uint32_t web_draw(int w, int h, int canvas)
+{
+    display d;
+    width = clamp_side(w);
+    height = clamp_side(h);
+    to_canvas = canvas;
+    frame_crc = crc32_begin();
+    d = hal_display();
+    game_draw(&g, &d);
+    return crc32_end(frame_crc);
+}
+
+/* The CRC-32 of the whole frame at w x h as a full redraw flushes it, for a
+ * test to hold against the canvas; the canvas is not touched. */
+EXPORT(whole_crc) uint32_t web_whole_crc(int w, int h)
+{
+    game_redraw(&g);
+    return web_draw(w, h, 0);
+}
+
+EXPORT(hash) uint32_t web_hash(void) { return game_hash(&g); }
+EXPORT(frame) uint32_t web_frame(void) { return g.frame; }
+EXPORT(scene) int web_scene(void) { return g.scene; }
+EXPORT(scale_level) int web_scale_level(void) { return g.scale_level; }
