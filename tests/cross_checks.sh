@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # cross_checks.sh: the cross-built Q16.16 images stay within the micro:bit's
 # budgets and contain no floating point: no soft-float helper, no FPU
-# instruction. Run after qemu_test.sh, which measures the stack peaks.
+# instruction. Run after qemu_test.sh, which measures the stack peaks; a
+# missing image or stack peak is a failure that names it.
 # Usage: tests/cross_checks.sh PORT...
 set -u
 passed=0 failed=0
@@ -14,18 +15,23 @@ SOFTFLOAT='^(__aeabi_[fd][a-z0-9]*|__[a-z]+[sdt]f[0-9]?|__[a-z]+[sdt]f[sdt]?i[0-
 # FPU instructions in a Thumb disassembly (VFP mnemonics start with v).
 FPU_OP=$'\t''v(add|sub|mul|div|mov|ldr|str|ldm|stm|push|pop|cvt|cmp|sqrt|neg|abs|fma|fms|nm|mla|mls|mrs|msr)'
 
-floaty() { # elf -> the offending symbols or instructions, if any
-    nm "$1" | awk '{print $NF}' | grep -E "$SOFTFLOAT" | head -3
+floaty() { # elf -> the offending symbols or instructions, if any; fails
+    # when a tool fails, so that an unreadable image never reads as clean
+    local syms dis objdump_
     case $1 in *riscv*) objdump_=riscv64-unknown-elf-objdump ;; *) objdump_=arm-none-eabi-objdump ;; esac
-    $objdump_ -d "$1" | grep -E "$FPU_OP" | head -3
+    syms=$(nm "$1") && dis=$($objdump_ -d "$1") || return 1
+    printf '%s\n' "$syms" | awk '{print $NF}' | grep -E "$SOFTFLOAT" | head -3
+    printf '%s\n' "$dis" | grep -E "$FPU_OP" | head -3
     # rv32imac has no F or D extension; any f-register op is a mistake
-    [ "$objdump_" = riscv64-unknown-elf-objdump ] && $objdump_ -d "$1" | grep -E $'\t''f(add|sub|mul|div|l[wd]|s[wd]|mv|cvt)\.' | head -3
+    [ "$objdump_" = riscv64-unknown-elf-objdump ] && printf '%s\n' "$dis" | grep -E $'\t''f(add|sub|mul|div|l[wd]|s[wd]|mv|cvt)\.' | head -3
     return 0
 }
 
+[ $# -gt 0 ] || { echo "usage: tests/cross_checks.sh PORT..." >&2; exit 2; }
 for port in "$@"; do
     elf=build/cross/$port/demo.elf
-    found=$(floaty "$elf")
+    if [ ! -f "$elf" ]; then bad "$port: no image $elf (make cross)"; continue; fi
+    if ! found=$(floaty "$elf"); then bad "$port: cannot read $elf"; continue; fi
     if [ -z "$found" ]; then ok "$port: no floating point in the Q16.16 image"
     else bad "$port: floating point in the Q16.16 image: $(echo $found)"; fi
 done
@@ -41,15 +47,23 @@ arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2
 
 # The micro:bit: 16 KB of RAM for everything (static data, the body pool, the
 # display band, the measured stack peak) and, here, 64 KB of flash.
+# Checked whenever the M0 is among the ports: a missing image or stack
+# measurement is a failure, not a skip.
 elf=build/cross/cortex-m0/demo.elf
-if [ -f "$elf" ]; then
-    read -r flash ram < <(size -A -d "$elf" | awk '
-        $1 == ".text" || $1 == ".ARM.exidx" { f += $2 } $1 == ".data" { f += $2; r += $2 }
-        $1 == ".bss" { r += $2 } END { print f + 0, r + 0 }')
-    stack=$(cat build/cross/cortex-m0/stack 2>/dev/null || echo 99999)
-    [ "$flash" -le 65536 ] && ok "cortex-m0 flash $flash <= 65536" || bad "cortex-m0 flash $flash > 65536"
-    [ $((ram + stack)) -le 16384 ] && ok "cortex-m0 RAM $ram + stack $stack <= 16384" ||
-        bad "cortex-m0 RAM $ram + stack $stack > 16384"
-fi
+case " $* " in *" cortex-m0 "*)
+    stack=$(cat build/cross/cortex-m0/stack 2>/dev/null)
+    if [ ! -f "$elf" ]; then
+        bad "cortex-m0: no image $elf for the budgets"
+    elif [ -z "$stack" ]; then
+        bad "cortex-m0: no stack peak in build/cross/cortex-m0/stack (tests/qemu_test.sh measures it)"
+    else
+        read -r flash ram < <(size -A -d "$elf" | awk '
+            $1 == ".text" || $1 == ".ARM.exidx" { f += $2 } $1 == ".data" { f += $2; r += $2 }
+            $1 == ".bss" { r += $2 } END { print f + 0, r + 0 }')
+        [ "$flash" -le 65536 ] && ok "cortex-m0 flash $flash <= 65536" || bad "cortex-m0 flash $flash > 65536"
+        [ $((ram + stack)) -le 16384 ] && ok "cortex-m0 RAM $ram + stack $stack <= 16384" ||
+            bad "cortex-m0 RAM $ram + stack $stack > 16384"
+    fi
+esac
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
