@@ -284,7 +284,7 @@ static void the_fast_link_solve_follows_its_formula(void)
         double rest = 20 + (lcg = lcg * 1664525u + 1013904223u) % 1500 / 10.0;
         double ang = (lcg = lcg * 1664525u + 1013904223u) % 6283 / 1000.0;
         double stretch = 0.6 + (lcg = lcg * 1664525u + 1013904223u) % 8000 / 10000.0;
-        double r = i % 2 ? 1.0 : 0.8578;
+        double r = d(i % 2 ? STICK_RESTITUTION : STANCE_RESTITUTION); /* a stick, Woody's springs */
 #if SCALAR == SCALAR_Q16
         scalar vx = (scalar)lround(rest * stretch * cos(ang) * 65536), vy = (scalar)lround(rest * stretch * sin(ang) * 65536);
         scalar sd = (scalar)lround(rest * 65536), sr = (scalar)lround(r * 65536);
