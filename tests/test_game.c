@@ -103,19 +103,63 @@ static void requests_come_back_as_events(void)
     CHECK(!g.help);
 }
 
-static void landing_makes_the_material_sound(void)
+/* Moves body b of g down by `units` (position and last position alike, so
+ * it keeps its speed of zero): it then lands before the other body. */
+static void lower_body(int b, int units)
 {
-    /* Falling from the start, the spring body lands first with a Boing or
-     * the stick body with a Thump: both are heard within two seconds. */
-    int f, boing = 0, thump = 0;
+    const sim_body *body = &g.world.body[b];
+    int i;
+    for (i = 0; i < body->npoints; i++) {
+        sim_point *p = &g.world.pt[body->first_point + i];
+        p->pos.y = sc_sub(p->pos.y, SC_INT(units));
+        p->old.y = sc_sub(p->old.y, SC_INT(units));
+    }
+}
+
+/* Chain3 falling from the start for two seconds, body `lowered` (or none, -1)
+ * 200 units nearer the ground: the first sound and its frame, and whether
+ * a Boing and a Thump were heard at all. */
+typedef struct { int frame, sound, boing, thump; } landing;
+
+static landing land(int lowered)
+{
+    landing l = { -1, HAL_SOUND_NONE, 0, 0 };
+    int f;
     game_init(&g, 1, SCENE_chain3);
+    if (lowered >= 0) lower_body(lowered, 200);
     for (f = 0; f < 120; f++) {
         game_events ev = game_step(&g, 0);
-        boing |= ev.sound == HAL_SOUND_BOING;
-        thump |= ev.sound == HAL_SOUND_THUMP;
+        if (ev.sound != HAL_SOUND_NONE && l.frame < 0) {
+            l.frame = f;
+            l.sound = ev.sound;
+        }
+        l.boing |= ev.sound == HAL_SOUND_BOING;
+        l.thump |= ev.sound == HAL_SOUND_THUMP;
     }
-    CHECK(boing || thump);
+    return l;
+}
+
+static void landing_makes_the_material_sound(void)
+{
+    /* Body 0 is the spring chain, body 1 the stick chain, side by side at
+     * one height: they land in the same frame, and the louder sound of the
+     * two, the Boing, is the frame's. Lowered, either lands first alone and
+     * is heard first with its own sound; the other's comes later. */
+    landing both, springs, sticks;
+    game_init(&g, 1, SCENE_chain3);
     CHECK(g.world.body[0].kind == BODY_SPRINGS && g.world.body[1].kind == BODY_STICKS);
+    CHECK(HAL_SOUND_BOING > HAL_SOUND_THUMP);
+    both = land(-1);
+    springs = land(0);
+    sticks = land(1);
+    CHECK_MSG(both.frame > 0 && both.sound == HAL_SOUND_BOING, "side by side: sound %d at frame %d",
+              both.sound, both.frame);
+    CHECK_MSG(springs.frame > 0 && springs.frame < both.frame && springs.sound == HAL_SOUND_BOING,
+              "springs lowered: sound %d at frame %d (together: %d)", springs.sound, springs.frame, both.frame);
+    CHECK_MSG(springs.thump, "springs lowered: the sticks' Thump never came");
+    CHECK_MSG(sticks.frame > 0 && sticks.frame < both.frame && sticks.sound == HAL_SOUND_THUMP,
+              "sticks lowered: sound %d at frame %d (together: %d)", sticks.sound, sticks.frame, both.frame);
+    CHECK_MSG(sticks.boing, "sticks lowered: the springs' Boing never came");
 }
 
 static uint32_t run_hash(uint32_t seed, scene_id s)
