@@ -131,7 +131,10 @@ uint32_t game_hash(const game *g)
     h = fnv_word(h, g->scene);
     h = fnv_word(h, g->scale_level);
     h = fnv_word(h, g->rng.s);
+    h = fnv_word(h, g->held);       /* the next press is what is not held */
+    h = fnv_word(h, g->help);
     h = fnv_word(h, (uint32_t)(int32_t)g->ai.wait);
+    h = fnv_word(h, g->ai.content); /* decides whether he says Ok again */
     for (i = 0; i < w->npoints; i++) {
         h = fnv_word(h, sc_bits(w->pt[i].pos.x));
         h = fnv_word(h, sc_bits(w->pt[i].pos.y));

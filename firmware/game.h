@@ -32,7 +32,13 @@ void game_draw(const game *g, const hal_display_info *d);
 scalar game_scale(int level);
 
 /* FNV-1a 32 over the simulation state, serialised value by value so that
- * every platform gets the same number for the same run. */
+ * every platform gets the same number for the same run: everything of the
+ * game that shapes what comes next (frame, scene, scale level, PRNG, held
+ * buttons, help flag, the AI's wait and content, each point's positions).
+ * Left out, as the same run cannot differ in them without differing in
+ * the above: what launch() rebuilds from the scene and the scale level
+ * (radii, links, bodies, the world's scale and widest ball), and what each
+ * step recomputes before it is read (body hits, the solve count). */
 uint32_t game_hash(const game *g);
 
 #endif

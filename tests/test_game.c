@@ -182,16 +182,41 @@ static void same_seed_same_hash_other_seeds_differ(void)
 
 static void the_hash_covers_the_state(void)
 {
-    /* One LSB anywhere in a point changes it. */
+    /* Each field game_hash covers (game.h), changed alone in a running
+     * ragdoll game, changes it: the last bit of each point coordinate, and
+     * every field of the game and of Woody's AI. */
     uint32_t a;
-    game_init(&g, 1, SCENE_chain2);
+    int f, i, field;
+    game_init(&g, 1, SCENE_ragdoll);
+    for (f = 0; f < 90; f++) game_step(&g, f == 30 ? HAL_BTN_IMPULSE : 0);
     a = game_hash(&g);
     memcpy(&h, &g, sizeof g);
-    h.world.pt[3].old.y += 1;
-    CHECK(game_hash(&h) != a);
-    memcpy(&h, &g, sizeof g);
-    h.world.pt[0].pos.x -= 1;
-    CHECK(game_hash(&h) != a);
+    CHECK_EQ(game_hash(&h), a);
+    for (i = 0; i < g.world.npoints; i++)
+        for (field = 0; field < 4; field++) {
+            memcpy(&h, &g, sizeof g);
+            switch (field) {
+            case 0: h.world.pt[i].pos.x += 1; break;
+            case 1: h.world.pt[i].pos.y -= 1; break;
+            case 2: h.world.pt[i].old.x -= 1; break;
+            default: h.world.pt[i].old.y += 1; break;
+            }
+            CHECK_MSG(game_hash(&h) != a, "point %d, coordinate %d: same hash", i, field);
+        }
+    for (field = 0; field < 8; field++) {
+        memcpy(&h, &g, sizeof g);
+        switch (field) {
+        case 0: h.frame++; break;
+        case 1: h.scene = SCENE_wheel6; break;
+        case 2: h.scale_level = 1; break;
+        case 3: h.rng.s ^= 1u << 31; break;
+        case 4: h.held ^= HAL_BTN_SCALE_DOWN; break;
+        case 5: h.help = (uint8_t)!h.help; break;
+        case 6: h.ai.wait = (int16_t)(h.ai.wait + 1); break;
+        default: h.ai.content = (uint8_t)!h.ai.content; break;
+        }
+        CHECK_MSG(game_hash(&h) != a, "game field %d: same hash", field);
+    }
 }
 
 static void draw(void)
