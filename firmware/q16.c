@@ -101,9 +101,14 @@ q16 q16_sin(uint32_t angle)
 
 q16 q16_cos(uint32_t angle) { return q16_sin(angle + Q16_TURN / 4u); }
 
-/* atan(2^-i) in turn units, for the CORDIC below. */
-static const int32_t cordic_atan[15] = {
-    8192, 4836, 2555, 1297, 651, 326, 163, 81, 41, 20, 10, 5, 3, 1, 1
+/* atan(2^-i) in 1/256 of a turn unit, for the CORDIC below. Whole units would
+ * round each entry by up to half a unit, and those errors add up
+ * differently on either side of a boundary between two rotation sequences:
+ * the result stepped back by 4 units across |x| = |y|. */
+#define CORDIC_STEPS 20
+static const int32_t cordic_atan[CORDIC_STEPS] = {
+    2097152, 1238021, 654136, 332050, 166669, 83416, 41718, 20860, 10430, 5215,
+    2608, 1304, 652, 326, 163, 81, 41, 20, 10, 5
 };
 
 int32_t q16_atan2(q16 y, q16 x)
@@ -122,13 +127,13 @@ int32_t q16_atan2(q16 y, q16 x)
     }
     if (vx < 0) {
         t = vx;
-        if (vy >= 0) { vx = vy; vy = -t; a = 16384; }   /* turn by -90 deg */
-        else { vx = -vy; vy = t; a = -16384; }          /* turn by +90 deg */
+        if (vy >= 0) { vx = vy; vy = -t; a = 16384 * 256; }   /* turn by -90 deg */
+        else { vx = -vy; vy = t; a = -16384 * 256; }          /* turn by +90 deg */
     }
-    for (i = 0; i < 15; i++) {
+    for (i = 0; i < CORDIC_STEPS; i++) {
         int64_t dx = q16_asr64(vy, (unsigned)i), dy = q16_asr64(vx, (unsigned)i);
         if (vy > 0) { vx += dx; vy -= dy; a += cordic_atan[i]; }
         else { vx -= dx; vy += dy; a -= cordic_atan[i]; }
     }
-    return a;
+    return (int32_t)q16_asr64((int64_t)a + 128, 8);   /* to whole units, rounded */
 }

@@ -557,19 +557,21 @@ static double turn_diff(int32_t got, q16 y, q16 x)
     return d;
 }
 
+#define ATAN2_BOUND 0.56
+
 static int atan2_one(q16 y, q16 x, double *max_err)
 {
     int32_t got = q16_atan2(y, x);
     double e = fabs(turn_diff(got, y, x));
-    int ok = got >= -32768 && got <= 32768 && e <= 4.0;
+    int ok = got >= -32768 && got <= 32768 && e <= ATAN2_BOUND;
     if (e > *max_err) *max_err = e;
-    /* Bound: the header's 4 turn units, and the range -32768..32768. */
+    /* Bound: the header's 0.56 turn units, and the range -32768..32768. */
     CHECK_MSG(ok, "q16_atan2(%d, %d) = %d, exact %.3f", y, x, got,
               atan2((double)y, (double)x) * 32768.0 / PI);
     return !ok;
 }
 
-static void atan2_within_four_units(void)
+static void atan2_within_its_bound(void)
 {
     static const double radii[] = { 3.0, 50.0, 1000.0, 65536.0, 170.0 * 65536, 1280.0 * 65536, 2.1e9 };
     double max_err = 0;
@@ -577,11 +579,14 @@ static void atan2_within_four_units(void)
     size_t k;
     init_edges();
     CHECK_EQ(q16_atan2(0, 0), 0);
-    CHECK_NEAR(q16_atan2(0, Q16_ONE), 0, 4);
-    CHECK_NEAR(q16_atan2(Q16_ONE, 0), 16384, 4);
-    CHECK_NEAR(q16_atan2(0, -Q16_ONE) < 0 ? q16_atan2(0, -Q16_ONE) + 65536 : q16_atan2(0, -Q16_ONE), 32768, 4);
-    CHECK_NEAR(q16_atan2(-Q16_ONE, 0), -16384, 4);
-    CHECK_NEAR(q16_atan2(Q16_ONE, Q16_ONE), 8192, 4);
+    /* The axes and diagonals, exactly. */
+    CHECK_EQ(q16_atan2(0, Q16_ONE), 0);
+    CHECK_EQ(q16_atan2(Q16_ONE, 0), 16384);
+    CHECK_EQ(q16_atan2(0, -Q16_ONE), 32768);
+    CHECK_EQ(q16_atan2(-Q16_ONE, 0), -16384);
+    CHECK_EQ(q16_atan2(Q16_ONE, Q16_ONE), 8192);
+    CHECK_EQ(q16_atan2(Q16_ONE, -Q16_ONE), 24576);
+    CHECK_EQ(q16_atan2(-Q16_ONE, Q16_ONE), -8192);
     for (i = 0; i < nedges; i++)
         for (j = 0; j < nedges; j++)
             if (edges[i] || edges[j]) bad += atan2_one(edges[i], edges[j], &max_err);
@@ -596,7 +601,62 @@ static void atan2_within_four_units(void)
         q16 x = random_q16(), y = random_q16();
         if (x || y) bad += atan2_one(y, x, &max_err);
     }
-    fprintf(stderr, "    q16_atan2: max |error| %.3f turn units (bound 4)\n", max_err);
+    fprintf(stderr, "    q16_atan2: max |error| %.3f turn units (bound %.2f)\n", max_err, ATAN2_BOUND);
+}
+
+static void atan2_is_monotonic_around_the_circle(void)
+{
+    /* Once round the circle from just past -x, counter-clockwise, in steps
+     * of a quarter turn unit, on circles from a few LSB to nearly Q16_MAX:
+     * each result is the last one or further on (a step below half a turn,
+     * taken modulo a turn, so the wrap from +32768 to -32767 is forward),
+     * and within the bound. Dense lattice points near the diagonals too,
+     * where the whole-unit CORDIC stepped back by 4. */
+    static const double radii[] = { 3.0, 50.0, 1000.0, 65536.0, 170.0 * 65536, 1280.0 * 65536, 2.1e9 };
+    double max_err = 0;
+    size_t k;
+    int i, bad = 0, steps = 0, back = 0;
+    for (k = 0; k < sizeof radii / sizeof radii[0]; k++) {
+        int32_t prev = q16_atan2((q16)0, (q16)-lround(radii[k]));
+        q16 px = 0, py = 0;
+        for (i = 1; i <= 4 * 65536 && bad < 10; i++) {
+            double t = -PI + 2 * PI * i / (4 * 65536.0);
+            q16 x = (q16)lround(radii[k] * cos(t)), y = (q16)lround(radii[k] * sin(t));
+            int32_t got = q16_atan2(y, x);
+            uint32_t step = ((uint32_t)got - (uint32_t)prev) & 0xFFFFu;
+            bad += atan2_one(y, x, &max_err);
+            if (step >= 32768u) {
+                bad++;
+                back++;
+                CHECK_MSG(0, "radius %.0f: q16_atan2(%d, %d) = %d after (%d, %d) gave %d", radii[k], y, x,
+                          got, py, px, prev);
+            }
+            steps++;
+            prev = got;
+            px = x;
+            py = y;
+        }
+    }
+    for (k = 0; k < 4; k++) {
+        /* Across each diagonal, one LSB at a time, at |x| = 46341 (radius 1). */
+        int sx = k & 1 ? -1 : 1, sy = k & 2 ? -1 : 1, d;
+        int32_t prev = 0;
+        for (d = -64; d <= 64 && bad < 10; d++) {
+            /* y moves so that the angle grows with d in every quadrant */
+            q16 x = sx * 46341, y = sy * (46341 + (sx == sy ? d : -d));
+            int32_t got = q16_atan2(y, x);
+            bad += atan2_one(y, x, &max_err);
+            if (d > -64 && (((uint32_t)got - (uint32_t)prev) & 0xFFFFu) >= 32768u) {
+                bad++;
+                back++;
+                CHECK_MSG(0, "q16_atan2(%d, %d) = %d stepped back from %d", y, x, got, prev);
+            }
+            prev = got;
+        }
+    }
+    CHECK_EQ(q16_atan2(-Q16_ONE, -Q16_ONE), -24576);
+    fprintf(stderr, "    q16_atan2: %d steps round the circles, %d back; max |error| %.3f\n", steps, back,
+            max_err);
 }
 
 static void turn_to_rad_rounds(void)
@@ -806,7 +866,8 @@ TEST_SUITE(q16,
            TEST(hypot_is_correctly_rounded),
            TEST(sin_cos_within_one_lsb),
            TEST(sin_cos_identities_and_exact_points),
-           TEST(atan2_within_four_units),
+           TEST(atan2_within_its_bound),
+           TEST(atan2_is_monotonic_around_the_circle),
            TEST(turn_to_rad_rounds),
            TEST(dec_and_ratio_constants),
            TEST(floor_and_from_int),
