@@ -150,7 +150,10 @@ q16 q16_cos(uint32_t angle);
  * step's reach, 0.04 the table's rounding; tests/test_q16.c). */
 int32_t q16_atan2(q16 y, q16 x);
 /* Turn units to radians: 2 pi / 65536 per unit, so a * 2 pi in Q16.16, with
- * 2 pi held in Q8.24 (105414358); within 0.51 LSB (tests/test_q16.c). */
+ * 2 pi held in Q8.24 (105414358). Domain: |a| up to 2 turns (131072 units),
+ * where it is within 0.51 LSB (tests/test_q16.c). The constant is 0.93
+ * above 2 pi * 2^24, which adds 0.0036 LSB a turn: past about 2.9 turns
+ * the bound fails. Its callers pass at most half a turn (ragdoll.c). */
 static inline q16 q16_turn_to_rad(int32_t a)
 {
     return q16_sat(q16_asr64((int64_t)a * 105414358 + (1 << 23), 24));

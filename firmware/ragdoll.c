@@ -98,6 +98,8 @@ void ragdoll_ai_reset(ragdoll_ai *ai)
  * a flight of T frames, so turn = 0.01 / (1 - 0.99^T) for the flight that
  * lift gives (config.h lists the pairs). The body's present motion (from
  * pos - old) is subtracted, so the result does not depend on it. */
+_Static_assert(AI_MAX_TURN <= 2 * 65536, "leap's target within q16_turn_to_rad's domain");
+
 static void leap(sim_world *w, int b, scalar lift, scalar turn, scalar drift)
 {
     int32_t now = lean(w, b, 0), before = lean(w, b, 1);

@@ -663,15 +663,15 @@ static void turn_to_rad_rounds(void)
 {
     int32_t a;
     double max_err = 0;
-    /* Exact: a * 2 pi / 65536 radians is a * 2 pi in Q16.16 LSB. Any
-     * rounding to nearest of it is within 0.5 LSB, plus 0.026 LSB at most
-     * for the constant 411775 standing for 2 pi * 65536 = 411774.97. */
-    for (a = -70000; a <= 70000; a++) {
+    /* Exact: a * 2 pi / 65536 radians is a * 2 pi in Q16.16 LSB. Over the
+     * header's domain, two turns either way, every value is within the
+     * header's 0.51 LSB: 0.5 of rounding, the rest the constant's excess. */
+    for (a = -2 * 65536; a <= 2 * 65536; a++) {
         double exact = a * 2 * PI, e = fabs(q16_turn_to_rad(a) - exact);
         if (e > max_err) max_err = e;
-        CHECK_MSG(e <= 0.5 + 0.03, "q16_turn_to_rad(%d) = %d, exact %.4f", a, q16_turn_to_rad(a), exact);
+        CHECK_MSG(e <= 0.51, "q16_turn_to_rad(%d) = %d, exact %.4f", a, q16_turn_to_rad(a), exact);
     }
-    fprintf(stderr, "    q16_turn_to_rad: max |error| %.4f LSB over -70000..70000\n", max_err);
+    fprintf(stderr, "    q16_turn_to_rad: max |error| %.4f LSB over -131072..131072 (bound 0.51)\n", max_err);
     CHECK_EQ(q16_turn_to_rad(0), 0);
     CHECK_EQ(q16_turn_to_rad(16384), lround(PI / 2 * 65536));
     CHECK_EQ(q16_turn_to_rad(-16384), -lround(PI / 2 * 65536));
