@@ -40,12 +40,20 @@ void board_spin(uint32_t n)
     __asm__ volatile(".syntax unified\n1:\tsubs %0, %0, #1\n\tbne 1b" : "+l"(n) : : "cc");
 }
 
+/* Words from one linker symbol to another. The symbols are distinct
+ * objects to C, which leaves comparing or subtracting their addresses
+ * undefined; as integers they are plain addresses. */
+static uint32_t words(const uint32_t *from, const uint32_t *to)
+{
+    return (uint32_t)(((uintptr_t)to - (uintptr_t)from) / sizeof *from);
+}
+
 void reset_handler(void)
 {
-    uint32_t *p, *sp;
+    uint32_t *p, *sp, i;
     board_early_init(); /* before anything the compiler might make float */
-    for (p = __data_start; p < __data_end; p++) *p = __data_load[p - __data_start];
-    for (p = __bss_start; p < __bss_end; p++) *p = 0;
+    for (i = 0; i < words(__data_start, __data_end); i++) __data_start[i] = __data_load[i];
+    for (i = 0; i < words(__bss_start, __bss_end); i++) __bss_start[i] = 0;
     /* Paint the stack below this frame, leaving a little headroom. */
     __asm__ volatile("mov %0, sp" : "=r"(sp));
     for (p = board_stack_bottom; p < sp - 16; p++) *p = 0x5AC4C0DEu;

@@ -43,9 +43,11 @@ void hal_log(const char *msg) { board_write(msg); board_write("\n"); }
 #define STACK_PAINT 0x5AC4C0DEu
 static uint32_t stack_peak(void)
 {
-    const uint32_t *p = board_stack_bottom;
-    while (p < board_stack_top && *p == STACK_PAINT) p++;
-    return (uint32_t)((board_stack_top - p) * 4);
+    /* Bottom and top are distinct objects to C, which leaves comparing
+     * their addresses undefined; as integers they are plain addresses. */
+    uint32_t n = (uint32_t)(((uintptr_t)board_stack_top - (uintptr_t)board_stack_bottom) / 4u), i = 0;
+    while (i < n && board_stack_bottom[i] == STACK_PAINT) i++;
+    return (n - i) * 4u;
 }
 
 int main(void)

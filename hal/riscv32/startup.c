@@ -39,9 +39,11 @@ void board_spin(uint32_t n)
 void reset_c(void);
 void reset_c(void)
 {
-    uint32_t *p, *sp;
+    /* The two symbols are distinct objects to C, which leaves comparing
+     * their addresses undefined; as integers they are plain addresses. */
+    uint32_t *p, *sp, i, bss = (uint32_t)(((uintptr_t)__bss_end - (uintptr_t)__bss_start) / 4u);
     /* QEMU loads .data in place (all of it is RAM); only .bss to clear. */
-    for (p = __bss_start; p < __bss_end; p++) *p = 0;
+    for (i = 0; i < bss; i++) __bss_start[i] = 0;
     __asm__ volatile("mv %0, sp" : "=r"(sp));
     for (p = board_stack_bottom; p < sp - 16; p++) *p = 0x5AC4C0DEu;
     board_exit(main());
