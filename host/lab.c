@@ -70,6 +70,7 @@ typedef struct { FILE *f; char path[256], tmp[260]; } csv;
 
 static void csv_open(csv *c, const char *dir, const char *name, const char *header)
 {
+    memset(c, 0, sizeof *c);   /* a fresh one: callers pass it uninitialised */
     make_dir(dir);
     if (snprintf(c->path, sizeof c->path, "%s/%s", dir, name) >= (int)sizeof c->path) die("%s: path too long", dir);
     snprintf(c->tmp, sizeof c->tmp, "%s.tmp", c->path);

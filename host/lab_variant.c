@@ -180,7 +180,9 @@ static void creep(int scene, int settle, int frames, double out[4])
     lab_spec sp = { 0 };
     sim_solver s;
     q16_rng rng;
-    double x0[POOL_POINTS], y0[POOL_POINTS];
+    /* Zeroed for cppcheck, which cannot tell that the loops filling and
+     * reading them share one bound. */
+    double x0[POOL_POINTS] = { 0 }, y0[POOL_POINTS] = { 0 };
     int f, i;
     sp.scene = scene;
     sp.iterations = SIM_ITERATIONS;
@@ -289,7 +291,7 @@ static double stick_error(void)
  * positions are reported less (ox, oy). */
 static void probe_run(const sim_solver *s, int frames, double ox, double oy, double *err, lab_probe *out)
 {
-    double x0[POOL_POINTS], y0[POOL_POINTS];
+    double x0[POOL_POINTS] = { 0 }, y0[POOL_POINTS] = { 0 };   /* zeroed for cppcheck, as above */
     int f, i, last_bad = -1;
     memset(out, 0, sizeof *out);
     out->npoints = world.npoints;

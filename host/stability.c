@@ -44,6 +44,7 @@ typedef struct { FILE *f; char name[64], path[128], tmp[136]; } csv;
 
 static void csv_open(csv *c, const char *name, const char *header)
 {
+    memset(c, 0, sizeof *c);   /* a fresh one: callers pass it uninitialised */
     snprintf(c->name, sizeof c->name, "%s", name);
     snprintf(c->path, sizeof c->path, "%s/%s", OUT_DIR, name);
     snprintf(c->tmp, sizeof c->tmp, "%s.tmp", c->path);
@@ -377,8 +378,11 @@ static void range(void)
             double own = k == LAB_RANGE_COORD ? 1 : k == LAB_RANGE_SCALE ? 1 : 10;
             int at = 0, lo, hi;
             while (at < rk->n - 1 && rk->v[at] < own) at++;
+            /* NOLINTBEGIN(clang-analyzer-core.CallAndMessage): vd[s][0 .. n) is set
+             * above; the analyzer assumes n may be 0 there and not here */
             for (lo = at; lo > 0 && strcmp(vd[s][lo - 1], "ok") == 0; lo--) {}
             for (hi = at; hi < rk->n - 1 && strcmp(vd[s][hi + 1], "ok") == 0; hi++) {}
+            /* NOLINTEND(clang-analyzer-core.CallAndMessage) */
             printf("%-10s %-6s ok %g..%g;", rk->name, scalar_names[s], rk->v[lo], rk->v[hi]);
             if (lo > 0) printf(" below: %s at %g;", vd[s][lo - 1], rk->v[lo - 1]);
             if (hi < rk->n - 1) printf(" above: %s at %g", vd[s][hi + 1], rk->v[hi + 1]);
