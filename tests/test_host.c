@@ -12,7 +12,6 @@
 #include "../host/script.h"
 
 #include <errno.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -334,24 +333,20 @@ static void script_file_utf8_comments(void)
 
 /* ---- command line ---- */
 
-/* cli_parse on "ballspring" followed by the given arguments (NULL ends). */
-static int cli(const char *first, ...)
+/* cli_parse on "ballspring" followed by the given arguments (NULL ends).
+ * They reach it as an array, not a variadic list, where a NULL that is a
+ * plain 0 would be read as a pointer (undefined; cppcheck varFuncNullUB). */
+static int cli_list(const char *const *args)
 {
     char *argv[32];
     int argc = 0;
-    va_list ap;
-    const char *a = first;
     argv[argc++] = (char *)"ballspring";
-    va_start(ap, first);
-    while (a && argc < 31) {
-        argv[argc++] = (char *)a;
-        a = va_arg(ap, const char *);
-    }
-    va_end(ap);
+    while (*args && argc < 31) argv[argc++] = (char *)*args++;
     argv[argc] = NULL;
     err[0] = '\0';
     return cli_parse(&opt, argc, argv, err, sizeof err);
 }
+#define cli(...) cli_list((const char *const[]){ __VA_ARGS__ })
 
 static void cli_defaults(void)
 {
@@ -617,6 +612,8 @@ static long inflate_raw(bits_in *b, uint8_t *out, size_t cap)
                 if (ds > 29) return -1;
                 dist = dbase[ds] + get_bits(b, dext[ds]);
                 if (b->bad || dist > o || o + len > cap) return -1;
+                /* 1 <= dist <= o (dbase starts at 1), so out[o - dist] was written:
+                 * NOLINTNEXTLINE(clang-analyzer-core.uninitialized.Assign) */
                 for (; len > 0; len--, o++) out[o] = out[o - dist];
             }
         } else {
@@ -720,7 +717,7 @@ static void check_png_bytes(const uint8_t *png, size_t len, const uint16_t *px, 
      * exact v * 255 / max, with 0 and full scale exact. */
     for (y = 0; y < h; y++) {
         uint8_t *row = raw + (size_t)y * stride + 1, *up = y ? row - stride : NULL;
-        int ft = row[-1];
+        int ft = row[-1]; /* NOLINT(clang-analyzer-core.uninitialized.Assign): inflated, raw_len checked */
         CHECK_MSG(ft <= 4, "row %d: filter type %d", y, ft);
         for (k = 0; k < 3 * w; k++) {
             int a = k >= 3 ? row[k - 3] : 0, u = up ? up[k] : 0, c = up && k >= 3 ? up[k - 3] : 0;
