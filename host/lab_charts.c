@@ -291,6 +291,8 @@ static int chart_host(const csv_table *t, const char *out)
             const config *g = &cfg[i];
             int k = g->still > 0 ? plain + g->scalar
                   : g->substeps > 1 ? plain + sc.n + g->scalar : g->scalar * so.n + g->solve;
+            /* svg_pareto (svg.c, out of the analyzer's sight) set front[0 .. n):
+             * NOLINTNEXTLINE(clang-analyzer-core.CallAndMessage) */
             set_add(&set, k, ce[i], ce[n + i], front[i]);
         }
         rc = set_write(&set, out, "cost-error-host.svg", &ch);
@@ -318,6 +320,7 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
     int n, rc = sweep_configs(t, &sc, &so, &cfg, &n), per = by_substeps ? 1 : so.n;
     if (rc == 0 && (rc = set_init(&set, t, sc.n * per, n, SVG_LINE_POINTS)) == 0) {
         for (int k = 0; k < set.ns; k++)
+            /* NOLINTNEXTLINE(clang-analyzer-core.DivideZero): set.ns is sc.n * per, so per > 0 here */
             snprintf(set.label[k], 64, "%s%s%s", sc.name[k / per], by_substeps ? "" : " ",
                      by_substeps ? "" : so.name[k % per]);
         for (int i = 0; i < n; i++) {

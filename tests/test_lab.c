@@ -75,7 +75,7 @@ static void free_fall_matches_the_closed_form(void)
 {
     int n = 200;
     double q = lab_api_q16.free_fall(700, n), dbl = lab_api_double.free_fall(700, n);
-    CHECK_MSG(q <= n * (n + 1) / 2 / 65536.0, "q16 free fall off by %.6f units", q);
+    CHECK_MSG(q <= n * (n + 1) / 2.0 / 65536.0, "q16 free fall off by %.6f units", q);
     CHECK_MSG(q > 0, "q16 free fall exactly on the closed form: the check would not see an error");
     CHECK_MSG(dbl <= 1e-9, "double free fall off by %.3g units", dbl);
 }

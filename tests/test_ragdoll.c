@@ -37,7 +37,7 @@ static int accepted(uint32_t seed, int level, double *sternum_off)
     uint32_t f;
     game_init(&g, seed, SCENE_ragdoll);
     for (f = 1; f <= 1260; f++) game_step(&g, script(f, level));
-    *sternum_off = u(part(RD_STERNUM)->pos.x) - WORLD_W / 2;
+    *sternum_off = u(part(RD_STERNUM)->pos.x) - WORLD_W / 2.0;
     return g.scale_level == level && standing_tall(u(game_scale(level))) &&
            *sternum_off <= 200 && *sternum_off >= -200;
 }
