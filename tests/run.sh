@@ -28,6 +28,7 @@ run tests/cli.sh build/test/ballspring
 run tests/symbols.sh build/free/*.o
 run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; make stress runs more
 run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs longer
+run tests/lint.sh   # cppcheck and clang-tidy: a new finding fails
 # The boards under QEMU against the host (make qemu-test), then budgets.
 frames=$1 every=$2
 shift 2
