@@ -117,14 +117,15 @@ static void lower_body(int b, int units)
 }
 
 /* Chain3 falling from the start for two seconds, body `lowered` (or none, -1)
- * 200 units nearer the ground: the first sound and its frame, and whether
- * a Boing and a Thump were heard at all. */
-typedef struct { int frame, sound, boing, thump; } landing;
+ * 200 units nearer the ground: the first sound, its frame and how many
+ * bodies hit the ground hard enough to sound in it, and whether a Boing
+ * and a Thump were heard at all. */
+typedef struct { int frame, sound, bodies, boing, thump; } landing;
 
 static landing land(int lowered)
 {
-    landing l = { -1, HAL_SOUND_NONE, 0, 0 };
-    int f;
+    landing l = { -1, HAL_SOUND_NONE, 0, 0, 0 };
+    int f, b;
     game_init(&g, 1, SCENE_chain3);
     if (lowered >= 0) lower_body(lowered, 200);
     for (f = 0; f < 120; f++) {
@@ -132,6 +133,7 @@ static landing land(int lowered)
         if (ev.sound != HAL_SOUND_NONE && l.frame < 0) {
             l.frame = f;
             l.sound = ev.sound;
+            for (b = 0; b < g.world.nbodies; b++) l.bodies += g.world.body[b].hit >= SOUND_MIN_SPEED;
         }
         l.boing |= ev.sound == HAL_SOUND_BOING;
         l.thump |= ev.sound == HAL_SOUND_THUMP;
@@ -152,13 +154,17 @@ static void landing_makes_the_material_sound(void)
     both = land(-1);
     springs = land(0);
     sticks = land(1);
-    CHECK_MSG(both.frame > 0 && both.sound == HAL_SOUND_BOING, "side by side: sound %d at frame %d",
-              both.sound, both.frame);
-    CHECK_MSG(springs.frame > 0 && springs.frame < both.frame && springs.sound == HAL_SOUND_BOING,
-              "springs lowered: sound %d at frame %d (together: %d)", springs.sound, springs.frame, both.frame);
+    CHECK_MSG(both.frame > 0 && both.bodies == 2 && both.sound == HAL_SOUND_BOING,
+              "side by side: sound %d at frame %d from %d bodies", both.sound, both.frame, both.bodies);
+    CHECK_MSG(springs.frame > 0 && springs.frame < both.frame && springs.bodies == 1 &&
+                  springs.sound == HAL_SOUND_BOING,
+              "springs lowered: sound %d at frame %d from %d bodies (together: %d)", springs.sound,
+              springs.frame, springs.bodies, both.frame);
     CHECK_MSG(springs.thump, "springs lowered: the sticks' Thump never came");
-    CHECK_MSG(sticks.frame > 0 && sticks.frame < both.frame && sticks.sound == HAL_SOUND_THUMP,
-              "sticks lowered: sound %d at frame %d (together: %d)", sticks.sound, sticks.frame, both.frame);
+    CHECK_MSG(sticks.frame > 0 && sticks.frame < both.frame && sticks.bodies == 1 &&
+                  sticks.sound == HAL_SOUND_THUMP,
+              "sticks lowered: sound %d at frame %d from %d bodies (together: %d)", sticks.sound,
+              sticks.frame, sticks.bodies, both.frame);
     CHECK_MSG(sticks.boing, "sticks lowered: the springs' Boing never came");
 }
 
