@@ -182,7 +182,10 @@ uint32_t game_hash(const game *g)
     h = fnv_word(h, g->scene);
     h = fnv_word(h, g->scale_level);
     h = fnv_word(h, g->rng.s);
+    h = fnv_word(h, g->held);       /* the next press is what is not held */
+    h = fnv_word(h, g->help);
     h = fnv_word(h, (uint32_t)(int32_t)g->ai.wait);
+    h = fnv_word(h, g->ai.content); /* decides whether he says Ok again */
     h = fnv_word(h, g->pointer_down | (uint32_t)g->pointer_was_down << 1 | (uint32_t)g->world.held << 8);
     h = fnv_word(h, sc_bits(g->pointer_at.x));
     h = fnv_word(h, sc_bits(g->pointer_at.y));

@@ -47,7 +47,15 @@ void game_draw(game *g, const display *d);
 void game_redraw(game *g);
 
 /* FNV-1a 32 over the simulation state, serialised value by value so that
- * every platform gets the same number for the same run. */
+ * every platform gets the same number for the same run: everything of the
+ * game that shapes what comes next (frame, scene, scale level, PRNG, held
+ * buttons, help flag, the AI's wait and content, the pointer and the ball
+ * it holds, each point's positions). Left out, as the same run cannot
+ * differ in them without differing in the above: what launch() rebuilds
+ * from the scene and the scale level (radii, links, bodies, the world's
+ * scale and widest ball), what each step recomputes before it is read
+ * (body hits, the solve count, where the held ball is held), and what
+ * the last drawing remembers (it changes pictures, never the run). */
 uint32_t game_hash(const game *g);
 
 #endif

@@ -106,6 +106,9 @@ static int parse_event(script *s, const char *p, const char *end, const char *wh
         return -1;
     }
     while (end > q && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\r')) end--;
+    /* A false alarm of the analyzer, which loses through read_line that it
+     * writes every byte before the terminator that end is at most: */
+    /* NOLINTNEXTLINE(clang-analyzer-core.UndefinedBinaryOperatorResult) */
     for (word = q; q < end && *q != ' ' && *q != '\t'; q++) {}
     if (q - word == 4 && memcmp(word, "drag", 4) == 0) {
         /* drag X Y: the pointer pressed (or moved) at world units (X, Y) */

@@ -641,7 +641,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
      * (wide glyphs are not special-cased). */
     const char *shown = status ? status : "";
     if (g_status == NULL || strcmp(g_status, shown) != 0) {
-        if (slen + 1 > g_status_cap) {
+        if (g_status == NULL || slen + 1 > g_status_cap) {
             char *ns = realloc(g_status, slen + 1);
             if (ns == NULL)
                 return;

@@ -248,8 +248,8 @@ static void next_pointer(hand *h)
         int step = h->fling ? 80 : 6;
         h->x += rnd(&h->rng, -step, step);
         h->y += rnd(&h->rng, -step, step);
-        if (h->x < -300 || h->x > WORLD_W + 300) h->x = WORLD_W / 2;
-        if (h->y < -300 || h->y > WORLD_H + 300) h->y = WORLD_H / 2;
+        if (h->x < -300 || h->x > WORLD_W + 300) h->x = WORLD_W / 2.0;
+        if (h->y < -300 || h->y > WORLD_H + 300) h->y = WORLD_H / 2.0;
         if (rnd(&h->rng, 0, 90) == 0) h->down = 0;
     }
     game_point_world(&g, v2(from_units(h->x), from_units(h->y)), h->down);

@@ -103,19 +103,69 @@ static void requests_come_back_as_events(void)
     CHECK(!g.help);
 }
 
-static void landing_makes_the_material_sound(void)
+/* Moves body b of g down by `units` (position and last position alike, so
+ * it keeps its speed of zero): it then lands before the other body. */
+static void lower_body(int b, int units)
 {
-    /* Falling from the start, the spring body lands first with a Boing or
-     * the stick body with a Thump: both are heard within two seconds. */
-    int f, boing = 0, thump = 0;
+    const sim_body *body = &g.world.body[b];
+    int i;
+    for (i = 0; i < body->npoints; i++) {
+        sim_point *p = &g.world.pt[body->first_point + i];
+        p->pos.y = sc_sub(p->pos.y, SC_INT(units));
+        p->old.y = sc_sub(p->old.y, SC_INT(units));
+    }
+}
+
+/* Chain3 falling from the start for two seconds, body `lowered` (or none, -1)
+ * 200 units nearer the ground: the first sound, its frame and how many
+ * bodies hit the ground hard enough to sound in it, and whether a Boing
+ * and a Thump were heard at all. */
+typedef struct { int frame, sound, bodies, boing, thump; } landing;
+
+static landing land(int lowered)
+{
+    landing l = { -1, SOUND_NONE, 0, 0, 0 };
+    int f, b;
     game_init(&g, 1, SCENE_chain3);
+    if (lowered >= 0) lower_body(lowered, 200);
     for (f = 0; f < 120; f++) {
         game_events ev = game_step(&g, 0);
-        boing |= ev.sound == SOUND_BOING;
-        thump |= ev.sound == SOUND_THUMP;
+        if (ev.sound != SOUND_NONE && l.frame < 0) {
+            l.frame = f;
+            l.sound = ev.sound;
+            for (b = 0; b < g.world.nbodies; b++) l.bodies += g.world.body[b].hit >= SOUND_MIN_SPEED;
+        }
+        l.boing |= ev.sound == SOUND_BOING;
+        l.thump |= ev.sound == SOUND_THUMP;
     }
-    CHECK(boing || thump);
+    return l;
+}
+
+static void landing_makes_the_material_sound(void)
+{
+    /* Body 0 is the spring chain, body 1 the stick chain, side by side at
+     * one height: they land in the same frame, and the louder sound of the
+     * two, the Boing, is the frame's. Lowered, either lands first alone and
+     * is heard first with its own sound; the other's comes later. */
+    landing both, springs, sticks;
+    game_init(&g, 1, SCENE_chain3);
     CHECK(g.world.body[0].kind == BODY_SPRINGS && g.world.body[1].kind == BODY_STICKS);
+    CHECK(SOUND_BOING > SOUND_THUMP);
+    both = land(-1);
+    springs = land(0);
+    sticks = land(1);
+    CHECK_MSG(both.frame > 0 && both.bodies == 2 && both.sound == SOUND_BOING,
+              "side by side: sound %d at frame %d from %d bodies", both.sound, both.frame, both.bodies);
+    CHECK_MSG(springs.frame > 0 && springs.frame < both.frame && springs.bodies == 1 &&
+                  springs.sound == SOUND_BOING,
+              "springs lowered: sound %d at frame %d from %d bodies (together: %d)", springs.sound,
+              springs.frame, springs.bodies, both.frame);
+    CHECK_MSG(springs.thump, "springs lowered: the sticks' Thump never came");
+    CHECK_MSG(sticks.frame > 0 && sticks.frame < both.frame && sticks.bodies == 1 &&
+                  sticks.sound == SOUND_THUMP,
+              "sticks lowered: sound %d at frame %d from %d bodies (together: %d)", sticks.sound,
+              sticks.frame, sticks.bodies, both.frame);
+    CHECK_MSG(sticks.boing, "sticks lowered: the springs' Boing never came");
 }
 
 static uint32_t run_hash(uint32_t seed, scene_id s)
@@ -138,16 +188,41 @@ static void same_seed_same_hash_other_seeds_differ(void)
 
 static void the_hash_covers_the_state(void)
 {
-    /* One LSB anywhere in a point changes it. */
+    /* Each field game_hash covers (game.h), changed alone in a running
+     * ragdoll game, changes it: the last bit of each point coordinate, and
+     * every field of the game and of Woody's AI. */
     uint32_t a;
-    game_init(&g, 1, SCENE_chain2);
+    int f, i, field;
+    game_init(&g, 1, SCENE_ragdoll);
+    for (f = 0; f < 90; f++) game_step(&g, f == 30 ? BTN_IMPULSE : 0);
     a = game_hash(&g);
     memcpy(&h, &g, sizeof g);
-    h.world.pt[3].old.y += 1;
-    CHECK(game_hash(&h) != a);
-    memcpy(&h, &g, sizeof g);
-    h.world.pt[0].pos.x -= 1;
-    CHECK(game_hash(&h) != a);
+    CHECK_EQ(game_hash(&h), a);
+    for (i = 0; i < g.world.npoints; i++)
+        for (field = 0; field < 4; field++) {
+            memcpy(&h, &g, sizeof g);
+            switch (field) {
+            case 0: h.world.pt[i].pos.x += 1; break;
+            case 1: h.world.pt[i].pos.y -= 1; break;
+            case 2: h.world.pt[i].old.x -= 1; break;
+            default: h.world.pt[i].old.y += 1; break;
+            }
+            CHECK_MSG(game_hash(&h) != a, "point %d, coordinate %d: same hash", i, field);
+        }
+    for (field = 0; field < 8; field++) {
+        memcpy(&h, &g, sizeof g);
+        switch (field) {
+        case 0: h.frame++; break;
+        case 1: h.scene = SCENE_wheel6; break;
+        case 2: h.scale_level = 1; break;
+        case 3: h.rng.s ^= 1u << 31; break;
+        case 4: h.held ^= BTN_SCALE_DOWN; break;
+        case 5: h.help = (uint8_t)!h.help; break;
+        case 6: h.ai.wait = (int16_t)(h.ai.wait + 1); break;
+        default: h.ai.content = (uint8_t)!h.ai.content; break;
+        }
+        CHECK_MSG(game_hash(&h) != a, "game field %d: same hash", field);
+    }
 }
 
 /* The whole frame, whatever was drawn before. */

@@ -186,7 +186,7 @@ static int standing_near_the_middle(double scale)
     double r = units(lf->radius);
     double feet = units(lf->pos.y) > units(rf->pos.y) ? units(lf->pos.y) : units(rf->pos.y);
     return units(lf->pos.y) - r <= r && units(rf->pos.y) - r <= r && units(head->pos.y) - feet >= 250.0 * scale &&
-           fabs(units(st->pos.x) - WORLD_W / 2) <= 200;
+           fabs(units(st->pos.x) - WORLD_W / 2.0) <= 200;
 }
 
 static void woody_lifted_by_the_head_and_dropped_gets_up(void)
