@@ -181,7 +181,7 @@ static void coil(const canvas *c, spt a, spt b, int32_t amp, int32_t hw)
 static void background(const canvas *c)
 {
     int x, y;
-    int32_t top = c->oy, bottom = c->oy + WORLD_H * (int32_t)((c->s * SUB) >> 16);
+    int32_t top = c->oy, bottom = c->oy + (int32_t)(((int64_t)WORLD_H * SUB * c->s) >> 16);
     for (x = 0; x < c->d.width; x++) {
         /* ground height in world units: 150 plus a slow wave */
         int64_t wx = (int64_t)(x * SUB - c->ox) * 65536 / (c->s * SUB);
