@@ -3,6 +3,7 @@
  * argument was wrong. */
 #include "cli.h"
 #include "../firmware/scene.h"
+#include "../hal/hal.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -74,6 +75,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->crcs.n = 0;
     o->width = 640;
     o->height = 480;
+    o->gray4 = 0;
     o->script.n = 0;
     o->script.next = 0;
 
@@ -93,6 +95,11 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
         }
         if (strcmp(a, "--hash") == 0) {
             o->hash = 1;
+            continue;
+        }
+        if (strcmp(a, "--gray4") == 0) {
+            if (o->gray4) return fail(err, errlen, "argument %d: --gray4 given twice", i);
+            o->gray4 = 1;
             continue;
         }
         if (!takes) return fail(err, errlen, "argument %d: unknown option '%s' (see README)", i, a);
@@ -143,7 +150,12 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     if (!o->headless && (o->frames || o->hash || o->trace || o->shots.n || o->crcs.n))
         return fail(err, errlen, "--frames, --hash, --trace, --screenshot-at and --crc-at need --headless");
     if (o->headless) {
-        int k;
+        int k, shoots = o->shots.n > 0;
+        for (k = 0; k < o->script.n; k++)
+            if (o->script.ev[k].buttons & HAL_BTN_SCREENSHOT) shoots = 1;
+        if (o->gray4 && !shoots)
+            return fail(err, errlen, "--gray4 changes screenshots, and this run takes none (add "
+                        "--screenshot-at F or a scripted screenshot)");
         if (o->script.n > 0 && o->script.ev[o->script.n - 1].frame > o->frames)
             return fail(err, errlen, "script frame %u is beyond --frames %u",
                         o->script.ev[o->script.n - 1].frame, o->frames);

@@ -27,6 +27,7 @@ typedef struct {
     cli_frames shots;         /* --screenshot-at */
     cli_frames crcs;          /* --crc-at: print the frame's CRC-32 */
     int width, height;
+    int gray4;                /* --gray4: PNGs in a board panel's 16 greys */
     script script;
 } cli_options;
 

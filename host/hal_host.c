@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "hal_host.h"
 #include "png.h"
+#include "../firmware/gray4.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -19,6 +20,7 @@ static const char *shot_dir = ".";
 static char shot_msg[4800];
 static int shot_failed;
 static hal_sound_id last_sound;
+static int gray4;
 
 int host_display_size(int w, int h)
 {
@@ -96,6 +98,26 @@ const char *host_last_sound(void)
 }
 
 void host_set_screenshot_dir(const char *dir) { shot_dir = dir; }
+void host_set_gray4(int on) { gray4 = on; }
+
+int host_write_png(const char *path, char *err, size_t errlen)
+{
+    uint8_t *grey;
+    int x, y, rc;
+    if (!gray4) return png_write(path, frame, fw, fh, err, errlen);
+    grey = malloc((size_t)fw * (size_t)fh);
+    if (!grey) {
+        snprintf(err, errlen, "cannot write %s: out of memory", path);
+        return -1;
+    }
+    for (y = 0; y < fh; y++)
+        for (x = 0; x < fw; x++)
+            grey[(size_t)y * (size_t)fw + (size_t)x] =
+                (uint8_t)(17u * gray4_level(frame[(size_t)y * (size_t)fw + (size_t)x], x, y));
+    rc = png_write_grey(path, grey, fw, fh, err, errlen);
+    free(grey);
+    return rc;
+}
 const char *host_last_screenshot(void) { return shot_msg; }
 int host_screenshot_failed(void) { return shot_failed; }
 
@@ -119,7 +141,7 @@ void hal_screenshot(void)
     shot_failed = 1;
     if (n == 1000) {
         snprintf(shot_msg, sizeof shot_msg, "no free name screenshot-001..999.png in %s", shot_dir);
-    } else if (png_write(path, frame, fw, fh, err, sizeof err) < 0) {
+    } else if (host_write_png(path, err, sizeof err) < 0) {
         snprintf(shot_msg, sizeof shot_msg, "%s", err);
     } else {
         snprintf(shot_msg, sizeof shot_msg, "saved %s", path);

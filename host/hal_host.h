@@ -20,6 +20,10 @@ void host_set_seed(uint32_t seed);
 void host_set_paced(int paced);
 /* Where hal_screenshot() writes screenshot-NNN.png (never overwriting). */
 void host_set_screenshot_dir(const char *dir);
+/* With gray4 set, every PNG is the 16-grey picture a board's panel shows
+ * (firmware/gray4.h); host_write_png writes the frame as a PNG either way. */
+void host_set_gray4(int on);
+int host_write_png(const char *path, char *err, size_t errlen);
 /* The last sound's name, and the last screenshot's result line. */
 const char *host_last_sound(void);
 const char *host_last_screenshot(void);

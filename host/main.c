@@ -75,7 +75,7 @@ static int shoot(const char *path, char *err, size_t errlen)
         return -1;
     }
     draw();
-    return png_write(path, host_frame(), opt.width, opt.height, err, errlen);
+    return host_write_png(path, err, errlen);
 }
 
 static int listed(const cli_frames *l, uint32_t f)
@@ -238,6 +238,7 @@ int main(int argc, char **argv)
         return 2;
     }
     host_set_seed(opt.seed);
+    host_set_gray4(opt.gray4);
     game_init(&g, hal_seed(), (scene_id)opt.scene);
     return opt.headless ? headless() : live();
 }

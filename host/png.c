@@ -277,24 +277,27 @@ static void deflate_fixed(struct enc *e, const uint8_t *data, size_t n)
 
 /* ---- PNG ---- */
 
-/* Expands RGB565 to RGB888 and applies filter 1 (Sub) to every row: the
+/* Expands RGB565 to RGB888 (or takes a grey byte into every channel, when
+ * grey is given instead) and applies filter 1 (Sub) to every row: the
  * left-neighbour difference turns flat runs into zeros that LZ77 eats. */
-static void filter_image(uint8_t *out, const uint16_t *px, int w, int h)
+static void filter_image(uint8_t *out, const uint16_t *px, const uint8_t *grey, int w, int h)
 {
     size_t stride = 1 + 3 * (size_t)w;
     for (int y = 0; y < h; y++) {
         uint8_t *row = out + (size_t)y * stride;
-        const uint16_t *src = px + (size_t)y * (size_t)w;
+        const uint16_t *src = px ? px + (size_t)y * (size_t)w : NULL;
         uint8_t pr = 0, pg = 0, pb = 0; /* Sub treats the pixel left of x=0 as 0 */
         row[0] = 1;
         for (int x = 0; x < w; x++) {
-            unsigned v = src[x];
+            unsigned v = src ? src[x] : 0;
             unsigned r5 = v >> 11, g6 = (v >> 5) & 0x3Fu, b5 = v & 0x1Fu;
             /* Bit replication maps full scale to 255 and 0 to 0 exactly. */
             uint8_t r = (uint8_t)((r5 << 3) | (r5 >> 2));
             uint8_t g = (uint8_t)((g6 << 2) | (g6 >> 4));
             uint8_t b = (uint8_t)((b5 << 3) | (b5 >> 2));
-            uint8_t *o = row + 1 + 3 * (size_t)x;
+            uint8_t *o;
+            if (grey) r = g = b = grey[(size_t)y * (size_t)w + (size_t)x];
+            o = row + 1 + 3 * (size_t)x;
             o[0] = (uint8_t)(r - pr);
             o[1] = (uint8_t)(g - pg);
             o[2] = (uint8_t)(b - pb);
@@ -310,10 +313,10 @@ static int dims_ok(int w, int h)
     return w > 0 && h > 0 && w <= PNG_MAX_DIM && h <= PNG_MAX_DIM;
 }
 
-static int encode(FILE *f, const uint16_t *px, int w, int h, int *err_no)
+static int encode(FILE *f, const uint16_t *px, const uint8_t *grey, int w, int h, int *err_no)
 {
     *err_no = 0;
-    if (!f || !px || !dims_ok(w, h))
+    if (!f || !(px || grey) || !dims_ok(w, h))
         return ENC_ARG;
 
     /* At most 8192 * 24577 bytes, which fits even a 32-bit size_t. */
@@ -333,7 +336,7 @@ static int encode(FILE *f, const uint16_t *px, int w, int h, int *err_no)
     e->idat_len = 0;
     crc_init(e->crctab);
 
-    filter_image(img, px, w, h);
+    filter_image(img, px, grey, w, h);
 
     static const uint8_t sig[8] = {137, 'P', 'N', 'G', '\r', '\n', 26, '\n'};
     write_raw(e, sig, sizeof sig);
@@ -382,7 +385,7 @@ static int encode(FILE *f, const uint16_t *px, int w, int h, int *err_no)
 int png_write_stream(FILE *f, const uint16_t *rgb565, int w, int h)
 {
     int err_no;
-    return encode(f, rgb565, w, h, &err_no) == ENC_OK ? 0 : -1;
+    return encode(f, rgb565, NULL, w, h, &err_no) == ENC_OK ? 0 : -1;
 }
 
 static void set_err(char *err, size_t errlen, const char *path, const char *why)
@@ -391,7 +394,8 @@ static void set_err(char *err, size_t errlen, const char *path, const char *why)
         snprintf(err, errlen, "cannot write %s: %s", path, why);
 }
 
-int png_write(const char *path, const uint16_t *rgb565, int w, int h, char *err, size_t errlen)
+static int write_file(const char *path, const uint16_t *rgb565, const uint8_t *grey, int w, int h,
+                      char *err, size_t errlen)
 {
     if (err && errlen > 0)
         err[0] = '\0';
@@ -405,7 +409,7 @@ int png_write(const char *path, const uint16_t *rgb565, int w, int h, char *err,
                      path, w, h, PNG_MAX_DIM);
         return -1;
     }
-    if (!rgb565) {
+    if (!rgb565 && !grey) {
         set_err(err, errlen, path, "no pixel data");
         return -1;
     }
@@ -430,7 +434,7 @@ int png_write(const char *path, const uint16_t *rgb565, int w, int h, char *err,
     }
 
     int err_no;
-    int rc = encode(f, rgb565, w, h, &err_no);
+    int rc = encode(f, rgb565, grey, w, h, &err_no);
     errno = 0;
     if (fclose(f) != 0 && rc == ENC_OK) {
         rc = ENC_IO;
@@ -454,4 +458,14 @@ int png_write(const char *path, const uint16_t *rgb565, int w, int h, char *err,
     }
     free(tmp);
     return 0;
+}
+
+int png_write(const char *path, const uint16_t *rgb565, int w, int h, char *err, size_t errlen)
+{
+    return write_file(path, rgb565, NULL, w, h, err, errlen);
+}
+
+int png_write_grey(const char *path, const uint8_t *grey, int w, int h, char *err, size_t errlen)
+{
+    return write_file(path, NULL, grey, w, h, err, errlen);
 }

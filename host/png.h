@@ -14,6 +14,10 @@
  * w and h must be in 1..8192. */
 int png_write(const char *path, const uint16_t *rgb565, int w, int h, char *err, size_t errlen);
 
+/* The same for w x h grey bytes, each written to all three channels (the
+ * boards' 16-grey panels: --gray4, and the board test's screen dumps). */
+int png_write_grey(const char *path, const uint8_t *grey, int w, int h, char *err, size_t errlen);
+
 /* The same encoder into a caller's stdio stream, for tests: returns 0 or -1
  * (ferror/fwrite failure, bad size, or out of memory). The stream is flushed
  * but not closed. */

@@ -242,6 +242,9 @@ if [ -w /dev/full ]; then
 else
     echo "note: no writable /dev/full; disk-full check skipped"
 fi
+expect_error "error_gray4_twice" "argument 5: --gray4 given twice" --headless --frames 10 --gray4 --gray4 "${T[@]}"
+expect_error "error_gray4_value" "argument 5: unknown option '16'" --headless --frames 10 --gray4 16 "${T[@]}"
+expect_error "error_gray4_no_screenshot" "--gray4 changes screenshots, and this run takes none" --headless --frames 10 --gray4 --trace "$tmp/e.csv" --hash
 
 # ---- live: a failed screenshot is shown and the toy goes on ----
 
@@ -269,6 +272,23 @@ ih=$(cat "$tmp/out")
 if [ "$frc" = 0 ]; then ok "script_file_runs"; else fail "script_file_runs" "status $frc"; fi
 if [ -n "$fh" ] && [ "$fh" = "$ih" ]; then ok "script_file_equals_inline"
 else fail "script_file_equals_inline" "file '$fh', inline '$ih'"; fi
+
+# ---- --gray4: the boards' 16-grey panel picture ----
+
+mkdir -p "$tmp/g4" "$tmp/rgb"
+run --headless --frames 40 --scene wheel5 --size 128x64 --gray4 --screenshot-at 40 --script 40:screenshot --out "$tmp/g4"
+g4rc=$rc
+run --headless --frames 40 --scene wheel5 --size 128x64 --screenshot-at 40 --out "$tmp/rgb"
+kind=$(file -b "$tmp/g4/frame-000040.png" 2>/dev/null)
+if [ "$g4rc" = 0 ] && [ "${kind#PNG image data, 128 x 64, 8-bit/color RGB}" != "$kind" ]; then ok "gray4_png"
+else fail "gray4_png" "status $g4rc, '$kind'"; fi
+if [ -s "$tmp/rgb/frame-000040.png" ] && ! cmp -s "$tmp/g4/frame-000040.png" "$tmp/rgb/frame-000040.png"; then
+    ok "gray4_differs_from_colour"
+else fail "gray4_differs_from_colour" "the --gray4 PNG is the colour one (or missing)"; fi
+# A scripted screenshot goes through the same conversion as --screenshot-at.
+if [ -s "$tmp/g4/screenshot-001.png" ] && cmp -s "$tmp/g4/screenshot-001.png" "$tmp/g4/frame-000040.png"; then
+    ok "gray4_scripted_screenshot"
+else fail "gray4_scripted_screenshot" "screenshot-001.png is not frame-000040.png"; fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]
