@@ -251,3 +251,4 @@ $(STRESS_BINS): tests/stress.c $(FW_SRC) $(HDRS)
 
 stress: $(STRESS_BINS)
 	tests/stress.sh $(STRESS_SEQUENCES) $(STRESS_SEQUENCES) $(STRESS_FRAMES)
+include hal/stellaris/board.mk

@@ -1,0 +1,99 @@
+/* bench.c: the Stellaris board's costs under QEMU's -icount: instructions
+ * per physics frame and per drawn frame (128 x 64, grey conversion and SPI
+ * included), SPI bytes per frame, and the stack peak. */
+#include "display.h"
+#include "ssd0323.h"
+#include "pl022.h"
+#include "../qemu/board.h"
+#include "../../firmware/game.h"
+
+#define CALIB_SPIN 1000000u
+#define STACK_PAINT 0x5AC4C0DEu
+
+static game g;
+static uint32_t per_tick_x1000; /* instructions per timer tick, times 1000 */
+
+static uint32_t since(uint32_t t0) { return (board_ticks() - t0) & board_tick_mask; }
+
+static uint32_t instructions(uint64_t ticks, uint32_t frames)
+{
+    return (uint32_t)(ticks * per_tick_x1000 / 1000u / frames);
+}
+
+/* Runs frames first..last of the game as it stands, with an impulse at
+ * frame `hit` (0: none), and prints the mean step, the mean draw and the
+ * SPI bytes per frame over them. */
+static void measure(const char *what, hal_display_info *d, uint32_t frames, uint32_t hit)
+{
+    uint64_t step = 0, draw = 0;
+    uint32_t f, bytes0 = pl022_bytes, most = 0;
+    for (f = 1; f <= frames; f++) {
+        uint32_t t0, b0 = pl022_bytes;
+        t0 = board_ticks();
+        game_step(&g, f == hit ? HAL_BTN_IMPULSE : 0);
+        step += since(t0);
+        t0 = board_ticks();
+        game_draw(&g, d);
+        draw += since(t0);
+        if (pl022_bytes - b0 > most) most = pl022_bytes - b0;
+    }
+    board_write(what);
+    board_write(": step ");
+    board_put_dec(instructions(step, frames));
+    board_write(" draw ");
+    board_put_dec(instructions(draw, frames));
+    board_write(" spi-bytes ");
+    board_put_dec((pl022_bytes - bytes0) / frames);
+    board_write(" most ");
+    board_put_dec(most);
+    board_write("\n");
+}
+
+int main(void)
+{
+    hal_display_info d = display_info();
+    uint32_t t0, ticks;
+    const uint32_t *p = board_stack_bottom;
+    ssd0323_init();
+    board_timer_start();
+    t0 = board_ticks();
+    board_spin(CALIB_SPIN);
+    ticks = since(t0);
+    per_tick_x1000 = (uint32_t)(2000ull * CALIB_SPIN / ticks);
+
+    /* Chain2 from the start, then at rest (it is still by frame 600). */
+    game_init(&g, 1, SCENE_chain2);
+    display_invalidate();
+    measure("chain2 frames 1-600", &d, 600, 0);
+    measure("chain2 at rest", &d, 120, 0);
+    /* Every frame sent whole, for comparison. */
+    {
+        uint32_t f, b0 = pl022_bytes;
+        uint64_t draw = 0;
+        for (f = 0; f < 60; f++) {
+            display_invalidate();
+            t0 = board_ticks();
+            game_draw(&g, &d);
+            draw += since(t0);
+        }
+        board_write("whole screen: draw ");
+        board_put_dec(instructions(draw, 60));
+        board_write(" spi-bytes ");
+        board_put_dec((pl022_bytes - b0) / 60);
+        board_write("\n");
+    }
+    /* Woody: standing after 300 frames, then knocked over and getting up. */
+    game_init(&g, 1, SCENE_ragdoll);
+    display_invalidate();
+    measure("ragdoll frames 1-300", &d, 300, 0);
+    measure("ragdoll knocked over, getting up (300 frames)", &d, 300, 1);
+
+    while (p < board_stack_top && *p == STACK_PAINT) p++;
+    board_write("stack ");
+    board_put_dec((uint32_t)((board_stack_top - p) * 4));
+    board_write("\n");
+    board_exit(0);
+    return 0;
+}
+
+void board_early_init(void) {}

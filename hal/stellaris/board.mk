@@ -1,0 +1,53 @@
+# board.mk: the Stellaris LM3S6965 board (QEMU's lm3s6965evb): the toy on a
+# 128 x 64 SSD0323 OLED over SPI with a five-key gamepad.
+#   make cross          also builds build/cross/stellaris/toy.elf, with its size
+#   make play-board     plays it in a QEMU window (or on VNC)
+#   make board-test     drives it through QEMU's monitor against the host
+#   make board-bench    instructions and SPI bytes per frame under -icount
+#   make board-picture  docs/board-oled.png, the OLED from a screen dump
+
+STELLARIS_CC = arm-none-eabi-gcc
+STELLARIS_ARCH = -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+STELLARIS_SRC = $(FW_SRC) hal/cortex-m/startup.c hal/qemu/semihost.c hal/qemu/mem.c \
+                hal/stellaris/pl022.c hal/stellaris/ssd0323.c hal/stellaris/display.c \
+                hal/stellaris/gamepad.c
+STELLARIS_OBJ = $(patsubst %.c,build/cross/stellaris/%.o,$(STELLARIS_SRC))
+STELLARIS_ELF = build/cross/stellaris/toy.elf
+STELLARIS_QEMU = qemu-system-arm -M lm3s6965evb -serial none -semihosting-config enable=on,target=native
+OLED_PPM = build/test/oled_ppm
+
+build/cross/stellaris/%.o: %.c $(HDRS) $(wildcard hal/stellaris/*.h hal/qemu/*.h)
+	@mkdir -p $(dir $@)
+	$(STELLARIS_CC) $(XFLAGS) $(STELLARIS_ARCH) -c -o $@ $<
+
+# The image and its size row: flash (text, rodata, data), static RAM (data,
+# bss: the band, the panel's copy and the game state among it).
+build/cross/stellaris/%.elf: build/cross/stellaris/hal/stellaris/%.o $(STELLARIS_OBJ) hal/stellaris/link.ld
+	$(STELLARIS_CC) $(STELLARIS_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
+	    -T hal/stellaris/link.ld -o $@ $< $(STELLARIS_OBJ) -lgcc
+	@size -A -d $@ | awk '$$1 ~ /^\.(text|rodata|ARM\.exidx)$$/ { t += $$2 } $$1 == ".data" { d += $$2 } \
+	    $$1 == ".bss" { b += $$2 } END { printf "%s: flash %d, static RAM %d bytes\n", "$@", t + d, d + b }'
+
+# The screen-dump converter the test and the picture use (host code).
+$(OLED_PPM): tests/oled_ppm.c host/png.c host/png.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $(SAN) -o $@ tests/oled_ppm.c host/png.c
+
+# make cross and make test build these too (make test's recipe reads the
+# variables when it runs; cross's prerequisites were read above).
+CROSS_ELF += $(STELLARIS_ELF)
+TEST_BINS += $(OLED_PPM)
+cross: $(STELLARIS_ELF)
+
+.PHONY: play-board board-test board-bench board-picture
+play-board: $(STELLARIS_ELF)
+	hal/stellaris/play.sh $(STELLARIS_ELF)
+
+board-test: $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
+	tests/board_test.sh $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
+
+board-bench: build/cross/stellaris/bench.elf
+	$(STELLARIS_QEMU) -icount shift=0 -display none -monitor none -kernel $<
+
+board-picture: $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
+	BOARD_PICTURE=docs/board-oled.png tests/board_test.sh $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)

@@ -1,0 +1,139 @@
+/* toy.c: the toy on the Stellaris LM3S6965 board: the five keys play it,
+ * the OLED shows it at 60 Hz, and every press is logged for the host.
+ *
+ * Keys: right = next, left = restart, up / down = scale up / down, select
+ * = impulse, and select held for a second (60 frames) = help as well. A
+ * board does not quit or save screenshots.
+ *
+ * Each press is written over semihosting as "button F NAME", with NAME as
+ * in the host's scripts and F the number of the frame whose game_step
+ * first saw the button held: frames count game_step calls from 1 at boot,
+ * as the host's headless loop numbers them, so the host's `--script
+ * "F:NAME,..."` replays the run exactly and `--screenshot-at F` is the
+ * picture on the panel after frame F. */
+#include "display.h"
+#include "gamepad.h"
+#include "ssd0323.h"
+#include "../qemu/board.h"
+#include "../hal.h"
+#include "../../firmware/game.h"
+
+#define HELP_HOLD_FRAMES 60
+
+/* SysTick counts the 12.5 MHz core clock down from 2^24 - 1, free, with
+ * no interrupt; frames are due every 208333 counts (1/60 s) after the one
+ * before, so a frame that runs late, or a wrap QEMU reports late on a
+ * loaded host, is made up by the next ones instead of being lost. */
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define CORE_HZ 12500000u
+#define FRAME_TICKS (CORE_HZ / 60u)
+#define CATCH_UP_FRAMES 4   /* further behind than this, start afresh */
+
+static game g;
+static uint32_t buttons;
+
+/* The frame being drawn and the last frame wholly on the panel: equal
+ * between frames. The board test reads them through QEMU's monitor to
+ * know which frame a screen dump shows, and to count frames. */
+volatile struct { uint32_t drawing, shown; } board_frame;
+
+hal_display_info hal_display(void) { return display_info(); }
+uint32_t hal_buttons(void) { return buttons; }
+uint32_t hal_seed(void) { return 1; }   /* the host's default, for replays */
+void hal_sound(hal_sound_id s) { (void)s; }
+void hal_screenshot(void) {}
+void hal_log(const char *msg) { board_write(msg); board_write("\n"); }
+
+static uint32_t last_count, ahead; /* counts since the last frame was due */
+
+void hal_wait_frame(void)
+{
+    for (;;) {
+        uint32_t now = SYST_CVR;
+        ahead += (last_count - now) & 0xFFFFFFu;
+        last_count = now;
+        if (ahead >= FRAME_TICKS) break;
+    }
+    ahead -= FRAME_TICKS;
+    if (ahead > CATCH_UP_FRAMES * FRAME_TICKS) ahead = 0;
+}
+
+static void pacing_start(void)
+{
+    SYST_RVR = 0xFFFFFFu;
+    SYST_CVR = 0;
+    SYST_CSR = 5u; /* enable, core clock, no interrupt */
+    last_count = SYST_CVR;
+}
+
+/* Keys to buttons. The lines read pressed from reset until a key's first
+ * release, so a key counts only once it has been seen up. No debounce
+ * filter: the keys are sampled once a frame, 16.7 ms apart, longer than a
+ * contact bounces (a few ms), so a bounce can delay a press by a frame but
+ * not make two. */
+static uint32_t keys_to_buttons(uint32_t raw)
+{
+    static uint32_t seen_up, select_held;
+    uint32_t keys, b = 0;
+    seen_up |= ~raw & KEY_ALL;
+    keys = raw & seen_up;
+    if (keys & KEY_UP) b |= HAL_BTN_SCALE_UP;
+    if (keys & KEY_DOWN) b |= HAL_BTN_SCALE_DOWN;
+    if (keys & KEY_LEFT) b |= HAL_BTN_RESTART;
+    if (keys & KEY_RIGHT) b |= HAL_BTN_NEXT;
+    if (keys & KEY_SELECT) {
+        b |= HAL_BTN_IMPULSE;
+        if (++select_held == HELP_HOLD_FRAMES) b |= HAL_BTN_HELP; /* one frame: one press */
+    } else {
+        select_held = 0;
+    }
+    return b;
+}
+
+/* The script names of the HAL_BTN_* bits, lowest bit first. */
+static const char *const button_names[8] = {
+    "help", "restart", "next", "impulse", "screenshot", "quit", "scale_up", "scale_down",
+};
+
+static void log_presses(uint32_t frame, uint32_t pressed)
+{
+    int i;
+    for (i = 0; i < 8; i++) {
+        if (!(pressed & (1u << i))) continue;
+        board_write("button ");
+        board_put_dec(frame);
+        board_write(" ");
+        board_write(button_names[i]);
+        board_write("\n");
+    }
+}
+
+int main(void)
+{
+    uint32_t frame = 0, held = 0;
+    hal_display_info d;
+    ssd0323_init();
+    gamepad_init();
+    display_invalidate();
+    game_init(&g, hal_seed(), SCENE_chain2);
+    d = hal_display();
+    board_write("stellaris: 128x64 OLED, 60 Hz\n");
+    pacing_start();
+    for (;;) {
+        frame++;
+        buttons = keys_to_buttons(gamepad_read());
+        log_presses(frame, buttons & ~held);
+        held = buttons;
+        (void)game_step(&g, hal_buttons()); /* sounds: none on this board */
+        board_frame.drawing = frame;
+        game_draw(&g, &d);
+        board_frame.shown = frame;
+        hal_wait_frame();
+    }
+}
+
+/* Nothing to do before .data and .bss are set up: no FPU, and the core
+ * clock QEMU gives the part at reset is the one SysTick is paced by. */
+void board_early_init(void) {}
