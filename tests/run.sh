@@ -33,5 +33,6 @@ frames=$1 every=$2
 shift 2
 run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@"
 run tests/cross_checks.sh "$@"
+run tests/board_test.sh build/cross/stellaris/toy.elf build/test/ballspring build/test/oled_ppm
 echo "$total_passed passed, $total_failed failed"
 [ "$total_failed" -eq 0 ]
