@@ -82,11 +82,13 @@ int main(void)
         board_put_dec((pl022_bytes - b0) / 60);
         board_write("\n");
     }
-    /* Woody: standing after 300 frames, then knocked over and getting up. */
+    /* Woody: standing after 300 frames, then knocked over at frame 301 and
+     * back on his feet by frame 450 (as the host's pictures show). */
     game_init(&g, 1, SCENE_ragdoll);
     display_invalidate();
     measure("ragdoll frames 1-300", &d, 300, 0);
-    measure("ragdoll knocked over, getting up (300 frames)", &d, 300, 1);
+    measure("ragdoll knocked over and getting up, frames 301-450", &d, 150, 1);
+    measure("ragdoll standing, frames 451-750", &d, 300, 0);
 
     while (p < board_stack_top && *p == STACK_PAINT) p++;
     board_write("stack ");
