@@ -92,6 +92,10 @@ mon() { printf '%s\n' "$*" >&3; }
 xp_seen=0
 frames() {
     local n line
+    if ! kill -0 "$qpid" 2>/dev/null; then
+        fail qemu "QEMU exited early: $(tail -c 300 "$tmp/log" | tr '\n' ';')"
+        finish
+    fi
     mon "xp /2wd 0x$addr"
     for _ in $(seq 100); do
         n=$(tr -d '\r' <"$tmp/mon" | grep -ac "^0*$addr: ")
