@@ -171,7 +171,8 @@ host_shot() {
 }
 
 # same_as_host NAME: dumps the screen and compares it, pixel for pixel (the
-# same encoder writes both PNGs), with the host's replay at that frame.
+# same encoder writes both PNGs, so equal pixels are equal bytes), with
+# the host's replay at that frame; a difference is described by --diff.
 same_as_host() {
     local name=$1
     if ! dump "$tmp/$name.ppm"; then
@@ -190,7 +191,7 @@ same_as_host() {
         mkdir -p "$keep"
         cp "$tmp/$name.png" "$keep/$name-board.png"
         cp "$tmp/$name-host.png" "$keep/$name-host.png"
-        fail "$name" "the panel at frame $dumped differs from the host's replay (script '$(script)'): $keep/$name-board.png against $keep/$name-host.png"
+        fail "$name" "the panel at frame $dumped differs from the host's replay (script '$(script)'): $("$conv" --diff "$tmp/$name.png" "$tmp/$name-host.png" 2>&1 | head -n 1); $keep/$name-board.png against $keep/$name-host.png"
         return 1
     fi
     return 0
