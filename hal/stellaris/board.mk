@@ -20,13 +20,17 @@ build/cross/stellaris/%.o: %.c $(HDRS) $(wildcard hal/stellaris/*.h hal/qemu/*.h
 	@mkdir -p $(dir $@)
 	$(STELLARIS_CC) $(XFLAGS) $(STELLARIS_ARCH) -c -o $@ $<
 
-# The image and its size row: flash (text, rodata, data), static RAM (data,
-# bss: the band, the panel's copy and the game state among it).
+# The image (toy.elf, or bench.elf for make board-bench), and its size:
+# flash (text, rodata, data), static RAM (data, bss: the band, the panel's
+# copy and the game state among it).
 build/cross/stellaris/%.elf: build/cross/stellaris/hal/stellaris/%.o $(STELLARIS_OBJ) hal/stellaris/link.ld
 	$(STELLARIS_CC) $(STELLARIS_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
 	    -T hal/stellaris/link.ld -o $@ $< $(STELLARIS_OBJ) -lgcc
-	@size -A -d $@ | awk '$$1 ~ /^\.(text|rodata|ARM\.exidx)$$/ { t += $$2 } $$1 == ".data" { d += $$2 } \
-	    $$1 == ".bss" { b += $$2 } END { printf "%s: flash %d, static RAM %d bytes\n", "$@", t + d, d + b }'
+
+.PHONY: stellaris-size
+stellaris-size: $(STELLARIS_ELF)
+	@size -A -d $< | awk '$$1 ~ /^\.(text|rodata|ARM\.exidx)$$/ { t += $$2 } $$1 == ".data" { d += $$2 } \
+	    $$1 == ".bss" { b += $$2 } END { printf "stellaris: flash %d, static RAM %d bytes (%s)\n", t + d, d + b, "$<" }'
 
 # The screen-dump converter the test and the picture use (host code).
 $(OLED_PPM): tests/oled_ppm.c host/png.c host/png.h
@@ -37,7 +41,7 @@ $(OLED_PPM): tests/oled_ppm.c host/png.c host/png.h
 # variables when it runs; cross's prerequisites were read above).
 CROSS_ELF += $(STELLARIS_ELF)
 TEST_BINS += $(OLED_PPM)
-cross: $(STELLARIS_ELF)
+cross: stellaris-size
 
 .PHONY: play-board board-test board-bench board-picture
 play-board: $(STELLARIS_ELF)

@@ -10,7 +10,26 @@
  * first saw the button held: frames count game_step calls from 1 at boot,
  * as the host's headless loop numbers them, so the host's `--script
  * "F:NAME,..."` replays the run exactly and `--screenshot-at F` is the
- * picture on the panel after frame F. */
+ * picture on the panel after frame F.
+ *
+ * What the port relies on, as QEMU 7.2 models the board (lm3s6965evb):
+ * - 256 KB of flash at 0, 64 KB of SRAM at 0x20000000 (link.ld).
+ * - The OLED is an SSD0323 on SSI0, a PL022 at 0x40008000, written with
+ *   8-bit frames in SPI mode 3; the receive FIFO must be read as it fills
+ *   or the port stalls after 16 bytes (pl022.c).
+ * - GPIO PC7 is the OLED's data (high) or command (low) line; PD0 high
+ *   selects the OLED rather than the SD card on the same port (and reads
+ *   high from reset).
+ * - The controller needs no set-up in QEMU; a column window (0x15, in
+ *   bytes of two pixels) and a row window (0x75) take the data bytes
+ *   that follow row by row, the left pixel in a byte's high nibble; of
+ *   the remap bits only vertical increment has an effect (ssd0323.c).
+ * - The keys are PE0..PE3 (up, down, left, right) and PF1 (select),
+ *   0 when pressed, and every line reads 0 until its key has been
+ *   pressed and released once (gamepad.c, keys_to_buttons below).
+ * - SysTick counts a 12.5 MHz core clock in real time (virtual time
+ *   under -icount).
+ * - Semihosting (BKPT 0xAB) writes to QEMU's standard error. */
 #include "display.h"
 #include "gamepad.h"
 #include "ssd0323.h"
