@@ -227,8 +227,8 @@ f1=$shown t1=$(date +%s%N)
 # Frames per second, to a tenth: 60 with SysTick, a little less when QEMU
 # loses ticks on a loaded machine, far more if the pacing were gone.
 rate=$(( (f1 - f0) * 10000000000 / (t1 - t0) ))
-if [ "$rate" -ge 450 ] && [ "$rate" -le 610 ]; then ok "paced_60hz ($((rate / 10)).$((rate % 10)) frames/s over $((f1 - f0)) frames)"
-else fail "paced_60hz" "$((rate / 10)).$((rate % 10)) frames/s over $((f1 - f0)) frames, expected 45 to 61"; fi
+if [ "$rate" -ge 500 ] && [ "$rate" -le 610 ]; then ok "paced_60hz ($((rate / 10)).$((rate % 10)) frames/s over $((f1 - f0)) frames)"
+else fail "paced_60hz" "$((rate / 10)).$((rate % 10)) frames/s over $((f1 - f0)) frames, expected 50 to 61"; fi
 
 # ---- (a) at rest: the panel is the host's --gray4 picture ----
 mkdir -p "$tmp/rest"

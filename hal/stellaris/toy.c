@@ -43,12 +43,30 @@
  * no interrupt; frames are due every 208333 counts (1/60 s) after the one
  * before, so a frame that runs late, or a wrap QEMU reports late on a
  * loaded host, is made up by the next ones instead of being lost. */
-#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
-#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
-#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define REG(a) (*(volatile uint32_t *)(a))
+#define SYST_CSR REG(0xE000E010u)
+#define SYST_RVR REG(0xE000E014u)
+#define SYST_CVR REG(0xE000E018u)
 #define CORE_HZ 12500000u
 #define FRAME_TICKS (CORE_HZ / 60u)
 #define CATCH_UP_FRAMES 4   /* further behind than this, start afresh */
+
+/* Between frames the core sleeps (WFI) rather than spin, woken by timer 0
+ * of the general-purpose timers, periodic at 60 Hz: its interrupt is
+ * enabled in the NVIC while PRIMASK stays set, so it pends, which ends a
+ * WFI, and is never taken (the vector table has no entry for it). Under
+ * QEMU a sleeping core leaves the host's CPU to others. */
+#define RCGC1 REG(0x400FE104u)
+#define GPTM0 0x40030000u
+#define GPTM_CFG REG(GPTM0 + 0x00)
+#define GPTM_TAMR REG(GPTM0 + 0x04)
+#define GPTM_CTL REG(GPTM0 + 0x0C)
+#define GPTM_IMR REG(GPTM0 + 0x18)
+#define GPTM_ICR REG(GPTM0 + 0x24)
+#define GPTM_TAILR REG(GPTM0 + 0x28)
+#define NVIC_ISER0 REG(0xE000E100u)
+#define NVIC_ICPR0 REG(0xE000E280u)
+#define IRQ_TIMER0A 19
 
 static game g;
 static uint32_t buttons;
@@ -74,6 +92,10 @@ void hal_wait_frame(void)
         ahead += (last_count - now) & 0xFFFFFFu;
         last_count = now;
         if (ahead >= FRAME_TICKS) break;
+        /* A tick pending since the check ends the WFI at once. */
+        __asm__ volatile("wfi" ::: "memory");
+        GPTM_ICR = 1u;                        /* the time-out */
+        NVIC_ICPR0 = 1u << IRQ_TIMER0A;       /* and its pending state */
     }
     ahead -= FRAME_TICKS;
     if (ahead > CATCH_UP_FRAMES * FRAME_TICKS) ahead = 0;
@@ -81,10 +103,19 @@ void hal_wait_frame(void)
 
 static void pacing_start(void)
 {
+    __asm__ volatile("cpsid i" ::: "memory"); /* no interrupt is ever taken */
+    RCGC1 |= 1u << 16;                        /* timer 0's clock */
+    GPTM_CTL = 0;
+    GPTM_CFG = 0;                             /* one 32-bit timer */
+    GPTM_TAMR = 2u;                           /* periodic */
+    GPTM_TAILR = FRAME_TICKS - 1u;
+    GPTM_IMR = 1u;                            /* time-out raises the line */
+    NVIC_ISER0 = 1u << IRQ_TIMER0A;
     SYST_RVR = 0xFFFFFFu;
     SYST_CVR = 0;
     SYST_CSR = 5u; /* enable, core clock, no interrupt */
     last_count = SYST_CVR;
+    GPTM_CTL = 1u;
 }
 
 /* Keys to buttons. The lines read pressed from reset until a key's first
