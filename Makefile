@@ -272,5 +272,7 @@ stress: build/test/stress build/test/stress_float build/test/stress_double
 
 # The browser port: make web, make web-test (hal/web/web.mk).
 include hal/web/web.mk
+# The Stellaris board with its OLED and gamepad (hal/stellaris/board.mk).
+include hal/stellaris/board.mk
 
 -include $(shell find build -name '*.d' 2>/dev/null)

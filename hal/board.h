@@ -27,5 +27,7 @@ void board_spin(uint32_t n);
  * deepest word that lost the paint marks the peak. */
 extern uint32_t board_stack_bottom[], board_stack_top[];
 #define BOARD_STACK_PAINT 0x5AC4C0DEu
+/* Bytes of stack used at the deepest, so far (hal/semihost.c). */
+uint32_t board_stack_peak(void);
 
 #endif

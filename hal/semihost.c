@@ -1,5 +1,6 @@
 /* semihost.c: output and exit for the QEMU boards, over each port's
- * semihosting call (board_semihost, in its startup code). */
+ * semihosting call (board_semihost, in its startup code), and the stack
+ * peak they report. */
 #include <stdint.h>
 #include "board.h"
 
@@ -34,4 +35,13 @@ void board_exit(int status)
     board_semihost(SYS_EXIT, (const void *)(uintptr_t)(status == 0 ? ADP_STOPPED_APPLICATION_EXIT
                                                                     : ADP_STOPPED_RUNTIME_ERROR));
     for (;;) {}
+}
+
+uint32_t board_stack_peak(void)
+{
+    /* Bottom and top are distinct objects to C, which leaves comparing
+     * their addresses undefined; as integers they are plain addresses. */
+    uint32_t n = (uint32_t)(((uintptr_t)board_stack_top - (uintptr_t)board_stack_bottom) / 4u), i = 0;
+    while (i < n && board_stack_bottom[i] == BOARD_STACK_PAINT) i++;
+    return (n - i) * 4u;
 }

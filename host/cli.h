@@ -28,6 +28,7 @@ typedef struct {
     cli_frames crcs;          /* --crc-at: print the frame's CRC-32 */
     int width, height;
     int redraw_full;          /* --redraw full: every frame drawn whole */
+    int gray4;                /* --gray4: PNGs in a board panel's 16 greys */
     script script;
 } cli_options;
 

@@ -90,7 +90,7 @@ static int shoot(const char *path, char *err, size_t errlen)
         snprintf(err, errlen, "out of memory for a %dx%d frame", opt.width, opt.height);
         return -1;
     }
-    return png_write(path, host_frame(), opt.width, opt.height, err, errlen);
+    return host_write_png(path, err, errlen);
 }
 
 static int listed(const cli_frames *l, uint32_t f)
@@ -265,6 +265,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "ballspring: %s\n", err);
         return 2;
     }
+    host_set_gray4(opt.gray4);
     game_init(&g, opt.seed, (scene_id)opt.scene);
     return opt.headless ? headless() : live();
 }

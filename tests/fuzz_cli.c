@@ -89,8 +89,12 @@ static void check_options(int argc, char **argv)
         const script_event *e = &o.script.ev[k];
         CHECK(e->frame >= 1 && (!o.headless || e->frame <= o.frames), "script frame %u", (unsigned)e->frame);
         CHECK(k == 0 || e[-1].frame <= e->frame, "script frames decrease at event %d", k);
-        CHECK(e->buttons != 0 && (e->buttons & (e->buttons - 1)) == 0 && e->buttons <= BTN_SCALE_DOWN,
-              "script buttons %#x", (unsigned)e->buttons);
+        if (e->kind != SCRIPT_BUTTONS)   /* a drag or a release: the pointer, no button */
+            CHECK(e->buttons == 0 && (e->kind == SCRIPT_DRAG || e->kind == SCRIPT_RELEASE), "script event %d: "
+                  "pointer event %d with buttons %#x", k, e->kind, (unsigned)e->buttons);
+        else
+            CHECK(e->buttons != 0 && (e->buttons & (e->buttons - 1)) == 0 && e->buttons <= BTN_SCALE_DOWN,
+                  "script buttons %#x", (unsigned)e->buttons);
     }
     for (k = 1; k < argc; k++) {   /* the paths are argument words */
         trace_ok |= o.trace == argv[k];

@@ -21,4 +21,5 @@ frames=$1 every=$2
 shift 2
 run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@"
 run tests/cross_checks.sh "$@"
+run tests/board_test.sh build/cross/stellaris/toy.elf build/test/ballspring build/test/oled_ppm
 total

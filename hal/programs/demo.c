@@ -32,16 +32,6 @@ display hal_display(void)
 /* The host's default seed, so that the host's run with no --seed is this one. */
 #define DEMO_SEED 1
 
-/* The deepest stack word that lost the startup code's paint marks the peak. */
-static uint32_t stack_peak(void)
-{
-    /* Bottom and top are distinct objects to C, which leaves comparing
-     * their addresses undefined; as integers they are plain addresses. */
-    uint32_t n = (uint32_t)(((uintptr_t)board_stack_top - (uintptr_t)board_stack_bottom) / 4u), i = 0;
-    while (i < n && board_stack_bottom[i] == BOARD_STACK_PAINT) i++;
-    return (n - i) * 4u;
-}
-
 int main(void)
 {
     uint32_t f;
@@ -69,7 +59,7 @@ int main(void)
     board_write("hash ");
     board_put_hex(game_hash(&g));
     board_write("\nstack ");
-    board_put_dec(stack_peak());
+    board_put_dec(board_stack_peak());
     board_write("\n");
     board_exit(0);
     return 0;
