@@ -1,289 +1,712 @@
-/* render.c: band renderer. Sky, ground, steel balls on coil springs, wooden
- * balls on bars, and the help overlay, antialiased, in integers only. */
+/* render.c: the drawing. Once a frame the world becomes screen-space shapes
+ * and tables; any clip rectangle of the display is then drawn from them. */
 #include "render.h"
 #include "ragdoll.h"
 #include "font.h"
 #include "config.h"
+#include "scene.h"
 
 /* Screen coordinates are in 1/16 pixel so that slow motion stays smooth. */
 #define SUB 16
 #define SUB_HALF (SUB / 2)
+/* Unit vectors are Q12, so distances along and across a bar come out in
+ * SUB * UNIT, 1/65536 pixel. */
+#define UNIT 4096
+/* A shape wider or taller than this (SUB, 8192 pixels) is not drawn: the
+ * world fits a 4096-pixel display, and the 32-bit ranges below rely on it. */
+#define EXTENT_MAX (1 << 17)
+/* Radii and half widths (SUB) above 256 pixels are not drawn either. */
+#define RADIUS_MAX 4096
+/* Coverage runs 0..32 (5 bits, as many levels as RGB565 has for red). */
+#define OPAQUE 32
 
 typedef struct { int32_t x, y; } spt;
 
+/* A clip rectangle [x0, x1) x [y0, y1) of the display and the buffer that
+ * holds it: display pixel (x, y) is buf[(y - by) * stride + x - bx]. */
 typedef struct {
-    hal_display_info d;
-    int y0, lines;            /* the band being drawn */
-    int64_t s;                /* Q16.16 pixels per world unit */
-    int32_t ox, oy;           /* offset of the world's top-left, in SUB */
-} canvas;
+    hal_pixel *buf;
+    int stride, bx, by;
+    int x0, y0, x1, y1;
+} target;
+
+static hal_pixel *at(const target *t, int x, int y)
+{
+    return &t->buf[(y - t->by) * t->stride + (x - t->bx)];
+}
 
 static hal_pixel rgb(int r, int g, int b)
 {
     return (hal_pixel)(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3));
 }
 
-/* Blend colour c over the pixel with coverage a in 0..256. */
-static void blend(hal_pixel *px, hal_pixel c, int a)
+static inline Q16_INLINE int clampi(int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; }
+static inline Q16_INLINE int32_t mini(int32_t a, int32_t b) { return a < b ? a : b; }
+static inline Q16_INLINE int32_t maxi(int32_t a, int32_t b) { return a > b ? a : b; }
+static inline Q16_INLINE int32_t absi(int32_t a) { return a < 0 ? -a : a; }
+
+/* x / 2^n rounded down, for either sign (>> of a negative is the
+ * compiler's choice in C). */
+static inline Q16_INLINE int32_t asr(int32_t x, unsigned n) { return x >= 0 ? x >> n : ~(~x >> n); }
+
+/* The pixel a SUB coordinate falls in. */
+static int32_t px_of(int32_t s) { return asr(s, 4); }
+
+/* floor(sqrt(v)), two bits a step. */
+static uint32_t isqrt32(uint32_t v)
 {
-    int r0 = *px >> 11, g0 = (*px >> 5) & 63, b0 = *px & 31;
-    int r1 = c >> 11, g1 = (c >> 5) & 63, b1 = c & 31;
-    if (a >= 256) { *px = c; return; }
-    *px = (hal_pixel)((((r0 * (256 - a) + r1 * a) >> 8) << 11) |
-                      (((g0 * (256 - a) + g1 * a) >> 8) << 5) |
-                      ((b0 * (256 - a) + b1 * a) >> 8));
+    uint32_t root = 0, bit = 1u << 30;
+    while (bit > v) bit >>= 2;
+    while (bit) {
+        if (v >= root + bit) {
+            v -= root + bit;
+            root = (root >> 1) + bit;
+        } else {
+            root >>= 1;
+        }
+        bit >>= 2;
+    }
+    return root;
 }
 
-static int clampi(int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; }
+static uint32_t isqrt_wide(uint64_t v) { return v >> 32 ? q16_isqrt64(v) : isqrt32((uint32_t)v); }
 
-static int32_t isqrt(int64_t v) { return v <= 0 ? 0 : (int32_t)q16_isqrt64((uint64_t)v); }
+/* RGB565 spread over a word, green in the high half, so that each channel
+ * has five spare bits above it for a product with a coverage of 0..32. */
+static inline Q16_INLINE uint32_t spread(hal_pixel c) { return ((uint32_t)c | (uint32_t)c << 16) & 0x07E0F81Fu; }
+static inline Q16_INLINE hal_pixel unspread(uint32_t m) { return (hal_pixel)(m | m >> 16); }
 
-/* Coverage of a pixel whose centre lies dist (SUB) from an edge at r (SUB):
- * full inside, none outside, linear over one pixel across the edge. */
-static int coverage(int32_t dist, int32_t r)
+static inline Q16_INLINE hal_pixel mix(hal_pixel under, hal_pixel over, int a)
 {
-    return clampi((r + SUB_HALF - dist) * 256 / SUB, 0, 256);
+    return unspread(((spread(under) * (uint32_t)(OPAQUE - a) + spread(over) * (uint32_t)a) >> 5) & 0x07E0F81Fu);
 }
 
-static spt to_screen(const canvas *c, vec2 p)
+static inline Q16_INLINE void blend(hal_pixel *p, hal_pixel c, int a) { *p = mix(*p, c, a); }
+
+/* Two pixels a word: the band holds hal_pixels, so the word type must be
+ * allowed to alias them (a GCC attribute, as Q16_INLINE is). */
+typedef uint32_t __attribute__((may_alias)) pixel_pair;
+
+static void fill(hal_pixel *p, int n, hal_pixel c)
+{
+    uint32_t v = (uint32_t)c | (uint32_t)c << 16;
+    pixel_pair *w;
+    if (n <= 0) return;
+    if ((uintptr_t)p & 2u) { *p++ = c; n--; }
+    w = (pixel_pair *)(void *)p;
+    for (; n >= 16; n -= 16, w += 8) {
+        w[0] = v; w[1] = v; w[2] = v; w[3] = v;
+        w[4] = v; w[5] = v; w[6] = v; w[7] = v;
+    }
+    for (; n >= 2; n -= 2) *w++ = v;
+    if (n) *(hal_pixel *)(void *)w = c;
+}
+
+/* ------------------------------------------------------------ shapes ---- */
+
+enum { MAT_STEEL, MAT_WOOD };
+
+/* A ball: centre and radius in SUB. Inside t_in (a squared distance) it is
+ * plain shading; from there to t_out, the rim, its outline and the
+ * antialiased edge, where the distance comes from the square through
+ * d = c0 + (d^2 - c0^2) / (2 c0), the tangent of the root at c0, the middle
+ * of that ring (within (d - c0)^2 / (2 c0): 0.14 pixel for a 6-pixel ball). */
+typedef struct {
+    int32_t cx, cy, r, r3;
+    int32_t t_in, t_out, c0, c0sq;
+    int32_t lin;              /* 2^24 / (2 c0) */
+    uint32_t inv_h, inv_c;    /* 2^31 / H^2 and 2^31 / (r + 1)^2: shading indices */
+    uint8_t mat;
+} disc;
+
+/* A bar from a, along the Q12 unit vector u for len (SUB * UNIT), of half
+ * width hw, with round ends. halfw >= 0: each row's pixels lie within halfw
+ * of the centre line, at x = ax + (y - ay) * slope / 1024. */
+typedef struct {
+    int32_t ax, ay, ux, uy, len, hw;
+    int32_t slope, halfw;
+    int32_t lin;              /* 2^24 / (2 max(hw, SUB)): the round ends' edge */
+    int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
+    hal_pixel colour;         /* 0: wood */
+} bar;
+
+/* A coil spring from a: 14 straight pieces between 15 joints, the joint k at
+ * a + k * step / 256 + off(k) * n, off = 0, 1, -1, 1, ..., -1, 1, 0; the
+ * pieces run in four directions (u1: out, u2 across up, u3 across down, u4
+ * back to the axis), two lengths. */
+#define COILS 7
+typedef struct {
+    int32_t ax, ay, stepx, stepy, nx, ny;
+    int16_t u[4][2];
+    int32_t len[2];           /* out and back (u1, u4); across (u2, u3) */
+} coil;
+
+typedef struct {
+    uint8_t kind;
+    int32_t x0, y0, x1, y1;   /* the pixels it may touch, inclusive */
+    union { disc d; bar b; coil c; } s;
+} shape;
+enum { SHAPE_DISC, SHAPE_BAR, SHAPE_COIL };
+
+#define SHAPES_MAX (POOL_LINKS + POOL_POINTS + 2 * POOL_BODIES)
+/* The ground's edge is kept at knots 2^shift SUB apart, from x = 0. */
+#define KNOTS 130
+
+/* Everything a frame's bands share. */
+typedef struct {
+    int width, height;
+    int64_t s;                 /* Q16.16 pixels per world unit */
+    int32_t ox, oy;            /* the world's top-left, in SUB */
+    /* background */
+    int shift, nknots;
+    int32_t knot[KNOTS];       /* ground edge, SUB */
+    int hill0, hill1;          /* rows the edge can cross */
+    int32_t sky0, sky_span, ground0, ground_span;
+    uint32_t sky_inv, ground_inv;  /* 2^24 / (span + 1): t in 0..255 down the span */
+    /* shading: t = 256 sqrt(u / 256) for u in 0..255; colours by t / 4 */
+    uint8_t root[256];
+    hal_pixel steel[64], wood[2][64];
+    /* the help overlay */
+    const char *const *lines;
+    int nlines, k, lh, bx0, by0, bw, bh;
+    int nshapes;
+    shape shapes[SHAPES_MAX];
+} frame;
+
+static spt to_screen(const frame *f, vec2 p)
 {
     /* World units to SUB: floor(p * 16), then scale and flip y. */
     int64_t x = sc_floor(sc_mul(p.x, SC_INT(SUB)));
     int64_t y = (int64_t)WORLD_H * SUB - sc_floor(sc_mul(p.y, SC_INT(SUB)));
-    spt s = { (int32_t)(c->ox + ((x * c->s) >> 16)), (int32_t)(c->oy + ((y * c->s) >> 16)) };
+    spt s = { (int32_t)(f->ox + ((x * f->s) >> 16)), (int32_t)(f->oy + ((y * f->s) >> 16)) };
     return s;
 }
 
-static int32_t to_px_len(const canvas *c, scalar len)
+static int32_t to_px_len(const frame *f, scalar len)
 {
-    return (int32_t)(((int64_t)sc_floor(sc_mul(len, SC_INT(SUB))) * c->s) >> 16);
+    return (int32_t)(((int64_t)sc_floor(sc_mul(len, SC_INT(SUB))) * f->s) >> 16);
 }
 
-/* Pixel rows and columns a box of SUB coordinates touches, clipped to the band;
- * returns 0 when it misses. */
-static int box(const canvas *c, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
-               int *px0, int *py0, int *px1, int *py1)
+static int clip_box(const target *t, const shape *s)
 {
-    *px0 = clampi(x0 / SUB - 1, 0, c->d.width - 1);
-    *px1 = clampi(x1 / SUB + 1, 0, c->d.width - 1);
-    *py0 = clampi(y0 / SUB - 1, c->y0, c->y0 + c->lines - 1);
-    *py1 = clampi(y1 / SUB + 1, c->y0, c->y0 + c->lines - 1);
-    return x1 >= 0 && x0 / SUB <= c->d.width && y1 / SUB >= c->y0 &&
-           y0 / SUB <= c->y0 + c->lines;
+    return s->x1 >= t->x0 && s->x0 < t->x1 && s->y1 >= t->y0 && s->y0 < t->y1;
 }
 
-static hal_pixel *pixel(const canvas *c, int x, int y)
+/* --------------------------------------------------------------- discs -- */
+
+static int add_disc(frame *f, spt c, int32_t r, int mat)
 {
-    return &c->d.band[(y - c->y0) * c->d.width + x];
+    shape *sh = &f->shapes[f->nshapes];
+    disc *d = &sh->s.d;
+    int32_t rim = r - SUB, h;
+    if (r < 0 || r >= RADIUS_MAX) return 0;
+    sh->kind = SHAPE_DISC;
+    sh->x0 = px_of(c.x - r - SUB_HALF);
+    sh->x1 = px_of(c.x + r + SUB_HALF);
+    sh->y0 = px_of(c.y - r - SUB_HALF);
+    sh->y1 = px_of(c.y + r + SUB_HALF);
+    d->cx = c.x;
+    d->cy = c.y;
+    d->r = r;
+    d->r3 = r / 3;
+    d->mat = (uint8_t)mat;
+    d->t_out = (r + SUB_HALF) * (r + SUB_HALF);
+    d->t_in = rim - SUB >= 0 ? (rim - SUB) * (rim - SUB) : -1;
+    d->c0 = maxi(r - 12, SUB);
+    d->c0sq = d->c0 * d->c0;
+    d->lin = (1 << 23) / d->c0;
+    h = r + r / 3 + 1;
+    d->inv_h = (uint32_t)(0x80000000u / ((uint32_t)h * (uint32_t)h));
+    d->inv_c = (uint32_t)(0x80000000u / ((uint32_t)(r + 1) * (uint32_t)(r + 1)));
+    f->nshapes++;
+    return 1;
 }
 
-/* Ball materials: shading from a light up and to the left. */
-enum { MAT_STEEL, MAT_WOOD };
-
-static hal_pixel ball_shade(int mat, int32_t dx, int32_t dy, int32_t d, int32_t r)
+static inline Q16_INLINE hal_pixel ball_shade(const frame *f, const disc *d, uint32_t d2, uint32_t h2)
 {
-    /* distance from the highlight, a third of the radius up-left, in 0..256 */
-    int32_t hx = dx + r / 3, hy = dy + r / 3;
-    int t = clampi((int)(isqrt((int64_t)hx * hx + (int64_t)hy * hy) * 256 / (r + r / 3 + 1)), 0, 256);
-    if (mat == MAT_STEEL) {
-        int v = 250 - t * 190 / 256;
-        return rgb(v, v, clampi(v + 12, 0, 255));
-    }
-    /* Wood: concentric rings of the end grain, darker towards the rim. */
-    {
-        int ring = (int)((d * 5 / (r + 1)) & 1) * 18;
-        int k = 256 - t * 110 / 256;
-        return rgb(clampi((222 - ring) * k / 256, 0, 255), clampi((160 - ring) * k / 256, 0, 255),
-                   clampi((92 - ring / 2) * k / 256, 0, 255));
-    }
+    uint32_t u = (h2 * d->inv_h) >> 23;
+    int t = f->root[u > 255 ? 255 : u] >> 2;
+    if (d->mat == MAT_STEEL) return f->steel[t];
+    /* the end grain: five rings, from the distance to the centre */
+    return f->wood[((f->root[(d2 * d->inv_c) >> 23] * 5) >> 8) & 1][t];
 }
 
-static void disc(const canvas *c, spt p, int32_t r, int mat)
+static void draw_disc(const frame *f, const target *t, const shape *sh)
 {
-    int x0, y0, x1, y1, x, y;
-    int32_t rim = r - SUB;   /* a dark outline one pixel wide */
-    if (!box(c, p.x - r, p.y - r, p.x + r, p.y + r, &x0, &y0, &x1, &y1)) return;
+    const disc *d = &sh->s.d;
+    hal_pixel outline = d->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
+    hal_pixel line = rgb(60, 40, 20);
+    int32_t rim = d->r - SUB;
+    int x0 = maxi(sh->x0, t->x0), x1 = mini(sh->x1, t->x1 - 1);
+    int y0 = maxi(sh->y0, t->y0), y1 = mini(sh->y1, t->y1 - 1), x, y;
     for (y = y0; y <= y1; y++) {
-        int32_t dy = y * SUB + SUB_HALF - p.y;
-        for (x = x0; x <= x1; x++) {
-            int32_t dx = x * SUB + SUB_HALF - p.x;
-            int64_t d2 = (int64_t)dx * dx + (int64_t)dy * dy;
-            int32_t d;
-            int a;
-            if (d2 > (int64_t)(r + SUB_HALF) * (r + SUB_HALF)) continue;
-            d = isqrt(d2);
-            a = coverage(d, r);
-            if (d > rim) blend(pixel(c, x, y), mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28), a);
-            else blend(pixel(c, x, y), ball_shade(mat, dx, dy, d, r), 256);
-            if (d > rim - SUB && d <= rim) blend(pixel(c, x, y), rgb(60, 40, 20), coverage(rim - d, SUB / 2) / 2);
-        }
-    }
-}
-
-/* A bar from a to b of half-width hw, antialiased; wooden bars get grain
- * along their length, plain ones are one colour. */
-static void bar(const canvas *c, spt a, spt b, int32_t hw, int wood, hal_pixel colour)
-{
-    int64_t ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
-    int32_t len = isqrt(len2);
-    int x0, y0, x1, y1, x, y;
-    if (!box(c, (a.x < b.x ? a.x : b.x) - hw, (a.y < b.y ? a.y : b.y) - hw,
-             (a.x > b.x ? a.x : b.x) + hw, (a.y > b.y ? a.y : b.y) + hw, &x0, &y0, &x1, &y1))
-        return;
-    for (y = y0; y <= y1; y++) {
-        int64_t py = y * SUB + SUB_HALF - a.y;
-        for (x = x0; x <= x1; x++) {
-            int64_t px = x * SUB + SUB_HALF - a.x;
-            int64_t dot = px * ex + py * ey, d2;
-            int32_t d, across;
-            int a8;
-            if (len2 == 0 || dot <= 0) d2 = px * px + py * py;
-            else if (dot >= len2) d2 = (px - ex) * (px - ex) + (py - ey) * (py - ey);
-            else {
-                int64_t cr = px * ey - py * ex; /* |cross| / len is the distance */
-                d2 = (cr / len) * (cr / len);
-            }
-            if (d2 > (int64_t)(hw + SUB_HALF) * (hw + SUB_HALF)) continue;
-            d = isqrt(d2);
-            a8 = coverage(d, hw);
-            if (!wood) { blend(pixel(c, x, y), colour, a8); continue; }
-            across = len ? (int32_t)((px * ey - py * ex) / len) : 0;
-            {
-                int grain = ((across + hw) * 6 / (2 * hw + 1)) & 1;
-                int edge = d > hw - SUB ? 60 : 0;
-                blend(pixel(c, x, y), rgb(214 - grain * 22 - edge, 150 - grain * 18 - edge,
-                                          84 - grain * 10 - edge / 2), a8);
+        int32_t dy = y * SUB + SUB_HALF - d->cy, dx = x0 * SUB + SUB_HALF - d->cx;
+        /* d^2 and the squared distance from the highlight, a third of the
+         * radius up and to the left, stepped along the row */
+        int32_t d2 = dx * dx + dy * dy, step = 2 * SUB * dx + SUB * SUB;
+        int32_t lin = 2 * d->r3 * (dx + dy) + 2 * d->r3 * d->r3;
+        hal_pixel *p = at(t, x0, y);
+        for (x = x0; x <= x1; x++, p++, d2 += step, step += 2 * SUB * SUB, lin += 2 * SUB * d->r3) {
+            int32_t dd;
+            if (d2 >= d->t_out) continue;
+            if (d2 <= d->t_in) { *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + lin)); continue; }
+            dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
+            if (dd > rim) {
+                blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
+            } else {
+                *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + lin));
+                if (dd > rim - SUB) blend(p, line, SUB - (rim - dd));
             }
         }
     }
 }
 
-/* A coil spring from a to b: a zigzag of COILS turns, its width fixed, so a
- * stretched spring shows open coils and a squashed one tight coils. */
-#define COILS 7
-static void coil(const canvas *c, spt a, spt b, int32_t amp, int32_t hw)
+/* ---------------------------------------------------------------- bars -- */
+
+/* The bar's unit vector and length from a to b; 0 when it is too big. */
+static int bar_line(bar *b, spt a, spt e)
 {
-    int64_t ex = b.x - a.x, ey = b.y - a.y;
-    int32_t len = isqrt(ex * ex + ey * ey);
-    spt prev = a;
-    int k;
+    uint32_t len;
+    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX) return 0;
+    len = isqrt_wide((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
+    b->ax = a.x;
+    b->ay = a.y;
+    if (len == 0) { b->ux = UNIT; b->uy = 0; }
+    else { b->ux = e.x * UNIT / (int32_t)len; b->uy = e.y * UNIT / (int32_t)len; }
+    b->len = (int32_t)len * UNIT;
+    return 1;
+}
+
+static void bar_style(bar *b, int32_t hw, hal_pixel colour)
+{
+    b->hw = hw;
+    b->lin = (1 << 23) / maxi(hw, SUB);
+    b->grain = 393216 / (2 * hw + 1);
+    b->colour = colour;
+    b->halfw = -1;
+}
+
+/* The pixels a bar from a to b may touch: its ends' box, widened by the
+ * half width, the antialiased half pixel and the unit vector's rounding. */
+static void bar_box(shape *sh, spt a, spt b, int32_t hw, int32_t len)
+{
+    int32_t m = hw + SUB_HALF + SUB + (len >> 24);
+    sh->x0 = px_of(mini(a.x, b.x) - m);
+    sh->x1 = px_of(maxi(a.x, b.x) + m);
+    sh->y0 = px_of(mini(a.y, b.y) - m);
+    sh->y1 = px_of(maxi(a.y, b.y) + m);
+}
+
+static void add_bar(frame *f, spt a, spt b, int32_t hw, hal_pixel colour)
+{
+    shape *sh = &f->shapes[f->nshapes];
+    bar *br = &sh->s.b;
+    spt e = { b.x - a.x, b.y - a.y };
+    if (hw < 0 || hw >= RADIUS_MAX || !bar_line(br, a, e)) return;
+    sh->kind = SHAPE_BAR;
+    bar_style(br, hw, colour);
+    bar_box(sh, a, b, hw, br->len);
+    /* Steep enough, and small enough for the product in 32 bits: each row
+     * visits only the pixels near the centre line. The margin covers the
+     * slope's rounding (half a unit in 1024, times the rows). */
+    if (absi(br->ux) <= 16 * absi(br->uy) && (sh->y1 - sh->y0) < (1 << 12)) {
+        br->slope = br->ux * 1024 / br->uy;
+        br->halfw = (hw + SUB_HALF) * UNIT / absi(br->uy) + SUB + (sh->y1 - sh->y0) / 64;
+    }
+    f->nshapes++;
+}
+
+/* Wood: six stripes of grain along the bar, a darker line down each side. */
+#define RGB(r, g, b) ((hal_pixel)((((r) >> 3) << 11) | (((g) >> 2) << 5) | ((b) >> 3)))
+#define WOOD(grain, edge) RGB(214 - (grain) * 22 - (edge) * 60, 150 - (grain) * 18 - (edge) * 60, \
+                              84 - (grain) * 10 - (edge) * 30)
+static const hal_pixel wood_side[2][2] = { { WOOD(0, 0), WOOD(0, 1) }, { WOOD(1, 0), WOOD(1, 1) } };
+
+static inline Q16_INLINE hal_pixel bar_colour(const bar *b, int32_t across, int edgy)
+{
+    int32_t g = across + b->hw * UNIT;
+    if (b->colour) return b->colour;
+    return wood_side[(((g > 0 ? g : 0) >> 8) * b->grain >> 20) & 1][edgy];
+}
+
+/* One pixel of a bar, along and across from its start: 1, drawing
+ * nothing, when it lies in the solid part beside the bar (the row's run of
+ * those is filled apart); otherwise it draws what covers it. Beside the
+ * bar the distance is the one across; past an end, the distance to it. */
+static Q16_NOINLINE int bar_pixel(const bar *b, hal_pixel *p, int32_t along, int32_t across)
+{
+    int32_t hw = b->hw, a = absi(across), rout = (hw + SUB_HALF) * UNIT, o, os, as, d2, c0;
+    int edgy;
+    if (a >= rout) return 0;
+    if ((uint32_t)along <= (uint32_t)b->len) {
+        if (hw >= SUB_HALF && a <= (hw - SUB_HALF) * UNIT) return 1;
+        blend(p, bar_colour(b, across, hw < SUB || a > (hw - SUB) * UNIT), (rout - a) >> 11);
+        return 0;
+    }
+    o = along < 0 ? -along : along - b->len;
+    if (o >= rout) return 0;
+    os = o >> 12;
+    as = a >> 12;
+    d2 = os * os + as * as;
+    if (d2 >= (hw + SUB_HALF) * (hw + SUB_HALF)) return 0;
+    edgy = hw < SUB || d2 > (hw - SUB) * (hw - SUB);
+    c0 = maxi(hw, SUB);
+    if (hw >= SUB_HALF && d2 <= (hw - SUB_HALF) * (hw - SUB_HALF)) *p = bar_colour(b, across, edgy);
+    else blend(p, bar_colour(b, across, edgy),
+               clampi((hw + SUB_HALF - (c0 + asr((d2 - c0 * c0) * b->lin, 24))) * 2, 0, OPAQUE));
+    return 0;
+}
+
+/* The solid run of a wooden bar's row, g = across + hw (in along-across
+ * units) at its first pixel: the grain's stripe from g, the darker side
+ * line where |across| > hw - 1 pixel, i.e. g outside [lo, lo + span]. */
+static void wood_run(hal_pixel *p, const hal_pixel *q, int32_t g, int32_t sy, int32_t grain, int32_t lo, uint32_t span)
+{
+    for (; p <= q; p++, g += sy)
+        *p = wood_side[(uint32_t)((g >> 8) * grain) << 11 >> 31][(uint32_t)(g - lo) > span];
+}
+
+/* Each row: from either end of its candidate pixels in to the solid run,
+ * pixel by pixel, past what lies outside; the run itself by its stripes
+ * (a bar's solid pixels in a row are one run, for it is convex). */
+static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+{
+    int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
+    int32_t edge = hw >= SUB ? (hw - SUB) * UNIT : -1;
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy, ux = b->ux, uy = b->uy, ax = b->ax, ay = b->ay;
+    uint32_t len = (uint32_t)b->len;
+    hal_pixel colour = b->colour;
+    int x0 = maxi(bx0, t->x0), x1 = mini(bx1, t->x1 - 1);
+    int y0 = maxi(by0, t->y0), y1 = mini(by1, t->y1 - 1), y;
+    for (y = y0; y <= y1; y++) {
+        int32_t py = y * SUB + SUB_HALF - ay, along, across, ra, rc;
+        int lo = x0, hi = x1;
+        hal_pixel *p, *q;
+        if (b->halfw >= 0) {
+            int32_t xc = ax + asr(py * b->slope, 10);
+            lo = maxi(lo, px_of(xc - b->halfw));
+            hi = mini(hi, px_of(xc + b->halfw));
+        }
+        if (lo > hi) continue;
+        along = (lo * SUB + SUB_HALF - ax) * ux + py * uy;
+        across = (lo * SUB + SUB_HALF - ax) * uy - py * ux;
+        for (p = at(t, lo, y), q = p + (hi - lo); p <= q; p++, along += sx, across += sy) {
+            int32_t a = absi(across);
+            if (a >= rout) continue;
+            if ((uint32_t)along <= len && a <= rin) break;
+            bar_pixel(b, p, along, across);
+        }
+        if (p > q) continue;
+        ra = along + (int32_t)(q - p) * sx;
+        rc = across + (int32_t)(q - p) * sy;
+        for (; q > p; q--, ra -= sx, rc -= sy) {
+            int32_t a = absi(rc);
+            if (a >= rout) continue;
+            if ((uint32_t)ra <= len && a <= rin) break;
+            bar_pixel(b, q, ra, rc);
+        }
+        if (colour) fill(p, (int)(q - p) + 1, colour);
+        else wood_run(p, q, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, (uint32_t)(2 * edge));
+    }
+}
+
+static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
+{
+    shape *sh = &f->shapes[f->nshapes];
+    coil *c = &sh->s.c;
+    spt e = { b.x - a.x, b.y - a.y };
+    uint32_t len;
+    int i;
+    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX || amp < 0 || amp >= RADIUS_MAX) return;
+    len = isqrt_wide((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
     if (len == 0) return;
+    sh->kind = SHAPE_COIL;
+    bar_box(sh, a, b, amp + hw, 0);
+    c->ax = a.x;
+    c->ay = a.y;
+    c->stepx = e.x * 256 / (2 * COILS);
+    c->stepy = e.y * 256 / (2 * COILS);
+    c->nx = -e.y * amp / (int32_t)len;
+    c->ny = e.x * amp / (int32_t)len;
+    for (i = 0; i < 4; i++) {
+        static const int8_t across[4] = { 1, 2, -2, -1 };
+        int32_t dx = asr(c->stepx, 8) + across[i] * c->nx, dy = asr(c->stepy, 8) + across[i] * c->ny;
+        int32_t l = (int32_t)isqrt32((uint32_t)(dx * dx + dy * dy));
+        if (l == 0) { c->u[i][0] = UNIT; c->u[i][1] = 0; }
+        else { c->u[i][0] = (int16_t)(dx * UNIT / l); c->u[i][1] = (int16_t)(dy * UNIT / l); }
+        c->len[i == 1 || i == 2] = l * UNIT;
+    }
+    f->nshapes++;
+}
+
+static spt coil_joint(const coil *c, int k)
+{
+    int off = k == 0 || k == 2 * COILS ? 0 : (k & 1 ? 1 : -1);
+    spt q = { c->ax + asr(c->stepx * k, 8) + off * c->nx, c->ay + asr(c->stepy * k, 8) + off * c->ny };
+    return q;
+}
+
+static void draw_coil(const target *t, const coil *c)
+{
+    shape piece;
+    bar *b = &piece.s.b;
+    spt prev = coil_joint(c, 0);
+    int k;
+    bar_style(b, SUB + SUB / 4, rgb(34, 34, 38));
     for (k = 1; k <= 2 * COILS; k++) {
-        int32_t off = k == 2 * COILS ? 0 : (k & 1 ? amp : -amp);
-        spt q = { (int32_t)(a.x + ex * k / (2 * COILS) - ey * off / len),
-                  (int32_t)(a.y + ey * k / (2 * COILS) + ex * off / len) };
-        bar(c, prev, q, hw, 0, rgb(34, 34, 38));
+        spt q = coil_joint(c, k);
+        int dir = k == 1 ? 0 : k == 2 * COILS ? 3 : (k & 1 ? 1 : 2);
+        b->ax = prev.x;
+        b->ay = prev.y;
+        b->ux = c->u[dir][0];
+        b->uy = c->u[dir][1];
+        b->len = c->len[dir == 1 || dir == 2];
+        bar_box(&piece, prev, q, b->hw, b->len);
+        if (clip_box(t, &piece)) draw_bar(t, b, piece.x0, piece.y0, piece.x1, piece.y1);
         prev = q;
     }
 }
 
-/* Sky, brighter towards the horizon, and a gently rolling green ground. */
-static void background(const canvas *c)
+/* ----------------------------------------------------------- background -- */
+
+static void ground_knots(frame *f)
 {
-    int x, y;
-    int32_t top = c->oy, bottom = c->oy + WORLD_H * (int32_t)((c->s * SUB) >> 16);
-    for (x = 0; x < c->d.width; x++) {
-        /* ground height in world units: 150 plus a slow wave */
-        int64_t wx = (int64_t)(x * SUB - c->ox) * 65536 / (c->s * SUB);
-        int32_t gh = 150 + (int32_t)((q16_sin((uint32_t)(wx * 96)) * 24) >> 16) +
-                     (int32_t)((q16_sin((uint32_t)(wx * 41 + 9000)) * 14) >> 16);
-        int32_t gy = (int32_t)(c->oy + (((int64_t)(WORLD_H - gh) * SUB * c->s) >> 16)) / SUB;
-        for (y = c->y0; y < c->y0 + c->lines; y++) {
-            hal_pixel *p = pixel(c, x, y);
-            if (y < gy) {
-                int t = clampi((int)((int64_t)(y * SUB - top) * 256 / (gy * SUB - top + 1)), 0, 256);
-                *p = rgb(80 + t * 110 / 256, 150 + t * 80 / 256, 225 + t * 25 / 256);
-            } else {
-                int t = clampi((int)((int64_t)(y - gy) * SUB * 256 / (bottom - gy * SUB + 1)), 0, 256);
-                *p = rgb(120 - t * 60 / 256, 190 - t * 60 / 256, 40 - t * 20 / 256);
+    /* world units per SUB in Q16, and the world x of knot 0, both modulo
+     * 2^32 (Q16 wraps at 65536 units, a whole number of the waves' turns) */
+    uint32_t per_sub = (uint32_t)(((int64_t)1 << 32) / (f->s * SUB));
+    uint32_t wq = (uint32_t)(0 - f->ox) * per_sub;
+    uint32_t per_knot = per_sub << f->shift;
+    int32_t lo = INT32_MAX, hi = INT32_MIN;
+    int k;
+    for (k = 0; k < f->nknots; k++, wq += per_knot) {
+        /* ground height in world units, Q16: 150 plus a slow wave */
+        int32_t gh = 150 * 65536 + q16_sin((wq * 96u) >> 16) * 24 + q16_sin(((wq * 41u) >> 16) + 9000u) * 14;
+        int32_t y = (int32_t)(f->oy + (((int64_t)(WORLD_H * 65536 - gh) * SUB * f->s) >> 32));
+        f->knot[k] = y;
+        lo = mini(lo, y);
+        hi = maxi(hi, y);
+    }
+    f->hill0 = px_of(lo);
+    f->hill1 = px_of(hi);
+    f->ground0 = lo;
+}
+
+static hal_pixel sky_colour(const frame *f, int y)
+{
+    int t = (int)(((uint32_t)clampi(y * SUB + SUB_HALF - f->sky0, 0, f->sky_span) * f->sky_inv) >> 16);
+    return rgb(80 + t * 110 / 256, 150 + t * 80 / 256, 225 + t * 25 / 256);
+}
+
+static hal_pixel ground_colour(const frame *f, int y)
+{
+    int t = (int)(((uint32_t)clampi(y * SUB + SUB_HALF - f->ground0, 0, f->ground_span) * f->ground_inv) >> 16);
+    return rgb(120 - t * 60 / 256, 190 - t * 60 / 256, 40 - t * 20 / 256);
+}
+
+/* One row where the hills' edge may cross it: the knots' segments whose
+ * edge lies wholly below or above the row join into runs of one colour;
+ * the segments it crosses are worked out pixel by pixel, antialiased. */
+static void hills_row(const frame *f, const target *t, int y)
+{
+    hal_pixel sky = sky_colour(f, y), grass = ground_colour(f, y), *p = at(t, t->x0, y) - t->x0;
+    int32_t top = y * SUB, bottom = top + SUB;
+    unsigned per = (unsigned)f->shift - 4; /* a segment is 2^per columns */
+    int x = t->x0, run = x, kind = -1, k;
+    for (k = x >> per; x < t->x1; k++) {
+        int end = mini((k + 1) << per, t->x1), c;
+        int32_t ya = f->knot[k], yb = f->knot[k + 1];
+        c = mini(ya, yb) >= bottom ? 0 : maxi(ya, yb) <= top ? 1 : 2;
+        if (c != kind && kind >= 0) fill(p + run, x - run, kind ? grass : sky);
+        if (c == 2) {
+            for (; x < end; x++) {
+                int32_t e = ya + asr((yb - ya) * (x * SUB + SUB_HALF - (k << f->shift)), (unsigned)f->shift);
+                p[x] = e >= bottom ? sky : e <= top ? grass : mix(sky, grass, (bottom - e) * 2);
             }
+            kind = -1;
+        } else if (c != kind) {
+            run = x;
+            kind = c;
         }
+        x = end;
     }
+    if (kind >= 0) fill(p + run, x - run, kind ? grass : sky);
 }
 
-static void body(const canvas *c, const sim_world *w, const sim_body *b)
+/* Sky brighter towards the horizon, and green hills darker towards the
+ * bottom: one colour a row, in runs. */
+static void background(const frame *f, const target *t)
 {
-    spt s[POOL_POINTS];
-    int32_t r[POOL_POINTS];
-    int i;
-    for (i = 0; i < b->npoints; i++) {
-        s[i] = to_screen(c, w->pt[b->first_point + i].pos);
-        r[i] = to_px_len(c, w->pt[b->first_point + i].radius);
-    }
-    for (i = b->first_link; i < b->first_link + b->nlinks; i++) {
-        const sim_link *l = &w->ln[i];
-        spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
-        int32_t rr = r[l->a - b->first_point];
-        if (b->kind == BODY_SPRINGS) coil(c, pa, pb, rr * 2 / 3, SUB + SUB / 4);
-        else if (l->restitution == STICK_RESTITUTION) bar(c, pa, pb, rr * 3 / 4, 1, 0);
-        /* the ragdoll's stance springs are muscles: not drawn */
-    }
-    for (i = 0; i < b->npoints; i++) disc(c, s[i], r[i], b->kind == BODY_SPRINGS ? MAT_STEEL : MAT_WOOD);
-    if (b->kind == BODY_RAGDOLL) {
-        /* two eyes on the head, looking the way the neck leans */
-        spt h = s[RD_HEAD];
-        int32_t e = r[RD_HEAD] / 3;
-        spt l = { h.x - e, h.y - e / 2 }, rr = { h.x + e, h.y - e / 2 };
-        disc(c, l, e / 2, MAT_STEEL);
-        disc(c, rr, e / 2, MAT_STEEL);
+    int y;
+    for (y = t->y0; y < t->y1; y++) {
+        if (y < f->hill0) fill(at(t, t->x0, y), t->x1 - t->x0, sky_colour(f, y));
+        else if (y > f->hill1) fill(at(t, t->x0, y), t->x1 - t->x0, ground_colour(f, y));
+        else hills_row(f, t, y);
     }
 }
 
-static void text(const canvas *c, int x, int y, int k, const char *str, hal_pixel colour)
+/* ------------------------------------------------------------- overlay -- */
+
+static void text(const target *t, int x, int y, int k, const char *str, hal_pixel colour)
 {
     int col, row, i;
     for (; *str; str++, x += (FONT_W + 1) * k) {
+        if (x >= t->x1 || x + FONT_W * k <= t->x0) continue;
         for (row = 0; row < FONT_H * k; row++) {
             int py = y + row;
             uint8_t bits;
-            if (py < c->y0 || py >= c->y0 + c->lines) continue;
+            if (py < t->y0 || py >= t->y1) continue;
             bits = font_row(*str, row / k);
             for (col = 0; col < FONT_W * k; col++) {
                 i = x + col;
-                if (i >= 0 && i < c->d.width && (bits >> (FONT_W - 1 - col / k)) & 1u)
-                    *pixel(c, i, py) = colour;
+                if (i >= t->x0 && i < t->x1 && (bits >> (FONT_W - 1 - col / k)) & 1u) *at(t, i, py) = colour;
             }
         }
     }
 }
 
-static void overlay(const canvas *c, const char *const *lines, int n)
+/* Dark glass at three quarters: a quarter of what is under it (two pixels
+ * a word, each channel shifted down two bits with its neighbours' bits
+ * masked off) plus three quarters of the glass colour. */
+static void darken(hal_pixel *p, int n, hal_pixel glass)
 {
-    int k = c->d.height >= 480 ? 2 : 1;
-    int lh = (FONT_H + 3) * k, longest = 0, i, x, y;
-    int w, h, x0, y0;
+    uint32_t g = ((uint32_t)glass >> 2 & 0x39E7u) * 3u;
+    uint32_t gg = g | g << 16;
+    pixel_pair *w;
+    if (n <= 0) return;
+    if ((uintptr_t)p & 2u) { *p = (hal_pixel)((*p >> 2 & 0x39E7u) + g); p++; n--; }
+    for (w = (pixel_pair *)(void *)p; n >= 2; n -= 2, w++) *w = (*w >> 2 & 0x39E739E7u) + gg;
+    if (n) { p = (hal_pixel *)(void *)w; *p = (hal_pixel)((*p >> 2 & 0x39E7u) + g); }
+}
+
+static void overlay_layout(frame *f, const char *const *lines, int n)
+{
+    int longest = 0, i;
+    f->lines = lines;
+    f->nlines = n;
+    f->k = f->height >= 480 ? 2 : 1;
+    f->lh = (FONT_H + 3) * f->k;
     for (i = 0; i < n; i++) {
         int len = 0;
         while (lines[i][len]) len++;
         if (len > longest) longest = len;
     }
-    w = longest * (FONT_W + 1) * k + 8 * k;
-    h = n * lh + 6 * k;
-    x0 = (c->d.width - w) / 2;
-    y0 = (c->d.height - h) / 2;
-    for (y = clampi(y0, c->y0, c->y0 + c->lines); y < clampi(y0 + h, c->y0, c->y0 + c->lines); y++)
-        for (x = clampi(x0, 0, c->d.width); x < clampi(x0 + w, 0, c->d.width); x++)
-            blend(pixel(c, x, y), rgb(16, 20, 40), 200);
-    for (i = 0; i < n; i++)
-        text(c, x0 + 4 * k, y0 + 4 * k + i * lh, k, lines[i], i == 0 ? rgb(255, 220, 120) : rgb(235, 235, 235));
+    f->bw = longest * (FONT_W + 1) * f->k + 8 * f->k;
+    f->bh = n * f->lh + 6 * f->k;
+    f->bx0 = (f->width - f->bw) / 2;
+    f->by0 = (f->height - f->bh) / 2;
+}
+
+static void overlay(const frame *f, const target *t)
+{
+    int y, i, x0 = clampi(f->bx0, t->x0, t->x1), x1 = clampi(f->bx0 + f->bw, t->x0, t->x1);
+    for (y = clampi(f->by0, t->y0, t->y1); y < clampi(f->by0 + f->bh, t->y0, t->y1); y++)
+        darken(at(t, x0, y), x1 - x0, rgb(16, 20, 40));
+    for (i = 0; i < f->nlines; i++)
+        text(t, f->bx0 + 4 * f->k, f->by0 + 4 * f->k + i * f->lh, f->k, f->lines[i],
+             i == 0 ? rgb(255, 220, 120) : rgb(235, 235, 235));
+}
+
+/* --------------------------------------------------------------- frame -- */
+
+static void shading_tables(frame *f)
+{
+    int i, t = 0;
+    for (i = 0; i < 256; i++) {
+        while ((t + 1) * (t + 1) <= 256 * i) t++;
+        f->root[i] = (uint8_t)t;
+    }
+    for (i = 0; i < 64; i++) {
+        int tt = i * 4 + 2, v = 250 - tt * 190 / 256, k = 256 - tt * 110 / 256, ring;
+        f->steel[i] = rgb(v, v, clampi(v + 12, 0, 255));
+        for (ring = 0; ring < 2; ring++)
+            f->wood[ring][i] = rgb((222 - 18 * ring) * k / 256, (160 - 18 * ring) * k / 256, (92 - 9 * ring) * k / 256);
+    }
+}
+
+static void add_body(frame *f, const sim_world *w, const sim_body *b)
+{
+    spt s[POOL_POINTS];
+    int32_t r[POOL_POINTS];
+    int i;
+    for (i = 0; i < b->npoints; i++) {
+        s[i] = to_screen(f, w->pt[b->first_point + i].pos);
+        r[i] = to_px_len(f, w->pt[b->first_point + i].radius);
+    }
+    for (i = b->first_link; i < b->first_link + b->nlinks; i++) {
+        const sim_link *l = &w->ln[i];
+        spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
+        int32_t rr = r[l->a - b->first_point];
+        if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, SUB + SUB / 4);
+        else if (l->restitution == STICK_RESTITUTION) add_bar(f, pa, pb, rr * 3 / 4, 0);
+        /* the ragdoll's stance springs are muscles: not drawn */
+    }
+    for (i = 0; i < b->npoints; i++) add_disc(f, s[i], r[i], b->kind == BODY_SPRINGS ? MAT_STEEL : MAT_WOOD);
+    if (b->kind == BODY_RAGDOLL) {
+        /* two eyes on the head, looking the way the neck leans */
+        spt h = s[RD_HEAD];
+        int32_t e = r[RD_HEAD] / 3;
+        spt le = { h.x - e, h.y - e / 2 }, re = { h.x + e, h.y - e / 2 };
+        add_disc(f, le, e / 2, MAT_STEEL);
+        add_disc(f, re, e / 2, MAT_STEEL);
+    }
+}
+
+static void frame_begin(frame *f, const sim_world *w, int width, int height, const char *const *lines, int nlines)
+{
+    int64_t sx = ((int64_t)width << 16) / WORLD_W, sy = ((int64_t)height << 16) / WORLD_H;
+    int b;
+    f->width = width;
+    f->height = height;
+    f->s = sx < sy ? sx : sy;
+    f->ox = (int32_t)(((int64_t)width * SUB - ((WORLD_W * SUB * f->s) >> 16)) / 2);
+    f->oy = (int32_t)(((int64_t)height * SUB - ((WORLD_H * SUB * f->s) >> 16)) / 2);
+    for (f->shift = 4; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
+    f->nknots = ((width * SUB - SUB_HALF) >> f->shift) + 2;
+    ground_knots(f);
+    /* the sky brightens down to the ground's mean height, 150 units; the
+     * hills darken from their highest point to the world's bottom */
+    f->sky0 = f->oy;
+    f->sky_span = (int32_t)(((int64_t)(WORLD_H - 150) * SUB * f->s) >> 16);
+    f->ground_span = maxi(0, f->oy + (int32_t)(((int64_t)WORLD_H * SUB * f->s) >> 16) - f->ground0);
+    f->sky_inv = (1u << 24) / (uint32_t)(f->sky_span + 1);
+    f->ground_inv = (1u << 24) / (uint32_t)(f->ground_span + 1);
+    shading_tables(f);
+    f->nshapes = 0;
+    for (b = 0; b < w->nbodies; b++) add_body(f, w, &w->body[b]);
+    overlay_layout(f, lines, nlines);
+}
+
+/* Draws the frame's scene into the clip rectangle t. */
+static void draw_clip(const frame *f, const target *t)
+{
+    int i;
+    if (t->x0 >= t->x1 || t->y0 >= t->y1) return;
+    background(f, t);
+    for (i = 0; i < f->nshapes; i++) {
+        const shape *sh = &f->shapes[i];
+        if (!clip_box(t, sh)) continue;
+        if (sh->kind == SHAPE_DISC) draw_disc(f, t, sh);
+        else if (sh->kind == SHAPE_BAR) draw_bar(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
+        else draw_coil(t, &sh->s.c);
+    }
+    if (f->nlines > 0) overlay(f, t);
 }
 
 void render_frame(const sim_world *w, const hal_display_info *d, const char *const *lines, int nlines)
 {
-    canvas c;
-    int64_t sx, sy;
-    int b;
-    c.d = *d;
-    sx = ((int64_t)c.d.width << 16) / WORLD_W;
-    sy = ((int64_t)c.d.height << 16) / WORLD_H;
-    c.s = sx < sy ? sx : sy;
-    c.ox = (int32_t)(((int64_t)c.d.width * SUB - ((WORLD_W * SUB * c.s) >> 16)) / 2);
-    c.oy = (int32_t)(((int64_t)c.d.height * SUB - ((WORLD_H * SUB * c.s) >> 16)) / 2);
-    for (c.y0 = 0; c.y0 < c.d.height; c.y0 += c.d.band_lines) {
-        c.lines = c.d.height - c.y0 < c.d.band_lines ? c.d.height - c.y0 : c.d.band_lines;
-        background(&c);
-        for (b = 0; b < w->nbodies; b++) body(&c, w, &w->body[b]);
-        if (nlines > 0) overlay(&c, lines, nlines);
-        c.d.flush(c.y0, c.lines);
+    frame f;
+    target t;
+    frame_begin(&f, w, d->width, d->height, lines, nlines);
+    t.buf = d->band;
+    t.stride = d->width;
+    t.bx = 0;
+    t.x0 = 0;
+    t.x1 = d->width;
+    for (t.y0 = 0; t.y0 < d->height; t.y0 += d->band_lines) {
+        int lines_here = d->height - t.y0 < d->band_lines ? d->height - t.y0 : d->band_lines;
+        t.by = t.y0;
+        t.y1 = t.y0 + lines_here;
+        draw_clip(&f, &t);
+        d->flush(t.y0, lines_here);
     }
 }
