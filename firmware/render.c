@@ -125,6 +125,7 @@ typedef struct {
 typedef struct {
     int32_t ax, ay, ux, uy, len, hw;
     int32_t slope, halfw;
+    int32_t amin, amax;       /* the part drawn, along: an end under its ball is left out */
     int32_t lin;              /* 2^24 / (2 max(hw, SUB)): the round ends' edge */
     int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
     hal_pixel colour;         /* 0: wood */
@@ -194,17 +195,10 @@ static int clip_box(const target *t, const shape *s)
 
 /* --------------------------------------------------------------- discs -- */
 
-static int add_disc(frame *f, spt c, int32_t r, int mat)
+static int disc_setup(disc *d, spt c, int32_t r, int mat)
 {
-    shape *sh = &f->shapes[f->nshapes];
-    disc *d = &sh->s.d;
     int32_t rim = r - SUB, h;
     if (r < 0 || r >= RADIUS_MAX) return 0;
-    sh->kind = SHAPE_DISC;
-    sh->x0 = px_of(c.x - r - SUB_HALF);
-    sh->x1 = px_of(c.x + r + SUB_HALF);
-    sh->y0 = px_of(c.y - r - SUB_HALF);
-    sh->y1 = px_of(c.y + r + SUB_HALF);
     d->cx = c.x;
     d->cy = c.y;
     d->r = r;
@@ -218,8 +212,29 @@ static int add_disc(frame *f, spt c, int32_t r, int mat)
     h = r + r / 3 + 1;
     d->inv_h = (uint32_t)(0x80000000u / ((uint32_t)h * (uint32_t)h));
     d->inv_c = (uint32_t)(0x80000000u / ((uint32_t)(r + 1) * (uint32_t)(r + 1)));
-    f->nshapes++;
     return 1;
+}
+
+/* Whether draw_disc paints every pixel within dist (SUB) of the centre
+ * opaquely: the plain shading, or the rim's shading inside the outline
+ * (the estimate of the distance grows with its square). */
+static int disc_covers(const disc *d, int32_t dist)
+{
+    int32_t d2 = dist * dist;
+    if (d2 <= d->t_in) return 1;
+    return d2 < d->t_out && d->c0 + asr((d2 - d->c0sq) * d->lin, 24) <= d->r - SUB;
+}
+
+static void add_disc(frame *f, spt c, int32_t r, int mat)
+{
+    shape *sh = &f->shapes[f->nshapes];
+    if (!disc_setup(&sh->s.d, c, r, mat)) return;
+    sh->kind = SHAPE_DISC;
+    sh->x0 = px_of(c.x - r - SUB_HALF);
+    sh->x1 = px_of(c.x + r + SUB_HALF);
+    sh->y0 = px_of(c.y - r - SUB_HALF);
+    sh->y1 = px_of(c.y + r + SUB_HALF);
+    f->nshapes++;
 }
 
 static inline Q16_INLINE hal_pixel ball_shade(const frame *f, const disc *d, uint32_t d2, uint32_t h2)
@@ -297,7 +312,9 @@ static void bar_box(shape *sh, spt a, spt b, int32_t hw, int32_t len)
     sh->y1 = px_of(maxi(a.y, b.y) + m);
 }
 
-static void add_bar(frame *f, spt a, spt b, int32_t hw, hal_pixel colour)
+/* A stick; an end whose ball (drawn later, opaque over the end) hides it
+ * is cut off square, and the box shrinks to the corners when both are. */
+static void add_bar(frame *f, spt a, spt b, int32_t hw, hal_pixel colour, int hide_a, int hide_b)
 {
     shape *sh = &f->shapes[f->nshapes];
     bar *br = &sh->s.b;
@@ -306,12 +323,22 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, hal_pixel colour)
     sh->kind = SHAPE_BAR;
     bar_style(br, hw, colour);
     bar_box(sh, a, b, hw, br->len);
+    br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
+    br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
+    if (hide_a && hide_b) {
+        int32_t mx = (hw + SUB_HALF) * absi(br->uy) / UNIT + SUB + (br->len >> 24);
+        int32_t my = (hw + SUB_HALF) * absi(br->ux) / UNIT + SUB + (br->len >> 24);
+        sh->x0 = px_of(mini(a.x, b.x) - mx);
+        sh->x1 = px_of(maxi(a.x, b.x) + mx);
+        sh->y0 = px_of(mini(a.y, b.y) - my);
+        sh->y1 = px_of(maxi(a.y, b.y) + my);
+    }
     /* Steep enough, and small enough for the product in 32 bits: each row
      * visits only the pixels near the centre line. The margin covers the
      * slope's rounding (half a unit in 1024, times the rows). */
     if (absi(br->ux) <= 16 * absi(br->uy) && (sh->y1 - sh->y0) < (1 << 12)) {
         br->slope = br->ux * 1024 / br->uy;
-        br->halfw = (hw + SUB_HALF) * UNIT / absi(br->uy) + SUB + (sh->y1 - sh->y0) / 64;
+        br->halfw = (hw + SUB_HALF) * UNIT / absi(br->uy) + 2 + (sh->y1 - sh->y0) / 64;
     }
     f->nshapes++;
 }
@@ -343,8 +370,8 @@ static Q16_NOINLINE int bar_pixel(const bar *b, hal_pixel *p, int32_t along, int
         blend(p, bar_colour(b, across, hw < SUB || a > (hw - SUB) * UNIT), (rout - a) >> 11);
         return 0;
     }
+    if (along < b->amin || along > b->amax) return 0;
     o = along < 0 ? -along : along - b->len;
-    if (o >= rout) return 0;
     os = o >> 12;
     as = a >> 12;
     d2 = os * os + as * as;
@@ -461,6 +488,8 @@ static void draw_coil(const target *t, const coil *c)
         b->ux = c->u[dir][0];
         b->uy = c->u[dir][1];
         b->len = c->len[dir == 1 || dir == 2];
+        b->amin = -(b->hw + SUB_HALF) * UNIT;
+        b->amax = b->len + (b->hw + SUB_HALF) * UNIT;
         bar_box(&piece, prev, q, b->hw, b->len);
         if (clip_box(t, &piece)) draw_bar(t, b, piece.x0, piece.y0, piece.x1, piece.y1);
         prev = q;
@@ -637,7 +666,13 @@ static void add_body(frame *f, const sim_world *w, const sim_body *b)
         spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
         int32_t rr = r[l->a - b->first_point];
         if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, SUB + SUB / 4);
-        else if (l->restitution == STICK_RESTITUTION) add_bar(f, pa, pb, rr * 3 / 4, 0);
+        else if (l->restitution == STICK_RESTITUTION) {
+            disc da, db;
+            int32_t reach = rr * 3 / 4 + SUB_HALF;
+            add_bar(f, pa, pb, rr * 3 / 4, 0,
+                    disc_setup(&da, pa, rr, MAT_WOOD) && disc_covers(&da, reach),
+                    disc_setup(&db, pb, r[l->b - b->first_point], MAT_WOOD) && disc_covers(&db, reach));
+        }
         /* the ragdoll's stance springs are muscles: not drawn */
     }
     for (i = 0; i < b->npoints; i++) add_disc(f, s[i], r[i], b->kind == BODY_SPRINGS ? MAT_STEEL : MAT_WOOD);
