@@ -183,13 +183,19 @@ static void frames_do_not_depend_on_the_band_height(void)
 
 static void the_picture_shows_sky_ground_and_the_bodies(void)
 {
-    int sizes[][2] = { { 640, 480 }, { 97, 61 }, { 1, 1 }, { 800, 200 } };
-    int i;
-    game_init(&g, 1, SCENE_wheel4);
-    for (i = 0; i < 4; i++) {
-        CHECK_EQ(host_display_size(sizes[i][0], sizes[i][1]), 0);
-        draw(); /* any size draws, under ASan */
+    int sizes[][2] = { { 640, 480 }, { 97, 61 }, { 1, 1 }, { 800, 200 },
+                       { 4096, 3072 }, { 4096, 1 }, { 1, 3072 }, { 333, 2011 } };
+    int i, scene;
+    /* any size draws, under ASan and UBSan: springs, sticks and Woody */
+    for (scene = 0; scene < 2; scene++) {
+        game_init(&g, 1, scene ? SCENE_ragdoll : SCENE_wheel4);
+        for (i = 0; i < 90; i++) game_step(&g, i == 10 ? HAL_BTN_IMPULSE : 0); /* tumbling */
+        for (i = 0; i < 8; i++) {
+            CHECK_EQ(host_display_size(sizes[i][0], sizes[i][1]), 0);
+            draw();
+        }
     }
+    game_init(&g, 1, SCENE_wheel4);
     CHECK_EQ(host_display_size(640, 480), 0);
     draw();
     /* sky at the top: blue above red */
