@@ -253,24 +253,23 @@ static void draw_disc(const frame *f, const target *t, const shape *sh)
     hal_pixel line = rgb(60, 40, 20);
     int32_t rim = d->r - SUB;
     int x0 = maxi(sh->x0, t->x0), x1 = mini(sh->x1, t->x1 - 1);
-    int y0 = maxi(sh->y0, t->y0), y1 = mini(sh->y1, t->y1 - 1), x, y;
+    int y0 = maxi(sh->y0, t->y0), y1 = mini(sh->y1, t->y1 - 1), y;
     for (y = y0; y <= y1; y++) {
-        int32_t dy = y * SUB + SUB_HALF - d->cy, dx = x0 * SUB + SUB_HALF - d->cx;
         /* d^2 and the squared distance from the highlight, a third of the
-         * radius up and to the left, stepped along the row */
-        int32_t d2 = dx * dx + dy * dy, step = 2 * SUB * dx + SUB * SUB;
-        int32_t lin = 2 * d->r3 * (dx + dy) + 2 * d->r3 * d->r3;
-        hal_pixel *p = at(t, x0, y);
-        for (x = x0; x <= x1; x++, p++, d2 += step, step += 2 * SUB * SUB, lin += 2 * SUB * d->r3) {
-            int32_t dd;
+         * radius up and to the left: h^2 = d^2 + 2 r3 (dx + dy) + 2 r3^2 */
+        int32_t dy = y * SUB + SUB_HALF - d->cy, dx = x0 * SUB + SUB_HALF - d->cx, dy2 = dy * dy;
+        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3;
+        hal_pixel *p = at(t, x0, y), *end = p + (x1 - x0);
+        for (; p <= end; p++, dx += SUB) {
+            int32_t d2 = dx * dx + dy2, dd;
             if (d2 >= d->t_out) continue;
-            if (d2 <= d->t_in) { *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + lin)); continue; }
+            if (d2 <= d->t_in) { *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + r3x2 * dx + hc)); continue; }
             dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
             if (dd > rim) {
                 blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
             } else {
-                *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + lin));
-                if (dd > rim - SUB) blend(p, line, SUB - (rim - dd));
+                hal_pixel c = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + r3x2 * dx + hc));
+                *p = dd > rim - SUB ? mix(c, line, SUB - (rim - dd)) : c;
             }
         }
     }
