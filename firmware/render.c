@@ -139,6 +139,7 @@ typedef struct {
 typedef struct {
     int32_t ax, ay, stepx, stepy, nx, ny;
     int16_t u[4][2];
+    int16_t slope[4], halfw[4]; /* as a bar's, per direction; halfw < 0: none */
     int32_t len[2];           /* out and back (u1, u4); across (u2, u3) */
 } coil;
 
@@ -461,6 +462,11 @@ static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
         if (l == 0) { c->u[i][0] = UNIT; c->u[i][1] = 0; }
         else { c->u[i][0] = (int16_t)(dx * UNIT / l); c->u[i][1] = (int16_t)(dy * UNIT / l); }
         c->len[i == 1 || i == 2] = l * UNIT;
+        c->halfw[i] = -1;
+        if (absi(c->u[i][0]) <= 16 * absi(c->u[i][1]) && (sh->y1 - sh->y0) < (1 << 12)) {
+            c->slope[i] = (int16_t)(c->u[i][0] * 1024 / c->u[i][1]);
+            c->halfw[i] = (int16_t)((hw + SUB_HALF) * UNIT / absi(c->u[i][1]) + 2 + (sh->y1 - sh->y0) / 64);
+        }
     }
     f->nshapes++;
 }
@@ -487,6 +493,8 @@ static void draw_coil(const target *t, const coil *c)
         b->ux = c->u[dir][0];
         b->uy = c->u[dir][1];
         b->len = c->len[dir == 1 || dir == 2];
+        b->slope = c->slope[dir];
+        b->halfw = c->halfw[dir];
         b->amin = -(b->hw + SUB_HALF) * UNIT;
         b->amax = b->len + (b->hw + SUB_HALF) * UNIT;
         bar_box(&piece, prev, q, b->hw, b->len);
