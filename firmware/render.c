@@ -582,20 +582,22 @@ static void background(const frame *f, const target *t)
 
 /* ------------------------------------------------------------- overlay -- */
 
+/* A line of text at (x, y), each font pixel k x k (k is 1 or 2), clipped:
+ * only the glyph rows inside the clip are looked at. */
 static void text(const target *t, int x, int y, int k, const char *str, hal_pixel colour)
 {
-    int col, row, i;
-    for (; *str; str++, x += (FONT_W + 1) * k) {
-        if (x >= t->x1 || x + FONT_W * k <= t->x0) continue;
-        for (row = 0; row < FONT_H * k; row++) {
-            int py = y + row;
-            uint8_t bits;
-            if (py < t->y0 || py >= t->y1) continue;
-            bits = font_row(*str, row / k);
-            for (col = 0; col < FONT_W * k; col++) {
-                i = x + col;
-                if (i >= t->x0 && i < t->x1 && (bits >> (FONT_W - 1 - col / k)) & 1u) *at(t, i, py) = colour;
-            }
+    int ks = k - 1, row, y0 = maxi(y, t->y0), y1 = mini(y + FONT_H * k, t->y1);
+    for (row = y0; row < y1; row++) {
+        const char *c;
+        int cx;
+        hal_pixel *p = at(t, t->x0, row) - t->x0;
+        for (c = str, cx = x; *c && cx < t->x1; c++, cx += (FONT_W + 1) * k) {
+            unsigned bits = font_row(*c, (row - y) >> ks);
+            int col;
+            if (!bits || cx + FONT_W * k <= t->x0) continue;
+            for (col = 0; col < FONT_W * k; col++)
+                if ((bits >> (FONT_W - 1 - (col >> ks))) & 1u && cx + col >= t->x0 && cx + col < t->x1)
+                    p[cx + col] = colour;
         }
     }
 }
