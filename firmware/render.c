@@ -478,7 +478,7 @@ static spt coil_joint(const coil *c, int k)
     return q;
 }
 
-static void draw_coil(const target *t, const coil *c)
+static Q16_NOINLINE void draw_coil(const target *t, const coil *c)
 {
     shape piece;
     bar *b = &piece.s.b;
@@ -634,7 +634,7 @@ static void overlay_layout(frame *f, const char *const *lines, int n)
     f->by0 = (f->height - f->bh) / 2;
 }
 
-static void overlay(const frame *f, const target *t)
+static Q16_NOINLINE void overlay(const frame *f, const target *t)
 {
     int y, i, x0 = clampi(f->bx0, t->x0, t->x1), x1 = clampi(f->bx0 + f->bw, t->x0, t->x1);
     for (y = clampi(f->by0, t->y0, t->y1); y < clampi(f->by0 + f->bh, t->y0, t->y1); y++)
@@ -661,7 +661,7 @@ static void shading_tables(frame *f)
     }
 }
 
-static void add_body(frame *f, const sim_world *w, const sim_body *b)
+static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b)
 {
     spt s[POOL_POINTS];
     int32_t r[POOL_POINTS];
