@@ -216,14 +216,16 @@ static int disc_setup(disc *d, spt c, int32_t r, int mat)
     return 1;
 }
 
-/* Whether draw_disc paints every pixel within dist (SUB) of the centre
- * opaquely: the plain shading, or the rim's shading inside the outline
- * (the estimate of the distance grows with its square). */
-static int disc_covers(const disc *d, int32_t dist)
+/* Whether draw_disc paints every pixel within dist (SUB) of the centre of
+ * a ball of radius r opaquely: the plain shading, or the rim's shading
+ * inside the outline (the estimate of the distance grows with its square).
+ * The same quantities as disc_setup's, but for the division, lin. */
+static int disc_covers(int32_t r, int32_t lin, int32_t dist)
 {
-    int32_t d2 = dist * dist;
-    if (d2 <= d->t_in) return 1;
-    return d2 < d->t_out && d->c0 + asr((d2 - d->c0sq) * d->lin, 24) <= d->r - SUB;
+    int32_t d2 = dist * dist, c0 = maxi(r - 12, SUB);
+    if (r < 0 || r >= RADIUS_MAX) return 0;
+    if (r - 2 * SUB >= 0 && d2 <= (r - 2 * SUB) * (r - 2 * SUB)) return 1;
+    return d2 < (r + SUB_HALF) * (r + SUB_HALF) && c0 + asr((d2 - c0 * c0) * lin, 24) <= r - SUB;
 }
 
 static void add_disc(frame *f, spt c, int32_t r, int mat)
@@ -664,11 +666,12 @@ static void shading_tables(frame *f)
 static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b)
 {
     spt s[POOL_POINTS];
-    int32_t r[POOL_POINTS];
+    int32_t r[POOL_POINTS], lin[POOL_POINTS];
     int i;
     for (i = 0; i < b->npoints; i++) {
         s[i] = to_screen(f, w->pt[b->first_point + i].pos);
         r[i] = to_px_len(f, w->pt[b->first_point + i].radius);
+        lin[i] = (1 << 23) / maxi(r[i] - 12, SUB);
     }
     for (i = b->first_link; i < b->first_link + b->nlinks; i++) {
         const sim_link *l = &w->ln[i];
@@ -676,11 +679,9 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         int32_t rr = r[l->a - b->first_point];
         if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, SUB + SUB / 4);
         else if (l->restitution == STICK_RESTITUTION) {
-            disc da, db;
+            int ia = l->a - b->first_point, ib = l->b - b->first_point;
             int32_t reach = rr * 3 / 4 + SUB_HALF;
-            add_bar(f, pa, pb, rr * 3 / 4, 0,
-                    disc_setup(&da, pa, rr, MAT_WOOD) && disc_covers(&da, reach),
-                    disc_setup(&db, pb, r[l->b - b->first_point], MAT_WOOD) && disc_covers(&db, reach));
+            add_bar(f, pa, pb, rr * 3 / 4, 0, disc_covers(r[ia], lin[ia], reach), disc_covers(r[ib], lin[ib], reach));
         }
         /* the ragdoll's stance springs are muscles: not drawn */
     }
