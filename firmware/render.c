@@ -435,7 +435,8 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
             bar_pixel(b, q, ra, rc);
         }
         if (colour) fill(p, (int)(q - p) + 1, colour);
-        else wood_run(p, q, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, (uint32_t)(2 * edge));
+        else if (edge >= 0) wood_run(p, q, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, (uint32_t)(2 * edge));
+        else wood_run(p, q, across + hw * UNIT, sy, b->grain, -1, 0); /* under two pixels wide: all side line */
     }
 }
 
@@ -546,7 +547,7 @@ static hal_pixel ground_colour(const frame *f, int y)
  * the segments it crosses are worked out pixel by pixel, antialiased. */
 static void hills_row(const frame *f, const target *t, int y)
 {
-    hal_pixel sky = sky_colour(f, y), grass = ground_colour(f, y), *p = at(t, t->x0, y) - t->x0;
+    hal_pixel sky = sky_colour(f, y), grass = ground_colour(f, y), *row = at(t, t->x0, y);
     int32_t top = y * SUB, bottom = top + SUB;
     unsigned per = (unsigned)f->shift - 4; /* a segment is 2^per columns */
     int x = t->x0, run = x, kind = -1, k;
@@ -554,11 +555,11 @@ static void hills_row(const frame *f, const target *t, int y)
         int end = mini((k + 1) << per, t->x1), c;
         int32_t ya = f->knot[k], yb = f->knot[k + 1];
         c = mini(ya, yb) >= bottom ? 0 : maxi(ya, yb) <= top ? 1 : 2;
-        if (c != kind && kind >= 0) fill(p + run, x - run, kind ? grass : sky);
+        if (c != kind && kind >= 0) fill(row + (run - t->x0), x - run, kind ? grass : sky);
         if (c == 2) {
             for (; x < end; x++) {
                 int32_t e = ya + asr((yb - ya) * (x * SUB + SUB_HALF - (k << f->shift)), (unsigned)f->shift);
-                p[x] = e >= bottom ? sky : e <= top ? grass : mix(sky, grass, (bottom - e) * 2);
+                row[x - t->x0] = e >= bottom ? sky : e <= top ? grass : mix(sky, grass, (bottom - e) * 2);
             }
             kind = -1;
         } else if (c != kind) {
@@ -567,7 +568,7 @@ static void hills_row(const frame *f, const target *t, int y)
         }
         x = end;
     }
-    if (kind >= 0) fill(p + run, x - run, kind ? grass : sky);
+    if (kind >= 0) fill(row + (run - t->x0), x - run, kind ? grass : sky);
 }
 
 /* Sky brighter towards the horizon, and green hills darker towards the
@@ -592,14 +593,14 @@ static void text(const target *t, int x, int y, int k, const char *str, hal_pixe
     for (row = y0; row < y1; row++) {
         const char *c;
         int cx;
-        hal_pixel *p = at(t, t->x0, row) - t->x0;
+        hal_pixel *p = at(t, t->x0, row);
         for (c = str, cx = x; *c && cx < t->x1; c++, cx += (FONT_W + 1) * k) {
             unsigned bits = font_row(*c, (row - y) >> ks);
             int col;
             if (!bits || cx + FONT_W * k <= t->x0) continue;
             for (col = 0; col < FONT_W * k; col++)
                 if ((bits >> (FONT_W - 1 - (col >> ks))) & 1u && cx + col >= t->x0 && cx + col < t->x1)
-                    p[cx + col] = colour;
+                    p[cx + col - t->x0] = colour;
         }
     }
 }
@@ -680,7 +681,9 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, SUB + SUB / 4);
         else if (l->restitution == STICK_RESTITUTION) {
             int ia = l->a - b->first_point, ib = l->b - b->first_point;
-            int32_t reach = rr * 3 / 4 + SUB_HALF;
+            /* the reach of the stick's end, and 1/16 pixel for the rounding
+             * of its unit vector, which can only shorten distances */
+            int32_t reach = rr * 3 / 4 + SUB_HALF + 1;
             add_bar(f, pa, pb, rr * 3 / 4, 0, disc_covers(r[ia], lin[ia], reach), disc_covers(r[ib], lin[ib], reach));
         }
         /* the ragdoll's stance springs are muscles: not drawn */
