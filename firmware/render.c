@@ -115,7 +115,7 @@ typedef struct {
     int32_t cx, cy, r, r3;
     int32_t t_in, t_out, c0, c0sq;
     int32_t lin;              /* 2^24 / (2 c0) */
-    uint32_t inv_h, inv_c;    /* 2^31 / H^2 and 2^31 / (r + 1)^2: shading indices */
+    uint32_t inv_h, inv_c;    /* 2^31 / H^2, H = r + r / 3 + 1, and 2^31 / (r + 1)^2: shading indices */
     uint8_t mat;
 } disc;
 
@@ -337,7 +337,8 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, hal_pixel colour, int hi
     }
     /* Steep enough, and small enough for the product in 32 bits: each row
      * visits only the pixels near the centre line. The margin covers the
-     * slope's rounding (half a unit in 1024, times the rows). */
+     * slope's truncation (under 1/1024 a SUB of height, rows / 64 SUB in
+     * all) and the floors (2 SUB). */
     if (absi(br->ux) <= 16 * absi(br->uy) && (sh->y1 - sh->y0) < (1 << 12)) {
         br->slope = br->ux * 1024 / br->uy;
         br->halfw = (hw + SUB_HALF) * UNIT / absi(br->uy) + 2 + (sh->y1 - sh->y0) / 64;
