@@ -41,11 +41,6 @@ passed=0 failed=0
 ok() { echo "ok   $1"; passed=$((passed + 1)); }
 bad() { echo "FAIL $1"; failed=$((failed + 1)); }
 
-# Known findings, until firmware/render.c's rewrite lands (it leaves s and r
-# unset for a body without points): delete these two lines then.
-KNOWN_CPPCHECK="--suppress=uninitvar:firmware/render.c"
-KNOWN_TIDY='^firmware/render\.c:[0-9]+:[0-9]+: warning: .*\[clang-analyzer-core\.UndefinedBinaryOperatorResult\]$'
-
 CHECKS='-*,clang-analyzer-core.*,clang-analyzer-unix.*,bugprone-integer-division,bugprone-macro-parentheses,'
 CHECKS+='bugprone-misplaced-widening-cast,bugprone-incorrect-roundings,bugprone-sizeof-expression,'
 CHECKS+='bugprone-too-small-loop-variable'
@@ -86,8 +81,7 @@ tidy_one() { # file -> its findings as "path:line:col: warning: ... [check]"
 if ! command -v cppcheck >/dev/null; then
     bad "cppcheck is not installed"
 else
-    echo "suppressed until render.c's rewrite: $KNOWN_CPPCHECK"
-    cppcheck "${CPPCHECK_FLAGS[@]}" $KNOWN_CPPCHECK "${dirs[@]}" > "$tmp/cppcheck" 2>&1
+    cppcheck "${CPPCHECK_FLAGS[@]}" "${dirs[@]}" > "$tmp/cppcheck" 2>&1
     rc=$?
     n=$(grep -cE '^[^ ]+:[0-9]+:[0-9]+: ' "$tmp/cppcheck")
     if [ $rc -eq 0 ] && [ "$n" -eq 0 ]; then ok "cppcheck: no findings in ${dirs[*]}"
@@ -105,12 +99,9 @@ else
     export CHECKS tmp
     printf '%s\n' "${files[@]}" | xargs -P 2 -I{} bash -c 'tidy_one "$1" > "$tmp/tidy.$(echo "$1" | tr / _)"' _ {}
     cat "$tmp"/tidy.* > "$tmp/tidy"
-    known=$(grep -cE "$KNOWN_TIDY" "$tmp/tidy")
-    grep -vE "$KNOWN_TIDY" "$tmp/tidy" > "$tmp/tidy.new"
-    [ "$known" -eq 0 ] || echo "known until render.c's rewrite: $known clang-tidy finding(s) in firmware/render.c"
-    n=$(wc -l < "$tmp/tidy.new")
+    n=$(wc -l < "$tmp/tidy")
     if [ "$n" -eq 0 ]; then ok "clang-tidy: no findings in ${#files[@]} files"
-    else cat "$tmp/tidy.new"; bad "clang-tidy: $n findings"; fi
+    else cat "$tmp/tidy"; bad "clang-tidy: $n findings"; fi
     if clang-tidy --quiet --checks="$CHECKS" "$tmp/planted.c" -- -std=c11 2>&1 | grep -q 'clang-analyzer-core'; then
         ok "clang-tidy sees a planted garbage return value"
     else bad "clang-tidy missed a planted garbage return value"; fi
