@@ -121,6 +121,10 @@ docs: $(BIN)
 	done
 	@$(BIN) --headless --frames 30 --scene wheel5 --script 1:help --screenshot-at 30 --out build/docs
 	@mv build/docs/frame-000030.png docs/help.png && echo docs/help.png
+	@# the stick chain picked up by its first ball (where it starts) and held up
+	@$(BIN) --headless --frames 700 --scene chain4 --script "1:drag 488 318,2:drag 700 690" \
+	    --screenshot-at 700 --out build/docs
+	@mv build/docs/frame-000700.png docs/held.png && echo docs/held.png
 
 clean:
 	rm -rf build

@@ -64,12 +64,13 @@ int main(void)
     display_invalidate();
     measure("chain2 frames 1-600", &d, 600, 0);
     measure("chain2 at rest", &d, 120, 0);
-    /* Every frame sent whole, for comparison. */
+    /* Every frame drawn and sent whole, for comparison. */
     {
         uint32_t f, b0 = pl022_bytes;
         uint64_t draw = 0;
         for (f = 0; f < 60; f++) {
             display_invalidate();
+            game_redraw(&g);
             t0 = board_ticks();
             game_draw(&g, &d);
             draw += since(t0);
