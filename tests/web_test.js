@@ -292,6 +292,50 @@ async function liveTests(page) {
           `CRC ${c.crc} read back, ${c.core} drawn)`, JSON.stringify(c));
     check(/^Chain2 /.test(c.status), `live: status "${c.status}"`);
     console.log(`     live status at 1600x1200: ${c.status}`);
+    // The mouse grabs and throws: pressed on a ball the touch buttons do not
+    // cover, once it lies still, dragged up and to the right, let go. The
+    // canvas is 1600 x 1200 for the 1024 x 768 world (1.5625 pixels a unit,
+    // from the top left), and the window's pixels are half the canvas's.
+    // A desktop's mouse: the touch buttons are not shown there (headless
+    // Chromium reports no fine pointer, so the page shows them: hide them
+    // as a desktop's media query does).
+    await page.eval(`document.getElementById('pad').style.display = 'none'`);
+    const css = (p) => ({ x: p.x * 1.5625 / 2, y: (768 - p.y) * 1.5625 / 2 });
+    const under = (q) => page.eval(`(document.elementFromPoint(${q.x}, ${q.y}) || {}).id || ''`);
+    let ball = -1, b = null;
+    for (let k = 0; k < 50 && ball < 0; k++) {
+        await sleep(200);
+        for (let i = 0; i < 4 && ball < 0; i++) {
+            const p0 = await page.eval(`window.toyPointer(${i})`);
+            await sleep(50);
+            const p1 = await page.eval(`window.toyPointer(${i})`);
+            if (Math.abs(p1.x - p0.x) < 0.5 && Math.abs(p1.y - p0.y) < 0.5 && await under(css(p1)) === 'screen') {
+                ball = i;
+                b = p1;
+            }
+        }
+    }
+    check(ball >= 0, 'live: a ball lies still where the mouse can reach it');
+    if (ball >= 0) {
+        const { x: cx, y: cy } = css(b);
+        const mouse = (type, x, y, buttons) => page.send('Input.dispatchMouseEvent',
+            { type, x, y, button: 'left', buttons, clickCount: 1 });
+        await mouse('mousePressed', cx, cy, 1);
+        const grabbed = await page.until(`window.toyPointer(${ball}).held === ${ball}`, 5000);
+        check(grabbed, `live: a mouse press on ball ${ball} (DevTools Input.dispatchMouseEvent) grabs it`,
+              JSON.stringify(b));
+        for (let k = 1; k <= 10; k++) {
+            await mouse('mouseMoved', cx + 12 * k, cy - 12 * k, 1);
+            await sleep(30);
+        }
+        await sleep(300);
+        const held = await page.eval(`window.toyPointer(${ball})`);
+        await mouse('mouseReleased', cx + 120, cy - 120, 0);
+        const letGo = await page.until(`window.toyPointer(${ball}).held === 255`, 5000);
+        check(letGo && held.x > b.x + 100 && held.y > b.y + 100,
+              `live: dragged, the ball follows the mouse (from ${b.x.toFixed(1)}, ${b.y.toFixed(1)} to ` +
+              `${held.x.toFixed(1)}, ${held.y.toFixed(1)}) and is let go`, JSON.stringify(held));
+    }
     await press(page, 'n');
     const next = await page.until(`document.getElementById('status').textContent.startsWith('Chain3 ')`, 10000);
     check(next, 'live: the key n (DevTools Input.dispatchKeyEvent) brings the next body, Chain3');

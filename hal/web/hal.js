@@ -398,6 +398,8 @@
             });
         }
 
+        // For a test: the ball held and where ball i is, in world units.
+        window.toyPointer = (i) => ({ held: core.held(), x: core.ball_x(i) / 65536, y: core.ball_y(i) / 65536 });
         // For a test: the CRC-32 of the whole frame the canvas should show.
         window.toyWholeCrc = () => hex(core.whole_crc(canvas.width, canvas.height));
         function draw() {

@@ -124,6 +124,12 @@ EXPORT(whole_crc) uint32_t web_whole_crc(int w, int h)
     return web_draw(w, h, 0);
 }
 
+/* For a test of the pointer: the ball held (255: none), and where ball i
+ * is, world units in Q16.16. */
+EXPORT(held) int web_held(void) { return g.world.held; }
+EXPORT(ball_x) int32_t web_ball_x(int i) { return sc_to_q16(g.world.pt[i].pos.x); }
+EXPORT(ball_y) int32_t web_ball_y(int i) { return sc_to_q16(g.world.pt[i].pos.y); }
+
 EXPORT(hash) uint32_t web_hash(void) { return game_hash(&g); }
 EXPORT(frame) uint32_t web_frame(void) { return g.frame; }
 EXPORT(scene) int web_scene(void) { return g.scene; }
