@@ -2,10 +2,29 @@
  * (a quarter wave in Q14.18) and the CORDIC arctangent. Integer-only. */
 #include "q16.h"
 
+uint32_t q16_isqrt32(uint32_t v)
+{
+    /* Digit-by-digit method, two bits of v per step: exact floor. */
+    uint32_t root = 0, bit = 1u << 30;
+    while (bit > v) bit >>= 2;
+    while (bit) {
+        if (v >= root + bit) {
+            v -= root + bit;
+            root = (root >> 1) + bit;
+        } else {
+            root >>= 1;
+        }
+        bit >>= 2;
+    }
+    return root;
+}
+
 uint32_t q16_isqrt64(uint64_t n)
 {
-    /* Digit-by-digit method, two bits of n per step: exact floor. */
+    /* The same in 64 bits; what fits 32 bits takes the 32-bit steps,
+     * which a 32-bit core does in a fraction of the time. */
     uint64_t root = 0, bit = (uint64_t)1 << 62;
+    if (!(n >> 32)) return q16_isqrt32((uint32_t)n);
     while (bit > n) bit >>= 2;
     while (bit) {
         if (n >= root + bit) {

@@ -143,7 +143,9 @@ static inline Q16_INLINE int32_t q16_split_mul_u(int32_t v, uint32_t m)
 
 /* Heavy operations, in q16.c. */
 
-/* floor(sqrt(n)) and the correctly rounded sqrt of a 64-bit integer. */
+/* floor(sqrt(v)) of a 32-bit integer; floor(sqrt(n)) and the correctly
+ * rounded sqrt of a 64-bit one. */
+uint32_t q16_isqrt32(uint32_t v);
 uint32_t q16_isqrt64(uint64_t n);
 uint32_t q16_isqrt64_round(uint64_t n);
 

@@ -52,24 +52,6 @@ static inline Q16_INLINE int32_t asr(int32_t x, unsigned n) { return x >= 0 ? x 
 /* The pixel a SUB coordinate falls in. */
 static int32_t px_of(int32_t s) { return asr(s, 4); }
 
-/* floor(sqrt(v)), two bits a step. */
-static uint32_t isqrt32(uint32_t v)
-{
-    uint32_t root = 0, bit = 1u << 30;
-    while (bit > v) bit >>= 2;
-    while (bit) {
-        if (v >= root + bit) {
-            v -= root + bit;
-            root = (root >> 1) + bit;
-        } else {
-            root >>= 1;
-        }
-        bit >>= 2;
-    }
-    return root;
-}
-
-static uint32_t isqrt_wide(uint64_t v) { return v >> 32 ? q16_isqrt64(v) : isqrt32((uint32_t)v); }
 
 /* RGB565 spread over a word, green in the high half, so that each channel
  * has five spare bits above it for a product with a coverage of 0..32. */
@@ -286,7 +268,7 @@ static int bar_line(bar *b, spt a, spt e)
 {
     uint32_t len;
     if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX) return 0;
-    len = isqrt_wide((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
+    len = q16_isqrt64((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
     b->ax = a.x;
     b->ay = a.y;
     if (len == 0) { b->ux = UNIT; b->uy = 0; }
@@ -450,7 +432,7 @@ static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
     uint32_t len;
     int i;
     if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX || amp < 0 || amp >= RADIUS_MAX) return;
-    len = isqrt_wide((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
+    len = q16_isqrt64((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
     if (len == 0) return;
     sh->kind = SHAPE_COIL;
     bar_box(sh, a, b, amp + hw, 0);
@@ -463,7 +445,7 @@ static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
     for (i = 0; i < 4; i++) {
         static const int8_t across[4] = { 1, 2, -2, -1 };
         int32_t dx = asr(c->stepx, 8) + across[i] * c->nx, dy = asr(c->stepy, 8) + across[i] * c->ny;
-        int32_t l = (int32_t)isqrt32((uint32_t)(dx * dx + dy * dy));
+        int32_t l = (int32_t)q16_isqrt32((uint32_t)(dx * dx + dy * dy));
         if (l == 0) { c->u[i][0] = UNIT; c->u[i][1] = 0; }
         else { c->u[i][0] = (int16_t)(dx * UNIT / l); c->u[i][1] = (int16_t)(dy * UNIT / l); }
         c->len[i == 1 || i == 2] = l * UNIT;

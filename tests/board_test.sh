@@ -19,6 +19,8 @@
 # stopped with the two equal shows exactly that frame, the host's
 # --screenshot-at of the same number.
 set -u
+# shellcheck source=tests/qemu_for.sh
+. "$(dirname "$0")/qemu_for.sh"
 
 elf=${1:?usage: tests/board_test.sh TOY.elf HOST_PROGRAM OLED_PPM}
 host=${2:?usage: tests/board_test.sh TOY.elf HOST_PROGRAM OLED_PPM}
@@ -65,7 +67,8 @@ start_qemu() {
         port=$((20000 + (RANDOM % 30000)))
         # Someone listening there already: take another.
         (exec 4<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null && continue
-        qemu-system-arm -M lm3s6965evb -kernel "$elf" -display none -serial none \
+        # shellcheck disable=SC2046
+        $(qemu_for stellaris) -kernel "$elf" -display none -serial none \
             -semihosting-config enable=on,target=native \
             -monitor "tcp:127.0.0.1:$port,server,nowait" 2>"$tmp/log" &
         qpid=$!

@@ -13,7 +13,7 @@ STELLARIS_SRC = $(FW_SRC) hal/cortex-m/startup.c hal/semihost.c hal/libc/mem.c \
                 hal/stellaris/gamepad.c
 STELLARIS_OBJ = $(patsubst %.c,build/cross/stellaris/%.o,$(STELLARIS_SRC))
 STELLARIS_ELF = build/cross/stellaris/toy.elf
-STELLARIS_QEMU = qemu-system-arm -M lm3s6965evb -serial none -semihosting-config enable=on,target=native
+STELLARIS_QEMU = $(shell . tests/qemu_for.sh && qemu_for stellaris) -serial none -semihosting-config enable=on,target=native
 OLED_PPM = build/test/oled_ppm
 
 build/cross/stellaris/%.o: %.c

@@ -3,6 +3,8 @@
 # has one (gtk or sdl, with X or Wayland), else VNC on 127.0.0.1.
 # Usage: hal/stellaris/play.sh TOY.elf
 set -u
+# shellcheck source=tests/qemu_for.sh
+. "$(dirname "$0")/../../tests/qemu_for.sh"
 elf=${1:?usage: hal/stellaris/play.sh TOY.elf}
 backends=$(qemu-system-arm -display help 2>/dev/null)
 display=
@@ -21,5 +23,6 @@ else
     echo "the OLED is on VNC at 127.0.0.1:5900 (or the next free port to 5910:"
     echo "'info vnc' at the prompt says which); e.g. vncviewer 127.0.0.1:0"
 fi
-exec qemu-system-arm -M lm3s6965evb -kernel "$elf" -serial none -display "$display" \
+# shellcheck disable=SC2046
+exec $(qemu_for stellaris) -kernel "$elf" -serial none -display "$display" \
     -semihosting-config enable=on,target=native -monitor stdio
