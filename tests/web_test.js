@@ -177,6 +177,7 @@ const CANVAS_PROBE = `(() => {
         }
     }
     return { width: c.width, height: c.height, css: [innerWidth, innerHeight], dpr: devicePixelRatio,
+             pad: document.getElementById('pad').getBoundingClientRect().height,
              colours: colours.size, crc: ((~crc) >>> 0).toString(16).padStart(8, '0'), core: window.toyWholeCrc(),
              status: document.getElementById('status').textContent };
 })()`;
@@ -286,21 +287,22 @@ async function liveTests(page) {
     check(started, 'live: the status line comes up');
     await sleep(2500);   // a few seconds of live drawing
     const c = await page.eval(CANVAS_PROBE);
-    check(c.width === 1600 && c.height === 1200, `live: the canvas is ${c.width}x${c.height} for an 800x600 window at ` +
+    // The touch buttons show in headless Chromium (no fine pointer), below
+    // the canvas: the canvas is the window above them.
+    check(c.width === 1600 && c.height === (600 - c.pad) * 2, `live: the canvas is ${c.width}x${c.height} for an ` +
+          `800x600 window (${c.pad} of it the touch buttons) at ` +
           `pixel ratio ${c.dpr}`);
     check(c.colours >= 16 && c.crc === c.core, `live: the canvas shows the core's last frame (${c.colours}+ colours, ` +
           `CRC ${c.crc} read back, ${c.core} drawn)`, JSON.stringify(c));
     check(/^Chain2 /.test(c.status), `live: status "${c.status}"`);
-    console.log(`     live status at 1600x1200: ${c.status}`);
-    // The mouse grabs and throws: pressed on a ball the touch buttons do not
-    // cover, once it lies still, dragged up and to the right, let go. The
-    // canvas is 1600 x 1200 for the 1024 x 768 world (1.5625 pixels a unit,
-    // from the top left), and the window's pixels are half the canvas's.
-    // A desktop's mouse: the touch buttons are not shown there (headless
-    // Chromium reports no fine pointer, so the page shows them: hide them
-    // as a desktop's media query does).
-    await page.eval(`document.getElementById('pad').style.display = 'none'`);
-    const css = (p) => ({ x: p.x * 1.5625 / 2, y: (768 - p.y) * 1.5625 / 2 });
+    console.log(`     live status at ${c.width}x${c.height}: ${c.status}`);
+    // The mouse grabs and throws: pressed on a ball once it lies still,
+    // dragged up and to the right, let go. The window's pixels are half the
+    // canvas's.
+    // The canvas is 1600 x (1200 - 2 pad): the world's 1.5625 pixels a unit
+    // would want 1200, so it is fitted to the height and centred across.
+    const k = c.height / 768, ox = (c.width - 1024 * k) / 2;
+    const css = (p) => ({ x: (ox + p.x * k) / 2, y: (768 - p.y) * k / 2 });
     const under = (q) => page.eval(`(document.elementFromPoint(${q.x}, ${q.y}) || {}).id || ''`);
     let ball = -1, b = null;
     for (let k = 0; k < 50 && ball < 0; k++) {
@@ -348,7 +350,7 @@ async function liveTests(page) {
     await page.send('Emulation.setDeviceMetricsOverride', { width: 500, height: 700, deviceScaleFactor: 1, mobile: false });
     const resized = await page.until(`document.getElementById('screen').width === 500`, 10000);
     const portrait = await page.eval(CANVAS_PROBE);
-    check(resized && portrait.height === 700 && portrait.crc === portrait.core,
+    check(resized && portrait.height === 700 - portrait.pad && portrait.crc === portrait.core,
           `live: resized to a 500x700 window, the canvas follows and shows the core's frame`, JSON.stringify(portrait));
 }
 
