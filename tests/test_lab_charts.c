@@ -171,6 +171,18 @@ static int read_chart(const char *name)
     return 0;
 }
 
+/* The fill colour of group id in svg. */
+static const char *group_colour(const char *id)
+{
+    static char colour[2][32];
+    static int turn;
+    const char *g = test_svg_group(svg, id), *q = strstr(g, " fill=\"");
+    char *out = colour[turn ^= 1];
+    out[0] = '\0';
+    if (q) snprintf(out, 32, "%.*s", (int)strcspn(q + 7, "\""), q + 7);
+    return out;
+}
+
 static void check_no_charts(void)
 {
     for (int i = 0; i < NCHARTS; i++) CHECK_MSG(!exists(charts[i]), "%s was written", charts[i]);
@@ -187,8 +199,9 @@ static void every_chart_is_written_with_its_title_and_series(void)
         "Spring sag against passes"
     };
     /* q16 exact, q16 fast, float exact, q16 early stop, q16 substeps; two
-     * cores; 3 scenes x 2 scalars; three (no float fast); q16; 3 models. */
-    static const int series[NCHARTS] = { 5, 2, 6, 3, 1, 3 };
+     * cores and three (core, scalar) points; 3 scenes x 2 scalars; three
+     * (no float fast); q16; 3 models. */
+    static const int series[NCHARTS] = { 5, 3, 6, 3, 1, 3 };
     static const char *const units[NCHARTS] = { "(ns", "(units)", "(units)",
                                                 "(units)", "(units)", "(%)" };
     if (make_inputs() < 0) return;
@@ -202,11 +215,24 @@ static void every_chart_is_written_with_its_title_and_series(void)
                   test_count(svg, "<g id=\"series-"), series[i]);
         CHECK_STR_HAS(svg, units[i]);
     }
+    /* A legend row a point: colour the core, marker the scalar. */
     if (read_chart("cost-error-target.svg") == 0) {
-        CHECK_STR_HAS(test_svg_group(svg, "legend"), "cortex-m0 q16 / float");
-        CHECK_STR_HAS(test_svg_group(svg, "legend"), "cortex-m4 q16<");
-        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 2);
-        CHECK_EQ(test_count(test_svg_group(svg, "series-1"), "<polygon"), 1);
+        static const char *const rows[3] = { ">cortex-m0 q16<", ">cortex-m0 float<", ">cortex-m4 q16<" };
+        char legend[1 << 13];
+        snprintf(legend, sizeof legend, "%s", test_svg_group(svg, "legend"));
+        CHECK_EQ(test_count(legend, "<text"), 3);
+        for (int k = 0; k < 3; k++) {
+            char id[16];
+            snprintf(id, sizeof id, "series-%d", k);
+            CHECK_STR_HAS(legend, rows[k]);
+            CHECK_MSG(test_count(test_svg_group(svg, id), "<circle") + test_count(test_svg_group(svg, id), "<polygon") == 1,
+                      "%s is not one point", id);
+        }
+        CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 1);  /* m0 q16 */
+        CHECK_EQ(test_count(test_svg_group(svg, "series-1"), "<polygon"), 1); /* m0 float */
+        CHECK_EQ(test_count(test_svg_group(svg, "series-2"), "<circle"), 1);  /* m4 q16 */
+        CHECK(strcmp(group_colour("series-0"), group_colour("series-1")) == 0);
+        CHECK(strcmp(group_colour("series-0"), group_colour("series-2")) != 0);
     }
     if (read_chart("deviation.svg") == 0) {
         CHECK_STR_HAS(test_svg_group(svg, "legend"), "RagDoll float");
@@ -231,6 +257,17 @@ static void pareto_front_of_a_tiny_sweep_is_marked(void)
                       test_count(test_svg_group(svg, id), "class=\"mark\""), marks[k]);
         }
         CHECK_EQ(test_count(test_svg_group(svg, "series-0"), "<circle"), 3);
+        /* Colour the scalar, marker the method: q16 exact and q16 fast one
+         * colour, q16 exact and float exact one marker, and no two alike. */
+        CHECK(strcmp(group_colour("series-0"), group_colour("series-1")) == 0);
+        CHECK(strcmp(group_colour("series-0"), group_colour("series-2")) != 0);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-2"), "<circle"), 1);
+        CHECK_EQ(test_count(test_svg_group(svg, "series-1"), "<polygon"), 1);
+        /* The outlined points have their legend row, the faded ones a note. */
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), ">outlined: on the Pareto front<");
+        CHECK_EQ(test_count(test_svg_group(svg, "legend"), "mark-key"), 1);
+        CHECK_STR_HAS(test_svg_group(svg, "legend"), "faded: ");
+        CHECK_EQ(test_count(test_svg_group(svg, "legend"), "<text"), 5 + 1 + 2);
     }
     remove_tmpdir();
 }

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #define MAX_NAMES  8  /* distinct scalars, solves, cores or models in a file */
-#define MAX_SERIES 16 /* in one chart */
+#define MAX_SERIES 42 /* in one chart: as many as svg.c draws distinct */
 
 /* ---- CSV: a whole file split in place, columns looked up by name ---- */
 
@@ -172,7 +172,7 @@ static int set_init(series_set *set, const csv_table *t, int ns, int cap, svg_st
     for (int k = 0; k < ns; k++) {
         set->label[k][0] = '\0';
         set->s[k] = (svg_series){ set->label[k], set->xy + (size_t)(2 * k) * (size_t)cap,
-                                  set->xy + (size_t)(2 * k + 1) * (size_t)cap, 0, style, NULL };
+                                  set->xy + (size_t)(2 * k + 1) * (size_t)cap, 0, style, NULL, 0, 0 };
     }
     return 0;
 }
@@ -189,6 +189,13 @@ static void set_add(series_set *set, int k, double x, double y, int mark)
     set->xy[2 * (size_t)k * cap + i] = x;
     set->xy[(2 * (size_t)k + 1) * cap + i] = y;
     set->mark[(size_t)k * cap + i] = (unsigned char)mark;
+}
+
+/* Series k in colour c and marker m (svg.c's indices). */
+static void series_look(series_set *set, int k, int c, int m)
+{
+    set->s[k].colour = c + 1;
+    set->s[k].shape = m + 1;
 }
 
 /* The non-empty series into out_dir/name. out_dir is NULL in the checking
@@ -267,7 +274,8 @@ static int chart_host(const csv_table *t, const char *out)
 {
     svg_chart ch = { "Stick error against host cost (every configuration of the sweep)",
                      "host time per physics frame (ns, mean over the scenes)", STICK_LABEL,
-                     1, 1, 800, 520 };
+                     1, 1, 820, 520, "outlined: on the Pareto front", 1,
+                     "faded: another configuration is\nboth cheaper and more accurate" };
     names sc = { { NULL }, 0 }, so = { { NULL }, 0 };
     series_set set = { .xy = NULL };
     config *cfg;
@@ -287,6 +295,15 @@ static int chart_host(const csv_table *t, const char *out)
             snprintf(set.label[plain + sc.n + v], 64, "%s substeps > 1", sc.name[v]);
         }
         for (int k = 0; k < set.ns; k++) set.s[k].mark = set.mark + (size_t)k * (size_t)n;
+        /* Colour the scalar, marker the method (each solve, the early stop,
+         * the substeps), when there are colours and markers enough; else
+         * each series its own. */
+        if (sc.n <= SVG_NCOLOURS && so.n + 2 <= SVG_NSHAPES)
+            for (int v = 0; v < sc.n; v++) {
+                for (int s = 0; s < so.n; s++) series_look(&set, v * so.n + s, v, s);
+                series_look(&set, plain + v, v, so.n);
+                series_look(&set, plain + sc.n + v, v, so.n + 1);
+            }
         for (int i = 0; i < n; i++) {
             const config *g = &cfg[i];
             int k = g->still > 0 ? plain + g->scalar
@@ -310,9 +327,10 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
 {
     static const svg_chart ch[2] = {
         { "Stick error against passes (one substep, no early stop)",
-          "passes over the sticks per frame", STICK_LABEL, 0, 1, 720, 480 },
+          "passes over the sticks per frame", STICK_LABEL, 0, 1, 720, 480, NULL, 0, NULL },
         { "Substeps against passes at equal work (substeps x passes = 12)",
-          "substeps per frame (each of 12 / substeps passes)", STICK_LABEL, 0, 0, 720, 480 }
+          "substeps per frame (each of 12 / substeps passes)", STICK_LABEL, 0, 0, 720, 480,
+          NULL, 0, NULL }
     };
     names sc = { { NULL }, 0 }, so = { { NULL }, 0 };
     series_set set = { .xy = NULL };
@@ -323,6 +341,9 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
             /* NOLINTNEXTLINE(clang-analyzer-core.DivideZero): set.ns is sc.n * per, so per > 0 here */
             snprintf(set.label[k], 64, "%s%s%s", sc.name[k / per], by_substeps ? "" : " ",
                      by_substeps ? "" : so.name[k % per]);
+        /* Colour the scalar, marker the solve, as on the cost chart. */
+        if (sc.n <= SVG_NCOLOURS && per <= SVG_NSHAPES)
+            for (int k = 0; k < set.ns; k++) series_look(&set, k, k / per, k % per);
         for (int i = 0; i < n; i++) {
             const config *g = &cfg[i];
             if (g->still != 0) continue;
@@ -345,7 +366,7 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
 /* One (core, scalar) of bench-target's physics rows: at most MAX_NAMES
  * squared, as each column holds at most MAX_NAMES names. */
 typedef struct {
-    int core;
+    int core, scalar_id;
     const char *scalar;
     double sum, worst;
     int n;
@@ -360,7 +381,7 @@ static int chart_target(const csv_table *tg, const csv_table *cn, const char *ou
     static const char *const ccols[] = { "run", "stick_max_units" };
     svg_chart ch = { "Stick error against target cost (the default configuration)",
                      "instructions per physics frame (mean over the scenes)", STICK_LABEL,
-                     1, 0, 720, 480 };
+                     1, 0, 760, 480, NULL, 0, NULL };
     target_run p[MAX_NAMES * MAX_NAMES];
     names cores = { { NULL }, 0 }, scalars = { { NULL }, 0 };
     series_set set = { .xy = NULL };
@@ -381,7 +402,7 @@ static int chart_target(const csv_table *tg, const csv_table *cn, const char *ou
         /* Not physics-peak (the worst frame), render or op. */
         if (strcmp(csv_str(tg, r, tc[2]), "physics") != 0) continue;
         for (i = 0; i < np && (p[i].core != core || p[i].scalar != scalars.name[scalar]); i++) {}
-        if (i == np) p[np++] = (target_run){ core, scalars.name[scalar], 0, -INFINITY, 0 };
+        if (i == np) p[np++] = (target_run){ core, scalar, scalars.name[scalar], 0, -INFINITY, 0 };
         p[i].sum += ins;
         p[i].n++;
     }
@@ -392,13 +413,13 @@ static int chart_target(const csv_table *tg, const csv_table *cn, const char *ou
             if (strcmp(p[i].scalar, csv_str(cn, r, cc[0])) == 0 && (isnan(e) || e > p[i].worst))
                 p[i].worst = e;
     }
-    if ((rc = set_init(&set, tg, cores.n, np, SVG_POINTS)) == 0) {
-        for (int k = 0; k < cores.n; k++) snprintf(set.label[k], 64, "%s", cores.name[k]);
-        for (i = 0; i < np; i++) { /* "cortex-m0 q16 / float" */
-            size_t len = strlen(set.label[p[i].core]);
-            snprintf(set.label[p[i].core] + len, 64 - len, "%s%s",
-                     set.s[p[i].core].n ? " / " : " ", p[i].scalar);
-            set_add(&set, p[i].core, p[i].sum / p[i].n, p[i].worst, 0);
+    /* A series a point, each named: colour the core, marker the scalar. */
+    if ((rc = set_init(&set, tg, np, 1, SVG_POINTS)) == 0) {
+        for (i = 0; i < np; i++) {
+            snprintf(set.label[i], 64, "%s %s", cores.name[p[i].core], p[i].scalar);
+            if (cores.n <= SVG_NCOLOURS && scalars.n <= SVG_NSHAPES)
+                series_look(&set, i, p[i].core, p[i].scalar_id);
+            set_add(&set, i, p[i].sum / p[i].n, p[i].worst, 0);
             if (out && p[i].worst == -INFINITY)
                 printf("lab charts: no run %s in %s: its target points are not drawn\n",
                        p[i].scalar, cn->path);
@@ -416,12 +437,14 @@ static int chart_deviation(const csv_table *t, const char *out)
     static const char *const cols[] = { "scene", "frame", "q16_max", "float_max" };
     static const char *const scenes[] = { "Chain3", "Wheel6", "RagDoll" };
     svg_chart ch = { "Largest distance of a point from the double run", "frame (60 a second)",
-                     "largest distance from double (units)", 0, 1, 720, 480 };
+                     "largest distance from double (units)", 0, 1, 720, 480, NULL, 0, NULL };
     series_set set = { .xy = NULL };
     int c[4], rc = csv_cols(t, cols, 4, c);
     if (rc == 0 && (rc = set_init(&set, t, 6, t->nrows, SVG_LINE)) == 0) {
-        for (int k = 0; k < 6; k++)
+        for (int k = 0; k < 6; k++) { /* colour the scene; q16 solid, float dashed */
             snprintf(set.label[k], 64, "%s %s", scenes[k / 2], k % 2 ? "float" : "q16");
+            series_look(&set, k, k / 2, k % 2);
+        }
         for (int r = 1; r < t->nrows && rc == 0; r++) {
             double f, q, fl;
             if (csv_num(t, r, c[1], &f) || csv_num(t, r, c[2], &q) || csv_num(t, r, c[3], &fl))
@@ -444,7 +467,7 @@ static int chart_springs(const csv_table *t, const char *out)
     static const char *const cols[] = { "model", "iterations", "sag" };
     svg_chart ch = { "Spring sag against passes (a 150-unit spring on the floor)",
                      "passes over the sticks per frame", "compression under its top ball (%)",
-                     0, 0, 720, 480 };
+                     0, 0, 720, 480, NULL, 0, NULL };
     names models = { { NULL }, 0 };
     series_set set = { .xy = NULL };
     int c[3], rc = csv_cols(t, cols, 3, c);

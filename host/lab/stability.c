@@ -96,6 +96,12 @@ static void write_chart(const char *name, const svg_chart *c, const svg_series *
     printf("written: %s\n", path);
 }
 
+/* Every map's three classes read alike: holds in green, breaking slowly
+ * (grows, stalls) in orange, breaks (blows up, diverges) in dark red. They
+ * differ in lightness as well as hue, so they stay apart under the common
+ * colour vision deficiencies, and in grey. */
+static const char *const class_colours[3] = { "#009E73", "#E69F00", "#8E1B10" };
+
 /* ---- integrators ------------------------------------------------------- */
 
 /* omega_max dt 0.05..2.5 against the motion lost per step, 0..0.5, on an
@@ -156,13 +162,22 @@ static void integrators(void)
     for (m = 0; m < STAB_INTEGRATORS; m++)
         for (s = 0; s < 2; s++) {
             static const char *const names[3] = { "stable", "energy x2 (grows)", "blows up" };
-            char title[128], file[64];
+            static double theory[INT_NY];
+            char title[128], file[64], tlabel[64];
+            svg_curve curves[2] = { { "measured edge", edge, ys, INT_NY, 0 },
+                                    { tlabel, theory, ys, INT_NY, 1 } };
             svg_map map = { title, "omega_max dt (highest mode, one step)", "damping: motion lost a step (1 - d)",
-                            0, 0, 800, 500, INT_NX, INT_NY, xs, ys, cls[m][s], 3, names, edge, ys, INT_NY,
-                            "measured edge" };
-            for (j = 0; j < INT_NY; j++) edge[j] = bound[m][s][j] + INT_STEP / 2;
-            snprintf(title, sizeof title, "%s, %s: 8-mass chain, %d steps (theory: %s)", int_titles[m],
-                     scalar_titles[s], INT_STEPS, m == STAB_EULER ? "sqrt(1 - d)" : "sqrt(2 (1 + d))");
+                            0, 0, 800, 500, INT_NX, INT_NY, xs, ys, cls[m][s], 3, names, class_colours, curves,
+                            2 };
+            /* The theory's edge, held at the map's left side where it is
+             * nearer 0 than the first cell (Euler undamped: never stable). */
+            for (j = 0; j < INT_NY; j++) {
+                edge[j] = bound[m][s][j] + INT_STEP / 2;
+                theory[j] = fmax(int_theory(m, ys[j]), xs[0] - INT_STEP / 2);
+            }
+            snprintf(tlabel, sizeof tlabel, "theory: %s", m == STAB_EULER ? "sqrt(1 - d)" : "sqrt(2 (1 + d))");
+            snprintf(title, sizeof title, "%s, %s: 8-mass chain, %d steps", int_titles[m], scalar_titles[s],
+                     INT_STEPS);
             snprintf(file, sizeof file, "stability-%s-%s.svg", int_names[m], scalar_names[s]);
             write_map(file, &map);
         }
@@ -246,20 +261,29 @@ static void relaxation(void)
     for (m = 0; m < STAB_RELAXERS; m++)
         for (v = 0; v < 2; v++) {
             static const char *const names[3] = { "converged (1e-3)", "stalled", "diverged" };
+            static double theory[STAB_MAX_PASSES];
             int ny = v == 0 ? STAB_MAX_PASSES : REL_NL, differ = 0;
-            char title[160], file[64];
+            const double *ys = v == 0 ? passes_y : links_y;
+            char title[160], file[64], tlabel[64];
+            svg_curve curves[2] = { { "measured: first diverging", edge, ys, ny, 0 }, { tlabel, theory, ys, ny, 1 } };
             svg_map map = { title, "restitution omega (over-relaxation above 1)",
-                            v == 0 ? "passes (16 links)" : "links (32 passes)", 0, 0, 800, 500, REL_NX, ny, xs,
-                            v == 0 ? passes_y : links_y, cls[m][STAB_Q16][v], 3, names, NULL, NULL, ny,
-                            "first diverged" };
+                            v == 0 ? "passes (16 links)" : "links (32 passes)", 0, 0, 860, 500, REL_NX, ny, xs, ys,
+                            cls[m][STAB_Q16][v], 3, names, class_colours, curves, 2 };
             for (s = 0; s < 2; s++)
                 for (j = 0; j < ny; j++) bound[m][s][v][j] = first_diverged(&cls[m][s][v][j * REL_NX], xs);
             for (i = 0; i < ny * REL_NX; i++) differ += cls[m][0][v][i] != cls[m][1][v][i];
-            for (j = 0; j < ny; j++) edge[j] = bound[m][STAB_Q16][v][j] - REL_STEP / 2;
-            map.bx = edge;
-            map.by = map.ys;
-            snprintf(title, sizeof title, "%s, Q16.16 (float differs in %d of %d cells; theory: %s)", rel_titles[m],
-                     differ, ny * REL_NX, m == STAB_JACOBI ? "2 / (1 + cos(pi / (n + 1)))" : "2");
+            /* The theory's limit in each row: SOR's 2 for Gauss-Seidel, the
+             * chain's own for Jacobi (n links in the links view, 16 in the
+             * passes view). */
+            for (j = 0; j < ny; j++) {
+                edge[j] = bound[m][STAB_Q16][v][j] - REL_STEP / 2;
+                theory[j] = m == STAB_JACOBI ? stab_jacobi_limit(v == 0 ? STAB_MAX_LINKS : (int)links_y[j]) : 2.0;
+            }
+            if (m != STAB_JACOBI) snprintf(tlabel, sizeof tlabel, "theory: 2 (SOR)");
+            else if (v == 0) snprintf(tlabel, sizeof tlabel, "theory: 2 / (1 + cos(pi / %d))", STAB_MAX_LINKS + 1);
+            else snprintf(tlabel, sizeof tlabel, "theory: 2 / (1 + cos(pi / (n + 1)))");
+            snprintf(title, sizeof title, "%s, Q16.16 (float differs in %d of %d cells)", rel_titles[m], differ,
+                     ny * REL_NX);
             snprintf(file, sizeof file, "stability-relax-%s-%s.svg", rel_names[m], v == 0 ? "passes" : "links");
             write_map(file, &map);
         }
@@ -346,6 +370,67 @@ static double deviation(const lab_probe *a, const lab_probe *b)
 
 #define SHOWN_MIN 1e-6 /* the charts' floor: smaller values are drawn there */
 
+/* Why a run counts as broken, a verdict of verdict() above at a time. */
+static const struct { const char *verdict, *why; } broken_why[] = {
+    { "overflow", "a value past Q16.16's 32767, or not finite" },
+    { "leaves window", "a ball ends outside the window" },
+    { "frozen", "no ball moves at all" },
+    { "sticks over 1%", "a stick ends over 1% off its length" },
+    { "error over 1 unit", "over a unit from the double run" },
+};
+
+/* v as %g, its exponent without '+' and leading zeros: 1.7e7, not 1.7e+07. */
+static const char *short_g(char *buf, double v)
+{
+    char *e, *d;
+    snprintf(buf, 32, "%g", v);
+    if ((e = strchr(buf, 'e')) != NULL) {
+        d = e + 1 + (e[1] == '-');
+        if (*d == '+') memmove(d, d + 1, strlen(d));
+        while (*d == '0' && d[1]) memmove(d, d + 1, strlen(d));
+    }
+    return buf;
+}
+
+/* The range chart's note: each verdict its charted runs (Q16.16, float)
+ * meet, from the smallest X up, where, and why that is broken; for the
+ * scale's frozen runs, why they freeze. Lines split at '\n', the
+ * explanations indented by a tab. */
+static void range_note(char *note, size_t size, int k, const range_kind *rk,
+                       const char *const vd[3][RANGE_MAX_VALUES])
+{
+    enum { NB = sizeof broken_why / sizeof broken_why[0] };
+    double lo[NB], hi[NB];
+    int done[NB] = { 0 };
+    size_t n = (size_t)snprintf(note, size, "broken, as each run ends:");
+    for (int b = 0; b < NB; b++) {
+        lo[b] = INFINITY, hi[b] = -INFINITY;
+        for (int s = 0; s < 2; s++)
+            for (int i = 0; i < rk->n; i++)
+                if (strcmp(vd[s][i], broken_why[b].verdict) == 0)
+                    lo[b] = fmin(lo[b], rk->v[i]), hi[b] = fmax(hi[b], rk->v[i]);
+    }
+    for (int shown = 0;; shown++) {
+        int b = -1;
+        for (int c = 0; c < NB; c++)
+            if (!done[c] && lo[c] <= hi[c] && (b < 0 || lo[c] < lo[b])) b = c;
+        if (b < 0 && !shown) snprintf(note, size, "no run broken: every one ends ok");
+        if (b < 0 || n >= size) break;
+        done[b] = 1;
+        char a[32], z[32];
+        if (lo[b] == hi[b])
+            n += (size_t)snprintf(note + n, size - n, "\n%s at %s:\n\t%s", broken_why[b].verdict,
+                                  short_g(a, lo[b]), broken_why[b].why);
+        else
+            n += (size_t)snprintf(note + n, size - n, "\n%s, %s to %s:\n\t%s", broken_why[b].verdict,
+                                  short_g(a, lo[b]), short_g(z, hi[b]), broken_why[b].why);
+        if (k == LAB_RANGE_SCALE && strcmp(broken_why[b].verdict, "frozen") == 0 && n < size)
+            n += (size_t)snprintf(note + n, size - n,
+                                  ": gravity,\n\t0.2 x scale a frame, is under the\n\tsettle hold's 1/256 unit,"
+                                  " so the\n\twheel hangs in the air, its sticks\n\tas exact as they were built");
+    }
+}
+
 static void range(void)
 {
     csv c;
@@ -389,15 +474,16 @@ static void range(void)
             printf("\n");
         }
         {
-            char file[64];
-            svg_series ser[3] = { { "Q16.16", rk->v, y[0], rk->n, SVG_LINE_POINTS, mark[0] },
-                                  { "float", rk->v, y[1], rk->n, SVG_LINE_POINTS, mark[1] },
-                                  { rk->by_sticks ? "1%: the limit" : "1 unit: visible", line_x, line_y, 2, SVG_LINE,
-                                    NULL } };
+            char file[64], note[1024];
+            svg_series ser[3] = { { "Q16.16", rk->v, y[0], rk->n, SVG_LINE_POINTS, mark[0], 0, 0 },
+                                  { "float", rk->v, y[1], rk->n, SVG_LINE_POINTS, mark[1], 0, 0 },
+                                  { rk->by_sticks ? "1%: the limit" : "1 unit: visible", line_x, line_y, 2,
+                                    SVG_REFERENCE, NULL, 0, 0 } };
             svg_chart ch = { rk->title, rk->xlabel,
-                             rk->by_sticks ? "stick error at the end (relative, floor 1e-6; outlined: broken)"
-                                           : "distance from double (units, floor 1e-6; outlined: broken)",
-                             1, 1, 720, 540 };
+                             rk->by_sticks ? "stick error at the end (relative, floor 1e-6)"
+                                           : "distance from double (units, floor 1e-6)",
+                             1, 1, 880, 540, "outlined: broken, as below", 0, note };
+            range_note(note, sizeof note, k, rk, vd);
             snprintf(file, sizeof file, "stability-range-%s.svg", rk->name);
             write_chart(file, &ch, ser, 3);
         }
@@ -415,8 +501,8 @@ static const char *const deg_titles[LAB_DEGEN_KINDS] = {
     "wheels folded flat", "folded flat at 30 deg"
 };
 
-/* The charts show the first 2 s, where every recovery happens; the CSV
- * and the table cover all 10. */
+/* The charts show the first 120 frames (2 s), where every recovery
+ * happens; the CSV and the table cover all 600 (10 s). */
 #define DEG_SHOWN 120
 
 static void degenerate(void)
@@ -458,21 +544,21 @@ static void degenerate(void)
         csv_close(&c);
     }
     for (s = 0; s < 2; s++) {
-        /* Six cases, an empty series so that the limit takes the last,
-         * black, colour, and the limit. */
-        svg_series ser[LAB_DEGEN_KINDS + 2];
+        /* Six cases, each its colour and dashes, and the limit. */
+        svg_series ser[LAB_DEGEN_KINDS + 1];
         double line_x[2] = { 0, DEG_SHOWN }, line_y[2] = { 0.01, 0.01 };
         char title[96], file[64];
-        svg_chart ch = { title, "frame (60 a second)", "largest stick error (relative, floor 1e-6)", 0, 1, 860, 480 };
+        svg_chart ch = { title, "frame (60 frames a second)", "largest stick error (relative, floor 1e-6)", 0, 1,
+                         860, 480, NULL, 0, NULL };
         for (k = 0; k < LAB_DEGEN_KINDS; k++) {
             for (f = 0; f <= DEG_SHOWN; f++) shown[k][f] = fmax(err[s][k][f], SHOWN_MIN);
-            ser[k] = (svg_series){ deg_titles[k], frames, shown[k], DEG_SHOWN + 1, SVG_LINE, NULL };
+            ser[k] = (svg_series){ deg_titles[k], frames, shown[k], DEG_SHOWN + 1, SVG_LINE, NULL, 0, 0 };
         }
-        ser[LAB_DEGEN_KINDS] = (svg_series){ NULL, frames, frames, 0, SVG_LINE, NULL };
-        ser[LAB_DEGEN_KINDS + 1] = (svg_series){ "1%: recovered", line_x, line_y, 2, SVG_LINE, NULL };
-        snprintf(title, sizeof title, "Degenerate starts, %s: stick error, the first 2 s", scalar_titles[s]);
+        ser[LAB_DEGEN_KINDS] = (svg_series){ "1%: recovered", line_x, line_y, 2, SVG_REFERENCE, NULL, 0, 0 };
+        snprintf(title, sizeof title, "Degenerate starts, %s: stick error over the first %d frames", scalar_titles[s],
+                 DEG_SHOWN);
         snprintf(file, sizeof file, "stability-degenerate-%s.svg", scalar_names[s]);
-        write_chart(file, &ch, ser, LAB_DEGEN_KINDS + 2);
+        write_chart(file, &ch, ser, LAB_DEGEN_KINDS + 1);
     }
 }
 

@@ -8,12 +8,22 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Okabe and Ito's eight colours, told apart under the common colour vision
- * deficiencies ("Color Universal Design", 2008). */
-static const char *const SVG_PALETTE[] = { "#0072B2", "#E69F00", "#009E73", "#D55E00",
-                                           "#CC79A7", "#56B4E9", "#F0E442", "#000000" };
-#define SVG_NCOLOURS 8
-#define SVG_NSHAPES  5 /* circle, then the polygons of marker() */
+/* Okabe and Ito's colours, told apart under the common colour vision
+ * deficiencies ("Color Universal Design", 2008), less their yellow, which is
+ * too light for a marker on white; ordered so that the two blues and the
+ * two oranges meet only in charts of six series or more, and then with
+ * different markers. */
+static const char *const SVG_PALETTE[SVG_NCOLOURS] = { "#0072B2", "#E69F00", "#009E73", "#D55E00",
+                                                       "#CC79A7", "#000000", "#56B4E9" };
+/* A map's classes by default: the same colours and the yellow. */
+static const char *const SVG_MAP_PALETTE[] = { "#0072B2", "#E69F00", "#009E73", "#D55E00",
+                                               "#CC79A7", "#56B4E9", "#F0E442", "#000000" };
+#define SVG_MAP_NCLASS 8
+/* A line without markers tells itself apart by its dashes instead. */
+static const char *const SVG_DASHES[SVG_NSHAPES] = { "", "7 3", "2 2", "9 3 2 3", "4 2 1 2 1 2",
+                                                     "12 2 4 2" };
+#define SVG_REF_COLOUR "#555555"
+#define SVG_REF_DASH   "6 4"
 
 /* Layout, pixels. SVG has no text metrics without a renderer, so label
  * widths are estimated at a generous mean advance for 12 px sans-serif. */
@@ -26,7 +36,7 @@ static const char *const SVG_PALETTE[] = { "#0072B2", "#E69F00", "#009E73", "#D5
 #define SVG_MIN_PLOT 40.0 /* the plot keeps this size even in a tiny picture */
 
 #define SVG_MAX_ABS   1e100 /* larger magnitudes are skipped: spans could overflow */
-#define SVG_MAX_TICKS 24
+#define SVG_MAX_TICKS 32
 
 typedef struct {
     int log;
@@ -73,18 +83,49 @@ static void ax_range(axis *a, double lo, double hi, double margin)
     a->hi = hi + margin * (hi - lo);
 }
 
-/* Linear ticks every 1, 2 or 5 times a power of ten, a sixth of the span or
- * a little more (3 to 7 ticks); log ticks at powers of ten, at most ten. */
+/* v = m 10^k as a tick label: plain decimals when every label of the axis
+ * is (plain), else 10 and the power in superscript digits, times m when
+ * m is not 1 ("2x10" and "-6" raised, in UTF-8). */
+static void log_label(char *out, int m, int k, int plain)
+{
+    static const char *const sup[10] = { "\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
+                                         "\u2075", "\u2076", "\u2077", "\u2078", "\u2079" };
+    char digits[16];
+    size_t n;
+    if (plain) {
+        if (k >= 0) snprintf(out, 32, "%.0f", m * pow(10, k));
+        else snprintf(out, 32, "%.*f", -k, m * pow(10, k));
+        return;
+    }
+    if (m == 1) n = (size_t)snprintf(out, 32, "10%s", k < 0 ? "\u207b" : "");
+    else n = (size_t)snprintf(out, 32, "%d\u00d710%s", m, k < 0 ? "\u207b" : "");
+    snprintf(digits, sizeof digits, "%d", k < 0 ? -k : k);
+    for (const char *d = digits; *d && n < 24; d++) n += (size_t)snprintf(out + n, 32 - n, "%s", sup[*d - '0']);
+}
+
+/* Log ticks: at 1, 2 and 5 times each power of ten over up to 2.5 decades,
+ * so that a short axis still has several labels; over more, at powers of
+ * ten, at most about ten of them. Each value once. Linear ticks every 1, 2
+ * or 5 times a power of ten, a sixth of the span or a little more (3 to 7
+ * ticks). */
 static int make_ticks(const axis *a, double *u, char (*text)[32])
 {
     int n = 0;
     if (a->log) {
-        int k0 = (int)ceil(a->lo), k1 = (int)floor(a->hi), step = (k1 - k0) / 10 + 1;
-        for (int k = k0; k <= k1; k += step, n++) {
-            u[n] = k;
-            if (k >= -3 && k <= 3) snprintf(text[n], 32, "%.*f", k < 0 ? -k : 0, pow(10, k));
-            else snprintf(text[n], 32, "1e%d", k);
-        }
+        static const int mant[3] = { 1, 2, 5 };
+        int dense = a->hi - a->lo <= 2.5, k0 = (int)floor(a->lo), k1 = (int)ceil(a->hi);
+        int first = (int)ceil(a->lo), step = dense ? 1 : (int)((a->hi - a->lo) / 10) + 1, plain = 1;
+        int km[SVG_MAX_TICKS][2];
+        for (int k = k0; k <= k1; k++)
+            for (int i = 0; i < (dense ? 3 : 1) && n < SVG_MAX_TICKS; i++) {
+                double v = k + log10(mant[i]);
+                if (v < a->lo - 1e-9 || v > a->hi + 1e-9 || (!dense && (k - first) % step != 0)) continue;
+                u[n] = v;
+                km[n][0] = mant[i];
+                km[n++][1] = k;
+                plain = plain && k >= -3 && k <= 4;
+            }
+        for (int i = 0; i < n; i++) log_label(text[i], km[i][0], km[i][1], plain);
         return n;
     }
     double raw = (a->hi - a->lo) / 6, p = pow(10, floor(log10(raw))), m = raw / p;
@@ -124,20 +165,26 @@ static void text(FILE *f, double x, double y, const char *attrs, const char *s)
     fputs("</text>\n", f);
 }
 
-/* Marker shape k (a circle, or square, triangle, diamond, triangle down, in
- * units of r, sized to look about as heavy as the circle) at (x, y). */
+/* Marker shape k (a circle, or square, triangle, diamond, triangle down,
+ * cross, in units of r, sized to look about as heavy as the circle) at
+ * (x, y). */
 static void marker(FILE *f, int k, double x, double y, double r, const char *attrs)
 {
-    static const double corners[4][8] = { { -.9, -.9, .9, -.9, .9, .9, -.9, .9 },
-                                          { 0, -1.3, 1.15, .7, -1.15, .7 },
-                                          { 0, -1.3, 1.3, 0, 0, 1.3, -1.3, 0 },
-                                          { 0, 1.3, 1.15, -.7, -1.15, -.7 } };
+    static const double corners[SVG_NSHAPES - 1][24] = {
+        { -.9, -.9, .9, -.9, .9, .9, -.9, .9 },
+        { 0, -1.3, 1.15, .7, -1.15, .7 },
+        { 0, -1.3, 1.3, 0, 0, 1.3, -1.3, 0 },
+        { 0, 1.3, 1.15, -.7, -1.15, -.7 },
+        { -.4, -1.2, .4, -1.2, .4, -.4, 1.2, -.4, 1.2, .4, .4, .4,
+          .4, 1.2, -.4, 1.2, -.4, .4, -1.2, .4, -1.2, -.4, -.4, -.4 }
+    };
+    static const int ncorners[SVG_NSHAPES - 1] = { 4, 3, 4, 3, 12 };
     if (k == 0) {
         fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"%s/>\n", x, y, r, attrs);
         return;
     }
     fputs("<polygon points=\"", f);
-    for (int i = 0; i < (k % 2 ? 4 : 3); i++)
+    for (int i = 0; i < ncorners[k - 1]; i++)
         fprintf(f, "%s%.2f,%.2f", i ? " " : "", x + corners[k - 1][2 * i] * r,
                 y + corners[k - 1][2 * i + 1] * r);
     fprintf(f, "\"%s/>\n", attrs);
@@ -191,11 +238,12 @@ static void draw_ticks(FILE *f, const axis *a, int is_x, double base, double acr
         for (int m = 2; m <= 9; m++)
             if (k + log10(m) > a->lo && k + log10(m) < a->hi)
                 seg(f, a, is_x, k + log10(m), base, out * 0.6);
-    fputs("\"/>\n", f);
+    fprintf(f, "\"/>\n<g id=\"%s\">\n", is_x ? "xticks" : "yticks");
     for (int i = 0; i < n; i++) {
         if (is_x) text(f, ax_px(a, u[i]), base + 18, " text-anchor=\"middle\"", label[i]);
         else text(f, base - 8, ax_px(a, u[i]) + 4, " text-anchor=\"end\"", label[i]);
     }
+    fputs("</g>\n", f);
 }
 
 /* Grid and ticks, to be drawn over by the data, and the axis labels. */
@@ -220,26 +268,62 @@ static void draw_frame(FILE *f, const axis *ax, const axis *ay)
             ax->p0, ay->p1, ax->p1 - ax->p0, ay->p0 - ay->p1);
 }
 
-/* The legend's width with its gap, for rows of at most maxlen bytes. */
-static double legend_width(int rows, size_t maxlen)
+/* The legend: rows of a sample and a label, then the lines of a note. */
+typedef struct {
+    int rows, notes;
+    double width; /* with the gap to the plot */
+} legend;
+
+/* A row of label: its sample is 24 pixels wide, its text 12 pixels. */
+static void legend_row(legend *l, const char *label)
 {
-    return rows > 0 ? 12 + 44 + SVG_CHAR_PX * (double)maxlen : 0;
+    l->width = fmax(l->width, 12 + 44 + SVG_CHAR_PX * (double)strlen(label));
+    l->rows++;
+}
+
+/* The note's lines, in 11-pixel text from the sample's left edge; a line
+ * that starts with a tab is indented (SVG would fold spaces). */
+static void legend_note(legend *l, const char *note)
+{
+    for (const char *p = note; p && *p;) {
+        size_t len = strcspn(p, "\n");
+        l->width = fmax(l->width, 12 + 16 + 10 * (*p == '\t') + SVG_CHAR_PX * 0.92 * (double)len);
+        l->notes++;
+        p += len + (p[len] == '\n');
+    }
 }
 
 static double legend_y(int i) { return SVG_MARGIN_T + 4 + SVG_ROW_PX * (i + 0.5); }
 
 /* Opens the legend group with its box; each row is a sample drawn by the
  * caller at (ax->p1 + 20 .. + 44, legend_y(i)) and a legend_label. */
-static void legend_box(FILE *f, const axis *ax, int rows, size_t maxlen)
+static void legend_box(FILE *f, const axis *ax, const legend *l)
 {
     fprintf(f, "<g id=\"legend\">\n<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
                "fill=\"#ffffff\" stroke=\"#999999\"/>\n",
-            ax->p1 + 12, SVG_MARGIN_T, legend_width(rows, maxlen) - 12, 8 + SVG_ROW_PX * rows);
+            ax->p1 + 12, SVG_MARGIN_T, l->width - 12,
+            8 + SVG_ROW_PX * l->rows + (l->notes ? 6 + 15 * l->notes : 0));
 }
 
 static void legend_label(FILE *f, const axis *ax, int i, const char *label)
 {
     text(f, ax->p1 + 52, legend_y(i) + 4, "", label);
+}
+
+/* The note under the rows, one text a line. */
+static void legend_note_text(FILE *f, const axis *ax, const legend *l, const char *note)
+{
+    char line[256];
+    int i = 0;
+    for (const char *p = note; p && *p; i++) {
+        size_t len = strcspn(p, "\n");
+        int indent = *p == '\t';
+        snprintf(line, sizeof line, "%.*s", (int)(len - (size_t)indent < 255 ? len - (size_t)indent : 255),
+                 p + indent);
+        text(f, ax->p1 + 20 + 10 * indent, SVG_MARGIN_T + 8 + SVG_ROW_PX * l->rows + 6 + 15 * i + 11,
+             " font-size=\"11\" fill=\"#333333\"", line);
+        p += len + (p[len] == '\n');
+    }
 }
 
 /* ---- charts ---- */
@@ -269,22 +353,59 @@ static void polyline(FILE *f, const axis *ax, const axis *ay, const double *x, c
     fprintf(f, "\"%s/>\n", attrs);
 }
 
-/* Series k in colour k and shape k. With marks, the marked points are drawn
- * large and outlined and the others faded, so the marked ones stand out. */
-static void draw_series(FILE *f, const axis *ax, const axis *ay, const svg_series *s, int k)
+/* How series k looks: its colour, marker and the stroke of its line. */
+typedef struct {
+    const char *colour;
+    int shape, markers, line;
+    char stroke[96];
+} look;
+
+static look look_of(const svg_series *s, int k)
 {
-    const char *colour = SVG_PALETTE[k % SVG_NCOLOURS];
-    char attrs[48];
-    fprintf(f, "<g id=\"series-%d\" fill=\"%s\">\n", k, colour);
-    snprintf(attrs, sizeof attrs, " stroke=\"%s\" stroke-width=\"1.5\"", colour);
-    if (s->style != SVG_POINTS) polyline(f, ax, ay, s->x, s->y, s->n, attrs);
-    for (int i = 0; s->style != SVG_LINE && i < s->n; i++) {
+    look l;
+    const char *dash;
+    l.colour = s->style == SVG_REFERENCE ? SVG_REF_COLOUR
+             : SVG_PALETTE[(s->colour > 0 ? s->colour - 1 : k) % SVG_NCOLOURS];
+    l.shape = (s->shape > 0 ? s->shape - 1 : k) % SVG_NSHAPES;
+    l.markers = s->style == SVG_POINTS || s->style == SVG_LINE_POINTS;
+    l.line = s->style != SVG_POINTS;
+    dash = s->style == SVG_REFERENCE ? (s->shape > 0 ? SVG_DASHES[l.shape] : SVG_REF_DASH)
+         : s->style == SVG_LINE ? SVG_DASHES[l.shape] : "";
+    snprintf(l.stroke, sizeof l.stroke, " stroke=\"%s\" stroke-width=\"1.5\"%s%s%s", l.colour,
+             *dash ? " stroke-dasharray=\"" : "", dash, *dash ? "\"" : "");
+    return l;
+}
+
+/* What of series s these axes draw: 1 when anything, and *marked when a
+ * marked point among them. */
+static int series_drawn(const axis *ax, const axis *ay, const svg_series *s, int *marked)
+{
+    double px, py;
+    int points = 0;
+    for (int i = 0; i < s->n; i++)
+        if (point_px(ax, ay, s->x[i], s->y[i], &px, &py)) {
+            points++;
+            if (s->mark && s->mark[i] && s->style != SVG_LINE && s->style != SVG_REFERENCE)
+                *marked = 1;
+        }
+    return s->style == SVG_POINTS || s->style == SVG_LINE_POINTS ? points > 0 : points > 1;
+}
+
+/* Series k in its look. With marks, the marked points are drawn large and
+ * outlined; with fade, the others faded, so the marked ones stand out. */
+static void draw_series(FILE *f, const axis *ax, const axis *ay, const svg_series *s, int k,
+                        int fade)
+{
+    look l = look_of(s, k);
+    fprintf(f, "<g id=\"series-%d\" fill=\"%s\">\n", k, l.colour);
+    if (l.line) polyline(f, ax, ay, s->x, s->y, s->n, l.stroke);
+    for (int i = 0; l.markers && i < s->n; i++) {
         double px, py;
         int marked = s->mark && s->mark[i];
         if (!point_px(ax, ay, s->x[i], s->y[i], &px, &py)) continue;
-        marker(f, k % SVG_NSHAPES, px, py, marked ? 5.5 : 3.5,
+        marker(f, l.shape, px, py, marked ? 5.5 : 3.5,
                marked ? " class=\"mark\" stroke=\"#000000\" stroke-width=\"1.5\""
-               : s->mark ? " fill-opacity=\"0.45\"" : "");
+               : s->mark && fade ? " fill-opacity=\"0.45\"" : "");
     }
     fputs("</g>\n", f);
 }
@@ -298,10 +419,12 @@ typedef struct {
 static void chart_body(FILE *f, const void *arg)
 {
     const chart_job *job = arg;
-    axis ax = { job->c->xlog, 0, 0, 0, 0 }, ay = { job->c->ylog, 0, 0, 0, 0 };
+    const svg_chart *c = job->c;
+    const char *mark_label = c->mark_label ? c->mark_label : "marked";
+    axis ax = { c->xlog, 0, 0, 0, 0 }, ay = { c->ylog, 0, 0, 0, 0 };
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
-    int rows = 0, w = job->c->width, h = job->c->height;
-    size_t maxlen = 0;
+    int w = c->width, h = c->height, marked = 0, row = 0;
+    legend leg = { 0, 0, 0 };
     for (int k = 0; k < job->ns; k++) {
         const svg_series *s = &job->s[k];
         for (int i = 0; i < s->n; i++) {
@@ -310,30 +433,43 @@ static void chart_body(FILE *f, const void *arg)
             range_add(&xlo, &xhi, ux);
             range_add(&ylo, &yhi, uy);
         }
-        rows += s->label != NULL;
-        if (s->label && strlen(s->label) > maxlen) maxlen = strlen(s->label);
     }
     ax_range(&ax, xlo, xhi, 0.05);
     ax_range(&ay, ylo, yhi, 0.05);
-    place(&w, &h, legend_width(rows, maxlen), &ax, &ay);
-    begin(f, w, h, job->c->title);
-    draw_axes(f, &ax, &ay, job->c->xlabel, job->c->ylabel);
-    for (int k = 0; k < job->ns; k++) draw_series(f, &ax, &ay, &job->s[k], k);
+    /* What is drawn depends only on the ranges, not on the plot's place. */
+    for (int k = 0; k < job->ns; k++)
+        if (series_drawn(&ax, &ay, &job->s[k], &marked) && job->s[k].label)
+            legend_row(&leg, job->s[k].label);
+    if (marked) legend_row(&leg, mark_label);
+    legend_note(&leg, c->note);
+    place(&w, &h, leg.width, &ax, &ay);
+    begin(f, w, h, c->title);
+    draw_axes(f, &ax, &ay, c->xlabel, c->ylabel);
+    for (int k = 0; k < job->ns; k++) draw_series(f, &ax, &ay, &job->s[k], k, c->fade);
     draw_frame(f, &ax, &ay);
-    if (rows) legend_box(f, &ax, rows, maxlen);
-    for (int k = 0, i = 0; k < job->ns; k++) {
-        const svg_series *s = &job->s[k];
-        const char *colour = SVG_PALETTE[k % SVG_NCOLOURS];
-        char attrs[32];
-        if (!s->label) continue;
-        if (s->style != SVG_POINTS)
-            fprintf(f, "<path stroke=\"%s\" stroke-width=\"1.5\" d=\"M%.2f %.2fh24\"/>\n", colour,
-                    ax.p1 + 20, legend_y(i));
-        snprintf(attrs, sizeof attrs, " fill=\"%s\"", colour);
-        if (s->style != SVG_LINE) marker(f, k % SVG_NSHAPES, ax.p1 + 32, legend_y(i), 3.5, attrs);
-        legend_label(f, &ax, i++, s->label);
+    if (leg.rows + leg.notes == 0) {
+        fputs("</svg>\n", f);
+        return;
     }
-    fputs(rows ? "</g>\n</svg>\n" : "</svg>\n", f);
+    legend_box(f, &ax, &leg);
+    for (int k = 0, dummy = 0; k < job->ns; k++) {
+        const svg_series *s = &job->s[k];
+        look l = look_of(s, k);
+        char attrs[48];
+        if (!s->label || !series_drawn(&ax, &ay, s, &dummy)) continue;
+        if (l.line) fprintf(f, "<path%s d=\"M%.2f %.2fh24\"/>\n", l.stroke, ax.p1 + 20, legend_y(row));
+        snprintf(attrs, sizeof attrs, " fill=\"%s\"", l.colour);
+        if (l.markers) marker(f, l.shape, ax.p1 + 32, legend_y(row), 3.5, attrs);
+        legend_label(f, &ax, row++, s->label);
+    }
+    if (marked) {
+        fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"5.50\" class=\"mark-key\" fill=\"#bbbbbb\" "
+                   "stroke=\"#000000\" stroke-width=\"1.5\"/>\n",
+                ax.p1 + 32, legend_y(row));
+        legend_label(f, &ax, row++, mark_label);
+    }
+    legend_note_text(f, &ax, &leg, c->note);
+    fputs("</g>\n</svg>\n", f);
 }
 
 /* ---- maps ---- */
@@ -362,11 +498,17 @@ static void cells_range(const double *v, int n, int log, double *lo, double *hi)
         if (cell_span(v, n, log, i, &a, &b)) range_add(lo, hi, a), range_add(lo, hi, b);
 }
 
-/* One rectangle per run of a class along a row: smaller files, and no
- * hairline seams between cells where renderers antialias. */
-static void draw_cells(FILE *f, const axis *ax, const axis *ay, const svg_map *m)
+static const char *class_colour(const svg_map *m, int c)
 {
-    fputs("<g id=\"cells\" shape-rendering=\"crispEdges\">\n", f);
+    return m->class_colours && m->class_colours[c] ? m->class_colours[c] : SVG_MAP_PALETTE[c];
+}
+
+/* One rectangle per run of a class along a row: smaller files, and no
+ * hairline seams between cells where renderers antialias. present[c] is
+ * set for each class drawn. */
+static void draw_cells(FILE *f, const axis *ax, const axis *ay, const svg_map *m, int *present)
+{
+    if (f) fputs("<g id=\"cells\" shape-rendering=\"crispEdges\">\n", f);
     for (int j = 0; j < m->ny; j++) {
         const unsigned char *row = m->cls + (size_t)j * (size_t)m->nx;
         double y0, y1, x0, x1, a, b;
@@ -378,12 +520,14 @@ static void draw_cells(FILE *f, const axis *ax, const axis *ay, const svg_map *m
                 x0 = fmin(x0, a);
                 x1 = fmax(x1, b);
             }
+            present[row[i]] = 1;
+            if (!f) continue;
             double l = ax_px(ax, x0), r = ax_px(ax, x1), t = ax_px(ay, y1);
             fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"/>\n",
-                    l, t, r - l, ax_px(ay, y0) - t, SVG_PALETTE[row[i]]);
+                    l, t, r - l, ax_px(ay, y0) - t, class_colour(m, row[i]));
         }
     }
-    fputs("</g>\n", f);
+    if (f) fputs("</g>\n", f);
 }
 
 static const char *class_name(const svg_map *m, int c, char *buf)
@@ -393,48 +537,71 @@ static const char *class_name(const svg_map *m, int c, char *buf)
     return buf;
 }
 
+/* The halo under the line, then the line: it shows on any cell colour. */
+#define CURVE_HALO " stroke=\"#ffffff\" stroke-width=\"4.5\" stroke-linejoin=\"round\""
+#define CURVE_SOLID " stroke=\"#000000\" stroke-width=\"2\""
+#define CURVE_DASHED " stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"7 4\""
+
+static int curve_drawn(const axis *ax, const axis *ay, const svg_curve *c)
+{
+    double px, py;
+    int points = 0;
+    for (int i = 0; c->x && c->y && i < c->n; i++) points += point_px(ax, ay, c->x[i], c->y[i], &px, &py);
+    return points > 1;
+}
+
 static void map_body(FILE *f, const void *arg)
 {
     const svg_map *m = arg;
     axis ax = { m->xlog, 0, 0, 0, 0 }, ay = { m->ylog, 0, 0, 0, 0 };
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
-    int boundary = m->nb > 0 && m->bx && m->by, rows = m->nclass + boundary;
-    int w = m->width, h = m->height;
-    const char *blabel = m->boundary_label ? m->boundary_label : "boundary";
-    size_t maxlen = boundary ? strlen(blabel) : 0;
+    int w = m->width, h = m->height, present[SVG_MAP_NCLASS] = { 0 }, row = 0;
+    legend leg = { 0, 0, 0 };
     char buf[24];
     cells_range(m->xs, m->nx, ax.log, &xlo, &xhi);
     cells_range(m->ys, m->ny, ay.log, &ylo, &yhi);
-    for (int i = 0; boundary && i < m->nb; i++) {
-        double ux = ax_unit(ax.log, m->bx[i]), uy = ax_unit(ay.log, m->by[i]);
-        if (isnan(ux) || isnan(uy)) continue;
-        range_add(&xlo, &xhi, ux);
-        range_add(&ylo, &yhi, uy);
-    }
-    for (int c = 0; c < m->nclass; c++)
-        if (strlen(class_name(m, c, buf)) > maxlen) maxlen = strlen(class_name(m, c, buf));
+    for (int k = 0; k < m->ncurves; k++)
+        for (int i = 0; m->curves[k].x && m->curves[k].y && i < m->curves[k].n; i++) {
+            double ux = ax_unit(ax.log, m->curves[k].x[i]), uy = ax_unit(ay.log, m->curves[k].y[i]);
+            if (isnan(ux) || isnan(uy)) continue;
+            range_add(&xlo, &xhi, ux);
+            range_add(&ylo, &yhi, uy);
+        }
     ax_range(&ax, xlo, xhi, 0); /* no margin: the cells fill the plot */
     ax_range(&ay, ylo, yhi, 0);
-    place(&w, &h, legend_width(rows, maxlen), &ax, &ay);
+    draw_cells(NULL, &ax, &ay, m, present); /* which classes show, for the legend */
+    for (int c = 0; c < m->nclass; c++)
+        if (present[c]) legend_row(&leg, class_name(m, c, buf));
+    for (int k = 0; k < m->ncurves; k++)
+        if (curve_drawn(&ax, &ay, &m->curves[k]))
+            legend_row(&leg, m->curves[k].label ? m->curves[k].label : "boundary");
+    place(&w, &h, leg.width, &ax, &ay);
     begin(f, w, h, m->title);
     draw_axes(f, &ax, &ay, m->xlabel, m->ylabel);
-    draw_cells(f, &ax, &ay, m);
-    if (boundary) {
-        fputs("<g id=\"boundary\">\n", f);
-        polyline(f, &ax, &ay, m->bx, m->by, m->nb, " stroke=\"#000000\" stroke-width=\"2\"");
+    draw_cells(f, &ax, &ay, m, present);
+    for (int k = 0; k < m->ncurves; k++) {
+        const svg_curve *c = &m->curves[k];
+        if (!curve_drawn(&ax, &ay, c)) continue;
+        fprintf(f, "<g id=\"curve-%d\">\n", k);
+        polyline(f, &ax, &ay, c->x, c->y, c->n, CURVE_HALO);
+        polyline(f, &ax, &ay, c->x, c->y, c->n, c->dashed ? CURVE_DASHED : CURVE_SOLID);
         fputs("</g>\n", f);
     }
     draw_frame(f, &ax, &ay);
-    legend_box(f, &ax, rows, maxlen);
+    legend_box(f, &ax, &leg);
     for (int c = 0; c < m->nclass; c++) {
+        if (!present[c]) continue;
         fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"24\" height=\"12\" fill=\"%s\"/>\n",
-                ax.p1 + 20, legend_y(c) - 6, SVG_PALETTE[c]);
-        legend_label(f, &ax, c, class_name(m, c, buf));
+                ax.p1 + 20, legend_y(row) - 6, class_colour(m, c));
+        legend_label(f, &ax, row++, class_name(m, c, buf));
     }
-    if (boundary) {
-        fprintf(f, "<path stroke=\"#000000\" stroke-width=\"2\" d=\"M%.2f %.2fh24\"/>\n",
-                ax.p1 + 20, legend_y(m->nclass));
-        legend_label(f, &ax, m->nclass, blabel);
+    for (int k = 0; k < m->ncurves; k++) {
+        const svg_curve *c = &m->curves[k];
+        if (!curve_drawn(&ax, &ay, c)) continue;
+        fprintf(f, "<path%s d=\"M%.2f %.2fh24\"/>\n<path%s d=\"M%.2f %.2fh24\"/>\n", CURVE_HALO,
+                ax.p1 + 20, legend_y(row), c->dashed ? CURVE_DASHED : CURVE_SOLID, ax.p1 + 20,
+                legend_y(row));
+        legend_label(f, &ax, row++, c->label ? c->label : "boundary");
     }
     fputs("</g>\n</svg>\n", f);
 }
@@ -497,8 +664,10 @@ int svg_write_map(const char *path, const svg_map *m, char *err, size_t errlen)
     if (!path || !*path) return fail(err, errlen, path, "empty file name");
     if (!m || m->nx <= 0 || m->ny <= 0 || !m->xs || !m->ys || !m->cls)
         return fail(err, errlen, path, "no map cells given");
-    if (m->nclass < 1 || m->nclass > SVG_NCOLOURS)
+    if (m->nclass < 1 || m->nclass > SVG_MAP_NCLASS)
         return fail(err, errlen, path, "a map needs 1 to 8 classes");
+    if (m->ncurves < 0 || (m->ncurves > 0 && !m->curves))
+        return fail(err, errlen, path, "no curves given");
     return write_file(path, map_body, m, err, errlen);
 }
 
