@@ -1,5 +1,6 @@
 /* test_lab_charts.c: checks lab_charts on small CSVs: every chart written
- * with its title and series, the Pareto marks, and bad input refused. */
+ * with its title and series, colour and marker by what they show, the
+ * Pareto marks and their legend row, and bad input refused. */
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
 #include "../host/lab/lab_charts.h"

@@ -1,5 +1,6 @@
 /* test_svg.c: checks the SVG chart writer: the Pareto front, what a chart
- * and a map contain, bad values skipped, tick labels, and file failures. */
+ * and a map contain, each series its own look, legends that list only what
+ * is drawn, bad values skipped, tick labels once each, and file failures. */
 #define _POSIX_C_SOURCE 200809L
 #include "test.h"
 #include "../host/lab/svg.h"
