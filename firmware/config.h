@@ -49,6 +49,43 @@
 #define SIM_SPRINGS SPRINGS_ONCE
 #endif
 
+/* The ways of relaxing the lab weighs (world.h sim_solver; README, "Speed
+ * against accuracy"). */
+#define SWEEP_FORWARD 0
+#define SWEEP_ALTERNATE 1
+#ifndef SIM_SWEEP
+#define SIM_SWEEP SWEEP_FORWARD
+#endif
+#define WALLS_EACH_LINK 0
+#define WALLS_EACH_PASS 1
+#ifndef SIM_WALLS
+#define SIM_WALLS WALLS_EACH_LINK
+#endif
+#define WALL_MASS_INFINITE 255
+#ifndef SIM_WALL_MASS
+#define SIM_WALL_MASS 1
+#endif
+#ifndef SIM_HEAVY_ABOVE
+#define SIM_HEAVY_ABOVE 0
+#endif
+#ifndef SIM_EXTRA
+#define SIM_EXTRA 0
+#endif
+#ifndef SIM_RESIDUAL
+#define SIM_RESIDUAL 0
+#endif
+#define SHOCK_NONE 0
+#define SHOCK_FIRST 1
+#define SHOCK_LAST 2
+#define SHOCK_ORDER 3
+#define SHOCK_EVERY 4
+#ifndef SIM_OVER
+#define SIM_OVER 0
+#endif
+#ifndef SIM_SHOCK
+#define SIM_SHOCK SHOCK_NONE
+#endif
+
 /* Fastest a point may move, units per frame per axis at scale 1. Falling
  * tops out at 0.2 / (1 - 0.99) = 20 under the damping; impulses in a row
  * could otherwise add up without bound until a frame's step is several ball

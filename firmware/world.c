@@ -94,6 +94,10 @@ static scalar bounce(sim_point *p, int axis, scalar edge, int lo, scalar slow)
     return v < 0 ? sc_neg(v) : v;
 }
 
+/* The points below index n, as a mask (the pool has at most 32). */
+#define POINT_MASK(n) ((n) >= 32 ? 0xFFFFFFFFu : (1u << (n)) - 1u)
+_Static_assert(POOL_POINTS <= 32, "a step marks heavy points in a 32-bit mask");
+
 static scalar collide(sim_point *p, scalar slow)
 {
     scalar r = p->radius;
@@ -170,17 +174,6 @@ static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
                             sc_add_in(sc_add_in(a.y, held0.y), sc_sub_in(p1->pos.y, b.y))));
 }
 
-/* One Gauss-Seidel pass over links [l, end) (docs/toy.md):
- * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
- * Fast, while the link is within about 12% of its length: with
- * e = |v|^2 / d^2 - 1, 1 - d/|v| = 1 - (1 + e)^(-1/2) = e/2 - 3e^2/8 + ...,
- * and the first term alone, c = r e / 2, needs only products, with 1/d
- * kept per link (scalar.h). It has the exact solve's zero and sign, so the
- * passes still converge to the rest length; a stretch d (1 + s) becomes
- * about d (1 - 3 s^2 / 2) in one pass instead of d. Past its reach, the
- * exact solve. The rare paths are out of line, so that the common one keeps
- * its values in the registers of a small core. Returns whether any end
- * moved by more than `still` in a coordinate. */
 /* A link with one end held (the pointer's grab: infinite mass): the other
  * end takes the whole correction, and stays in the window. c is the share
  * p0 would lose and p1 gain. */
@@ -195,6 +188,51 @@ static Q16_NOINLINE void relax_held(sim_point *p0, sim_point *p1, int p0_held, s
     free->pos = inside(free, v2(sc_add_in(free->pos.x, kx), sc_add_in(free->pos.y, ky)));
 }
 
+/* How the passes of one step treat a link (world_solve fills it in). */
+typedef struct {
+    const inner_box *in;
+    int fast;         /* the fast solve first */
+    int held;         /* the point a pointer holds, or -1 */
+    uint32_t contact; /* bit i: point i is at a wall this step */
+    uint32_t heavy;   /* the same, when they weigh more (wall_mass) */
+    scalar light, weight; /* shares of 2c a light and a heavy end take */
+    int project;      /* WALLS_EACH_PASS: no edge test per link */
+    scalar residual;  /* the extra passes' threshold, units per step */
+    scalar over;      /* over-relaxation: each correction times this; 0: none */
+} relax_how;
+
+/* One link, every way the solver can take it: held ends, heavy ends,
+ * walls after the pass. Out of line: the plain passes below take the
+ * common case. */
+static Q16_NOINLINE void relax_general(sim_world *w, const sim_link *l, const relax_how *h, scalar cx, scalar cy)
+{
+    sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
+    int h0 = (int)(h->heavy >> l->a & 1u), h1 = (int)(h->heavy >> l->b & 1u);
+    scalar k0 = SC_INT(1), k1 = SC_INT(1);
+    if (h->held >= 0 && (l->a == h->held || l->b == h->held)) {
+        relax_held(p0, p1, l->a == h->held, cx, cy);
+        return;
+    }
+    if (h0 != h1) { /* one end at a wall: it weighs more (wall_mass) */
+        k0 = h0 ? h->weight : h->light;
+        k1 = h1 ? h->weight : h->light;
+    }
+    p0->pos = v2(sc_sub_in(p0->pos.x, sc_mul(cx, k0)), sc_sub_in(p0->pos.y, sc_mul(cy, k0)));
+    p1->pos = v2(sc_add_in(p1->pos.x, sc_mul(cx, k1)), sc_add_in(p1->pos.y, sc_mul(cy, k1)));
+    if (!h->project) correct_at_edges(p0, p1);
+}
+
+/* One Gauss-Seidel pass over links [l, end) (docs/toy.md):
+ * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
+ * Fast, while the link is within about 12% of its length: with
+ * e = |v|^2 / d^2 - 1, 1 - d/|v| = 1 - (1 + e)^(-1/2) = e/2 - 3e^2/8 + ...,
+ * and the first term alone, c = r e / 2, needs only products, with 1/d
+ * kept per link (scalar.h). It has the exact solve's zero and sign, so the
+ * passes still converge to the rest length; a stretch d (1 + s) becomes
+ * about d (1 - 3 s^2 / 2) in one pass instead of d. Past its reach, the
+ * exact solve. The rare paths are out of line, so that the common one keeps
+ * its values in the registers of a small core. Returns whether any end
+ * moved by more than `still` in a coordinate. */
 static inline Q16_INLINE int relax_run(sim_world *w, const sim_link *l, const sim_link *end, int fast,
                                        const inner_box *in, scalar still, int held)
 {
@@ -243,6 +281,164 @@ static Q16_NOINLINE int relax_links_held(sim_world *w, const sim_link *l, const 
     return relax_run(w, l, end, fast, in, still, held);
 }
 
+/* relax_run for the methods (world.h): n links from l, forwards (dir 1)
+ * or backwards (dir -1), each correction over-relaxed if asked; `general`
+ * sends every link through relax_general (held, heavy or projected ends). */
+static inline Q16_INLINE int method_run(sim_world *w, const sim_link *l, int n, int dir, const relax_how *h,
+                                        scalar still, int general)
+{
+    scalar least = sc_neg(still);
+    const inner_box *in = h->in;
+    int moved = 0, fast = h->fast;
+    for (; n > 0; n--, l += dir) {
+        sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
+        /* Points are inside the window and corrections shorter than the
+         * link, so these sums cannot leave the scalar's range (sc_add_in). */
+        scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y);
+        scalar cx, cy;
+        int out;
+        if (!(fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
+            !exact_correction(l, vx, vy, &cx, &cy))
+            continue;
+        if (h->over) {
+            cx = sc_mul(cx, h->over);
+            cy = sc_mul(cy, h->over);
+        }
+        if (general) {
+            moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
+            relax_general(w, l, h, cx, cy);
+            continue;
+        }
+        /* The common case: both ends stay in the inner box. Moved first and
+         * checked after, one axis at a time, which keeps few values live. */
+        p0->pos.x = sc_sub_in(p0->pos.x, cx);
+        p1->pos.x = sc_add_in(p1->pos.x, cx);
+        out = !sc_between(p0->pos.x, in->lo, in->right) || !sc_between(p1->pos.x, in->lo, in->right);
+        p0->pos.y = sc_sub_in(p0->pos.y, cy);
+        p1->pos.y = sc_add_in(p1->pos.y, cy);
+        out = out || !sc_between(p0->pos.y, in->lo, in->top) || !sc_between(p1->pos.y, in->lo, in->top);
+        moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
+        if (out) correct_at_edges(p0, p1);
+    }
+    return moved;
+}
+
+/* The methods' passes, either way round: through relax_general, or not. */
+static Q16_NOINLINE int relax_links_general(sim_world *w, const sim_link *l, int n, int back, const relax_how *h,
+                                            scalar still)
+{
+    return back ? method_run(w, l + n - 1, n, -1, h, still, 1) : method_run(w, l, n, 1, h, still, 1);
+}
+
+static Q16_NOINLINE int relax_links_plain(sim_world *w, const sim_link *l, int n, int back, const relax_how *h,
+                                          scalar still)
+{
+    return back ? method_run(w, l + n - 1, n, -1, h, still, 0) : method_run(w, l, n, 1, h, still, 0);
+}
+
+/* One pass over n links from l; the plain path where it can. */
+static int relax_pass(sim_world *w, const sim_link *l, int n, int back, const relax_how *h, scalar still,
+                      int general)
+{
+    return general ? relax_links_general(w, l, n, back, h, still) : relax_links_plain(w, l, n, back, h, still);
+}
+
+/* Shock propagation (Guendelman et al. 2003, for stacks): the balls that
+ * hit a wall this step are level 0, their neighbours along sticks 1, and
+ * so on; one pass then solves the sticks level by level from the wall
+ * outwards, the end nearer the wall as if of infinite mass, so that the
+ * wall's push reaches the far end of the body in a single pass instead of
+ * a share of it per pass. Links between ends of one level share as usual. */
+#define LEVEL_NONE 255u
+static int levels_of(const sim_body *body, const sim_link *sticks, int n, uint32_t heavy, uint8_t *level)
+{
+    const sim_link *l, *end = sticks + n;
+    int i, changed = 1, deepest = 0;
+    for (i = 0; i < body->npoints; i++)
+        level[i] = heavy >> (body->first_point + i) & 1u ? 0 : LEVEL_NONE;
+    while (changed) { /* Bellman-Ford: a few sweeps for a body this size */
+        changed = 0;
+        for (l = sticks; l < end; l++) {
+            uint8_t *la = &level[l->a - body->first_point], *lb = &level[l->b - body->first_point];
+            if (*la != LEVEL_NONE && *la + 1 < *lb) *lb = (uint8_t)(*la + 1), changed = 1;
+            if (*lb != LEVEL_NONE && *lb + 1 < *la) *la = (uint8_t)(*lb + 1), changed = 1;
+            if (*la != LEVEL_NONE && *la > deepest) deepest = *la;
+            if (*lb != LEVEL_NONE && *lb > deepest) deepest = *lb;
+        }
+    }
+    return deepest;
+}
+
+static Q16_NOINLINE int shock_pass(sim_world *w, const sim_body *body, const sim_link *sticks, int n,
+                                   uint32_t heavy, int fast, scalar still)
+{
+    uint8_t level[POOL_POINTS];
+    const sim_link *l, *end = sticks + n;
+    scalar least = sc_neg(still);
+    int at, moved = 0, deepest = levels_of(body, sticks, n, heavy, level);
+    for (at = 0; at <= deepest; at++)
+        for (l = sticks; l < end; l++) {
+            sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
+            int la = level[l->a - body->first_point], lb = level[l->b - body->first_point];
+            scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y), cx, cy;
+            if ((la < lb ? la : lb) != at) continue;
+            if (!(fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
+                !exact_correction(l, vx, vy, &cx, &cy))
+                continue;
+            moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
+            if (la != lb) {
+                relax_held(p0, p1, la < lb, cx, cy);
+                continue;
+            }
+            p0->pos = v2(sc_sub_in(p0->pos.x, cx), sc_sub_in(p0->pos.y, cy));
+            p1->pos = v2(sc_add_in(p1->pos.x, cx), sc_add_in(p1->pos.y, cy));
+            correct_at_edges(p0, p1);
+        }
+    return moved;
+}
+
+/* The sticks in order of their nearer end's level, from the wall out. */
+static int order_of(const sim_body *body, const sim_link *sticks, int n, uint32_t heavy, uint8_t *order)
+{
+    uint8_t level[POOL_POINTS];
+    int at, i, k = 0, deepest = levels_of(body, sticks, n, heavy, level);
+    for (at = 0; at <= deepest; at++)
+        for (i = 0; i < n; i++) {
+            int la = level[sticks[i].a - body->first_point], lb = level[sticks[i].b - body->first_point];
+            if ((la < lb ? la : lb) == at) order[k++] = (uint8_t)i;
+        }
+    for (i = 0; i < n; i++) { /* sticks no wall reaches, as they come */
+        int la = level[sticks[i].a - body->first_point], lb = level[sticks[i].b - body->first_point];
+        if (la == LEVEL_NONE && lb == LEVEL_NONE) order[k++] = (uint8_t)i;
+    }
+    return k;
+}
+
+static Q16_NOINLINE int relax_ordered(sim_world *w, const sim_link *sticks, const uint8_t *order, int n, int back,
+                                      const relax_how *h, scalar still)
+{
+    scalar least = sc_neg(still);
+    int moved = 0, k;
+    for (k = 0; k < n; k++) {
+        const sim_link *l = &sticks[order[back ? n - 1 - k : k]];
+        sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
+        scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y), cx, cy;
+        if (!(h->fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
+            !exact_correction(l, vx, vy, &cx, &cy))
+            continue;
+        moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
+        relax_general(w, l, h, cx, cy);
+    }
+    return moved;
+}
+
+/* WALLS_EACH_PASS: every ball of the body put back inside the window. */
+static void project_inside(sim_world *w, const sim_body *body)
+{
+    int i;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++) w->pt[i].pos = inside(&w->pt[i], w->pt[i].pos);
+}
+
 /* A point that moved by no more than SIM_SETTLE in a coordinate this frame
  * stays where it was. At rest, gravity and the rounding of the link solve
  * can otherwise settle into small cycles that never die out (creep; the
@@ -265,6 +461,8 @@ typedef struct {
     scalar slow;      /* impacts slower than this do not bounce, scaled */
     scalar still;     /* the relaxation's early stop, units per step */
     scalar settle;    /* motion per step held still */
+    int steps;        /* steps a frame */
+    int methods;      /* any of the methods of world.h is asked for */
 } step_rates;
 
 /* The solver's per-frame values for steps of 1/n frame: gravity acts n^2
@@ -280,6 +478,9 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
     r.damping = s->damping;
     r.still = s->still;
     r.settle = s->settle;
+    r.steps = n;
+    r.methods = s->sweep != SWEEP_FORWARD || s->walls != WALLS_EACH_LINK || s->extra || s->shock != SHOCK_NONE ||
+                s->wall_mass > 1 || s->over;
     if (n > 1) {
         scalar ns = SC_INT(n);
         r.gravity = sc_div(r.gravity, sc_mul(ns, ns));
@@ -290,6 +491,92 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
         r.damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), r.damping), ns));
     }
     return r;
+}
+
+/* The passes of one body over its n sticks from `sticks` with the methods
+ * of the solver (world.h): slower per link than the plain passes of
+ * step(), which the firmware's solver takes. */
+static Q16_NOINLINE void relax_methods(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *body,
+                                       const sim_link *sticks, int nsticks, const relax_how *how, int general,
+                                       int at_wall)
+{
+    uint8_t order[POOL_LINKS];
+    int it, ordered = 0, passes = s->iterations + s->extra, shock = s->shock != SHOCK_NONE && at_wall;
+    if (shock && s->shock == SHOCK_ORDER) ordered = order_of(body, sticks, nsticks, how->contact, order) == nsticks;
+    if (shock && s->shock == SHOCK_FIRST) {
+        shock_pass(w, body, sticks, nsticks, how->contact, how->fast, 0);
+        w->solves = (uint16_t)(w->solves + nsticks);
+    }
+    for (it = 0; it < passes; it++) {
+        /* The early stop; after the usual passes, the extra ones only
+         * while a pass still moves an end by more than `residual`. */
+        scalar still = it + 1 == s->iterations && s->extra ? sc_max(r->still, how->residual) : r->still;
+        int back = s->sweep == SWEEP_ALTERNATE && (it & 1), moved;
+        w->solves = (uint16_t)(w->solves + nsticks);
+        if (shock && s->shock == SHOCK_EVERY) moved = shock_pass(w, body, sticks, nsticks, how->contact, how->fast, still);
+        else if (ordered) moved = relax_ordered(w, sticks, order, nsticks, back, how, still);
+        else moved = relax_pass(w, sticks, nsticks, back, how, still, general);
+        if (how->project) project_inside(w, body);
+        if (!moved) break;
+    }
+    /* After the passes, only where they left a residual. */
+    if (shock && s->shock == SHOCK_LAST && it == passes) {
+        shock_pass(w, body, sticks, nsticks, how->contact, how->fast, 0);
+        w->solves = (uint16_t)(w->solves + nsticks);
+    }
+}
+
+/* The balls at an edge after the collisions (put there by a bounce, or
+ * resting on it) that hit it at `above` units per step or faster. */
+static Q16_NOINLINE uint32_t at_walls(const sim_world *w, scalar above)
+{
+    scalar near = SC_RATIO(1, 256);
+    uint32_t mask = 0;
+    int i;
+    for (i = 0; i < w->npoints; i++) {
+        const sim_point *p = &w->pt[i];
+        scalar rad = sc_add(p->radius, near), v = sc_max(sc_max(sc_sub(p->pos.x, p->old.x), sc_sub(p->old.x, p->pos.x)),
+                                                          sc_max(sc_sub(p->pos.y, p->old.y), sc_sub(p->old.y, p->pos.y)));
+        if (v >= above && !(sc_between(p->pos.x, rad, sc_sub(SC_INT(WORLD_W), rad)) &&
+                            sc_between(p->pos.y, rad, sc_sub(SC_INT(WORLD_H), rad))))
+            mask |= 1u << i;
+    }
+    return mask;
+}
+
+/* The relaxation of every body with the methods of the solver (world.h),
+ * out of line: the plain passes of step() take the firmware's frames. */
+static Q16_NOINLINE void relax_with_methods(sim_world *w, const sim_solver *s, const step_rates *r,
+                                            const inner_box *in)
+{
+    relax_how how;
+    scalar per_step = SC_INT(r->steps);
+    int b;
+    /* Masses m and k m: the heavy end takes 2 / (k + 1) of 2c, the light
+     * one 2 k / (k + 1); WALL_MASS_INFINITE leaves the heavy end still. */
+    how.weight = s->wall_mass >= WALL_MASS_INFINITE ? 0 : sc_div(SC_INT(2), SC_INT(s->wall_mass + 1));
+    how.light = sc_sub(SC_INT(2), how.weight);
+    how.residual = sc_div(s->residual, per_step);
+    how.over = s->over;
+    how.contact = s->wall_mass > 1 || s->shock != SHOCK_NONE
+                      ? at_walls(w, sc_div(sc_mul(s->heavy_above, w->scale), per_step)) : 0;
+    how.heavy = s->wall_mass > 1 ? how.contact : 0;
+    how.in = in;
+    how.fast = s->solve == LINK_FAST;
+    how.held = w->held == WORLD_NONE ? -1 : w->held;
+    how.project = s->walls == WALLS_EACH_PASS;
+    for (b = 0; b < w->nbodies; b++) {
+        const sim_body *body = &w->body[b];
+        const sim_link *first = &w->ln[body->first_link], *sticks = first + body->nsprings;
+        uint32_t mine = POINT_MASK(body->first_point + body->npoints) & ~POINT_MASK(body->first_point);
+        int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
+        if (s->springs == SPRINGS_EACH_PASS) sticks = first;
+        else if (held) relax_links_held(w, first, sticks, how.fast, in, 0, w->held);
+        else relax_links(w, first, sticks, how.fast, in, 0);
+        w->solves = (uint16_t)(w->solves + (sticks - first));
+        relax_methods(w, s, r, body, sticks, body->nlinks - (int)(sticks - first), &how,
+                      held || (how.heavy & mine) != 0 || how.project, (how.contact & mine) != 0);
+    }
 }
 
 /* One Verlet step of the world with its collisions and relaxation. The
@@ -328,24 +615,27 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
             body->hit = sc_max(body->hit, collide(&w->pt[i], r->slow));
     }
     in = inner_of(w);
-    /* Bodies share no links, so relaxing them one after another is the
-     * same Gauss-Seidel sweep as interleaving their passes. */
-    for (b = 0; b < w->nbodies; b++) {
-        const sim_body *body = &w->body[b];
-        const sim_link *first = &w->ln[body->first_link], *end = first + body->nlinks;
-        const sim_link *sticks = first + body->nsprings;
-        int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
-        if (s->springs == SPRINGS_EACH_PASS) sticks = first;
-        else if (held) relax_links_held(w, first, sticks, fast, &in, 0, w->held);
-        else relax_links(w, first, sticks, fast, &in, 0);
-        w->solves = (uint16_t)(w->solves + (sticks - first));
-        for (it = 0; it < s->iterations; it++) {
-            w->solves = (uint16_t)(w->solves + (end - sticks));
-            if (!(held ? relax_links_held(w, sticks, end, fast, &in, r->still, w->held)
-                       : relax_links(w, sticks, end, fast, &in, r->still)))
-                break;
+    if (r->methods)
+        relax_with_methods(w, s, r, &in);
+    else
+        /* Bodies share no links, so relaxing them one after another is the
+         * same Gauss-Seidel sweep as interleaving their passes. */
+        for (b = 0; b < w->nbodies; b++) {
+            const sim_body *body = &w->body[b];
+            const sim_link *first = &w->ln[body->first_link], *end = first + body->nlinks;
+            const sim_link *sticks = first + body->nsprings;
+            int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
+            if (s->springs == SPRINGS_EACH_PASS) sticks = first;
+            else if (held) relax_links_held(w, first, sticks, fast, &in, 0, w->held);
+            else relax_links(w, first, sticks, fast, &in, 0);
+            w->solves = (uint16_t)(w->solves + (sticks - first));
+            for (it = 0; it < s->iterations; it++) {
+                w->solves = (uint16_t)(w->solves + (end - sticks));
+                if (!(held ? relax_links_held(w, sticks, end, fast, &in, r->still, w->held)
+                           : relax_links(w, sticks, end, fast, &in, r->still)))
+                    break;
+            }
         }
-    }
     for (i = 0; i < w->npoints; i++)
         if (i != w->held) settle(&w->pt[i], r->settle);
 }
@@ -365,7 +655,7 @@ void world_solve(sim_world *w, const sim_solver *s)
 sim_solver world_solver(int iterations)
 {
     sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING,
-                     SIM_SETTLE };
+                     SIM_SETTLE, SIM_SWEEP, SIM_WALLS, SIM_WALL_MASS, SIM_EXTRA, SIM_HEAVY_ABOVE, SIM_RESIDUAL, SIM_SHOCK, SIM_OVER };
     return s;
 }
 

@@ -68,6 +68,28 @@ typedef struct {
     scalar gravity;       /* units per frame per frame at scale 1 */
     scalar damping;       /* share of the motion kept per frame, at most 1 */
     scalar settle;        /* motion per frame held still (settle); 0: none */
+    /* The methods the lab weighs against the plain passes (config.h): */
+    uint8_t sweep;        /* SWEEP_FORWARD, or SWEEP_ALTERNATE: every other
+                           * pass runs the links backwards (symmetric
+                           * Gauss-Seidel) */
+    uint8_t walls;        /* WALLS_EACH_LINK: each link update keeps its
+                           * ends inside, what the wall holds back going to
+                           * the other end; WALLS_EACH_PASS: Jakobsen's, the
+                           * balls put back inside after each pass */
+    uint8_t wall_mass;    /* a ball that met a wall this step weighs this
+                           * many times the others in its links (mass
+                           * scaling); 0 or 1: no scaling; WALL_MASS_INFINITE */
+    uint8_t extra;        /* passes beyond `iterations`, taken only while
+                           * the last pass moved an end by more than residual */
+    scalar heavy_above;   /* wall_mass: impacts faster than this (units per
+                           * frame, scaled) make a ball heavy */
+    scalar residual;      /* extra: units per axis per frame */
+    uint8_t shock;        /* SHOCK_NONE; SHOCK_FIRST or SHOCK_LAST: in a step
+                           * where a ball hit a wall faster than heavy_above,
+                           * one pass from the wall outwards (world.c
+                           * shock_pass) before or after the others */
+    scalar over;          /* successive over-relaxation of the sticks: each
+                           * correction times this (below 2); 0: none */
 } sim_solver;
 
 /* One frame: move every point, bounce it off the edges, then relax the
