@@ -18,8 +18,8 @@ static char err_text[1 << 12];   /* and on stderr */
 
 static const char *const charts[] = { "cost-error-host.svg", "cost-error-target.svg",
                                       "deviation.svg", "stick-iterations.svg", "substeps.svg",
-                                      "springs.svg" };
-#define NCHARTS 6
+                                      "springs.svg", "cost-error-methods.svg" };
+#define NCHARTS 7
 
 /* ---- the inputs ---- */
 
@@ -29,21 +29,23 @@ static const char *const charts[] = { "cost-error-host.svg", "cost-error-target.
  * 1: behind the early stop); float exact 1 (1000, 9: behind fast 1). Taking
  * the worst cost instead of the mean would put exact 1 behind exact 2. */
 static const char SWEEP[] =
-    "scalar,solve,iterations,substeps,still,scene,stick_max_units,ns_per_frame,solves_per_frame\n"
-    "q16,exact,1,1,0,A,5,100,1\n"
-    "q16,exact,1,1,0,B,1,300,1\n"
-    "q16,exact,2,1,0,A,2,300,2\n"
-    "q16,exact,2,1,0,B,2,300,2\n"
-    "q16,exact,3,1,0,A,3,400,3\n"
-    "q16,exact,3,1,0,B,1,400,3\n"
-    "q16,fast,1,1,0,A,8,150,1\n"
-    "q16,fast,1,1,0,B,8,150,1\n"
-    "q16,fast,2,1,0.015625,A,1,350,2\n"
-    "q16,fast,2,1,0.015625,B,0.5,350,2\n"
-    "q16,fast,6,2,0,A,1,500,12\n"
-    "q16,fast,6,2,0,B,1,500,12\n"
+    "scalar,solve,iterations,substeps,still,scene,stick_max_units,ns_per_frame,solves_per_frame,method\n"
+    "q16,exact,1,1,0,A,5,100,1,plain\n"
+    "q16,exact,1,1,0,B,1,300,1,plain\n"
+    "q16,exact,2,1,0,A,2,300,2,plain\n"
+    "q16,exact,2,1,0,B,2,300,2,plain\n"
+    "q16,exact,3,1,0,A,3,400,3,plain\n"
+    "q16,exact,3,1,0,B,1,400,3,plain\n"
+    "q16,fast,1,1,0,A,8,150,1,plain\n"
+    "q16,fast,1,1,0,B,8,150,1,plain\n"
+    "q16,fast,2,1,0.015625,A,1,350,2,plain\n"
+    "q16,fast,2,1,0.015625,B,0.5,350,2,plain\n"
+    "q16,fast,6,2,0,A,1,500,12,plain\n"
+    "q16,fast,6,2,0,B,1,500,12,plain\n"
+    "q16,fast,2,1,0.015625,A,0.4,380,2,alternate\n"
+    "q16,fast,2,1,0.015625,B,0.4,380,2,alternate\n"
     "\n"
-    "float,exact,1,1,0,A,9,1000,1\r\n";
+    "float,exact,1,1,0,A,9,1000,1,plain\r\n";
 
 static const char DEVIATION[] =
     "scene,frame,q16_max,q16_rms,float_max,float_rms\n"
@@ -184,13 +186,14 @@ static void every_chart_is_written_with_its_title_and_series(void)
         "Stick error against host cost", "Stick error against target cost",
         "Largest distance of a point from the double run", "Stick error against passes",
         "Substeps against passes at equal work (substeps x passes = 12)",
-        "Spring sag against passes"
+        "Spring sag against passes", "Methods against the wall's shock"
     };
     /* q16 exact, q16 fast, float exact, q16 early stop, q16 substeps; two
-     * cores; 3 scenes x 2 scalars; three (no float fast); q16; 3 models. */
-    static const int series[NCHARTS] = { 5, 2, 6, 3, 1, 3 };
+     * cores; 3 scenes x 2 scalars; three (no float fast); q16; 3 models;
+     * the plain early stop and one method. */
+    static const int series[NCHARTS] = { 5, 2, 6, 3, 1, 3, 2 };
     static const char *const units[NCHARTS] = { "(ns", "(units)", "(units)",
-                                                "(units)", "(units)", "(%)" };
+                                                "(units)", "(units)", "(%)", "(ns" };
     if (make_inputs() < 0) return;
     CHECK_EQ(run_charts(), 0);
     CHECK_MSG(err_text[0] == '\0', "stderr: %s", err_text);

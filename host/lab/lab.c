@@ -415,13 +415,62 @@ static double worst_err(const cost_error *ce)
     return worst(ce->err, SCENE_COUNT);
 }
 
-static void put(csv *c, int v, const lab_spec *spec, const cost_error *ce)
+/* The ways against the wall's shock (world.h sim_solver), each on the
+ * firmware's passes with the early stop unless it says otherwise: what
+ * method_spec sets. "plain" is the passes alone. */
+#define METHOD_TABLE(X)                                                                   \
+    X(plain, "the passes alone")                                                          \
+    X(walls_each_pass, "(a) balls put back inside after each pass (Jakobsen)")            \
+    X(alternate, "(b) every other pass backwards (symmetric Gauss-Seidel)")               \
+    X(outward, "(b) sticks ordered from the balls at a wall outwards")                    \
+    X(mass_4, "(c) a ball at a wall weighs 4 in its sticks")                              \
+    X(mass_infinite, "(c) a ball at a wall does not move in its sticks")                  \
+    X(shock_first, "(c) a shock propagation pass before the passes")                      \
+    X(shock_last, "(c) a shock propagation pass after unconverged passes")                \
+    X(shock_every, "(c) every pass a shock propagation pass")                             \
+    X(extra_12, "(d) up to 12 passes more while a pass moves an end 1/4 unit")            \
+    X(extra_8_16, "(d) 8 passes, up to 16 more while a pass moves an end 1/4 unit")       \
+    X(shock_extra, "(e) the shock pass first and up to 12 passes more")                   \
+    X(over, "(e) over-relaxed sticks, 1.25 times each correction")                        \
+    X(over_extra, "(e) 6 passes over-relaxed by 1.4, up to 26 more while one moves 0.1")  \
+    X(shock_over_extra, "(e) the shock pass first, then as over_extra")
+#define METHOD_ID(name, text) METHOD_##name,
+enum { METHOD_TABLE(METHOD_ID) METHODS };
+#undef METHOD_ID
+#define METHOD_NAME(name, text) #name,
+static const char *const method_names[METHODS] = { METHOD_TABLE(METHOD_NAME) };
+#undef METHOD_NAME
+#define METHOD_TEXT(name, text) text,
+static const char *const method_texts[METHODS] = { METHOD_TABLE(METHOD_TEXT) };
+#undef METHOD_TEXT
+
+static lab_spec method_spec(int m)
+{
+    lab_spec s = spec_default(0);
+    if (m == METHOD_walls_each_pass) s.walls = WALLS_EACH_PASS;
+    if (m == METHOD_alternate) s.sweep = SWEEP_ALTERNATE;
+    if (m == METHOD_outward) s.shock = SHOCK_ORDER;
+    if (m == METHOD_mass_4) s.wall_mass = 4;
+    if (m == METHOD_mass_infinite) s.wall_mass = WALL_MASS_INFINITE;
+    if (m == METHOD_shock_first || m == METHOD_shock_extra) s.shock = SHOCK_FIRST;
+    if (m == METHOD_shock_last) s.shock = SHOCK_LAST;
+    if (m == METHOD_shock_every) s.shock = SHOCK_EVERY;
+    if (m == METHOD_extra_12 || m == METHOD_shock_extra) s.extra = 12;
+    if (m == METHOD_extra_8_16) s.iterations = 8, s.extra = 16;
+    if (m == METHOD_extra_12 || m == METHOD_extra_8_16 || m == METHOD_shock_extra) s.residual = 0.25;
+    if (m == METHOD_over) s.over = 1.25;
+    if (m == METHOD_over_extra || m == METHOD_shock_over_extra) s.iterations = 6, s.extra = 26, s.residual = 0.1, s.over = 1.4;
+    if (m == METHOD_shock_over_extra) s.shock = SHOCK_FIRST;
+    return s;
+}
+
+static void put(csv *c, int v, const lab_spec *spec, const cost_error *ce, int method)
 {
     int s;
     for (s = 0; s < SCENE_COUNT; s++)
-        fprintf(c->f, "%s,%s,%d,%d,%.6g,%s,%.6g,%.1f,%.2f\n", variants[v]->name,
+        fprintf(c->f, "%s,%s,%d,%d,%.6g,%s,%.6g,%.1f,%.2f,%s\n", variants[v]->name,
                 spec->solve == LINK_FAST ? "fast" : "exact", spec->iterations, spec->substeps, spec->still,
-                scene_names[s], ce->err[s], ce->ns[s], ce->solves[s]);
+                scene_names[s], ce->err[s], ce->ns[s], ce->solves[s], method_names[method]);
 }
 
 /* The firmware default, chosen from the Q16.16 runs (its scalar): the
@@ -429,12 +478,13 @@ static void put(csv *c, int v, const lab_spec *spec, const cost_error *ce)
  * (the spring half of the rule is
  * springs(): once a frame, their stretch does not depend on the passes). */
 #define STICK_LIMIT 0.5
-typedef struct { lab_spec spec; cost_error ce; double storm[SCENE_COUNT]; } candidate;
+typedef struct { lab_spec spec; cost_error ce; double storm[SCENE_COUNT]; int method; } candidate;
 
-static candidate candidate_of(const lab_spec *spec, const cost_error *ce)
+static candidate candidate_of(const lab_spec *spec, const cost_error *ce, int method)
 {
     candidate c;
     int s;
+    c.method = method;
     c.spec = *spec;
     c.ce = *ce;
     for (s = 0; s < SCENE_COUNT; s++) c.storm[s] = s == SCENE_ragdoll ? 0 : storm(Q16, *spec, s);
@@ -460,11 +510,13 @@ static int cheaper(const candidate *a, const candidate *b, int x)
     return sa < sb;
 }
 
-static const char *describe(const lab_spec *sp)
+static const char *describe(const candidate *c)
 {
-    static char text[96];
-    snprintf(text, sizeof text, "%s solve, %d passes x %d substeps%s", sp->solve == LINK_FAST ? "fast" : "exact",
-             sp->iterations, sp->substeps, sp->still > 0 ? ", early stop" : "");
+    static char text[128];
+    const lab_spec *sp = &c->spec;
+    snprintf(text, sizeof text, "%s solve, %d passes x %d substeps%s%s%s", sp->solve == LINK_FAST ? "fast" : "exact",
+             sp->iterations, sp->substeps, sp->still > 0 ? ", early stop" : "", c->method ? ", " : "",
+             c->method ? method_names[c->method] : "");
     return text;
 }
 
@@ -486,7 +538,7 @@ static void choose(const candidate *c, int n)
         reachable[s] = cheapest[s] != NULL;
         if (reachable[s])
             printf("  %-8s cheapest within: %s: %.3f units, %.0f ns, %.1f solves\n", scene_names[s],
-                   describe(&cheapest[s]->spec), cheapest[s]->ce.err[s], cheapest[s]->ce.ns[s],
+                   describe(cheapest[s]), cheapest[s]->ce.err[s], cheapest[s]->ce.ns[s],
                    cheapest[s]->ce.solves[s]);
         else
         {
@@ -494,12 +546,12 @@ static void choose(const candidate *c, int n)
             for (i = 1; i < n; i++)
                 if (c[i].ce.err[s] < c[k].ce.err[s]) k = i;
             printf("  %-8s none of the %d variants keeps within %.1f units (the best: %.3f, %s)\n", scene_names[s],
-                   n, STICK_LIMIT, c[k].ce.err[s], describe(&c[k].spec));
+                   n, STICK_LIMIT, c[k].ce.err[s], describe(&c[k]));
         }
     }
     printf("  storm (an impulse every 4 frames, every scale), worst chain or wheel stick:");
     for (i = 0; i < n; i++)
-        if (c[i].spec.still > 0 && c[i].spec.iterations >= 8 && c[i].spec.iterations <= 16)
+        if (c[i].method == METHOD_plain && c[i].spec.still > 0 && c[i].spec.iterations >= 8 && c[i].spec.iterations <= 16)
             printf(" %d passes %.2f%%;", c[i].spec.iterations, 100 * worst(c[i].storm, SCENE_COUNT));
     printf("\n");
     for (i = 0; i < n; i++) {
@@ -509,17 +561,21 @@ static void choose(const candidate *c, int n)
         if (ok && (!best || cheaper(&c[i], best, -1))) best = &c[i];
     }
     csv_open(&out, ACC_DIR, "default.csv",
-             "scene,reachable,solve,iterations,substeps,still,stick_max_units,storm_max_rel,ns_per_frame,solves_per_frame");
+             "scene,reachable,solve,iterations,substeps,still,stick_max_units,storm_max_rel,ns_per_frame,solves_per_frame,method");
     if (best) {
-        printf("  chosen: %s: %.0f ns and %.1f solves a frame on average\n", describe(&best->spec),
+        printf("  chosen: %s: %.0f ns and %.1f solves a frame on average\n", describe(best),
                mean_ns(&best->ce), mean_of(best->ce.solves));
-        if (best->spec.iterations != SIM_ITERATIONS)
+        if (best->method != METHOD_plain)
+            printf("  the firmware keeps %d plain passes (config.h): on the boards this method costs more than the\n"
+                   "  M0's budget (README, \"Speed against accuracy\")\n", SIM_ITERATIONS);
+        else if (best->spec.iterations != SIM_ITERATIONS)
             printf("  the firmware has %d passes (config.h): the stress test's settled bones need them\n",
                    SIM_ITERATIONS);
         for (s = 0; s < SCENE_COUNT; s++)
-            fprintf(out.f, "%s,%d,%s,%d,%d,%.6g,%.6g,%.6g,%.1f,%.2f\n", scene_names[s], reachable[s],
+            fprintf(out.f, "%s,%d,%s,%d,%d,%.6g,%.6g,%.6g,%.1f,%.2f,%s\n", scene_names[s], reachable[s],
                     best->spec.solve == LINK_FAST ? "fast" : "exact", best->spec.iterations, best->spec.substeps,
-                    best->spec.still, best->ce.err[s], best->storm[s], best->ce.ns[s], best->ce.solves[s]);
+                    best->spec.still, best->ce.err[s], best->storm[s], best->ce.ns[s], best->ce.solves[s],
+                    method_names[best->method]);
     }
     csv_close(&out);
 }
@@ -527,10 +583,11 @@ static void choose(const candidate *c, int n)
 static void sweep(void)
 {
     static const int substeps[] = { 1, 2, 3, 4, 6, 12 };
-    static candidate q[2 * 32 + 6 + 32];
+    static candidate q[2 * 32 + 6 + 32 + METHODS];
     csv c;
-    int v, solve, it, k, nq = 0;
-    csv_open(&c, ACC_DIR, "sweep.csv", "scalar,solve,iterations,substeps,still,scene,stick_max_units,ns_per_frame,solves_per_frame");
+    int v, solve, it, k, m, nq = 0;
+    csv_open(&c, ACC_DIR, "sweep.csv",
+             "scalar,solve,iterations,substeps,still,scene,stick_max_units,ns_per_frame,solves_per_frame,method");
     printf("\nSweep: worst stick error over the scenes (units) and mean host time per frame\n");
     for (v = 0; v < 3; v++)
         for (solve = 0; solve < 2; solve++)
@@ -541,8 +598,8 @@ static void sweep(void)
                 spec.solve = solve ? LINK_FAST : LINK_EXACT;
                 spec.still = 0;
                 ce = measure(v, spec);
-                put(&c, v, &spec, &ce);
-                if (v == Q16) q[nq++] = candidate_of(&spec, &ce);
+                put(&c, v, &spec, &ce, METHOD_plain);
+                if (v == Q16) q[nq++] = candidate_of(&spec, &ce, METHOD_plain);
                 if (it == 1 || it == 4 || it == 8 || it == 12 || it == 16 || it == 32)
                     printf("%-7s %-6s %2d passes: %9.4f units %8.0f ns\n", variants[v]->name,
                            solve ? "fast" : "exact", it, worst_err(&ce), mean_ns(&ce));
@@ -558,8 +615,8 @@ static void sweep(void)
             spec.solve = LINK_FAST;
             spec.still = 0;
             ce = measure(v, spec);
-            put(&c, v, &spec, &ce);
-            if (v == Q16) q[nq++] = candidate_of(&spec, &ce);
+            put(&c, v, &spec, &ce, METHOD_plain);
+            if (v == Q16) q[nq++] = candidate_of(&spec, &ce, METHOD_plain);
             printf("%-7s %2d x %2d: %9.4f units %8.0f ns\n", variants[v]->name, spec.substeps, spec.iterations,
                    worst_err(&ce), mean_ns(&ce));
         }
@@ -572,11 +629,24 @@ static void sweep(void)
             cost_error ce;
             spec.iterations = it;
             ce = measure(v, spec);
-            put(&c, v, &spec, &ce);
-            if (v == Q16) q[nq++] = candidate_of(&spec, &ce);
+            put(&c, v, &spec, &ce, METHOD_plain);
+            if (v == Q16) q[nq++] = candidate_of(&spec, &ce, METHOD_plain);
             if (it % 4 == 0)
                 printf("%-7s %2d passes: %9.4f units %8.0f ns\n", variants[v]->name, it, worst_err(&ce), mean_ns(&ce));
         }
+    /* The methods against the wall's shock, beside the plain passes. */
+    printf("\nMethods: the worst stick (RagDoll's, and over every scene) and the mean solves and host time\n");
+    for (m = 1; m < METHODS; m++) {
+        printf("%s: %s\n", method_names[m], method_texts[m]);
+        for (v = 0; v < 3; v++) {
+            lab_spec spec = method_spec(m);
+            cost_error ce = measure(v, spec);
+            put(&c, v, &spec, &ce, m);
+            if (v == Q16) q[nq++] = candidate_of(&spec, &ce, m);
+            printf("%-16s %-7s RagDoll %7.3f units, all %7.3f, %6.1f solves, %6.0f ns\n", method_names[m],
+                   variants[v]->name, ce.err[SCENE_ragdoll], worst_err(&ce), ce.solves[SCENE_ragdoll], mean_ns(&ce));
+        }
+    }
     csv_close(&c);
     choose(q, nq);
 }

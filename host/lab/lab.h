@@ -23,6 +23,16 @@ typedef struct {
     double spring_r;      /* > 0: every spring's restitution (per pass, or per
                            * frame with SPRINGS_ONCE); 0: the scene's own */
     int no_hold;          /* 1: no settle hold (for a converged reference) */
+    /* The methods against the wall's shock (world.h sim_solver); all 0 is
+     * the plain passes. */
+    int sweep;            /* SWEEP_FORWARD or SWEEP_ALTERNATE */
+    int walls;            /* WALLS_EACH_LINK or WALLS_EACH_PASS */
+    int wall_mass;        /* 0: none; k: a ball at a wall weighs k; WALL_MASS_INFINITE */
+    double heavy_above;   /* units per frame: the impacts that make a ball heavy */
+    int extra;            /* passes beyond iterations while the residual is large */
+    double residual;      /* units */
+    int shock;            /* SHOCK_NONE, SHOCK_FIRST, SHOCK_LAST or SHOCK_ORDER */
+    double over;          /* over-relaxation factor; 0: none */
 } lab_spec;
 
 /* What a run records, per frame 0..frames (each array frames + 1 long, or

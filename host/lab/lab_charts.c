@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_NAMES  8  /* distinct scalars, solves, cores or models in a file */
+#define MAX_NAMES  16 /* distinct scalars, solves, cores, models or methods in a file */
 #define MAX_SERIES 16 /* in one chart */
 
 /* ---- CSV: a whole file split in place, columns looked up by name ---- */
@@ -215,16 +215,16 @@ static int set_write(const series_set *set, const char *out_dir, const char *nam
 
 /* One configuration over its scenes: the summed host time, the worst stick. */
 typedef struct {
-    int scalar, solve, n;
+    int scalar, solve, method, n;
     double iterations, substeps, still, ns_sum, worst;
 } config;
 
 static int config_cmp(const void *pa, const void *pb)
 {
     const config *a = pa, *b = pb;
-    double d[] = { a->scalar - b->scalar, a->solve - b->solve, a->still - b->still,
+    double d[] = { a->method - b->method, a->scalar - b->scalar, a->solve - b->solve, a->still - b->still,
                    a->substeps - b->substeps, a->iterations - b->iterations };
-    for (int i = 0; i < 5; i++)
+    for (int i = 0; i < 6; i++)
         if (d[i] != 0) return d[i] < 0 ? -1 : 1;
     return 0;
 }
@@ -232,19 +232,20 @@ static int config_cmp(const void *pa, const void *pb)
 /* The sweep's configurations, sorted so that each line's points run in
  * order. One measured twice (the 1 x 12 row of the substep sweep repeats 12
  * passes) is merged. *cfg is the caller's to free, even on failure. */
-static int sweep_configs(const csv_table *t, names *sc, names *so, config **cfg, int *n)
+static int sweep_configs(const csv_table *t, names *sc, names *so, names *me, config **cfg, int *n)
 {
     static const char *const cols[] = { "scalar", "solve", "iterations", "substeps", "still",
-                                        "stick_max_units", "ns_per_frame" };
-    int c[7], i;
+                                        "stick_max_units", "ns_per_frame", "method" };
+    int c[8], i;
     *n = 0;
     if (!(*cfg = malloc(sizeof **cfg * (size_t)t->nrows)))
         return file_fail(t->path, "out of memory");
-    if (csv_cols(t, cols, 7, c) < 0) return -1;
+    if (csv_cols(t, cols, 8, c) < 0) return -1;
     for (int r = 1; r < t->nrows; r++) {
-        config k = { 0, 0, 0, 0, 0, 0, 0, -INFINITY };
+        config k = { 0, 0, 0, 0, 0, 0, 0, 0, -INFINITY };
         double err, ns;
-        if (csv_name(t, r, c[0], sc, &k.scalar) || csv_name(t, r, c[1], so, &k.solve) ||
+        if (csv_name(t, r, c[7], me, &k.method) ||
+            csv_name(t, r, c[0], sc, &k.scalar) || csv_name(t, r, c[1], so, &k.solve) ||
             csv_num(t, r, c[2], &k.iterations) || csv_num(t, r, c[3], &k.substeps) ||
             csv_num(t, r, c[4], &k.still) || csv_num(t, r, c[5], &err) || csv_num(t, r, c[6], &ns))
             return -1;
@@ -268,11 +269,13 @@ static int chart_host(const csv_table *t, const char *out)
     svg_chart ch = { "Stick error against host cost (every configuration of the sweep)",
                      "host time per physics frame (ns, mean over the scenes)", STICK_LABEL,
                      1, 1, 800, 520 };
-    names sc = { { NULL }, 0 }, so = { { NULL }, 0 };
+    names sc = { { NULL }, 0 }, so = { { NULL }, 0 }, me = { { NULL }, 0 };
     series_set set = { .xy = NULL };
     config *cfg;
     double *ce = NULL; /* n costs, n errors, then n front flags */
-    int n, rc = sweep_configs(t, &sc, &so, &cfg, &n), plain = sc.n * so.n;
+    int n, rc = sweep_configs(t, &sc, &so, &me, &cfg, &n), plain = sc.n * so.n;
+    /* The passes alone (the methods, sorted after them, have their chart). */
+    while (n > 0 && cfg[n - 1].method != 0) n--;
     if (rc == 0) rc = set_init(&set, t, plain + 2 * sc.n, n, SVG_POINTS);
     if (rc == 0 && !(ce = malloc((2 * sizeof(double) + 1) * (size_t)n + 1)))
         rc = file_fail(t->path, "out of memory");
@@ -314,10 +317,10 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
         { "Substeps against passes at equal work (substeps x passes = 12)",
           "substeps per frame (each of 12 / substeps passes)", STICK_LABEL, 0, 0, 720, 480 }
     };
-    names sc = { { NULL }, 0 }, so = { { NULL }, 0 };
+    names sc = { { NULL }, 0 }, so = { { NULL }, 0 }, me = { { NULL }, 0 };
     series_set set = { .xy = NULL };
     config *cfg;
-    int n, rc = sweep_configs(t, &sc, &so, &cfg, &n), per = by_substeps ? 1 : so.n;
+    int n, rc = sweep_configs(t, &sc, &so, &me, &cfg, &n), per = by_substeps ? 1 : so.n;
     if (rc == 0 && (rc = set_init(&set, t, sc.n * per, n, SVG_LINE_POINTS)) == 0) {
         for (int k = 0; k < set.ns; k++)
             /* NOLINTNEXTLINE(clang-analyzer-core.DivideZero): set.ns is sc.n * per, so per > 0 here */
@@ -325,7 +328,7 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
                      by_substeps ? "" : so.name[k % per]);
         for (int i = 0; i < n; i++) {
             const config *g = &cfg[i];
-            if (g->still != 0) continue;
+            if (g->still != 0 || g->method != 0) continue;
             if (!by_substeps && g->substeps == 1)
                 set_add(&set, g->scalar * per + g->solve, g->iterations, g->worst, 0);
             if (by_substeps && strcmp(so.name[g->solve], "fast") == 0 &&
@@ -334,6 +337,32 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
         }
         rc = set_write(&set, out, by_substeps ? "substeps.svg" : "stick-iterations.svg",
                        &ch[by_substeps]);
+    }
+    set_free(&set);
+    free(cfg);
+    return rc;
+}
+
+/* The methods against the wall's shock: a series each, a point per
+ * scalar, host cost against the worst stick (RagDoll's, in every run). */
+static int chart_methods(const csv_table *t, const char *out)
+{
+    svg_chart ch = { "Methods against the wall's shock (each in Q16.16, float and double)",
+                     "host time per physics frame (ns, mean over the scenes)", STICK_LABEL,
+                     1, 0, 800, 520 };
+    names sc = { { NULL }, 0 }, so = { { NULL }, 0 }, me = { { NULL }, 0 };
+    series_set set = { .xy = NULL };
+    config *cfg;
+    int n, rc = sweep_configs(t, &sc, &so, &me, &cfg, &n);
+    if (rc == 0 && (rc = set_init(&set, t, me.n, n, SVG_POINTS)) == 0) {
+        for (int k = 0; k < me.n; k++) snprintf(set.label[k], 64, "%s", me.name[k]);
+        for (int i = 0; i < n; i++) {
+            const config *g = &cfg[i];
+            /* The passes alone for comparison: with the early stop, one substep. */
+            if (g->method == 0 && !(g->still > 0 && g->substeps == 1)) continue;
+            set_add(&set, g->method, g->ns_sum / g->n, g->worst, 0);
+        }
+        rc = set_write(&set, out, "cost-error-methods.svg", &ch);
     }
     set_free(&set);
     free(cfg);
@@ -487,7 +516,8 @@ int lab_charts(const char *acc_dir, const char *bench_dir, const char *out_dir)
         const char *out = pass ? out_dir : NULL;
         rc = chart_host(&t[SWEEP], out) || chart_target(&t[TARGET], &t[CONSTRAINTS], out) ||
              chart_deviation(&t[DEVIATION], out) || chart_sweep_lines(&t[SWEEP], out, 0) ||
-             chart_sweep_lines(&t[SWEEP], out, 1) || chart_springs(&t[SPRINGS], out);
+             chart_sweep_lines(&t[SWEEP], out, 1) || chart_springs(&t[SPRINGS], out) ||
+             chart_methods(&t[SWEEP], out);
     }
     for (int k = 0; k < NFILES; k++) csv_free(&t[k]);
     return rc ? 2 : 0;

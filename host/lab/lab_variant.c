@@ -30,6 +30,14 @@ static sim_solver solver_of(const lab_spec *sp)
     s.substeps = (uint8_t)(sp->substeps > 1 ? sp->substeps : 1);
     s.still = from_units(sp->still);
     if (sp->no_hold) s.settle = 0;
+    s.sweep = (uint8_t)sp->sweep;
+    s.walls = (uint8_t)sp->walls;
+    s.wall_mass = (uint8_t)sp->wall_mass;
+    s.heavy_above = from_units(sp->heavy_above);
+    s.extra = (uint8_t)sp->extra;
+    s.residual = from_units(sp->residual);
+    s.shock = (uint8_t)sp->shock;
+    s.over = from_units(sp->over);
     return s;
 }
 
