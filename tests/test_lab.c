@@ -172,6 +172,74 @@ static void the_default_meets_its_rule_and_two_passes_less_do_not(void)
     CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "the original's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
 }
 
+/* The methods' own path (world.c relax_with_methods), asked for nothing
+ * it changes (one extra pass that never runs), takes the firmware's
+ * passes bit for bit. */
+static void the_methods_path_without_a_method_is_the_plain_passes(void)
+{
+    enum { FRAMES = 600 };
+    size_t n = (size_t)(FRAMES + 1) * POOL_POINTS * 2;
+    double *a = calloc(n, sizeof *a), *b = calloc(n, sizeof *b);
+    static const int scenes[2] = { SCENE_wheel6, SCENE_ragdoll };
+    int v, k;
+    for (v = 0; v < 3; v++)
+        for (k = 0; k < 2; k++) {
+            lab_spec plain = script(scenes[k], 8, FRAMES), methods = plain;
+            lab_trace ta = { a, NULL, NULL, NULL, NULL, NULL }, tb = { b, NULL, NULL, NULL, NULL, NULL };
+            int pa, pb;
+            methods.extra = 1;
+            methods.residual = 1e6;
+            pa = all[v]->run(&plain, &ta);
+            pb = all[v]->run(&methods, &tb);
+            CHECK_EQ(pa, pb);
+            CHECK_MSG(memcmp(a, b, sizeof *a * (size_t)(FRAMES + 1) * (size_t)pa * 2) == 0,
+                      "%s %s: the methods' path differs from the plain passes", all[v]->name,
+                      scene_label((scene_id)scenes[k]));
+        }
+    free(a);
+    free(b);
+}
+
+/* Woody's worst bone under the script, seeds 7 to 9, in units. */
+static double ragdoll_worst(const lab_api *api, const lab_spec *base)
+{
+    static double stick[1801];
+    double m = 0;
+    uint32_t seed;
+    for (seed = 7; seed < 10; seed++) {
+        lab_spec spec = *base;
+        lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
+        spec.seed = seed;
+        api->run(&spec, &t);
+        m = fmax(m, worst(stick, 1801));
+    }
+    return m;
+}
+
+/* What the lab found (README, "Speed against accuracy"): the shock pass,
+ * 6 passes over-relaxed by 1.4 and up to 26 more while a pass still moves
+ * an end by 0.1 unit keep Woody's bones within 0.5 units under the script
+ * in every scalar, where the firmware's 12 plain passes do not. */
+static void over_relaxed_adaptive_passes_hold_woody_within_half_a_unit(void)
+{
+    int v;
+    for (v = 0; v < 3; v++) {
+        lab_spec plain = script(SCENE_ragdoll, 7, 1800), best = plain;
+        double e_plain, e_best;
+        best.iterations = 6;
+        best.extra = 26;
+        best.residual = 0.1;
+        best.over = 1.4;
+        best.shock = SHOCK_FIRST;
+        e_plain = ragdoll_worst(all[v], &plain);
+        e_best = ragdoll_worst(all[v], &best);
+        CHECK_MSG(e_best < 0.5, "%s: a bone off by %.3f units", all[v]->name, e_best);
+        CHECK_MSG(e_plain >= 0.5, "%s: the plain passes keep within %.3f units", all[v]->name, e_plain);
+    }
+}
+
 TEST_SUITE(lab, TEST(each_build_against_itself_deviates_by_nothing), TEST(q16_creep_is_exactly_zero),
            TEST(free_fall_matches_the_closed_form), TEST(every_metric_is_finite),
-           TEST(the_default_meets_its_rule_and_two_passes_less_do_not));
+           TEST(the_default_meets_its_rule_and_two_passes_less_do_not),
+           TEST(the_methods_path_without_a_method_is_the_plain_passes),
+           TEST(over_relaxed_adaptive_passes_hold_woody_within_half_a_unit));
