@@ -349,7 +349,7 @@ static int chart_methods(const csv_table *t, const char *out)
 {
     svg_chart ch = { "Methods against the wall's shock (each in Q16.16, float and double)",
                      "host time per physics frame (ns, mean over the scenes)", STICK_LABEL,
-                     1, 0, 800, 520 };
+                     1, 1, 800, 520 };
     names sc = { { NULL }, 0 }, so = { { NULL }, 0 }, me = { { NULL }, 0 };
     series_set set = { .xy = NULL };
     config *cfg;
