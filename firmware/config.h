@@ -49,18 +49,27 @@
 #define SIM_SPRINGS SPRINGS_ONCE
 #endif
 
-/* The ways of relaxing the lab weighs (world.h sim_solver; README, "Speed
- * against accuracy"). */
+/* The methods against a wall's shock that the lab weighs against the
+ * plain passes (world.h sim_solver, which says what each does; README,
+ * "Speed against accuracy", has their figures). All are off in the
+ * firmware: the one that keeps Woody's bones within 0.5 units costs the
+ * M0 more than its budget. */
+/* Order of the passes: every pass forwards, or every other one backwards. */
 #define SWEEP_FORWARD 0
 #define SWEEP_ALTERNATE 1
 #ifndef SIM_SWEEP
 #define SIM_SWEEP SWEEP_FORWARD
 #endif
+/* Walls in each link update (what a wall holds back goes to the other
+ * end), or Jakobsen's: the balls put back inside after each pass. */
 #define WALLS_EACH_LINK 0
 #define WALLS_EACH_PASS 1
 #ifndef SIM_WALLS
 #define SIM_WALLS WALLS_EACH_LINK
 #endif
+/* A ball at a wall weighs this many times another in its sticks (1: the
+ * same), or never moves in them; from SIM_HEAVY_ABOVE units per frame of
+ * motion (0: any ball at a wall). */
 #define WALL_MASS_INFINITE 255
 #ifndef SIM_WALL_MASS
 #define SIM_WALL_MASS 1
@@ -68,22 +77,28 @@
 #ifndef SIM_HEAVY_ABOVE
 #define SIM_HEAVY_ABOVE 0
 #endif
+/* Passes beyond SIM_ITERATIONS, run only while the last pass moved an end
+ * by more than SIM_RESIDUAL units. */
 #ifndef SIM_EXTRA
 #define SIM_EXTRA 0
 #endif
 #ifndef SIM_RESIDUAL
 #define SIM_RESIDUAL 0
 #endif
+/* Shock propagation (Guendelman et al. 2003): none; one pass from the
+ * balls at a wall outwards before the passes, or after passes that did not
+ * converge; the passes in that order; every pass such a pass. */
 #define SHOCK_NONE 0
 #define SHOCK_FIRST 1
 #define SHOCK_LAST 2
 #define SHOCK_ORDER 3
 #define SHOCK_EVERY 4
-#ifndef SIM_OVER
-#define SIM_OVER 0
-#endif
 #ifndef SIM_SHOCK
 #define SIM_SHOCK SHOCK_NONE
+#endif
+/* Over-relaxation of the sticks: each correction times this (0: none). */
+#ifndef SIM_OVER
+#define SIM_OVER 0
 #endif
 
 /* Fastest a point may move, units per frame per axis at scale 1. Falling

@@ -343,8 +343,8 @@ static int relax_pass(sim_world *w, const sim_link *l, int n, int back, const re
     return general ? relax_links_general(w, l, n, back, h, still) : relax_links_plain(w, l, n, back, h, still);
 }
 
-/* Shock propagation (Guendelman et al. 2003, for stacks): the balls that
- * hit a wall this step are level 0, their neighbours along sticks 1, and
+/* Shock propagation (Guendelman et al. 2003, for stacks): the balls at a
+ * wall this step (at_walls) are level 0, their neighbours along sticks 1, and
  * so on; one pass then solves the sticks level by level from the wall
  * outwards, the end nearer the wall as if of infinite mass, so that the
  * wall's push reaches the far end of the body in a single pass instead of

@@ -81,13 +81,17 @@ typedef struct {
                            * scaling); 0 or 1: no scaling; WALL_MASS_INFINITE */
     uint8_t extra;        /* passes beyond `iterations`, taken only while
                            * the last pass moved an end by more than residual */
-    scalar heavy_above;   /* wall_mass: impacts faster than this (units per
-                           * frame, scaled) make a ball heavy */
+    scalar heavy_above;   /* wall_mass, shock: a ball at a wall counts when
+                           * it moves this fast or faster (units per frame
+                           * per axis, scaled); 0: every ball at a wall */
     scalar residual;      /* extra: units per axis per frame */
-    uint8_t shock;        /* SHOCK_NONE; SHOCK_FIRST or SHOCK_LAST: in a step
-                           * where a ball hit a wall faster than heavy_above,
-                           * one pass from the wall outwards (world.c
-                           * shock_pass) before or after the others */
+    uint8_t shock;        /* SHOCK_NONE; in a step with a ball at a wall
+                           * (moving at heavy_above or faster): SHOCK_FIRST
+                           * or SHOCK_LAST, one pass from the wall outwards
+                           * (world.c shock_pass) before the passes or after
+                           * passes that did not converge; SHOCK_ORDER, the
+                           * passes in that order; SHOCK_EVERY, every pass
+                           * such a pass */
     scalar over;          /* successive over-relaxation of the sticks: each
                            * correction times this (below 2); 0: none */
 } sim_solver;

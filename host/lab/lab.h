@@ -28,7 +28,7 @@ typedef struct {
     int sweep;            /* SWEEP_FORWARD or SWEEP_ALTERNATE */
     int walls;            /* WALLS_EACH_LINK or WALLS_EACH_PASS */
     int wall_mass;        /* 0: none; k: a ball at a wall weighs k; WALL_MASS_INFINITE */
-    double heavy_above;   /* units per frame: the impacts that make a ball heavy */
+    double heavy_above;   /* units per frame: how fast a ball at a wall must move to count */
     int extra;            /* passes beyond iterations while the residual is large */
     double residual;      /* units */
     int shock;            /* SHOCK_NONE, SHOCK_FIRST, SHOCK_LAST or SHOCK_ORDER */
