@@ -23,6 +23,7 @@ void game_init(game *g, uint32_t seed, scene_id first)
     g->pointer_down = 0;
     g->pointer_was_down = 0;
     g->pointer_at = v2(0, 0);
+    sound_init(&g->voice);
     launch(g);
 }
 
@@ -141,6 +142,7 @@ game_events game_step(game *g, uint32_t buttons)
         }
     }
     g->frame++;
+    sound_start(&g->voice, (sound_id)ev.sound);
     return ev;
 }
 
@@ -162,6 +164,8 @@ void game_draw(game *g, const display *d)
 }
 
 void game_redraw(game *g) { render_forget(&g->drawn); }
+
+void game_sound(game *g, int16_t *samples) { sound_fill(&g->voice, samples, SOUND_FRAME); }
 
 static uint32_t fnv_word(uint32_t h, uint32_t v)
 {

@@ -8,6 +8,7 @@
 #include "ragdoll.h"
 #include "io.h"
 #include "render.h"
+#include "sound.h"
 
 typedef struct {
     sim_world world;
@@ -22,6 +23,7 @@ typedef struct {
     uint8_t pointer_was_down;
     vec2 pointer_at;        /* where, in world units */
     render_memory drawn;    /* the last frame drawn, to draw only changes */
+    sound_voice voice;      /* the sound playing */
 } game;
 
 typedef struct {
@@ -45,6 +47,9 @@ void game_point_world(game *g, vec2 at, int down);
 void game_draw(game *g, const display *d);
 /* Makes the next game_draw draw the whole frame. */
 void game_redraw(game *g);
+/* The sound of the frame just stepped, SOUND_FRAME samples into the
+ * platform's buffer (silence but for the events game_step reported). */
+void game_sound(game *g, int16_t *samples);
 
 /* FNV-1a 32 over the simulation state, serialised value by value so that
  * every platform gets the same number for the same run: everything of the
@@ -55,7 +60,8 @@ void game_redraw(game *g);
  * from the scene and the scale level (radii, links, bodies, the world's
  * scale and widest ball), what each step recomputes before it is read
  * (body hits, the solve count, where the held ball is held), and what
- * the last drawing remembers (it changes pictures, never the run). */
+ * the last drawing and the sound remember (they change pictures and
+ * samples, never the run). */
 uint32_t game_hash(const game *g);
 
 #endif

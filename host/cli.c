@@ -4,6 +4,7 @@
 #include "cli.h"
 #include "../firmware/scene.h"
 #include "../firmware/io.h"
+#include "../firmware/sound.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -62,6 +63,8 @@ static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_NAME) };
 #undef SCENE_NAME
 #define SCENE_NAME(id, label, shape, n) " " #id
 #define SCENE_NAMES SCENE_TABLE(SCENE_NAME) /* " chain2 chain3 ...", for messages */
+#define BUTTON_WORD(name, word, help) word " "
+#define BUTTON_WORDS BUTTON_TABLE(BUTTON_WORD)
 
 int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
 {
@@ -79,6 +82,11 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->width = 640;
     o->height = 480;
     o->gray4 = 0;
+    o->quiet = 0;
+    o->sound_out = NULL;
+    o->sound_crc = 0;
+    o->help = 0;
+    o->version = 0;
     o->script.n = 0;
     o->script.next = 0;
 
@@ -90,8 +98,24 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                     strcmp(a, "--script-file") == 0 || strcmp(a, "--trace") == 0 ||
                     strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--crc-at") == 0 ||
                     strcmp(a, "--out") == 0 || strcmp(a, "--redraw") == 0 ||
-                    strcmp(a, "--size") == 0;
+                    strcmp(a, "--size") == 0 || strcmp(a, "--sound-out") == 0;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            o->help = 1;
+            return 0;
+        }
+        if (strcmp(a, "--version") == 0) {
+            o->version = 1;
+            return 0;
+        }
         if (takes && !v) return fail(err, errlen, "argument %d: %s needs a value", i, a);
+        if (strcmp(a, "--quiet") == 0) {
+            o->quiet = 1;
+            continue;
+        }
+        if (strcmp(a, "--sound-crc") == 0) {
+            o->sound_crc = 1;
+            continue;
+        }
         if (strcmp(a, "--headless") == 0) {
             o->headless = 1;
             continue;
@@ -105,7 +129,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
             o->gray4 = 1;
             continue;
         }
-        if (!takes) return fail(err, errlen, "argument %d: unknown option '%s' (see README)", i, a);
+        if (!takes) return fail(err, errlen, "argument %d: unknown option '%s' (see --help)", i, a);
         i++;
         if (strcmp(a, "--frames") == 0) {
             if (number(v, '\0', 1, SCRIPT_MAX_FRAME, &x, NULL) < 0)
@@ -136,6 +160,8 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
             o->trace = v;
         } else if (strcmp(a, "--out") == 0) {
             o->out = v;
+        } else if (strcmp(a, "--sound-out") == 0) {
+            o->sound_out = v;
         } else if (strcmp(a, "--redraw") == 0) {
             if (strcmp(v, "full") != 0 && strcmp(v, "changed") != 0)
                 return fail(err, errlen, "argument %d: --redraw '%s' is not 'full' or 'changed'", i, v);
@@ -154,8 +180,9 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     }
     if (o->headless && o->frames == 0)
         return fail(err, errlen, "--headless needs --frames N");
-    if (!o->headless && (o->frames || o->hash || o->trace || o->shots.n || o->crcs.n))
-        return fail(err, errlen, "--frames, --hash, --trace, --screenshot-at and --crc-at need --headless");
+    if (!o->headless && (o->frames || o->hash || o->trace || o->shots.n || o->crcs.n || o->sound_crc))
+        return fail(err, errlen, "--frames, --hash, --trace, --screenshot-at, --crc-at and --sound-crc need "
+                    "--headless");
     if (o->headless) {
         int k, shoots = o->shots.n > 0;
         for (k = 0; k < o->script.n; k++)
@@ -174,4 +201,36 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                 return fail(err, errlen, "--crc-at frame %u is beyond --frames %u", o->crcs.f[k], o->frames);
     }
     return 0;
+}
+
+void cli_usage(FILE *f)
+{
+    fprintf(f,
+            "usage: ballspring [OPTION...]        the toy, live in the terminal (q quits)\n"
+            "       ballspring --headless --frames N [OPTION...]   a run without the terminal\n"
+            "\n"
+            "  --scene NAME         the first body:%s (default chain2)\n"
+            "  --seed S             the random seed, 0 to %u (default 1)\n"
+            "  --size WxH           screenshots and CRCs, each side 1 to %d (default 640x480)\n"
+            "  --out DIR            where screenshots go (default ., the current directory)\n"
+            "  --sound-out FILE     write the sound as a WAV file (16-bit mono, %d Hz)\n"
+            "  --headless           no terminal: run frames 1 to N as fast as possible\n"
+            "  --frames N           with --headless: how many, 1 to %u\n"
+            "  --script \"F:button,...\"  press a button at frame F (or \"F button\"); buttons:\n"
+            "                       %s\n"
+            "                       and drag X Y, release (the pointer, world units)\n"
+            "  --script-file FILE   the same, one \"F button\" a line, # comments\n"
+            "  --trace FILE         headless: CSV frame,body,point,x,y,r for frames 0 to N\n"
+            "  --hash               headless: print hash XXXXXXXX, the state's FNV-1a\n"
+            "  --screenshot-at F,.. headless: DIR/frame-FFFFFF.png after frame F (0 to N)\n"
+            "  --crc-at F,...       headless: print crc F XXXXXXXX, the frame's CRC-32\n"
+            "  --sound-crc          headless: print sound XXXXXXXX, the samples' CRC-32\n"
+            "  --gray4              PNGs in the 16 greys of a board's panel\n"
+            "  --redraw full|changed  draw every frame whole, or what changed (default)\n"
+            "  --quiet              no summary line on stderr after a headless run\n"
+            "  --help, --version    print this, or the version, and exit\n"
+            "\n"
+            "Keys (live): h help, Space impulse, Enter next body, r restart, p screenshot,\n"
+            "Up/Down scale, q quit; the mouse grabs and throws. Bad arguments exit 2.\n",
+            SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS);
 }

@@ -5,10 +5,13 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include "script.h"
 
 #define CLI_MAX_FRAMES 256
 #define CLI_MAX_SIZE 4096
+/* What --version prints. */
+#define CLI_VERSION "ballspring 1.1"
 
 /* A list of frame numbers from "F[,F...]". */
 typedef struct {
@@ -29,10 +32,18 @@ typedef struct {
     int width, height;
     int redraw_full;          /* --redraw full: every frame drawn whole */
     int gray4;                /* --gray4: PNGs in a board panel's 16 greys */
+    int quiet;                /* --quiet: no summary on stderr */
+    const char *sound_out;    /* --sound-out: WAV path or NULL */
+    int sound_crc;            /* --sound-crc: print the samples' CRC-32 */
+    int help, version;        /* --help, --version: print, exit 0 */
     script script;
 } cli_options;
 
-/* Fills o from argv. Returns 0, or -1 with a one-line message in err. */
+/* Fills o from argv. Returns 0, or -1 with a one-line message in err.
+ * --help and --version end the parse where they stand (the rest unread). */
 int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen);
+
+/* The usage text: every option with its range and default. */
+void cli_usage(FILE *f);
 
 #endif

@@ -5,6 +5,8 @@
 #include "hal_host.h"
 #include "png.h"
 #include "term.h"
+#include "wav.h"
+#include "../firmware/crc32.h"
 #include "../firmware/game.h"
 #include "../firmware/scene.h"
 #include "../firmware/config.h"
@@ -25,13 +27,18 @@ static game g;
 static cli_options opt;
 static char trace_tmp[4096];
 static FILE *trace_file;
+static wav_file sound_file;
+static uint32_t sound_crc;
+static int pictures;            /* PNGs written by this run */
 
 static void drop_trace(void)
 {
     if (trace_file) fclose(trace_file);
     trace_file = NULL;
     if (trace_tmp[0]) remove(trace_tmp);
+    wav_drop(&sound_file);
 }
+
 
 /* One message, exit status 2, and no half-written trace left behind. */
 static int die(const char *fmt, ...)
@@ -44,6 +51,32 @@ static int die(const char *fmt, ...)
     va_end(ap);
     drop_trace();
     return 2;
+}
+
+/* Opens --sound-out if given; 0, or a die() status. */
+static int sound_open(void)
+{
+    char err[4200];
+    sound_crc = crc32_begin();
+    if (opt.sound_out && wav_open(&sound_file, opt.sound_out, SOUND_RATE, err, sizeof err) < 0)
+        return die("%s", err);
+    return 0;
+}
+
+/* The frame's sound: into the WAV and the samples' CRC. */
+static void sound_frame(void)
+{
+    int16_t s[SOUND_FRAME];
+    game_sound(&g, s);
+    sound_crc = crc32_add_pixels(sound_crc, (const uint16_t *)s, SOUND_FRAME);
+    if (sound_file.f) wav_write(&sound_file, s, SOUND_FRAME);
+}
+
+static int sound_close(void)
+{
+    char err[4200];
+    if (wav_close(&sound_file, err, sizeof err) < 0) return die("%s", err);
+    return 0;
 }
 
 /* The frame last drawn, its size and what its draw flushed: a frame asked
@@ -118,6 +151,7 @@ static int shots_at(uint32_t f)
     if (listed(&opt.shots, f)) {
         snprintf(path, sizeof path, "%s/frame-%06u.png", opt.out, (unsigned)f);
         if (shoot(path, err, sizeof err) < 0) return die("%s", err);
+        pictures++;
     }
     return crc_at(f);
 }
@@ -131,7 +165,9 @@ static int screenshot(void)
         return -1;
     }
     hal_screenshot();
-    return host_screenshot_failed() ? -1 : 0;
+    if (host_screenshot_failed()) return -1;
+    pictures++;
+    return 0;
 }
 
 static int needs_out_dir(void)
@@ -142,9 +178,26 @@ static int needs_out_dir(void)
     return opt.shots.n > 0;
 }
 
+/* What a headless run did, on stderr, so that stdout stays the numbers. */
+static void summary(uint32_t ran)
+{
+    char files[8800] = "";
+    size_t n = 0;
+    if (pictures)
+        n += (size_t)snprintf(files + n, sizeof files - n, "; %d PNG%s in %s%s", pictures,
+                              pictures == 1 ? "" : "s", opt.out,
+                              strcmp(opt.out, ".") == 0 ? " (the current directory; --out DIR for another)" : "");
+    if (opt.trace && n < sizeof files)
+        n += (size_t)snprintf(files + n, sizeof files - n, "; the trace in %s", opt.trace);
+    if (opt.sound_out && n < sizeof files)
+        snprintf(files + n, sizeof files - n, "; the sound in %s", opt.sound_out);
+    fprintf(stderr, "ballspring: ran %u frame%s, %s at the end%s\n", (unsigned)ran, ran == 1 ? "" : "s",
+            scene_label((scene_id)g.scene), files[0] ? files : "; wrote no file");
+}
+
 static int headless(void)
 {
-    uint32_t f;
+    uint32_t f, ran = 0;
     int rc;
     if (needs_out_dir()) {
         struct stat st;
@@ -162,6 +215,7 @@ static int headless(void)
         fputs("frame,body,point,x,y,r\n", trace_file);
         trace_frame(0);
     }
+    if ((rc = sound_open()) != 0) return rc;
     host_set_screenshot_dir(opt.out);
     if ((rc = shots_at(0)) != 0) return rc;
     for (f = 1; f <= opt.frames; f++) {
@@ -171,6 +225,8 @@ static int headless(void)
         if (st.pointer == SCRIPT_DRAG) game_point_world(&g, v2(sc_from_q16(st.x), sc_from_q16(st.y)), 1);
         if (st.pointer == SCRIPT_RELEASE) game_point_world(&g, g.pointer_at, 0);
         ev = game_step(&g, st.buttons);
+        ran = f;
+        sound_frame();
         if (trace_file) trace_frame(f);
         if (ev.screenshot && screenshot() < 0) return die("%s", host_last_screenshot());
         if ((rc = shots_at(f)) != 0) return rc;
@@ -184,7 +240,10 @@ static int headless(void)
         if (rename(trace_tmp, opt.trace) != 0) return die("--trace %s: %s", opt.trace, strerror(errno));
         trace_tmp[0] = '\0';
     }
+    if ((rc = sound_close()) != 0) return rc;
     if (opt.hash) printf("hash %08x\n", (unsigned)game_hash(&g));
+    if (opt.sound_crc) printf("sound %08x\n", (unsigned)crc32_end(sound_crc));
+    if (!opt.quiet) summary(ran);
     return 0;
 }
 
@@ -205,6 +264,10 @@ static int live(void)
     int fps = 0, frames = 0, shot_shown = 0, pic_w = 0, pic_h = 0;
     uint8_t sound = SOUND_NONE;
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
+    if (sound_open() != 0) {
+        term_close();
+        return 2;
+    }
     host_set_paced(1);
     host_set_screenshot_dir(opt.out);
     for (;;) {
@@ -223,6 +286,7 @@ static int live(void)
         ev = game_step(&g, in.buttons);
         t1 = seconds();
         phys_us = phys_us * 0.9 + (t1 - t0) * 1e6 * 0.1;
+        sound_frame();
         if (ev.sound != SOUND_NONE) sound = ev.sound;
         if (ev.quit) break;
         if (ev.screenshot) {
@@ -255,7 +319,7 @@ static int live(void)
         hal_wait_frame();
     }
     term_close();
-    return 0;
+    return sound_close();
 }
 
 int main(int argc, char **argv)
@@ -264,6 +328,14 @@ int main(int argc, char **argv)
     if (cli_parse(&opt, argc, argv, err, sizeof err) < 0) {
         fprintf(stderr, "ballspring: %s\n", err);
         return 2;
+    }
+    if (opt.help) {
+        cli_usage(stdout);
+        return 0;
+    }
+    if (opt.version) {
+        printf("%s\n", CLI_VERSION);
+        return 0;
     }
     host_set_gray4(opt.gray4);
     game_init(&g, opt.seed, (scene_id)opt.scene);

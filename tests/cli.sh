@@ -66,7 +66,10 @@ for scene in chain2 chain3 chain4 wheel4 wheel5 wheel6; do
 done
 if [ -z "$bad" ]; then ok "hash_format"; else fail "hash_format" "$bad"; fi
 
-if [ ! -s "$tmp/err" ]; then ok "success_is_quiet"; else fail "success_is_quiet" "stderr: $(one_line)"; fi
+# A success says only what it did, on one line of stderr (no warning, no noise).
+if [ "$(wc -l <"$tmp/err")" = 1 ] && grep -q '^ballspring: ran 30 frames, Wheel6 at the end; wrote no file$' "$tmp/err"; then
+    ok "success_says_only_what_it_did"
+else fail "success_says_only_what_it_did" "stderr: $(one_line)"; fi
 
 # ---- errors: status 2, one "ballspring: " line naming the problem, nothing left behind ----
 
@@ -330,6 +333,88 @@ else fail "gray4_differs_from_colour" "the --gray4 PNG is the colour one (or mis
 if [ -s "$tmp/g4/screenshot-001.png" ] && cmp -s "$tmp/g4/screenshot-001.png" "$tmp/g4/frame-000040.png"; then
     ok "gray4_scripted_screenshot"
 else fail "gray4_scripted_screenshot" "screenshot-001.png is not frame-000040.png"; fi
+
+# ---- --help, --version, the summary ----
+
+run --help
+if [ "$rc" = 0 ] && [ ! -s "$tmp/err" ] && grep -q '^usage: ballspring' "$tmp/out"; then
+    missing=
+    # Every option the parser takes, named in the usage with its range or default.
+    for o in --scene --seed --size --out --sound-out --headless --frames --script --script-file --trace \
+             --hash --screenshot-at --crc-at --sound-crc --gray4 --redraw --quiet --help --version; do
+        grep -q -- "^  $o\b\|, $o\b" "$tmp/out" || missing="$missing $o"
+    done
+    grep -q 'default chain2' "$tmp/out" && grep -q '0 to 4294967295 (default 1)' "$tmp/out" &&
+        grep -q '1 to 4096 (default 640x480)' "$tmp/out" || missing="$missing (a range or default)"
+    if [ -z "$missing" ]; then ok "help_lists_every_option"; else fail "help_lists_every_option" "missing:$missing"; fi
+else fail "help_lists_every_option" "status $rc, stderr '$(one_line)', first line '$(head -n 1 "$tmp/out")'"; fi
+run --seed 3 --help --no-such-option
+if [ "$rc" = 0 ] && grep -q '^usage:' "$tmp/out"; then ok "help_ends_the_parse"
+else fail "help_ends_the_parse" "status $rc"; fi
+run --version
+if [ "$rc" = 0 ] && grep -Eq '^ballspring [0-9]+\.[0-9]+$' "$tmp/out" && [ "$(wc -l <"$tmp/out")" = 1 ]; then ok "version"
+else fail "version" "status $rc, '$(cat "$tmp/out")'"; fi
+run --hepl
+if [ "$rc" = 2 ] && grep -q "unknown option '--hepl' (see --help)" "$tmp/err"; then ok "unknown_option_points_to_help"
+else fail "unknown_option_points_to_help" "status $rc, '$(one_line)'"; fi
+
+# A headless run says on stderr what it did, and stdout keeps only the numbers.
+mkdir -p "$tmp/sum"
+(cd "$tmp/sum" && $watchdog "$prog" --headless --frames 30 --screenshot-at 10,30 --size 64x48 --hash \
+    --trace t.csv >"$tmp/out" 2>"$tmp/err")
+rc=$?
+if [ "$rc" = 0 ] && grep -Eq '^hash [0-9a-f]{8}$' "$tmp/out" && [ "$(wc -l <"$tmp/out")" = 1 ] &&
+   [ "$(wc -l <"$tmp/err")" = 1 ] && grep -q '^ballspring: ran 30 frames' "$tmp/err" &&
+   grep -q '2 PNGs in \. (the current directory' "$tmp/err" && grep -q 'the trace in t.csv' "$tmp/err" &&
+   [ -s "$tmp/sum/frame-000030.png" ]; then ok "headless_summary"
+else fail "headless_summary" "status $rc, stdout '$(tr '\n' ' ' <"$tmp/out")', stderr '$(one_line)'"; fi
+run --headless --frames 20 --script 5:quit --quiet --hash
+if [ "$rc" = 0 ] && [ ! -s "$tmp/err" ]; then ok "quiet_is_quiet"; else fail "quiet_is_quiet" "stderr '$(one_line)'"; fi
+run --headless --frames 20 --script 5:quit
+if grep -q '^ballspring: ran 5 frames, Chain2 at the end; wrote no file$' "$tmp/err"; then ok "summary_counts_frames_run"
+else fail "summary_counts_frames_run" "'$(one_line)'"; fi
+
+# ---- --sound-out, --sound-crc ----
+
+# le32 FILE OFFSET: the little-endian 32-bit word there.
+le32() { od -An -tu4 -j "$2" -N4 --endian=little "$1" | tr -d ' '; }
+run --headless --frames 240 --scene chain3 --script 100:impulse --sound-out "$tmp/s.wav" --sound-crc --quiet
+c0=$(cat "$tmp/out")
+size=$(stat -c %s "$tmp/s.wav" 2>/dev/null || echo 0)
+if [ "$rc" = 0 ] && [ "$(head -c 4 "$tmp/s.wav")" = RIFF ] && [ "$(dd if="$tmp/s.wav" bs=1 skip=8 count=8 2>/dev/null)" = "WAVEfmt " ] &&
+   [ "$(le32 "$tmp/s.wav" 4)" = $((size - 8)) ] && [ "$(le32 "$tmp/s.wav" 24)" = 7680 ] &&
+   [ "$(od -An -tu2 -j 20 -N4 --endian=little "$tmp/s.wav" | tr -s ' ')" = " 1 1" ] &&
+   [ "$(od -An -tu2 -j 34 -N2 --endian=little "$tmp/s.wav" | tr -d ' ')" = 16 ] &&
+   [ "$(le32 "$tmp/s.wav" 40)" = $((240 * 128 * 2)) ] && [ "$size" = $((44 + 240 * 128 * 2)) ] &&
+   [ ! -e "$tmp/s.wav.tmp" ]; then ok "sound_wav_header_and_length"
+else fail "sound_wav_header_and_length" "status $rc, $size bytes, header $(od -An -tx1 -N44 "$tmp/s.wav" | tr -d '\n')"; fi
+# Chain3 lands (sounds), so the file is not silent; and the CRC line is one line.
+if [ "$(tail -c +45 "$tmp/s.wav" | tr -d '\000' | wc -c)" -gt 1000 ] && grep -Eq '^sound [0-9a-f]{8}$' "$tmp/out"; then
+    ok "sound_wav_has_the_sounds"
+else fail "sound_wav_has_the_sounds" "'$(cat "$tmp/out")'"; fi
+# Ten frames in the air are ten frames of zeros.
+run --headless --frames 10 --sound-out "$tmp/q.wav"
+if [ "$rc" = 0 ] && [ "$(stat -c %s "$tmp/q.wav")" = $((44 + 10 * 256)) ] &&
+   [ "$(tail -c +45 "$tmp/q.wav" | tr -d '\000' | wc -c)" = 0 ] && grep -q "the sound in $tmp/q.wav" "$tmp/err"; then
+    ok "sound_silence_is_silent"
+else fail "sound_silence_is_silent" "status $rc, '$(one_line)'"; fi
+# The same run, the same samples; a different run, others.
+run --headless --frames 240 --scene chain3 --script 100:impulse --sound-crc --quiet
+c1=$(cat "$tmp/out")
+run --headless --frames 240 --scene chain3 --script 120:impulse --sound-crc --quiet
+if [ -n "$c1" ] && [ "$c1" = "$c0" ] && [ "$c1" != "$(cat "$tmp/out")" ]; then ok "sound_crc_depends_on_the_run"
+else fail "sound_crc_depends_on_the_run" "'$c0', '$c1' and '$(cat "$tmp/out")'"; fi
+# A sound file that cannot be written: a message naming it, exit 2, nothing left.
+run --headless --frames 10 --sound-out "$tmp/nodir/s.wav"
+if [ "$rc" = 2 ] && grep -q "^ballspring: --sound-out $tmp/nodir/s.wav: No such file or directory$" "$tmp/err" &&
+   [ ! -e "$tmp/nodir" ]; then ok "sound_out_error"
+else fail "sound_out_error" "status $rc, '$(one_line)'"; fi
+run --headless --frames 10 --sound-out "$tmp/x.wav" --script-file "$tmp/none.txt"
+if [ "$rc" = 2 ] && [ ! -e "$tmp/x.wav" ] && [ ! -e "$tmp/x.wav.tmp" ]; then ok "sound_out_nothing_on_bad_args"
+else fail "sound_out_nothing_on_bad_args" "status $rc"; fi
+run --sound-crc
+if [ "$rc" = 2 ] && grep -q -- "--sound-crc need --headless" "$tmp/err"; then ok "sound_crc_needs_headless"
+else fail "sound_crc_needs_headless" "status $rc, '$(one_line)'"; fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]

@@ -17,8 +17,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 crc_frames=1$(seq -s '' -f ",%g" "$every" "$every" "$frames")
 "$host" --headless --frames "$frames" --script-file tests/demo.script --size 320x240 \
-    --crc-at "$crc_frames" --hash > "$tmp/host.out"
-[ "$(wc -l < "$tmp/host.out")" -ge 11 ] || bad "host printed $(wc -l < "$tmp/host.out") lines"
+    --crc-at "$crc_frames" --hash --sound-crc --quiet > "$tmp/host.out"
+[ "$(wc -l < "$tmp/host.out")" -ge 12 ] || bad "host printed $(wc -l < "$tmp/host.out") lines"
 
 for port in "$@"; do
     elf=build/cross/$port/demo.elf
@@ -30,12 +30,12 @@ for port in "$@"; do
     [ $rc -eq 0 ] || bad "$port: QEMU exited with status $rc"
     grep '^stack ' "$tmp/$port.out" | awk '{print $2}' > "build/cross/$port/stack"
     diffs=$(grep -v '^stack ' "$tmp/$port.out" | paste -d' ' "$tmp/host.out" - |
-        awk '$1 == "hash" { if ($3 != "hash" || $2 != $4) printf "final hash: host %s, board %s %s\n", $2, $3, $4; next }
+        awk '$1 == "hash" || $1 == "sound" { if ($3 != $1 || $2 != $4) printf "final %s: host %s, board %s %s\n", $1, $2, $3, $4; next }
              { if ($1 != $4 || $2 != $5 || $3 != $6) printf "frame %s: host crc %s, board %s %s %s\n", $2, $3, $4, $5, $6 }')
     if [ -n "$diffs" ] || [ "$(grep -vc '^stack ' "$tmp/$port.out")" -ne "$(wc -l < "$tmp/host.out")" ]; then
         bad "$port differs from the host: ${diffs:-a different number of lines}"
     else
-        ok "$port: $(wc -l < "$tmp/host.out") lines identical to the host (hash $(awk '/^hash/ {print $2}' "$tmp/host.out"))"
+        ok "$port: $(wc -l < "$tmp/host.out") lines identical to the host (hash $(awk '/^hash/ {print $2}' "$tmp/host.out"), sound $(awk '/^sound/ {print $2}' "$tmp/host.out"))"
     fi
 done
 echo "$passed passed, $failed failed"

@@ -1,6 +1,6 @@
 /* demo.c: the firmware's main loop on every QEMU board: the demo script
- * (compiled in from tests/demo.script), frame CRCs, the final hash and the
- * measured stack peak, all printed through semihosting. */
+ * (compiled in from tests/demo.script), frame CRCs, the final hash, the
+ * sound's CRC and the measured stack peak, all printed through semihosting. */
 #include "../board.h"
 #include "../../firmware/crc32.h"
 #include "../hal.h"
@@ -17,6 +17,8 @@
 static game g;
 static rgb565 band[DISPLAY_W * BAND_LINES];
 static uint32_t frame_crc;
+/* A frame's sound, as a board would hand it to its PWM or DAC. */
+static int16_t samples[SOUND_FRAME];
 
 static void flush(int x, int y, int w, int h)
 {
@@ -36,6 +38,7 @@ int main(void)
 {
     uint32_t f;
     int next = 0;
+    uint32_t sound_crc = crc32_begin();
     game_init(&g, DEMO_SEED, SCENE_chain2);
     /* The frame limit is the watchdog: the loop ends whatever the script. */
     for (f = 1; f <= DEMO_FRAMES; f++) {
@@ -44,6 +47,8 @@ int main(void)
         uint32_t buttons = 0;
         while (next < DEMO_EVENTS && demo[next].frame == f) buttons |= demo[next++].buttons;
         ev = game_step(&g, buttons);
+        game_sound(&g, samples);
+        sound_crc = crc32_add_pixels(sound_crc, (const uint16_t *)samples, SOUND_FRAME);
         if (f == 1 || f % DEMO_CRC_EVERY == 0) {
             d = hal_display();
             frame_crc = crc32_begin();
@@ -58,6 +63,8 @@ int main(void)
     }
     board_write("hash ");
     board_put_hex(game_hash(&g));
+    board_write("\nsound ");
+    board_put_hex(crc32_end(sound_crc));
     board_write("\nstack ");
     board_put_dec(board_stack_peak());
     board_write("\n");
