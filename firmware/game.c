@@ -20,6 +20,8 @@ void game_init(game *g, uint32_t seed, scene_id first)
     g->scene = (uint8_t)first;
     g->scale_level = 0;
     g->help = 0;
+    g->keys = KEYS_KEYBOARD;
+    g->help_overlay = 1;
     g->pointer_down = 0;
     g->pointer_was_down = 0;
     g->pointer_at = v2(0, 0);
@@ -146,21 +148,70 @@ game_events game_step(game *g, uint32_t buttons)
     return ev;
 }
 
-void game_draw(game *g, const display *d)
+void game_help_style(game *g, keys_id keys, int overlay)
 {
-#define BUTTON_HELP(name, word, line) line,
-    static const char *const lines[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_HELP) };
-#undef BUTTON_HELP
+    g->keys = (uint8_t)keys;
+    g->help_overlay = (uint8_t)(overlay != 0);
+}
+
+static int length(const char *s)
+{
+    int n = 0;
+    while (s[n]) n++;
+    return n;
+}
+
+/* Appends s to line at *n, within GAME_HELP_CHARS - 1 characters. */
+static void append(char *line, int *n, const char *s)
+{
+    while (*s && *n < GAME_HELP_CHARS - 1) line[(*n)++] = *s++;
+    line[*n] = '\0';
+}
+
+int game_help_lines(const game *g, char lines[GAME_HELP_LINES][GAME_HELP_CHARS])
+{
+#define BUTTON_DOES(name, word, does) does,
+    static const char *const does[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_DOES) };
+#undef BUTTON_DOES
+#define BUTTON_WORD(name, word, does) word,
+    static const char *const words[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_WORD) };
+#undef BUTTON_WORD
+#define KEY_NAMES(name, keyboard, gamepad) [BUTTON_INDEX_##name] = { keyboard, gamepad },
+    static const char *const keys[BUTTON_COUNT][2] = { KEY_TABLE(KEY_NAMES) };
+#undef KEY_NAMES
     /* Quitting comes last in the help, as it does in a menu. */
     static const uint8_t order[BUTTON_COUNT] = {
         BUTTON_INDEX_HELP, BUTTON_INDEX_RESTART, BUTTON_INDEX_NEXT, BUTTON_INDEX_IMPULSE,
         BUTTON_INDEX_SCREENSHOT, BUTTON_INDEX_SCALE_UP, BUTTON_INDEX_SCALE_DOWN, BUTTON_INDEX_QUIT,
     };
-    const char *help[1 + BUTTON_COUNT];
-    int i;
-    help[0] = "Ball and Spring Toy";
-    for (i = 0; i < BUTTON_COUNT; i++) help[1 + i] = lines[order[i]];
-    render_frame(&g->world, d, help, g->help ? 1 + BUTTON_COUNT : 0, &g->drawn);
+    const char *key[BUTTON_COUNT];
+    int i, n = 1, col = 0;
+    for (i = 0; i < BUTTON_COUNT; i++) {
+        key[i] = g->keys == KEYS_WORDS ? words[i] : keys[i][g->keys == KEYS_GAMEPAD];
+        if (length(key[i]) > col) col = length(key[i]);
+    }
+    i = 0;
+    append(lines[0], &i, "Ball and Spring Toy");
+    for (i = 0; i < BUTTON_COUNT; i++) {
+        int b = order[i], len = 0;
+        if (!key[b][0]) continue; /* no key for it here */
+        lines[n][0] = '\0';
+        append(lines[n], &len, key[b]);
+        while (len < col + 2) append(lines[n], &len, " ");
+        append(lines[n], &len, does[b]);
+        n++;
+    }
+    return n;
+}
+
+void game_draw(game *g, const display *d)
+{
+    char text[GAME_HELP_LINES][GAME_HELP_CHARS];
+    const char *help[GAME_HELP_LINES];
+    int i, n = 0;
+    if (g->help && g->help_overlay) n = game_help_lines(g, text);
+    for (i = 0; i < n; i++) help[i] = text[i];
+    render_frame(&g->world, d, help, n, &g->drawn);
 }
 
 void game_redraw(game *g) { render_forget(&g->drawn); }

@@ -18,7 +18,9 @@ typedef struct {
     uint32_t held;          /* buttons held last frame, to see presses */
     uint8_t scene;          /* scene_id */
     uint8_t scale_level;    /* 0: 1, 1: 4/5, 2: 16/25 */
-    uint8_t help;           /* overlay shown */
+    uint8_t help;           /* the help shown */
+    uint8_t keys;           /* keys_id: the keys the help names */
+    uint8_t help_overlay;   /* game_draw draws the help (else the platform) */
     uint8_t pointer_down;   /* the pointer pressed, this frame and the last */
     uint8_t pointer_was_down;
     vec2 pointer_at;        /* where, in world units */
@@ -31,6 +33,8 @@ typedef struct {
     uint8_t sound;          /* sound_id, the loudest of the frame */
 } game_events;
 
+/* Starts scene `first` with the PRNG seeded; the help names the keyboard's
+ * keys, drawn over the picture. */
 void game_init(game *g, uint32_t seed, scene_id first);
 game_events game_step(game *g, uint32_t buttons);
 
@@ -45,6 +49,15 @@ void game_point_world(game *g, vec2 at, int down);
  * a new scene, a restart, a scale change, a new display size, or
  * game_redraw). */
 void game_draw(game *g, const display *d);
+/* The help: a title, then a line a button this platform has a key for,
+ * the key and what it does (KEY_TABLE's column `keys`). With overlay 0
+ * game_draw never draws it, and the platform shows game_help_lines as it
+ * likes (the terminal as text). */
+#define GAME_HELP_LINES (1 + BUTTON_COUNT)
+#define GAME_HELP_CHARS 32
+void game_help_style(game *g, keys_id keys, int overlay);
+/* The help's lines, each NUL-terminated; returns how many. */
+int game_help_lines(const game *g, char lines[GAME_HELP_LINES][GAME_HELP_CHARS]);
 /* Makes the next game_draw draw the whole frame. */
 void game_redraw(game *g);
 /* The sound of the frame just stepped, SOUND_FRAME samples into the

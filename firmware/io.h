@@ -30,23 +30,40 @@ typedef struct {
 } pointer;
 
 /* The logical buttons, one table for every place that names them: the bit
- * (in this order), the word scripts use, and the help line. X(NAME, word,
- * help). */
+ * (in this order), the word scripts use, and what it does, as the help
+ * says it beside the key. X(NAME, word, does). */
 #define BUTTON_TABLE(X)                                                        \
-    X(HELP, "help", "HELP        show or hide this")                          \
-    X(RESTART, "restart", "RESTART     restart this body")                    \
-    X(NEXT, "next", "NEXT        next body type")                             \
-    X(IMPULSE, "impulse", "IMPULSE     random impulse")                       \
-    X(SCREENSHOT, "screenshot", "SCREENSHOT  save a picture")                 \
-    X(QUIT, "quit", "QUIT        leave the toy")                              \
-    X(SCALE_UP, "scale_up", "SCALE UP    bigger (to 1)")                      \
-    X(SCALE_DOWN, "scale_down", "SCALE DOWN  smaller (to 16/25)")
+    X(HELP, "help", "this help")                                              \
+    X(RESTART, "restart", "restart")                                          \
+    X(NEXT, "next", "next body")                                              \
+    X(IMPULSE, "impulse", "impulse")                                          \
+    X(SCREENSHOT, "screenshot", "screenshot")                                 \
+    X(QUIT, "quit", "quit")                                                   \
+    X(SCALE_UP, "scale_up", "bigger")                                         \
+    X(SCALE_DOWN, "scale_down", "smaller")
 
-#define BUTTON_INDEX(name, word, help) BUTTON_INDEX_##name,
+/* The keys that press each button, as the help names them, on each kind of
+ * platform: a keyboard (the terminal, host/term.c, and the browser,
+ * hal/web/hal.js) and a five-key gamepad (the Stellaris board,
+ * hal/stellaris/toy.c); "" where it has none. Short, so that a line of
+ * the help fits 128 pixels. K(NAME, keyboard, gamepad). */
+#define KEY_TABLE(K)                                                           \
+    K(HELP, "h ? F1", "select 1s")                                            \
+    K(RESTART, "r Backspace", "left")                                         \
+    K(NEXT, "n Enter", "right")                                               \
+    K(IMPULSE, "Space", "select")                                             \
+    K(SCREENSHOT, "p", "")                                                    \
+    K(QUIT, "q Esc", "")                                                      \
+    K(SCALE_UP, "Up", "up")                                                   \
+    K(SCALE_DOWN, "Down", "down")
+/* Which column of KEY_TABLE the help shows; KEYS_WORDS: the script words. */
+typedef enum { KEYS_KEYBOARD, KEYS_GAMEPAD, KEYS_WORDS } keys_id;
+
+#define BUTTON_INDEX(name, word, does) BUTTON_INDEX_##name,
 enum { BUTTON_TABLE(BUTTON_INDEX) BUTTON_COUNT };
 #undef BUTTON_INDEX
 /* Buttons held down now, as a bitmask: BTN_HELP ... BTN_SCALE_DOWN. */
-#define BUTTON_BIT(name, word, help) BTN_##name = 1u << BUTTON_INDEX_##name,
+#define BUTTON_BIT(name, word, does) BTN_##name = 1u << BUTTON_INDEX_##name,
 enum { BUTTON_TABLE(BUTTON_BIT) };
 #undef BUTTON_BIT
 

@@ -635,6 +635,11 @@ static void overlay_layout(frame *f, const char *const *lines, int n)
     }
     f->bw = longest * (FONT_W + 1) * f->k + 8 * f->k;
     f->bh = n * f->lh + 6 * f->k;
+    /* Lines closer together where they would not fit (a board's panel). */
+    if (f->bh > f->height) {
+        f->lh = (FONT_H + 1) * f->k;
+        f->bh = n * f->lh + 6 * f->k;
+    }
     f->bx0 = (f->width - f->bw) / 2;
     f->by0 = (f->height - f->bh) / 2;
 }

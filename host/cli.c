@@ -82,6 +82,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->width = 640;
     o->height = 480;
     o->gray4 = 0;
+    o->keys = KEYS_KEYBOARD;
     o->quiet = 0;
     o->sound_out = NULL;
     o->sound_crc = 0;
@@ -98,7 +99,8 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                     strcmp(a, "--script-file") == 0 || strcmp(a, "--trace") == 0 ||
                     strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--crc-at") == 0 ||
                     strcmp(a, "--out") == 0 || strcmp(a, "--redraw") == 0 ||
-                    strcmp(a, "--size") == 0 || strcmp(a, "--sound-out") == 0;
+                    strcmp(a, "--size") == 0 || strcmp(a, "--sound-out") == 0 ||
+                    strcmp(a, "--keys") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             o->help = 1;
             return 0;
@@ -160,6 +162,14 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
             o->trace = v;
         } else if (strcmp(a, "--out") == 0) {
             o->out = v;
+        } else if (strcmp(a, "--keys") == 0) {
+            static const char *const kinds[] = { [KEYS_KEYBOARD] = "keyboard", [KEYS_GAMEPAD] = "gamepad",
+                                                 [KEYS_WORDS] = "words" };
+            int k;
+            for (k = 0; k < 3 && strcmp(v, kinds[k]) != 0; k++) {}
+            if (k == 3)
+                return fail(err, errlen, "argument %d: --keys '%s' is not keyboard, gamepad or words", i, v);
+            o->keys = k;
         } else if (strcmp(a, "--sound-out") == 0) {
             o->sound_out = v;
         } else if (strcmp(a, "--redraw") == 0) {
@@ -226,6 +236,8 @@ void cli_usage(FILE *f)
             "  --crc-at F,...       headless: print crc F XXXXXXXX, the frame's CRC-32\n"
             "  --sound-crc          headless: print sound XXXXXXXX, the samples' CRC-32\n"
             "  --gray4              PNGs in the 16 greys of a board's panel\n"
+            "  --keys KIND          the keys the help names in pictures: keyboard (default),\n"
+            "                       gamepad (the Stellaris board's) or words (script words)\n"
             "  --redraw full|changed  draw every frame whole, or what changed (default)\n"
             "  --quiet              no summary line on stderr after a headless run\n"
             "  --help, --version    print this, or the version, and exit\n"

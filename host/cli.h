@@ -32,6 +32,7 @@ typedef struct {
     int width, height;
     int redraw_full;          /* --redraw full: every frame drawn whole */
     int gray4;                /* --gray4: PNGs in a board panel's 16 greys */
+    int keys;                 /* keys_id: the keys the help overlay names */
     int quiet;                /* --quiet: no summary on stderr */
     const char *sound_out;    /* --sound-out: WAV path or NULL */
     int sound_crc;            /* --sound-crc: print the samples' CRC-32 */

@@ -259,10 +259,12 @@ static int live(void)
 #define SOUND_LABEL(name, label) label,
     static const char *const sound_names[SOUND_COUNT] = { SOUND_TABLE(SOUND_LABEL) };
 #undef SOUND_LABEL
-    char err[256], info[256], status[512];
+    char err[256], info[256], status[512], note[96] = "";
     double fps_t0 = seconds(), phys_us = 0, phys_shown = 0;
-    int fps = 0, frames = 0, shot_shown = 0, pic_w = 0, pic_h = 0;
+    int fps = 0, frames = 0, shot_shown = 0, note_shown = 0, pic_w = 0, pic_h = 0;
     uint8_t sound = SOUND_NONE;
+    /* The help as the terminal's own text, not drawn into the picture. */
+    game_help_style(&g, KEYS_KEYBOARD, 0);
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
     if (sound_open() != 0) {
         term_close();
@@ -275,16 +277,45 @@ static int live(void)
         double t0, t1;
         game_events ev;
         term_input in = term_read_input();
+        uint32_t pressed = in.buttons & ~g.held;
+        int level = g.scale_level;
         if (in.mouse && pic_w > 0) {
             /* A cell is a pixel across and two down (half blocks): the
-             * pointer is at the cell's upper half, on the picture last drawn. */
+             * pointer is at the cell's upper half, on the picture last drawn
+             * where it was drawn. */
+            int ox, oy;
             display d = { pic_w, pic_h, 0, NULL, NULL };
-            pointer p = { in.col, 2 * in.row, (uint8_t)in.down };
+            pointer p;
+            term_origin(&ox, &oy);
+            p.x = in.col - ox;
+            p.y = 2 * (in.row - oy);
+            p.down = (uint8_t)in.down;
             game_point(&g, &d, &p);
         }
         t0 = seconds();
         ev = game_step(&g, in.buttons);
         t1 = seconds();
+        /* A press that cannot change the scale says why, for three seconds. */
+        if ((pressed & BTN_SCALE_UP) && level == 0) {
+            snprintf(note, sizeof note, "scale %s is the largest already  ", scene_scale_label(0));
+            note_shown = 180;
+        } else if ((pressed & BTN_SCALE_DOWN) && level == SCALE_LEVELS - 1) {
+            snprintf(note, sizeof note, "scale %s is the smallest already  ", scene_scale_label(SCALE_LEVELS - 1));
+            note_shown = 180;
+        }
+        if (g.help) {
+            char lines[GAME_HELP_LINES + 1][GAME_HELP_CHARS];
+            const char *text[GAME_HELP_LINES + 1];
+            int i, col = 0, n = game_help_lines(&g, lines);
+            /* The pointer's line, its words in the column the others use. */
+            while (lines[1][col] && !(lines[1][col] == ' ' && lines[1][col + 1] == ' ')) col++;
+            while (lines[1][col] == ' ') col++;
+            snprintf(lines[n++], GAME_HELP_CHARS, "%-*s%s", col, "mouse", "grab, throw");
+            for (i = 0; i < n; i++) text[i] = lines[i];
+            term_set_text(text, n);
+        } else {
+            term_set_text(NULL, 0);
+        }
         phys_us = phys_us * 0.9 + (t1 - t0) * 1e6 * 0.1;
         sound_frame();
         if (ev.sound != SOUND_NONE) sound = ev.sound;
@@ -298,8 +329,8 @@ static int live(void)
         if (w < 4 || h < 4 || draw(w, h) < 0) {
             term_draw(NULL, 0, 0, "terminal too small");
         } else {
-            snprintf(info, sizeof info, "%s  scale %s  %d fps  physics %.1f us  sound %s",
-                     scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_shown,
+            snprintf(info, sizeof info, "%s%s  scale %s  %d fps  physics %.1f us  sound %s",
+                     note_shown > 0 ? note : "", scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_shown,
                      sound_names[sound]);
             host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);
@@ -307,6 +338,7 @@ static int live(void)
             pic_h = h;
         }
         if (shot_shown > 0) shot_shown--;
+        if (note_shown > 0) note_shown--;
         frames++;
         /* Once a second, so that the status line (and what the terminal is
          * sent) changes no more often. */
@@ -339,5 +371,6 @@ int main(int argc, char **argv)
     }
     host_set_gray4(opt.gray4);
     game_init(&g, opt.seed, (scene_id)opt.scene);
+    game_help_style(&g, (keys_id)opt.keys, 1);
     return opt.headless ? headless() : live();
 }

@@ -1,6 +1,6 @@
 /* term.c - PC host terminal front end: raw-mode keyboard and mouse to logical
  * buttons and a pointer, and flicker-free drawing of an RGB565 framebuffer
- * with 24-bit colour half blocks. */
+ * in colour half blocks (24-bit, or xterm's 256), centred, with text over it. */
 
 /* termios extras, sigaction and TIOCGWINSZ are POSIX/BSD, not ISO C. */
 #define _POSIX_C_SOURCE 200809L
@@ -64,6 +64,15 @@ static size_t g_cells_cap;
 static char *g_status;
 static size_t g_status_cap;
 static long long g_bytes;                   /* written, for term_bytes_written */
+static int g_truecolor = 1;                 /* 24-bit colour, else xterm's 256 */
+static int g_ox, g_oy;                      /* the picture's top-left cell */
+/* The text over the picture (term_set_text), whether it changed since it
+ * was drawn, and the box it was last drawn in (cells: x, y, w, h). */
+#define TEXT_LINES 16
+#define TEXT_CHARS 80
+static char g_text[TEXT_LINES][TEXT_CHARS];
+static int g_ntext, g_text_dirty;
+static int g_box[4];
 
 /* write() the whole buffer, retrying on EINTR (SIGWINCH can interrupt) and
  * partial writes; gives up silently on real errors such as a hung-up tty. */
@@ -187,6 +196,8 @@ int term_open(char *err, unsigned long errlen)
         set_err(err, errlen, "term: stdout is not a terminal", 0);
         return -1;
     }
+
+    g_truecolor = term_truecolor(getenv("COLORTERM"), getenv("TERM"));
 
     /* Until everything is in place a signal would find a half-set-up state;
      * blocked signals are simply delivered once we unblock at the end. */
@@ -506,6 +517,33 @@ static char *put_uint(char *p, unsigned v)
     return p;
 }
 
+int term_truecolor(const char *colorterm, const char *term)
+{
+    size_t n = term ? strlen(term) : 0;
+    if (colorterm && (strcmp(colorterm, "truecolor") == 0 || strcmp(colorterm, "24bit") == 0))
+        return 1;
+    /* terminfo's convention for direct colour: xterm-direct, foot-direct... */
+    return n >= 7 && strcmp(term + n - 7, "-direct") == 0;
+}
+
+/* The nearest of xterm's 256 colours: its 6 x 6 x 6 cube (levels 0, 95,
+ * 135, ..., 255) or its 24 greys (8, 18, ..., 238), by squared distance. */
+int term_xterm256(uint16_t c)
+{
+    int r = (c >> 11 & 0x1f) * 255 / 31, g = (c >> 5 & 0x3f) * 255 / 63, b = (c & 0x1f) * 255 / 31;
+    int v[3] = { r, g, b }, q[3], lv[3], k, grey, gv, dc = 0, dg = 0;
+    for (k = 0; k < 3; k++) {
+        q[k] = v[k] < 48 ? 0 : v[k] < 115 ? 1 : (v[k] - 35) / 40;
+        lv[k] = q[k] ? 55 + 40 * q[k] : 0;
+        dc += (v[k] - lv[k]) * (v[k] - lv[k]);
+    }
+    grey = ((r + g + b) / 3 - 3) / 10;
+    grey = grey < 0 ? 0 : grey > 23 ? 23 : grey;
+    gv = 8 + 10 * grey;
+    for (k = 0; k < 3; k++) dg += (v[k] - gv) * (v[k] - gv);
+    return dg < dc ? 232 + grey : 16 + 36 * q[0] + 6 * q[1] + q[2];
+}
+
 static char *put_rgb(char *p, uint16_t c)
 {
     /* Replicate the top bits into the low ones so 0x1f/0x3f map to 255. */
@@ -552,10 +590,28 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
     if (trows > rows - 1)
         trows = rows - 1 > 0 ? rows - 1 : 0;
     size_t slen = status ? strlen(status) : 0;
+    /* The picture centred in the rows above the status line. */
+    g_ox = (cols - dw) / 2;
+    g_oy = (rows - 1 - trows) / 2;
+    if (g_oy < 0)
+        g_oy = 0;
+    /* The text's box, centred the same way and cut to the screen. */
+    int box[4] = { 0, 0, 0, 0 };
+    if (g_ntext > 0) {
+        int longest = 0;
+        for (int i = 0; i < g_ntext; i++)
+            if ((int)strlen(g_text[i]) > longest)
+                longest = (int)strlen(g_text[i]);
+        box[2] = longest + 4 < cols ? longest + 4 : cols;
+        box[3] = g_ntext + 2 < rows - 1 ? g_ntext + 2 : rows - 1;
+        box[0] = (cols - box[2]) / 2;
+        box[1] = (rows - 1 - box[3]) / 2;
+    }
 
     /* Worst case per cell: a cursor move (12), "\x1b[38;2;255;255;255;48;2;
      * 255;255;255m" (36) and the 3-byte glyph; status bytes copied verbatim. */
-    size_t need = (size_t)dw * (size_t)trows * 52 + (size_t)trows * 16 + slen + 128;
+    size_t need = (size_t)dw * (size_t)trows * 52 + (size_t)trows * 16 + slen + 128 +
+                  (size_t)(g_box[3] + box[3]) * (size_t)(g_box[2] + box[2] + 40);
     if (need > g_frame_cap) {
         char *nb = realloc(g_frame, need);
         if (nb == NULL)
@@ -591,6 +647,23 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         memset(g_cells, 0xFF, ncells * sizeof *g_cells);
         if (g_status)
             g_status[0] = '\x01'; /* no status line matches: send it again */
+        g_text_dirty = 1;
+        g_box[2] = 0;           /* the wipe took the old box away */
+    }
+    if (memcmp(box, g_box, sizeof box) != 0)
+        g_text_dirty = 1;
+    if (g_text_dirty && g_box[2] > 0) {
+        /* Take the old box away: blank it, and let the picture's cells
+         * under it be sent again. */
+        p = put_str(p, "\x1b[0m");
+        for (int y = g_box[1]; y < g_box[1] + g_box[3]; y++) {
+            p = put_goto(p, y + 1, g_box[0] + 1);
+            for (int x = 0; x < g_box[2]; x++)
+                *p++ = ' ';
+            for (int x = g_box[0]; x < g_box[0] + g_box[2]; x++)
+                if (x >= g_ox && x < g_ox + dw && y >= g_oy && y < g_oy + trows)
+                    g_cells[(size_t)(y - g_oy) * (size_t)dw + (size_t)(x - g_ox)] = 0xFFFFFFFFu;
+        }
     }
 
     /* -1 = terminal state unknown/default, forcing the first escape. */
@@ -603,17 +676,21 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
             long want_fg = up[x];
             long want_bg = lo ? lo[x] : -2;   /* -2: odd last row, default background */
             uint32_t cell = cell_of(up[x], want_bg);
+            if (box[2] > 0 && g_ox + x >= box[0] && g_ox + x < box[0] + box[2] && g_oy + ty >= box[1] &&
+                g_oy + ty < box[1] + box[3])
+                continue;   /* under the text */
             if (g_cells[(size_t)ty * (size_t)dw + (size_t)x] == cell)
                 continue;
             g_cells[(size_t)ty * (size_t)dw + (size_t)x] = cell;
             if (at != x)
-                p = put_goto(p, ty + 1, x + 1);
+                p = put_goto(p, g_oy + ty + 1, g_ox + x + 1);
             int cf = want_fg != fg, cb = want_bg != bg;
             if (cf || cb) {
                 p = put_str(p, "\x1b[");
                 if (cf) {
-                    p = put_str(p, "38;2;");
-                    p = put_rgb(p, (uint16_t)want_fg);
+                    p = put_str(p, g_truecolor ? "38;2;" : "38;5;");
+                    p = g_truecolor ? put_rgb(p, (uint16_t)want_fg)
+                                    : put_uint(p, (unsigned)term_xterm256((uint16_t)want_fg));
                 }
                 if (cb) {
                     if (cf)
@@ -621,8 +698,9 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
                     if (want_bg < 0)
                         p = put_str(p, "49");
                     else {
-                        p = put_str(p, "48;2;");
-                        p = put_rgb(p, (uint16_t)want_bg);
+                        p = put_str(p, g_truecolor ? "48;2;" : "48;5;");
+                        p = g_truecolor ? put_rgb(p, (uint16_t)want_bg)
+                                        : put_uint(p, (unsigned)term_xterm256((uint16_t)want_bg));
                     }
                 }
                 *p++ = 'm';
@@ -633,6 +711,24 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
             at = x + 1;
         }
     }
+
+    /* The text, when it changed: light on dark blue (a palette colour
+     * every colour terminal has), a space and a blank row around it. */
+    if (g_text_dirty && box[2] > 0) {
+        p = put_str(p, "\x1b[0;97;48;5;18m");
+        for (int y = 0; y < box[3]; y++) {
+            const char *line = y >= 1 && y - 1 < g_ntext ? g_text[y - 1] : "";
+            int len = (int)strlen(line), x;
+            p = put_goto(p, box[1] + y + 1, box[0] + 1);
+            for (x = 0; x < box[2]; x++) {
+                int i = x - 2;
+                *p++ = i >= 0 && i < len && x < box[2] - 1 ? line[i] : ' ';
+            }
+        }
+        p = put_str(p, "\x1b[0m");
+    }
+    g_text_dirty = 0;
+    memcpy(g_box, box, sizeof box);
 
     /* Status line, when it changed: erase first (erasing after a
      * full-width line would wipe the last character), then the text cut to
@@ -649,7 +745,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
             g_status_cap = slen + 1;
         }
         memcpy(g_status, shown, slen + 1);
-        p = put_goto(p, trows + 1, 1);
+        p = put_goto(p, rows > 1 ? rows : 1, 1);
         p = put_str(p, "\x1b[0m\x1b[K");
         int col = 0;
         for (size_t i = 0; i < slen; i++) {
@@ -666,6 +762,33 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
     p = put_str(p, "\x1b[?2026l");
     g_bytes += (long long)(p - g_frame);
     write_all(g_frame, (size_t)(p - g_frame));
+}
+
+void term_set_text(const char *const *lines, int n)
+{
+    int i, same = n == g_ntext;
+    if (n > TEXT_LINES)
+        n = TEXT_LINES;
+    for (i = 0; i < n && same; i++)
+        same = strncmp(g_text[i], lines[i], TEXT_CHARS - 1) == 0;
+    if (same && n == g_ntext)
+        return;
+    for (i = 0; i < n; i++) {
+        strncpy(g_text[i], lines[i], TEXT_CHARS - 1);
+        g_text[i][TEXT_CHARS - 1] = '\0';
+        /* Control bytes would move the cursor: shown as '?'. */
+        for (char *c = g_text[i]; *c; c++)
+            if ((unsigned char)*c < 0x20 || *c == 0x7f)
+                *c = '?';
+    }
+    g_ntext = n;
+    g_text_dirty = 1;
+}
+
+void term_origin(int *col, int *row)
+{
+    *col = g_ox;
+    *row = g_oy;
 }
 
 void term_fit(int cols, int rows, int aw, int ah, int *w, int *h)

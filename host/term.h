@@ -1,5 +1,5 @@
 /* term.h - PC host terminal front end: raw keyboard input mapped to logical buttons,
- * and an RGB565 framebuffer drawn with ANSI 24-bit colour half blocks plus a status line. */
+ * and an RGB565 framebuffer drawn in ANSI colour half blocks, the help's text, a status line. */
 #ifndef BS_TERM_H
 #define BS_TERM_H
 
@@ -40,12 +40,26 @@ term_input term_read_input(void);
  * reports; a sequence cut off at the end waits for the next call's bytes. */
 term_input term_parse(const unsigned char *b, int n);
 
-/* Draws a w x h RGB565 image (row-major, top row first) from the top-left
- * cell, two pixel rows per text row, sending only the cells that changed
- * since the last call, then a one-row status line under it (when it changed)
- * (truncated to the terminal width; status may be NULL). The caller sizes the
- * image to fit: w <= cols, h <= 2*(rows-1); anything outside is clipped. */
+/* Draws a w x h RGB565 image (row-major, top row first) centred in the rows
+ * above the last, two pixel rows per text row, sending only the cells that
+ * changed since the last call, with the text of term_set_text over it,
+ * then a one-row status line on the last row (when it changed) (truncated
+ * to the terminal width; status may be NULL). The caller sizes the image to
+ * fit: w <= cols, h <= 2*(rows-1); anything outside is clipped. Colours are
+ * 24-bit if the terminal says it has them, else xterm's 256. */
 void term_draw(const rgb565 *image, int w, int h, const char *status);
+/* Text shown in a box centred over the picture from the next term_draw on
+ * (the help), until called again; n = 0 takes it away. Lines are copied
+ * (up to 16 of 79 characters). */
+void term_set_text(const char *const *lines, int n);
+/* The cell (0-based) where the last term_draw put the picture's top-left,
+ * to map a mouse cell to a picture pixel. */
+void term_origin(int *col, int *row);
+/* 1 if COLORTERM and TERM (either may be NULL) say the terminal takes
+ * 24-bit colour (COLORTERM truecolor or 24bit, or a TERM ending -direct). */
+int term_truecolor(const char *colorterm, const char *term);
+/* The xterm 256-colour palette index nearest to an RGB565 colour. */
+int term_xterm256(uint16_t c);
 /* Bytes term_draw has written so far (the live view reports its rate). */
 long long term_bytes_written(void);
 

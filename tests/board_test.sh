@@ -165,7 +165,7 @@ host_shot() {
     s=$(script)
     [ -n "$s" ] && args=(--script "$s")
     mkdir -p "$tmp/host"
-    "$host" --headless --frames "$1" --size 128x64 --gray4 "${args[@]}" --screenshot-at "$1" \
+    "$host" --headless --frames "$1" --size 128x64 --gray4 --keys gamepad "${args[@]}" --screenshot-at "$1" \
         --out "$tmp/host" 2>"$tmp/host.err" || return 1
     mv "$tmp/host/frame-$(printf %06d "$1").png" "$2"
 }

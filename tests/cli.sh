@@ -283,6 +283,30 @@ if command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>
     shown=$(grep -aoF "cannot write $tmp/afile/sub/screenshot-001.png: Not a directory  Chain2" "$tmp/live.log" | wc -l)
     if [ "$rc" = 0 ] && [ "$shown" -gt 1 ]; then ok "live_screenshot_failure_shown"
     else fail "live_screenshot_failure_shown" "status $rc, message on $shown frames"; fi
+
+    # The help as text naming the keys, the scale at its limits said on the
+    # status line, 256 colours unless the terminal says 24-bit, the sound
+    # written on quitting.
+    (sleep 2; printf h; sleep 0.5; printf '\033[A'; sleep 0.5; printf '\033[B'; sleep 0.3; printf '\033[B'; sleep 0.3; printf '\033[B'; sleep 0.5; printf q; sleep 1) |
+        TERM=xterm-256color COLORTERM= $watchdog script -qec "stty cols 100 rows 30; '$prog' --sound-out '$tmp/live.wav'" \
+        "$tmp/live2.log" >/dev/null 2>&1
+    rc=$?
+    missing=
+    for want in "h ? F1       this help" "r Backspace  restart" "mouse        grab, throw" \
+                "scale 1 is the largest already" "scale 16/25 is the smallest already"; do
+        grep -aqF "$want" "$tmp/live2.log" || missing="$missing '$want'"
+    done
+    if [ "$rc" = 0 ] && [ -z "$missing" ]; then ok "live_help_text_and_scale_limits"
+    else fail "live_help_text_and_scale_limits" "status $rc, missing:$missing"; fi
+    if grep -aq '38;5;' "$tmp/live2.log" && ! grep -aq '38;2;' "$tmp/live2.log"; then ok "live_256_colours"
+    else fail "live_256_colours" "TERM=xterm-256color without COLORTERM sent 24-bit colour"; fi
+    size=$(stat -c %s "$tmp/live.wav" 2>/dev/null || echo 0)
+    if [ "$size" -gt 44 ] && [ $(((size - 44) % 256)) = 0 ] && [ ! -e "$tmp/live.wav.tmp" ]; then ok "live_sound_out"
+    else fail "live_sound_out" "$size bytes"; fi
+    (sleep 2; printf q; sleep 1) |
+        TERM=xterm-256color COLORTERM=truecolor $watchdog script -qec "stty cols 100 rows 30; '$prog'" "$tmp/live3.log" >/dev/null 2>&1
+    if grep -aq '38;2;' "$tmp/live3.log"; then ok "live_24bit_colours"
+    else fail "live_24bit_colours" "COLORTERM=truecolor did not get 24-bit colour"; fi
 else
     echo "note: no script(1); live screenshot check skipped"
 fi

@@ -295,7 +295,36 @@ static void the_picture_shows_sky_ground_and_the_bodies(void)
     }
 }
 
-TEST_SUITE(game, TEST(the_pool_fits_the_largest_scene_exactly), TEST(next_walks_the_seed_order_and_wraps),
+/* The help names this platform's keys beside what they do, and leaves out
+ * the buttons it has no key for. */
+static void the_help_names_the_platforms_keys(void)
+{
+    char lines[GAME_HELP_LINES][GAME_HELP_CHARS];
+    int n, i;
+    game_init(&g, 1, SCENE_chain2);
+    n = game_help_lines(&g, lines);
+    CHECK_EQ(n, 1 + BUTTON_COUNT);
+    CHECK(strcmp(lines[0], "Ball and Spring Toy") == 0);
+    CHECK(strcmp(lines[1], "h ? F1       this help") == 0);
+    CHECK(strcmp(lines[4], "Space        impulse") == 0);
+    CHECK(strcmp(lines[6], "Up           bigger") == 0);
+    CHECK(strcmp(lines[8], "q Esc        quit") == 0);
+    game_help_style(&g, KEYS_GAMEPAD, 1);
+    n = game_help_lines(&g, lines);
+    CHECK_EQ(n, 1 + BUTTON_COUNT - 2); /* no screenshot key, no quit */
+    CHECK(strcmp(lines[1], "select 1s  this help") == 0);
+    CHECK(strcmp(lines[3], "right      next body") == 0);
+    for (i = 0; i < n; i++) {
+        CHECK_MSG(strstr(lines[i], "quit") == NULL && strstr(lines[i], "screenshot") == NULL, "%s", lines[i]);
+        /* A line fits the board's 128 pixels: 6 a character. */
+        CHECK_MSG((int)strlen(lines[i]) * 6 <= 128, "'%s'", lines[i]);
+    }
+    game_help_style(&g, KEYS_WORDS, 1);
+    n = game_help_lines(&g, lines);
+    CHECK(strcmp(lines[5], "screenshot  screenshot") == 0);
+}
+
+TEST_SUITE(game, TEST(the_help_names_the_platforms_keys), TEST(the_pool_fits_the_largest_scene_exactly), TEST(next_walks_the_seed_order_and_wraps),
            TEST(a_held_button_acts_once), TEST(scale_steps_by_four_fifths_between_one_and_16_25),
            TEST(requests_come_back_as_events), TEST(landing_makes_the_material_sound),
            TEST(same_seed_same_hash_other_seeds_differ), TEST(the_hash_covers_the_state),

@@ -247,6 +247,24 @@ static term_input feed(const char *bytes)
     return term_parse((const unsigned char *)bytes, (int)strlen(bytes));
 }
 
+/* The colour a terminal is sent: 24-bit only where it says so, else the
+ * nearest of xterm's 256 (checked against the palette's own values). */
+static void terminal_colours(void)
+{
+    CHECK(term_truecolor("truecolor", "xterm-256color"));
+    CHECK(term_truecolor("24bit", NULL));
+    CHECK(term_truecolor(NULL, "xterm-direct"));
+    CHECK(!term_truecolor(NULL, "xterm-256color"));
+    CHECK(!term_truecolor("", "screen"));
+    CHECK(!term_truecolor(NULL, NULL));
+    CHECK_EQ(term_xterm256(0x0000), 16);                    /* black: the cube's corner */
+    CHECK_EQ(term_xterm256(0xFFFF), 231);                   /* white */
+    CHECK_EQ(term_xterm256(0xF800), 196);                   /* pure red: 16 + 36 * 5 */
+    CHECK_EQ(term_xterm256(0x07E0), 46);                    /* pure green: 16 + 6 * 5 */
+    CHECK_EQ(term_xterm256(0x001F), 21);                    /* pure blue */
+    CHECK_EQ(term_xterm256((uint16_t)(16 << 11 | 32 << 5 | 16)), 244); /* mid grey (132): grey 12 is 128 */
+}
+
 static void terminal_mouse_reports(void)
 {
     term_input in;
@@ -1082,7 +1100,7 @@ TEST_SUITE(host,
            TEST(every_button_name),
            TEST(buttons_at_ors_same_frame),
            TEST(malformed_inline_scripts), TEST(both_forms_and_pointer_events),
-           TEST(malformed_pointer_events), TEST(terminal_mouse_reports),
+           TEST(malformed_pointer_events), TEST(terminal_mouse_reports), TEST(terminal_colours),
            TEST(script_file_parses_comments_blanks_crlf),
            TEST(script_file_errors),
            TEST(script_file_missing_or_unreadable),

@@ -164,6 +164,7 @@ int main(void)
     gamepad_init();
     display_invalidate();
     game_init(&g, BOARD_SEED, SCENE_chain2);
+    game_help_style(&g, KEYS_GAMEPAD, 1);
     d = hal_display();
     board_write("stellaris: 128x64 OLED, 60 Hz\n");
     pacing_start();
