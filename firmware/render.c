@@ -141,6 +141,8 @@ typedef struct {
     int16_t u[4][2];
     int16_t slope[4], halfw[4]; /* as a bar's, per direction; halfw < 0: none */
     int32_t len[2];           /* out and back (u1, u4); across (u2, u3) */
+    int32_t hw;               /* the wire's half-width, SUB */
+    rgb565 colour;
 } coil;
 
 typedef struct {
@@ -442,6 +444,18 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
     }
 }
 
+/* A coil's wire, half-width in SUB: 1.25 pixels from half a pixel per
+ * world unit up (640 x 480 and larger), and below that thinner with the
+ * picture, down to half a pixel (a line one pixel wide), so that on a small
+ * display (a terminal, a board's panel) the turns stay apart. */
+#define COIL_HW (SUB + SUB / 4)
+#define COIL_HW_MIN (SUB / 2)
+static int32_t coil_hw(const frame *f)
+{
+    int64_t hw = (COIL_HW * f->s) >> 15;
+    return hw < COIL_HW_MIN ? COIL_HW_MIN : hw > COIL_HW ? COIL_HW : (int32_t)hw;
+}
+
 static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
 {
     shape *sh = &f->shapes[f->nshapes];
@@ -456,6 +470,12 @@ static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
     bar_box(sh, a, b, amp + hw, 0);
     c->ax = a.x;
     c->ay = a.y;
+    c->hw = hw;
+    /* Thinner wire is lighter, so that a small coil reads as a spring and
+     * not as a dark blot: from (34, 34, 38) at full width to (96, 98, 110)
+     * at the thinnest. */
+    c->colour = rgb(34 + 62 * (COIL_HW - hw) / (COIL_HW - COIL_HW_MIN), 34 + 64 * (COIL_HW - hw) / (COIL_HW - COIL_HW_MIN),
+                    38 + 72 * (COIL_HW - hw) / (COIL_HW - COIL_HW_MIN));
     c->stepx = e.x * 256 / (2 * COILS);
     c->stepy = e.y * 256 / (2 * COILS);
     c->nx = -e.y * amp / (int32_t)len;
@@ -489,7 +509,7 @@ static Q16_NOINLINE void draw_coil(const target *t, const coil *c)
     bar *b = &piece.s.b;
     spt prev = coil_joint(c, 0);
     int k;
-    bar_style(b, SUB + SUB / 4, rgb(34, 34, 38));
+    bar_style(b, c->hw, c->colour);
     for (k = 1; k <= 2 * COILS; k++) {
         spt q = coil_joint(c, k);
         int dir = k == 1 ? 0 : k == 2 * COILS ? 3 : (k & 1 ? 1 : 2);
@@ -687,7 +707,7 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         const sim_link *l = &w->ln[i];
         spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
         int32_t rr = r[l->a - b->first_point];
-        if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, SUB + SUB / 4);
+        if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, coil_hw(f));
         else if (l->restitution == STICK_RESTITUTION) {
             int ia = l->a - b->first_point, ib = l->b - b->first_point;
             /* the reach of the stick's end, and 1/16 pixel for the rounding
