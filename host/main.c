@@ -270,6 +270,7 @@ static int live(void)
         term_close();
         return 2;
     }
+    if (sound_file.f) term_unlink_on_signal(sound_file.tmp); /* Ctrl-C leaves no WAV.tmp */
     host_set_paced(1);
     host_set_screenshot_dir(opt.out);
     for (;;) {
@@ -351,6 +352,7 @@ static int live(void)
         hal_wait_frame();
     }
     term_close();
+    term_unlink_on_signal(NULL);
     return sound_close();
 }
 

@@ -116,8 +116,16 @@ static void our_signals(sigset_t *set)
     sigaddset(set, SIGTSTP);
 }
 
+/* A file the program is writing, removed if a signal ends it (unlink is
+ * async-signal-safe): no half-written file is left behind. */
+static const char *volatile g_unlink_on_signal;
+
+void term_unlink_on_signal(const char *path) { g_unlink_on_signal = path; }
+
 static void on_exit_signal(int sig)
 {
+    if (g_unlink_on_signal)
+        unlink(g_unlink_on_signal);
     term_close();
     /* exit() is not async-signal-safe (atexit handlers, stdio locks), so
      * terminate directly; the terminal has already been restored above. */

@@ -19,6 +19,10 @@ int term_open(char *err, unsigned long errlen);
  * signal handler (only write(), tcsetattr(), sigaction(), sigprocmask()). */
 void term_close(void);
 
+/* A file being written (a .tmp), removed if a signal ends the program;
+ * NULL: none. The string must stay valid. */
+void term_unlink_on_signal(const char *path);
+
 /* Current terminal size in character cells; falls back to 80x24. */
 void term_size(int *cols, int *rows);
 

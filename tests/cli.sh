@@ -303,6 +303,11 @@ if command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>
     size=$(stat -c %s "$tmp/live.wav" 2>/dev/null || echo 0)
     if [ "$size" -gt 44 ] && [ $(((size - 44) % 256)) = 0 ] && [ ! -e "$tmp/live.wav.tmp" ]; then ok "live_sound_out"
     else fail "live_sound_out" "$size bytes"; fi
+    # Ctrl-C ends the toy (status 130) with no sound file, whole or half.
+    (sleep 2; printf '\003'; sleep 1) |
+        $watchdog script -qec "stty cols 100 rows 30; '$prog' --sound-out '$tmp/int.wav'" "$tmp/live4.log" >/dev/null 2>&1
+    if [ ! -e "$tmp/int.wav" ] && [ ! -e "$tmp/int.wav.tmp" ] && grep -aq 'Chain2' "$tmp/live4.log"; then ok "live_interrupt_leaves_no_sound_file"
+    else fail "live_interrupt_leaves_no_sound_file" "$(ls "$tmp" | grep int.wav)"; fi
     (sleep 2; printf q; sleep 1) |
         TERM=xterm-256color COLORTERM=truecolor $watchdog script -qec "stty cols 100 rows 30; '$prog'" "$tmp/live3.log" >/dev/null 2>&1
     if grep -aq '38;2;' "$tmp/live3.log"; then ok "live_24bit_colours"
