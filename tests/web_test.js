@@ -236,7 +236,7 @@ const BAD = [
 
 async function selfTests(page, bin) {
     for (const run of goodRuns()) {
-        const want = host(bin, ['--headless', '--hash', ...run.args]);
+        const want = host(bin, ['--headless', '--hash', '--sound-crc', ...run.args]);
         const got = await page.result(run.query);
         const lines = want.out.split('\n').length;
         check(want.status === 0 && got.state === 'done' && got.text === want.out && lines >= 3,

@@ -292,11 +292,13 @@
             if (pointer && pointer.kind === SCRIPT_DRAG) core.point_world(pointer.x, pointer.y, 1);
             if (pointer && pointer.kind === SCRIPT_RELEASE) core.point_release();
             const ev = core.step(held);
+            core.sound();
             crc(f);
             if (ev & 1) break;   // quit
         }
         stepMs = performance.now() - t0 - (drawMs - drawn0);
         out.push(`hash ${hex(core.hash())}`);
+        out.push(`sound ${hex(core.sound_crc())}`);
         const stepped = Math.min(f, run.frames);
         $('timing').textContent = `physics ${(stepMs * 1000 / stepped).toFixed(2)} us/frame over ${stepped} frames, ` +
             `draw ${draws ? (drawMs / draws).toFixed(2) : 0} ms/frame at ${run.width}x${run.height} over ${draws} frames`;
@@ -361,6 +363,30 @@
         canvas.addEventListener('pointermove', (e) => { if (ptr && ptr.down) ptr = { ...at(e), down: true }; });
         for (const up of ['pointerup', 'pointercancel'])
             canvas.addEventListener(up, (e) => { ptr = { ...at(e), down: false }; });
+
+        // The core's sound through Web Audio: each step's samples as a
+        // buffer queued just ahead of the audio clock, the silent ones
+        // skipped. A page may sound only after a key or a touch, so the
+        // context is made (or resumed) then.
+        let audio = null, audioAt = 0;
+        const hear = () => {
+            if (!audio && window.AudioContext) audio = new AudioContext();
+            if (audio && audio.state === 'suspended') audio.resume();
+        };
+        addEventListener('keydown', hear);
+        addEventListener('pointerdown', hear);
+        function play(ptr) {
+            const n = core.sound_frame(), s = new Int16Array(memory.buffer, ptr, n);
+            if (!audio || audio.state !== 'running' || s.every((v) => v === 0)) return;
+            const buf = audio.createBuffer(1, n, core.sound_rate()), ch = buf.getChannelData(0);
+            for (let i = 0; i < n; i++) ch[i] = s[i] / 32768;
+            const src = audio.createBufferSource();
+            src.buffer = buf;
+            src.connect(audio.destination);
+            const t = Math.max(audioAt, audio.currentTime + 0.05);
+            src.start(t);
+            audioAt = t + n / core.sound_rate();
+        }
 
         // The canvas at the device's pixel ratio, within the core's largest side.
         function fit() {
@@ -433,6 +459,7 @@
                 const ev = core.step(held | pressed);
                 stepSum += performance.now() - t0;
                 steps++;
+                play(core.sound());
                 pressed = 0;
                 dirty = true;
                 if (ev >> 8 & 0xff) sound = cString(core.sound_name(ev >> 8 & 0xff));

@@ -19,6 +19,10 @@ static rgb565 band[WEB_MAX_SIDE * WEB_BAND_LINES];
 static uint32_t rgba[WEB_MAX_SIDE * WEB_BAND_LINES];
 static int width = 640, height = 480;
 static uint32_t frame_crc;
+/* A frame's sound, for the page to queue on Web Audio, and the CRC-32 of
+ * every sample since init, as the host's --sound-crc prints it. */
+static int16_t samples[SOUND_FRAME];
+static uint32_t sound_crc;
 static int to_canvas;   /* 1: each rectangle goes to the canvas; 0: it is folded into the CRC */
 
 /* The page puts the RGBA rectangle w x h at (x, y) of the canvas (hal.js). */
@@ -72,7 +76,11 @@ EXPORT(scene_label) const char *web_scene_label(int i) { return scene_label((sce
 EXPORT(max_side) int web_max_side(void) { return WEB_MAX_SIDE; }
 EXPORT(rgba) uint32_t *web_rgba(void) { return rgba; }
 
-EXPORT(init) void web_init(uint32_t seed, int scene) { game_init(&g, seed, (scene_id)scene); }
+EXPORT(init) void web_init(uint32_t seed, int scene)
+{
+    game_init(&g, seed, (scene_id)scene);
+    sound_crc = crc32_begin();
+}
 
 /* One 60 Hz step. The events come back packed: bit 0 quit, bit 1
  * screenshot, bits 8..15 the sound. */
@@ -81,6 +89,18 @@ EXPORT(step) uint32_t web_step(uint32_t buttons_held)
     game_events ev = game_step(&g, buttons_held);
     return (uint32_t)ev.quit | (uint32_t)ev.screenshot << 1 | (uint32_t)ev.sound << 8;
 }
+
+/* The sound of the step just taken: SOUND_FRAME samples at SOUND_RATE.
+ * Called once a step, heard or not, so the sound keeps time with the toy. */
+EXPORT(sound) const int16_t *web_sound(void)
+{
+    game_sound(&g, samples);
+    sound_crc = crc32_add_pixels(sound_crc, (const uint16_t *)samples, SOUND_FRAME);
+    return samples;
+}
+EXPORT(sound_crc) uint32_t web_sound_crc(void) { return crc32_end(sound_crc); }
+EXPORT(sound_rate) int web_sound_rate(void) { return SOUND_RATE; }
+EXPORT(sound_frame) int web_sound_frame(void) { return SOUND_FRAME; }
 
 static int clamp_side(int v) { return v < 1 ? 1 : v > WEB_MAX_SIDE ? WEB_MAX_SIDE : v; }
 
