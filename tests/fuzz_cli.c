@@ -74,6 +74,19 @@ static void check_frames(const cli_frames *l, const char *what)
 static void check_options(int argc, char **argv)
 {
     int k, trace_ok = o.trace == NULL, out_ok = strcmp(o.out, ".") == 0;
+    /* --help and --version end the parse where they stand: what came
+     * before was checked, nothing after was read, and nothing runs. */
+    CHECK(o.help == 0 || o.help == 1, "help %d", o.help);
+    CHECK(o.version == 0 || o.version == 1, "version %d", o.version);
+    if (o.help || o.version) {
+        int seen = 0;
+        for (k = 1; k < argc; k++)
+            seen |= strcmp(argv[k], o.help ? "--help" : "--version") == 0 || (o.help && strcmp(argv[k], "-h") == 0);
+        CHECK(seen, "help %d, version %d without the option", o.help, o.version);
+        return;
+    }
+    CHECK(o.keys >= KEYS_KEYBOARD && o.keys <= KEYS_WORDS, "keys %d", o.keys);
+    CHECK(o.headless || !o.sound_crc, "--sound-crc without --headless");
     CHECK(o.headless == 0 || o.headless == 1, "headless %d", o.headless);
     CHECK(o.hash == 0 || o.hash == 1, "hash %d", o.hash);
     CHECK(o.headless ? o.frames >= 1 && o.frames <= SCRIPT_MAX_FRAME
