@@ -141,8 +141,6 @@ typedef struct {
     int16_t u[4][2];
     int16_t slope[4], halfw[4]; /* as a bar's, per direction; halfw < 0: none */
     int32_t len[2];           /* out and back (u1, u4); across (u2, u3) */
-    int32_t hw;               /* the wire's half-width, SUB */
-    rgb565 colour;
 } coil;
 
 typedef struct {
@@ -160,6 +158,8 @@ enum { SHAPE_DISC, SHAPE_BAR, SHAPE_COIL };
 typedef struct {
     int width, height;
     int64_t s;                 /* Q16.16 pixels per world unit */
+    int32_t coil_hw;           /* the springs' wire: half-width, SUB, and colour */
+    rgb565 coil_colour;
     int32_t ox, oy;            /* the world's top-left, in SUB */
     /* background */
     int shift, nknots;
@@ -447,13 +447,19 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
 /* A coil's wire, half-width in SUB: 1.25 pixels from half a pixel per
  * world unit up (640 x 480 and larger), and below that thinner with the
  * picture, down to half a pixel (a line one pixel wide), so that on a small
- * display (a terminal, a board's panel) the turns stay apart. */
+ * display (a terminal, a board's panel) the turns stay apart; and thinner
+ * is lighter, so a small coil reads as a spring and not as a dark blot:
+ * from (34, 34, 38) at full width to (96, 98, 110) at the thinnest. */
 #define COIL_HW (SUB + SUB / 4)
 #define COIL_HW_MIN (SUB / 2)
-static int32_t coil_hw(const frame *f)
+static void coil_wire(frame *f)
 {
     int64_t hw = (COIL_HW * f->s) >> 15;
-    return hw < COIL_HW_MIN ? COIL_HW_MIN : hw > COIL_HW ? COIL_HW : (int32_t)hw;
+    int32_t thin;
+    f->coil_hw = hw < COIL_HW_MIN ? COIL_HW_MIN : hw > COIL_HW ? COIL_HW : (int32_t)hw;
+    thin = COIL_HW - f->coil_hw; /* 0 .. COIL_HW - COIL_HW_MIN */
+    f->coil_colour = rgb(34 + 62 * thin / (COIL_HW - COIL_HW_MIN), 34 + 64 * thin / (COIL_HW - COIL_HW_MIN),
+                         38 + 72 * thin / (COIL_HW - COIL_HW_MIN));
 }
 
 static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
@@ -470,12 +476,6 @@ static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
     bar_box(sh, a, b, amp + hw, 0);
     c->ax = a.x;
     c->ay = a.y;
-    c->hw = hw;
-    /* Thinner wire is lighter, so that a small coil reads as a spring and
-     * not as a dark blot: from (34, 34, 38) at full width to (96, 98, 110)
-     * at the thinnest. */
-    c->colour = rgb(34 + 62 * (COIL_HW - hw) / (COIL_HW - COIL_HW_MIN), 34 + 64 * (COIL_HW - hw) / (COIL_HW - COIL_HW_MIN),
-                    38 + 72 * (COIL_HW - hw) / (COIL_HW - COIL_HW_MIN));
     c->stepx = e.x * 256 / (2 * COILS);
     c->stepy = e.y * 256 / (2 * COILS);
     c->nx = -e.y * amp / (int32_t)len;
@@ -503,13 +503,13 @@ static spt coil_joint(const coil *c, int k)
     return q;
 }
 
-static Q16_NOINLINE void draw_coil(const target *t, const coil *c)
+static Q16_NOINLINE void draw_coil(const frame *f, const target *t, const coil *c)
 {
     shape piece;
     bar *b = &piece.s.b;
     spt prev = coil_joint(c, 0);
     int k;
-    bar_style(b, c->hw, c->colour);
+    bar_style(b, f->coil_hw, f->coil_colour);
     for (k = 1; k <= 2 * COILS; k++) {
         spt q = coil_joint(c, k);
         int dir = k == 1 ? 0 : k == 2 * COILS ? 3 : (k & 1 ? 1 : 2);
@@ -707,7 +707,7 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         const sim_link *l = &w->ln[i];
         spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
         int32_t rr = r[l->a - b->first_point];
-        if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, coil_hw(f));
+        if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, f->coil_hw);
         else if (l->restitution == STICK_RESTITUTION) {
             int ia = l->a - b->first_point, ib = l->b - b->first_point;
             /* the reach of the stick's end, and 1/16 pixel for the rounding
@@ -738,6 +738,7 @@ static void fit(frame *f, int width, int height)
     f->s = sx < sy ? sx : sy;
     f->ox = (int32_t)(((int64_t)width * SUB - ((WORLD_W * SUB * f->s) >> 16)) / 2);
     f->oy = (int32_t)(((int64_t)height * SUB - ((WORLD_H * SUB * f->s) >> 16)) / 2);
+    coil_wire(f);
 }
 
 static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines)
@@ -774,7 +775,7 @@ static void draw_clip(const frame *f, const target *t)
         if (!clip_box(t, sh)) continue;
         if (sh->kind == SHAPE_DISC) draw_disc(f, t, sh);
         else if (sh->kind == SHAPE_BAR) draw_bar(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
-        else draw_coil(t, &sh->s.c);
+        else draw_coil(f, t, &sh->s.c);
     }
     if (f->nlines > 0) overlay(f, t);
 }
