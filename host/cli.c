@@ -215,6 +215,13 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
 
 void cli_usage(FILE *f)
 {
+#define BUTTON_DOES(name, word, does) does,
+    static const char *const does[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_DOES) };
+#undef BUTTON_DOES
+#define KEY_NAME(name, keyboard, gamepad) [BUTTON_INDEX_##name] = keyboard,
+    static const char *const keys[BUTTON_COUNT] = { KEY_TABLE(KEY_NAME) };
+#undef KEY_NAME
+    int i;
     fprintf(f,
             "usage: ballspring [OPTION...]        the toy, live in the terminal (q quits)\n"
             "       ballspring --headless --frames N [OPTION...]   a run without the terminal\n"
@@ -242,7 +249,8 @@ void cli_usage(FILE *f)
             "  --quiet              no summary line on stderr after a headless run\n"
             "  --help, --version    print this, or the version, and exit\n"
             "\n"
-            "Keys (live): h help, Space impulse, Enter next body, r restart, p screenshot,\n"
-            "Up/Down scale, q quit; the mouse grabs and throws. Bad arguments exit 2.\n",
+            "Bad arguments exit 2. The keys, live:\n",
             SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS);
+    for (i = 0; i < BUTTON_COUNT; i++) fprintf(f, "  %-13s%s\n", keys[i], does[i]);
+    fprintf(f, "  %-13s%s\n", "mouse", "grab a ball, throw it");
 }

@@ -375,6 +375,7 @@ if [ "$rc" = 0 ] && [ ! -s "$tmp/err" ] && grep -q '^usage: ballspring' "$tmp/ou
     done
     grep -q 'default chain2' "$tmp/out" && grep -q '0 to 4294967295 (default 1)' "$tmp/out" &&
         grep -q '1 to 4096 (default 640x480)' "$tmp/out" || missing="$missing (a range or default)"
+    grep -q '^  Space  *impulse$' "$tmp/out" && grep -q '^  q Esc  *quit$' "$tmp/out" || missing="$missing (the keys)"
     if [ -z "$missing" ]; then ok "help_lists_every_option"; else fail "help_lists_every_option" "missing:$missing"; fi
 else fail "help_lists_every_option" "status $rc, stderr '$(one_line)', first line '$(head -n 1 "$tmp/out")'"; fi
 run --seed 3 --help --no-such-option
