@@ -3,6 +3,7 @@
  * any display size and band height; a scene at rest flushes nothing. */
 #include "test.h"
 #include "../firmware/game.h"
+#include "../host/units.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -192,6 +193,86 @@ static void what_redraws_everything(void)
     band = NULL;
 }
 
-TEST_SUITE(render, TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
+static double luma(rgb565 c)
+{
+    return 0.299 * ((c >> 11) * 255 / 31) + 0.587 * (((c >> 5) & 63) * 255 / 63) + 0.114 * ((c & 31) * 255 / 31);
+}
+
+/* How much of the band around Chain2's spring its coil covers, on a w x h
+ * display: the frame against the same frame with the spring's link left
+ * out. Returns the share of the band's pixels the wire changes, and in
+ * *dark the mean darkening of the band (0 to 1 of full brightness). */
+static double coil_cover(int w, int h, double *dark)
+{
+    static game cg;
+    rgb565 *with = calloc((size_t)w * (size_t)h, sizeof *with), *without = calloc((size_t)w * (size_t)h, sizeof *without);
+    display d;
+    int x, y, n = 0, changed = 0, links;
+    double sum = 0;
+    game_init(&cg, 1, SCENE_chain2);
+    game_step(&cg, 0);
+    if (!with || !without || !open_display(with, w, h, 8)) {
+        free(with);
+        free(without);
+        return -1;
+    }
+    d = disp;
+    game_draw(&cg, &d);
+    links = cg.world.body[0].nlinks;
+    cg.world.body[0].nlinks = 0;
+    frame = without;
+    game_redraw(&cg);
+    game_draw(&cg, &d);
+    cg.world.body[0].nlinks = (uint8_t)links;
+    /* The band the coil's turns swing across: within 0.8 of a ball's
+     * radius of the line between the two balls, away from the balls. */
+    {
+        double ax = units(cg.world.pt[0].pos.x), ay = units(cg.world.pt[0].pos.y);
+        double bx = units(cg.world.pt[1].pos.x), by = units(cg.world.pt[1].pos.y);
+        double r = units(cg.world.pt[0].radius), ex = bx - ax, ey = by - ay, ll = ex * ex + ey * ey;
+        for (y = 0; y < h; y++)
+            for (x = 0; x < w; x++) {
+                vec2 wp = render_world_at(&d, x, y);
+                double px = units(wp.x) - ax, py = units(wp.y) - ay, t = (px * ex + py * ey) / ll;
+                double dx = px - t * ex, dy = py - t * ey, qx = px - ex, qy = py - ey;
+                rgb565 p = with[y * w + x], q = without[y * w + x];
+                if (t < 0 || t > 1 || dx * dx + dy * dy > 0.64 * r * r || px * px + py * py < 1.44 * r * r ||
+                    qx * qx + qy * qy < 1.44 * r * r)
+                    continue;
+                n++;
+                changed += p != q;
+                sum += (luma(q) - luma(p)) / 255.0;
+            }
+    }
+    free(with);
+    free(without);
+    *dark = n ? sum / n : 0;
+    return n ? (double)changed / n : -1;
+}
+
+/* A coil on a small display (a terminal's picture, a board's panel) is a
+ * thinner, lighter wire, so that it darkens the band its turns swing
+ * across no more than half as much again as at 640 x 480 (the wire drawn
+ * at 1.25 pixels made a blot there: 0.36 at 320 x 240 up to 0.59 at
+ * 128 x 64, against 0.19), and from 200 x 150 up leaves part of the band
+ * untouched between its turns. */
+static void springs_stay_apart_on_small_displays(void)
+{
+    static const int size[][2] = { { 640, 480 }, { 320, 240 }, { 200, 150 }, { 160, 120 }, { 128, 64 } };
+    double full_dark = 0;
+    int i;
+    for (i = 0; i < 5; i++) {
+        double dark, cover = coil_cover(size[i][0], size[i][1], &dark);
+        printf("    %dx%d: the coil changes %.0f%% of its band, darkens it by %.2f\n", size[i][0], size[i][1],
+               100 * cover, dark);
+        CHECK_MSG(cover > 0.05, "%dx%d: no coil (%.2f)", size[i][0], size[i][1], cover);
+        if (i == 0) full_dark = dark;
+        else CHECK_MSG(dark <= 1.5 * full_dark, "%dx%d: darkens by %.2f, at 640x480 %.2f", size[i][0], size[i][1],
+                       dark, full_dark);
+        if (size[i][0] >= 200) CHECK_MSG(cover < 0.9, "%dx%d: covers %.2f", size[i][0], size[i][1], cover);
+    }
+}
+
+TEST_SUITE(render, TEST(springs_stay_apart_on_small_displays), TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
            TEST(draws_far_apart_still_match), TEST(a_scene_at_rest_flushes_nothing),
            TEST(what_redraws_everything));
