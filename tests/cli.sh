@@ -404,6 +404,19 @@ run --headless --frames 20 --script 5:quit
 if grep -q '^ballspring: ran 5 frames, Chain2 at the end; wrote no file$' "$tmp/err"; then ok "summary_counts_frames_run"
 else fail "summary_counts_frames_run" "'$(one_line)'"; fi
 
+# ---- --keys: the keys the help names in a picture ----
+
+mkdir -p "$tmp/kk" "$tmp/kg"
+run --headless --frames 20 --size 128x64 --script 2:help --screenshot-at 20 --out "$tmp/kk" --quiet
+run --headless --frames 20 --size 128x64 --script 2:help --screenshot-at 20 --out "$tmp/kg" --keys gamepad --quiet
+krc=$rc
+mkdir -p "$tmp/kn"
+run --headless --frames 20 --size 128x64 --screenshot-at 20 --out "$tmp/kn" --keys gamepad --quiet
+if [ "$krc" = 0 ] && [ -s "$tmp/kg/frame-000020.png" ] && ! cmp -s "$tmp/kk/frame-000020.png" "$tmp/kg/frame-000020.png" &&
+   ! cmp -s "$tmp/kn/frame-000020.png" "$tmp/kg/frame-000020.png"; then ok "keys_change_the_help_only"
+else fail "keys_change_the_help_only" "status $krc"; fi
+expect_error "error_keys" "argument 2: --keys 'mouse' is not keyboard, gamepad or words" --keys mouse
+
 # ---- --sound-out, --sound-crc ----
 
 # le32 FILE OFFSET: the little-endian 32-bit word there.
