@@ -218,7 +218,7 @@ void cli_usage(FILE *f)
 #define BUTTON_DOES(name, word, does) does,
     static const char *const does[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_DOES) };
 #undef BUTTON_DOES
-#define KEY_NAME(name, keyboard, gamepad) [BUTTON_INDEX_##name] = keyboard,
+#define KEY_NAME(name, keyboard, gamepad) [BUTTON_INDEX_##name] = (keyboard),
     static const char *const keys[BUTTON_COUNT] = { KEY_TABLE(KEY_NAME) };
 #undef KEY_NAME
     int i;

@@ -195,7 +195,7 @@ static void what_redraws_everything(void)
 
 static double luma(rgb565 c)
 {
-    return 0.299 * ((c >> 11) * 255 / 31) + 0.587 * (((c >> 5) & 63) * 255 / 63) + 0.114 * ((c & 31) * 255 / 31);
+    return 0.299 * (c >> 11) * 255.0 / 31 + 0.587 * ((c >> 5) & 63) * 255.0 / 63 + 0.114 * (c & 31) * 255.0 / 31;
 }
 
 /* How much of the band around Chain2's spring its coil covers, on a w x h
@@ -209,6 +209,7 @@ static double coil_cover(int w, int h, double *dark)
     display d;
     int x, y, n = 0, changed = 0, links;
     double sum = 0;
+    *dark = 0;
     game_init(&cg, 1, SCENE_chain2);
     game_step(&cg, 0);
     if (!with || !without || !open_display(with, w, h, 8)) {
