@@ -5,6 +5,8 @@
 #include "hal_host.h"
 #include "png.h"
 #include "term.h"
+#include "wav.h"
+#include "../firmware/crc32.h"
 #include "../firmware/game.h"
 #include "../firmware/scene.h"
 #include "../firmware/config.h"
@@ -25,13 +27,18 @@ static game g;
 static cli_options opt;
 static char trace_tmp[4096];
 static FILE *trace_file;
+static wav_file sound_file;
+static uint32_t sound_crc;
+static int pictures;            /* PNGs written by this run */
 
 static void drop_trace(void)
 {
     if (trace_file) fclose(trace_file);
     trace_file = NULL;
     if (trace_tmp[0]) remove(trace_tmp);
+    wav_drop(&sound_file);
 }
+
 
 /* One message, exit status 2, and no half-written trace left behind. */
 static int die(const char *fmt, ...)
@@ -44,6 +51,32 @@ static int die(const char *fmt, ...)
     va_end(ap);
     drop_trace();
     return 2;
+}
+
+/* Opens --sound-out if given; 0, or a die() status. */
+static int sound_open(void)
+{
+    char err[4200];
+    sound_crc = crc32_begin();
+    if (opt.sound_out && wav_open(&sound_file, opt.sound_out, SOUND_RATE, err, sizeof err) < 0)
+        return die("%s", err);
+    return 0;
+}
+
+/* The frame's sound: into the WAV and the samples' CRC. */
+static void sound_frame(void)
+{
+    int16_t s[SOUND_FRAME];
+    game_sound(&g, s);
+    sound_crc = crc32_add_pixels(sound_crc, (const uint16_t *)s, SOUND_FRAME);
+    if (sound_file.f) wav_write(&sound_file, s, SOUND_FRAME);
+}
+
+static int sound_close(void)
+{
+    char err[4200];
+    if (wav_close(&sound_file, err, sizeof err) < 0) return die("%s", err);
+    return 0;
 }
 
 /* The frame last drawn, its size and what its draw flushed: a frame asked
@@ -118,6 +151,7 @@ static int shots_at(uint32_t f)
     if (listed(&opt.shots, f)) {
         snprintf(path, sizeof path, "%s/frame-%06u.png", opt.out, (unsigned)f);
         if (shoot(path, err, sizeof err) < 0) return die("%s", err);
+        pictures++;
     }
     return crc_at(f);
 }
@@ -131,7 +165,9 @@ static int screenshot(void)
         return -1;
     }
     hal_screenshot();
-    return host_screenshot_failed() ? -1 : 0;
+    if (host_screenshot_failed()) return -1;
+    pictures++;
+    return 0;
 }
 
 static int needs_out_dir(void)
@@ -142,9 +178,26 @@ static int needs_out_dir(void)
     return opt.shots.n > 0;
 }
 
+/* What a headless run did, on stderr, so that stdout stays the numbers. */
+static void summary(uint32_t ran)
+{
+    char files[8800] = "";
+    size_t n = 0;
+    if (pictures)
+        n += (size_t)snprintf(files + n, sizeof files - n, "; %d PNG%s in %s%s", pictures,
+                              pictures == 1 ? "" : "s", opt.out,
+                              strcmp(opt.out, ".") == 0 ? " (the current directory; --out DIR for another)" : "");
+    if (opt.trace && n < sizeof files)
+        n += (size_t)snprintf(files + n, sizeof files - n, "; the trace in %s", opt.trace);
+    if (opt.sound_out && n < sizeof files)
+        snprintf(files + n, sizeof files - n, "; the sound in %s", opt.sound_out);
+    fprintf(stderr, "ballspring: ran %u frame%s, %s at the end%s\n", (unsigned)ran, ran == 1 ? "" : "s",
+            scene_label((scene_id)g.scene), files[0] ? files : "; wrote no file");
+}
+
 static int headless(void)
 {
-    uint32_t f;
+    uint32_t f, ran = 0;
     int rc;
     if (needs_out_dir()) {
         struct stat st;
@@ -162,6 +215,7 @@ static int headless(void)
         fputs("frame,body,point,x,y,r\n", trace_file);
         trace_frame(0);
     }
+    if ((rc = sound_open()) != 0) return rc;
     host_set_screenshot_dir(opt.out);
     if ((rc = shots_at(0)) != 0) return rc;
     for (f = 1; f <= opt.frames; f++) {
@@ -171,6 +225,8 @@ static int headless(void)
         if (st.pointer == SCRIPT_DRAG) game_point_world(&g, v2(sc_from_q16(st.x), sc_from_q16(st.y)), 1);
         if (st.pointer == SCRIPT_RELEASE) game_point_world(&g, g.pointer_at, 0);
         ev = game_step(&g, st.buttons);
+        ran = f;
+        sound_frame();
         if (trace_file) trace_frame(f);
         if (ev.screenshot && screenshot() < 0) return die("%s", host_last_screenshot());
         if ((rc = shots_at(f)) != 0) return rc;
@@ -184,7 +240,10 @@ static int headless(void)
         if (rename(trace_tmp, opt.trace) != 0) return die("--trace %s: %s", opt.trace, strerror(errno));
         trace_tmp[0] = '\0';
     }
+    if ((rc = sound_close()) != 0) return rc;
     if (opt.hash) printf("hash %08x\n", (unsigned)game_hash(&g));
+    if (opt.sound_crc) printf("sound %08x\n", (unsigned)crc32_end(sound_crc));
+    if (!opt.quiet) summary(ran);
     return 0;
 }
 
@@ -200,11 +259,18 @@ static int live(void)
 #define SOUND_LABEL(name, label) label,
     static const char *const sound_names[SOUND_COUNT] = { SOUND_TABLE(SOUND_LABEL) };
 #undef SOUND_LABEL
-    char err[256], info[256], status[512];
+    char err[256], info[256], status[512], note[96] = "";
     double fps_t0 = seconds(), phys_us = 0, phys_shown = 0;
-    int fps = 0, frames = 0, shot_shown = 0, pic_w = 0, pic_h = 0;
+    int fps = 0, frames = 0, shot_shown = 0, note_shown = 0, pic_w = 0, pic_h = 0;
     uint8_t sound = SOUND_NONE;
+    /* The help as the terminal's own text, not drawn into the picture. */
+    game_help_style(&g, KEYS_KEYBOARD, 0);
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
+    if (sound_open() != 0) {
+        term_close();
+        return 2;
+    }
+    if (sound_file.f) term_unlink_on_signal(sound_file.tmp); /* Ctrl-C leaves no WAV.tmp */
     host_set_paced(1);
     host_set_screenshot_dir(opt.out);
     for (;;) {
@@ -212,17 +278,47 @@ static int live(void)
         double t0, t1;
         game_events ev;
         term_input in = term_read_input();
+        uint32_t pressed = in.buttons & ~g.held;
+        int level = g.scale_level;
         if (in.mouse && pic_w > 0) {
             /* A cell is a pixel across and two down (half blocks): the
-             * pointer is at the cell's upper half, on the picture last drawn. */
+             * pointer is at the cell's upper half, on the picture last drawn
+             * where it was drawn. */
+            int ox, oy;
             display d = { pic_w, pic_h, 0, NULL, NULL };
-            pointer p = { in.col, 2 * in.row, (uint8_t)in.down };
+            pointer p;
+            term_origin(&ox, &oy);
+            p.x = in.col - ox;
+            p.y = 2 * (in.row - oy);
+            p.down = (uint8_t)in.down;
             game_point(&g, &d, &p);
         }
         t0 = seconds();
         ev = game_step(&g, in.buttons);
         t1 = seconds();
+        /* A press that cannot change the scale says why, for three seconds. */
+        if ((pressed & BTN_SCALE_UP) && level == 0) {
+            snprintf(note, sizeof note, "scale %s is the largest already  ", scene_scale_label(0));
+            note_shown = 180;
+        } else if ((pressed & BTN_SCALE_DOWN) && level == SCALE_LEVELS - 1) {
+            snprintf(note, sizeof note, "scale %s is the smallest already  ", scene_scale_label(SCALE_LEVELS - 1));
+            note_shown = 180;
+        }
+        if (g.help) {
+            char lines[GAME_HELP_LINES + 1][GAME_HELP_CHARS];
+            const char *text[GAME_HELP_LINES + 1];
+            int i, col = 0, n = game_help_lines(&g, lines);
+            /* The pointer's line, its words in the column the others use. */
+            while (lines[1][col] && !(lines[1][col] == ' ' && lines[1][col + 1] == ' ')) col++;
+            while (lines[1][col] == ' ') col++;
+            snprintf(lines[n++], GAME_HELP_CHARS, "%-*s%s", col, "mouse", "grab, throw");
+            for (i = 0; i < n; i++) text[i] = lines[i];
+            term_set_text(text, n);
+        } else {
+            term_set_text(NULL, 0);
+        }
         phys_us = phys_us * 0.9 + (t1 - t0) * 1e6 * 0.1;
+        sound_frame();
         if (ev.sound != SOUND_NONE) sound = ev.sound;
         if (ev.quit) break;
         if (ev.screenshot) {
@@ -234,8 +330,8 @@ static int live(void)
         if (w < 4 || h < 4 || draw(w, h) < 0) {
             term_draw(NULL, 0, 0, "terminal too small");
         } else {
-            snprintf(info, sizeof info, "%s  scale %s  %d fps  physics %.1f us  sound %s",
-                     scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_shown,
+            snprintf(info, sizeof info, "%s%s  scale %s  %d fps  physics %.1f us  sound %s",
+                     note_shown > 0 ? note : "", scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_shown,
                      sound_names[sound]);
             host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);
@@ -243,6 +339,7 @@ static int live(void)
             pic_h = h;
         }
         if (shot_shown > 0) shot_shown--;
+        if (note_shown > 0) note_shown--;
         frames++;
         /* Once a second, so that the status line (and what the terminal is
          * sent) changes no more often. */
@@ -255,7 +352,8 @@ static int live(void)
         hal_wait_frame();
     }
     term_close();
-    return 0;
+    term_unlink_on_signal(NULL);
+    return sound_close();
 }
 
 int main(int argc, char **argv)
@@ -265,7 +363,16 @@ int main(int argc, char **argv)
         fprintf(stderr, "ballspring: %s\n", err);
         return 2;
     }
+    if (opt.help) {
+        cli_usage(stdout);
+        return 0;
+    }
+    if (opt.version) {
+        printf("%s\n", CLI_VERSION);
+        return 0;
+    }
     host_set_gray4(opt.gray4);
     game_init(&g, opt.seed, (scene_id)opt.scene);
+    game_help_style(&g, (keys_id)opt.keys, 1);
     return opt.headless ? headless() : live();
 }
