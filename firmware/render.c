@@ -344,32 +344,21 @@ static inline Q16_INLINE rgb565 bar_colour(const bar *b, int32_t across, int edg
     return wood_side[(((g > 0 ? g : 0) >> 8) * b->grain >> 20) & 1][edgy];
 }
 
-/* One pixel of a bar, along and across from its start: 1, drawing
- * nothing, when it lies in the solid part beside the bar (the row's run of
- * those is filled apart); otherwise it draws what covers it. Beside the
- * bar the distance is the one across; past an end, the distance to it. */
-static Q16_NOINLINE int bar_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across)
+/* One pixel of a bar past one of its ends (along outside 0..len, inside
+ * amin..amax), along and across from its start: what the round end
+ * covers, from the distance to the end. The pixels beside the bar, the
+ * many, are drawn by draw_bar itself. */
+static Q16_NOINLINE void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across)
 {
-    int32_t hw = b->hw, a = absi(across), rout = (hw + SUB_HALF) * UNIT, o, os, as, d2, c0;
+    int32_t hw = b->hw, o = along < 0 ? -along : along - b->len, os = o >> 12, as = absi(across) >> 12, d2, c0;
     int edgy;
-    if (a >= rout) return 0;
-    if ((uint32_t)along <= (uint32_t)b->len) {
-        if (hw >= SUB_HALF && a <= (hw - SUB_HALF) * UNIT) return 1;
-        blend(p, bar_colour(b, across, hw < SUB || a > (hw - SUB) * UNIT), (rout - a) >> 11);
-        return 0;
-    }
-    if (along < b->amin || along > b->amax) return 0;
-    o = along < 0 ? -along : along - b->len;
-    os = o >> 12;
-    as = a >> 12;
     d2 = os * os + as * as;
-    if (d2 >= (hw + SUB_HALF) * (hw + SUB_HALF)) return 0;
+    if (d2 >= (hw + SUB_HALF) * (hw + SUB_HALF)) return;
     edgy = hw < SUB || d2 > (hw - SUB) * (hw - SUB);
     c0 = maxi(hw, SUB);
     if (hw >= SUB_HALF && d2 <= (hw - SUB_HALF) * (hw - SUB_HALF)) *p = bar_colour(b, across, edgy);
     else blend(p, bar_colour(b, across, edgy),
                clampi((hw + SUB_HALF - (c0 + asr((d2 - c0 * c0) * b->lin, 24))) * 2, 0, OPAQUE));
-    return 0;
 }
 
 /* The solid run of a wooden bar's row, g = across + hw (in along-across
@@ -382,8 +371,10 @@ static void wood_run(rgb565 *p, const rgb565 *q, int32_t g, int32_t sy, int32_t 
 }
 
 /* Each row: from either end of its candidate pixels in to the solid run,
- * pixel by pixel, past what lies outside; the run itself by its stripes
- * (a bar's solid pixels in a row are one run, for it is convex). */
+ * pixel by pixel, past what lies outside, blending the antialiased edge
+ * beside the bar here and leaving the round ends to bar_end_pixel; the
+ * run itself by its stripes (a bar's solid pixels in a row are one run,
+ * for it is convex). */
 static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
 {
     int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
@@ -408,8 +399,12 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         for (p = at(t, lo, y), q = p + (hi - lo); p <= q; p++, along += sx, across += sy) {
             int32_t a = absi(across);
             if (a >= rout) continue;
-            if ((uint32_t)along <= len && a <= rin) break;
-            bar_pixel(b, p, along, across);
+            if ((uint32_t)along <= len) {
+                if (a <= rin) break;
+                blend(p, bar_colour(b, across, a > edge), (rout - a) >> 11);
+            } else if (along >= b->amin && along <= b->amax) {
+                bar_end_pixel(b, p, along, across);
+            }
         }
         if (p > q) continue;
         ra = along + (int32_t)(q - p) * sx;
@@ -417,8 +412,12 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         for (; q > p; q--, ra -= sx, rc -= sy) {
             int32_t a = absi(rc);
             if (a >= rout) continue;
-            if ((uint32_t)ra <= len && a <= rin) break;
-            bar_pixel(b, q, ra, rc);
+            if ((uint32_t)ra <= len) {
+                if (a <= rin) break;
+                blend(q, bar_colour(b, rc, a > edge), (rout - a) >> 11);
+            } else if (ra >= b->amin && ra <= b->amax) {
+                bar_end_pixel(b, q, ra, rc);
+            }
         }
         if (colour) fill(p, (int)(q - p) + 1, colour);
         else if (edge >= 0) wood_run(p, q, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, (uint32_t)(2 * edge));
