@@ -30,7 +30,7 @@ typedef struct {
     int x0, y0, x1, y1;
 } target;
 
-static rgb565 *at(const target *t, int x, int y)
+static inline Q16_INLINE rgb565 *at(const target *t, int x, int y)
 {
     return &t->buf[(y - t->by) * t->stride + (x - t->bx)];
 }
@@ -246,11 +246,14 @@ static void draw_disc(const frame *f, const target *t, const shape *sh)
         /* d^2 and the squared distance from the highlight, a third of the
          * radius up and to the left: h^2 = d^2 + 2 r3 (dx + dy) + 2 r3^2 */
         int32_t dy = y * SUB + SUB_HALF - d->cy, dx = x0 * SUB + SUB_HALF - d->cx, dy2 = dy * dy;
-        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3;
+        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3, t_out = d->t_out, dxe = dx + (x1 - x0) * SUB;
         rgb565 *p = at(t, x0, y), *end = p + (x1 - x0);
+        /* The row's pixels inside the ball are one run: in to it from
+         * either end. */
+        for (; p <= end && dx * dx + dy2 >= t_out; p++) dx += SUB;
+        for (; end >= p && dxe * dxe + dy2 >= t_out; end--) dxe -= SUB;
         for (; p <= end; p++, dx += SUB) {
             int32_t d2 = dx * dx + dy2, dd;
-            if (d2 >= d->t_out) continue;
             if (d2 <= d->t_in) { *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + r3x2 * dx + hc)); continue; }
             dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
             if (dd > rim) {
@@ -361,13 +364,24 @@ static Q16_NOINLINE void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, i
                clampi((hw + SUB_HALF - (c0 + asr((d2 - c0 * c0) * b->lin, 24))) * 2, 0, OPAQUE));
 }
 
-/* The solid run of a wooden bar's row, g = across + hw (in along-across
- * units) at its first pixel: the grain's stripe from g, the darker side
- * line where |across| > hw - 1 pixel, i.e. g outside [lo, lo + span]. */
-static void wood_run(rgb565 *p, const rgb565 *q, int32_t g, int32_t sy, int32_t grain, int32_t lo, uint32_t span)
+/* The grain's stripe at g = across + hw (in along-across units). */
+static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain) { return (uint32_t)((g >> 8) * grain) << 11 >> 31; }
+
+/* A wooden bar's solid run of a row, p up to end, g growing by sy a
+ * pixel: the darker side line where g < lo or g > hi (|across| > hw - 1
+ * pixel), the stripes alone between. g runs one way, so in three parts,
+ * each a loop of one test, where one loop worked out both for each pixel. */
+static Q16_NOINLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain, int32_t lo,
+                                  int32_t hi)
 {
-    for (; p <= q; p++, g += sy)
-        *p = wood_side[(uint32_t)((g >> 8) * grain) << 11 >> 31][(uint32_t)(g - lo) > span];
+    if (sy >= 0) {
+        for (; p != end && g < lo; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        for (; p != end && g <= hi; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
+    } else {
+        for (; p != end && g > hi; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        for (; p != end && g >= lo; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
+    }
+    for (; p != end; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
 }
 
 /* Each row: from either end of its candidate pixels in to the solid run,
@@ -420,8 +434,8 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
             }
         }
         if (colour) fill(p, (int)(q - p) + 1, colour);
-        else if (edge >= 0) wood_run(p, q, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, (uint32_t)(2 * edge));
-        else wood_run(p, q, across + hw * UNIT, sy, b->grain, -1, 0); /* under two pixels wide: all side line */
+        else if (edge >= 0) wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, hw * UNIT + edge);
+        else wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, 1, 0); /* under two pixels wide: all side line */
     }
 }
 
