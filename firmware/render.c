@@ -181,19 +181,29 @@ static int clip_box(const target *t, const shape *s)
 
 /* --------------------------------------------------------------- discs -- */
 
-static int disc_setup(disc *d, spt c, int32_t r, int mat)
+/* like, when not 0, a ball of the same radius set up before: its
+ * quotients are taken over rather than divided again (a body's balls
+ * mostly share a radius, and the M0 divides in software). */
+static int disc_setup(disc *d, spt c, int32_t r, int mat, const disc *like)
 {
     int32_t rim = r - SUB, h;
     if (r < 0 || r >= RADIUS_MAX) return 0;
     d->cx = c.x;
     d->cy = c.y;
     d->r = r;
-    d->r3 = r / 3;
     d->mat = (uint8_t)mat;
     d->t_out = (r + SUB_HALF) * (r + SUB_HALF);
     d->t_in = rim - SUB >= 0 ? (rim - SUB) * (rim - SUB) : -1;
     d->c0 = maxi(r - 12, SUB);
     d->c0sq = d->c0 * d->c0;
+    if (like && like->r == r) {
+        d->r3 = like->r3;
+        d->lin = like->lin;
+        d->inv_h = like->inv_h;
+        d->inv_c = like->inv_c;
+        return 1;
+    }
+    d->r3 = r / 3;
     d->lin = (1 << 23) / d->c0;
     h = r + r / 3 + 1;
     d->inv_h = (uint32_t)(0x80000000u / ((uint32_t)h * (uint32_t)h));
@@ -216,7 +226,8 @@ static int disc_covers(int32_t r, int32_t lin, int32_t dist)
 static void add_disc(frame *f, spt c, int32_t r, int mat)
 {
     shape *sh = &f->shapes[f->nshapes];
-    if (!disc_setup(&sh->s.d, c, r, mat)) return;
+    const shape *prev = f->nshapes > 0 && sh[-1].kind == SHAPE_DISC ? &sh[-1] : 0;
+    if (!disc_setup(&sh->s.d, c, r, mat, prev ? &prev->s.d : 0)) return;
     sh->kind = SHAPE_DISC;
     sh->x0 = px_of(c.x - r - SUB_HALF);
     sh->x1 = px_of(c.x + r + SUB_HALF);
@@ -282,11 +293,18 @@ static int bar_line(bar *b, spt a, spt e)
     return 1;
 }
 
-static void bar_style(bar *b, int32_t hw, rgb565 colour)
+/* like, when not 0, a bar of the same half width styled before: its
+ * quotients are taken over (a body's sticks mostly share one). */
+static void bar_style(bar *b, int32_t hw, rgb565 colour, const bar *like)
 {
     b->hw = hw;
-    b->lin = (1 << 23) / maxi(hw, SUB);
-    b->grain = 393216 / (2 * hw + 1);
+    if (like && like->hw == hw) {
+        b->lin = like->lin;
+        b->grain = like->grain;
+    } else {
+        b->lin = (1 << 23) / maxi(hw, SUB);
+        b->grain = 393216 / (2 * hw + 1);
+    }
     b->colour = colour;
     b->halfw = -1;
 }
@@ -311,7 +329,7 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
     spt e = { b.x - a.x, b.y - a.y };
     if (hw < 0 || hw >= RADIUS_MAX || !bar_line(br, a, e)) return;
     sh->kind = SHAPE_BAR;
-    bar_style(br, hw, colour);
+    bar_style(br, hw, colour, f->nshapes > 0 && sh[-1].kind == SHAPE_BAR ? &sh[-1].s.b : 0);
     bar_box(sh, a, b, hw, br->len);
     br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
     br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
@@ -504,7 +522,7 @@ static Q16_NOINLINE void draw_coil(const frame *f, const target *t, const coil *
     bar *b = &piece.s.b;
     spt prev = coil_joint(c, 0);
     int k;
-    bar_style(b, f->coil_hw, f->coil_colour);
+    bar_style(b, f->coil_hw, f->coil_colour, 0);
     for (k = 1; k <= 2 * COILS; k++) {
         spt q = coil_joint(c, k);
         int dir = k == 1 ? 0 : k == 2 * COILS ? 3 : (k & 1 ? 1 : 2);
@@ -686,7 +704,8 @@ static void shading_tables(frame *f)
     }
 }
 
-static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b)
+/* The body's balls on screen come from m, where render_frame put them. */
+static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b, const render_memory *m)
 {
     spt s[POOL_POINTS];
     int32_t r[POOL_POINTS], lin[POOL_POINTS];
@@ -694,9 +713,11 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
     /* A body's links join its own points: without points, nothing to draw. */
     if (b->npoints == 0) return;
     for (i = 0; i < b->npoints; i++) {
-        s[i] = to_screen(f, w->pt[b->first_point + i].pos);
-        r[i] = to_px_len(f, w->pt[b->first_point + i].radius);
-        lin[i] = (1 << 23) / maxi(r[i] - 12, SUB);
+        s[i].x = m->sx[b->first_point + i];
+        s[i].y = m->sy[b->first_point + i];
+        r[i] = m->sr[b->first_point + i];
+        /* a body's balls mostly share a radius: divide once for them */
+        lin[i] = i > 0 && r[i] == r[i - 1] ? lin[i - 1] : (1 << 23) / maxi(r[i] - 12, SUB);
     }
     for (i = b->first_link; i < b->first_link + b->nlinks; i++) {
         const sim_link *l = &w->ln[i];
@@ -736,7 +757,7 @@ static void fit(frame *f, int width, int height)
     coil_wire(f);
 }
 
-static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines)
+static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, const render_memory *m)
 {
     int b, width = f->width;
     for (f->shift = 4; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
@@ -753,7 +774,7 @@ static void frame_begin(frame *f, const sim_world *w, const char *const *lines, 
     f->nshapes = 0;
     for (b = 0; b < w->nbodies; b++) {
         f->body_shapes[b] = f->nshapes;
-        add_body(f, w, &w->body[b]);
+        add_body(f, w, &w->body[b], m);
     }
     f->body_shapes[w->nbodies] = f->nshapes;
     overlay_layout(f, lines, nlines);
@@ -896,7 +917,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     m->pixels = 0;
     /* A scene at rest costs this much and no more. */
     if (!full && !any && m->help == (nlines > 0)) return;
-    frame_begin(&f, w, lines, nlines);
+    frame_begin(&f, w, lines, nlines, m);
     if (full) {
         invalidate(m, clip_area(d, 0, 0, d->width, d->height));
     } else {
