@@ -427,6 +427,10 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         }
         if (lo > hi) continue;
         along = (lo * SUB + SUB_HALF - ax) * ux + py * uy;
+        /* along runs one way over the row: a row wholly past an end that
+         * a ball hides (or that its round end does not reach) is empty */
+        ra = along + (hi - lo) * sx;
+        if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) continue;
         across = (lo * SUB + SUB_HALF - ax) * uy - py * ux;
         for (p = at(t, lo, y), q = p + (hi - lo); p <= q; p++, along += sx, across += sy) {
             int32_t a = absi(across);
