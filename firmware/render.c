@@ -149,9 +149,11 @@ typedef struct {
     int hill0, hill1;          /* rows the edge can cross */
     int32_t sky0, sky_span, ground0, ground_span;
     uint32_t sky_inv, ground_inv;  /* 2^24 / (span + 1): t in 0..255 down the span */
-    /* shading: t = 256 sqrt(u / 256) for u in 0..255; colours by t / 4 */
-    uint8_t root[256];
-    rgb565 steel[64], wood[2][64];
+    /* shading: t = 256 sqrt(u / 256) for u in 0..255, colours by t / 4:
+     * level[u] = t / 4; and the end grain's five rings: ring[u] is 64 on the
+     * darker ones, where wood[] holds their colours */
+    uint8_t level[256], ring[256];
+    rgb565 steel[64], wood[2 * 64];
     /* the help overlay */
     const char *const *lines;
     int nlines, k, lh, bx0, by0, bw, bh;
@@ -239,39 +241,58 @@ static void add_disc(frame *f, spt c, int32_t r, int mat)
 static inline Q16_INLINE rgb565 ball_shade(const frame *f, const disc *d, uint32_t d2, uint32_t h2)
 {
     uint32_t u = (h2 * d->inv_h) >> 23;
-    int t = f->root[u > 255 ? 255 : u] >> 2;
+    int t = f->level[u > 255 ? 255 : u];
     if (d->mat == MAT_STEEL) return f->steel[t];
     /* the end grain: five rings, from the distance to the centre */
-    return f->wood[((f->root[(d2 * d->inv_c) >> 23] * 5) >> 8) & 1][t];
+    return f->wood[f->ring[(d2 * d->inv_c) >> 23] + t];
 }
 
+/* A pixel of the rim, between t_in and t_out: the outline's antialiased
+ * edge, or the shading under the dark line inside it. */
+static inline Q16_INLINE void rim_pixel(const frame *f, const disc *d, rgb565 *p, int32_t d2, int32_t h2,
+                                        rgb565 outline)
+{
+    int32_t rim = d->r - SUB, dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
+    if (dd > rim) {
+        blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
+    } else {
+        rgb565 c = ball_shade(f, d, (uint32_t)d2, (uint32_t)h2);
+        *p = dd > rim - SUB ? mix(c, rgb(60, 40, 20), SUB - (rim - dd)) : c;
+    }
+}
+
+/* Each row: in from either end of the box to the ball, then through the
+ * rim from either side to the plain shading, a run of its own (both are
+ * rings, so a row crosses each in at most two pieces), shaded in a loop
+ * for the ball's material. */
 static void draw_disc(const frame *f, const target *t, const shape *sh)
 {
     const disc *d = &sh->s.d;
     rgb565 outline = d->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
-    rgb565 line = rgb(60, 40, 20);
-    int32_t rim = d->r - SUB;
     int x0 = maxi(sh->x0, t->x0), x1 = mini(sh->x1, t->x1 - 1);
     int y0 = maxi(sh->y0, t->y0), y1 = mini(sh->y1, t->y1 - 1), y;
     for (y = y0; y <= y1; y++) {
         /* d^2 and the squared distance from the highlight, a third of the
          * radius up and to the left: h^2 = d^2 + 2 r3 (dx + dy) + 2 r3^2 */
         int32_t dy = y * SUB + SUB_HALF - d->cy, dx = x0 * SUB + SUB_HALF - d->cx, dy2 = dy * dy;
-        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3, t_out = d->t_out, dxe = dx + (x1 - x0) * SUB;
+        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3, t_out = d->t_out, t_in = d->t_in;
+        int32_t dxe = dx + (x1 - x0) * SUB;
         rgb565 *p = at(t, x0, y), *end = p + (x1 - x0);
-        /* The row's pixels inside the ball are one run: in to it from
-         * either end. */
         for (; p <= end && dx * dx + dy2 >= t_out; p++) dx += SUB;
         for (; end >= p && dxe * dxe + dy2 >= t_out; end--) dxe -= SUB;
-        for (; p <= end; p++, dx += SUB) {
-            int32_t d2 = dx * dx + dy2, dd;
-            if (d2 <= d->t_in) { *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + r3x2 * dx + hc)); continue; }
-            dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
-            if (dd > rim) {
-                blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
-            } else {
-                rgb565 c = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + r3x2 * dx + hc));
-                *p = dd > rim - SUB ? mix(c, line, SUB - (rim - dd)) : c;
+        for (; p <= end && dx * dx + dy2 > t_in; p++, dx += SUB)
+            rim_pixel(f, d, p, dx * dx + dy2, dx * dx + dy2 + r3x2 * dx + hc, outline);
+        for (; end > p && dxe * dxe + dy2 > t_in; end--, dxe -= SUB)
+            rim_pixel(f, d, end, dxe * dxe + dy2, dxe * dxe + dy2 + r3x2 * dxe + hc, outline);
+        if (d->mat == MAT_STEEL) {
+            for (; p <= end; p++, dx += SUB) {
+                uint32_t u = ((uint32_t)(dx * dx + dy2 + r3x2 * dx + hc) * d->inv_h) >> 23;
+                *p = f->steel[f->level[u > 255 ? 255 : u]];
+            }
+        } else {
+            for (; p <= end; p++, dx += SUB) {
+                uint32_t d2 = (uint32_t)(dx * dx + dy2), u = ((d2 + (uint32_t)(r3x2 * dx + hc)) * d->inv_h) >> 23;
+                *p = f->wood[f->ring[(d2 * d->inv_c) >> 23] + f->level[u > 255 ? 255 : u]];
             }
         }
     }
@@ -698,13 +719,14 @@ static void shading_tables(frame *f)
     int i, t = 0;
     for (i = 0; i < 256; i++) {
         while ((t + 1) * (t + 1) <= 256 * i) t++;
-        f->root[i] = (uint8_t)t;
+        f->level[i] = (uint8_t)(t >> 2);
+        f->ring[i] = (uint8_t)(((t * 5) >> 8 & 1) * 64);
     }
     for (i = 0; i < 64; i++) {
         int tt = i * 4 + 2, v = 250 - tt * 190 / 256, k = 256 - tt * 110 / 256, ring;
         f->steel[i] = rgb(v, v, clampi(v + 12, 0, 255));
         for (ring = 0; ring < 2; ring++)
-            f->wood[ring][i] = rgb((222 - 18 * ring) * k / 256, (160 - 18 * ring) * k / 256, (92 - 9 * ring) * k / 256);
+            f->wood[ring * 64 + i] = rgb((222 - 18 * ring) * k / 256, (160 - 18 * ring) * k / 256, (92 - 9 * ring) * k / 256);
     }
 }
 
