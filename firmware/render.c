@@ -40,6 +40,9 @@ static rgb565 rgb(int r, int g, int b)
     return (rgb565)(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3));
 }
 
+/* rgb for constants, in tables */
+#define RGB(r, g, b) ((rgb565)((((r) >> 3) << 11) | (((g) >> 2) << 5) | ((b) >> 3)))
+
 static inline Q16_INLINE int clampi(int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; }
 static inline Q16_INLINE int32_t mini(int32_t a, int32_t b) { return a < b ? a : b; }
 static inline Q16_INLINE int32_t maxi(int32_t a, int32_t b) { return a > b ? a : b; }
@@ -149,11 +152,6 @@ typedef struct {
     int hill0, hill1;          /* rows the edge can cross */
     int32_t sky0, sky_span, ground0, ground_span;
     uint32_t sky_inv, ground_inv;  /* 2^24 / (span + 1): t in 0..255 down the span */
-    /* shading: t = 256 sqrt(u / 256) for u in 0..255, colours by t / 4:
-     * level[u] = t / 4; and the end grain's five rings: ring[u] is 64 on the
-     * darker ones, where wood[] holds their colours */
-    uint8_t level[256], ring[256];
-    rgb565 steel[64], wood[2 * 64];
     /* the help overlay */
     const char *const *lines;
     int nlines, k, lh, bx0, by0, bw, bh;
@@ -238,25 +236,55 @@ static void add_disc(frame *f, spt c, int32_t r, int mat)
     f->nshapes++;
 }
 
-static inline Q16_INLINE rgb565 ball_shade(const frame *f, const disc *d, uint32_t d2, uint32_t h2)
+/* The balls' shading, made by the compiler: for u in 0..255 (a squared
+ * distance in 256ths of the ball's), t = 256 sqrt(u / 256), the largest t
+ * with t^2 <= 256 u; the colours go by t / 4, and the end grain's five
+ * rings by the parity of 5 t / 256. Both are counts of the thresholds t
+ * has passed: t / 4 >= j where j^2 <= 16 u (j from 1 to 63, t < 256),
+ * 5 t / 256 >= k where ceil(256 k / 5)^2 <= 256 u (k from 1 to 4). Being
+ * constant they sit in flash, not in each frame on the stack. */
+#define LEVEL_GE(u, j) ((j) * (j) <= 16 * (u))
+#define LEVEL8(u, j) (LEVEL_GE(u, j) + LEVEL_GE(u, (j) + 1) + LEVEL_GE(u, (j) + 2) + LEVEL_GE(u, (j) + 3) + \
+                      LEVEL_GE(u, (j) + 4) + LEVEL_GE(u, (j) + 5) + LEVEL_GE(u, (j) + 6) + LEVEL_GE(u, (j) + 7))
+#define LEVEL(u) (LEVEL8(u, 1) + LEVEL8(u, 9) + LEVEL8(u, 17) + LEVEL8(u, 25) + LEVEL8(u, 33) + LEVEL8(u, 41) + \
+                  LEVEL8(u, 49) + LEVEL8(u, 57) - LEVEL_GE(u, 64))
+#define RING_GE(u, k) ((256 * (k) + 4) / 5 * ((256 * (k) + 4) / 5) <= 256 * (u))
+/* 64 on the darker rings: an index into wood[] */
+#define RING(u) (((RING_GE(u, 1) + RING_GE(u, 2) + RING_GE(u, 3) + RING_GE(u, 4)) & 1) * 64)
+#define REP4(m, i) m(i), m((i) + 1), m((i) + 2), m((i) + 3)
+#define REP16(m, i) REP4(m, i), REP4(m, (i) + 4), REP4(m, (i) + 8), REP4(m, (i) + 12)
+#define REP64(m, i) REP16(m, i), REP16(m, (i) + 16), REP16(m, (i) + 32), REP16(m, (i) + 48)
+#define REP256(m) REP64(m, 0), REP64(m, 64), REP64(m, 128), REP64(m, 192)
+static const uint8_t level[256] = { REP256(LEVEL) };
+static const uint8_t ring[256] = { REP256(RING) };
+/* The colours by t / 4 = i, from the middle of its range, tt = 4 i + 2:
+ * steel lighter towards the highlight, wood in two shades for the rings. */
+#define SHADE_V(i) (250 - (4 * (i) + 2) * 190 / 256)
+#define SHADE_K(i) (256 - (4 * (i) + 2) * 110 / 256)
+#define STEEL(i) RGB(SHADE_V(i), SHADE_V(i), SHADE_V(i) + 12 > 255 ? 255 : SHADE_V(i) + 12)
+#define WOOD0(i) RGB(222 * SHADE_K(i) / 256, 160 * SHADE_K(i) / 256, 92 * SHADE_K(i) / 256)
+#define WOOD1(i) RGB(204 * SHADE_K(i) / 256, 142 * SHADE_K(i) / 256, 83 * SHADE_K(i) / 256)
+static const rgb565 steel[64] = { REP64(STEEL, 0) };
+static const rgb565 wood[2 * 64] = { REP64(WOOD0, 0), REP64(WOOD1, 0) };
+
+static inline Q16_INLINE rgb565 ball_shade(const disc *d, uint32_t d2, uint32_t h2)
 {
     uint32_t u = (h2 * d->inv_h) >> 23;
-    int t = f->level[u > 255 ? 255 : u];
-    if (d->mat == MAT_STEEL) return f->steel[t];
+    int t = level[u > 255 ? 255 : u];
+    if (d->mat == MAT_STEEL) return steel[t];
     /* the end grain: five rings, from the distance to the centre */
-    return f->wood[f->ring[(d2 * d->inv_c) >> 23] + t];
+    return wood[ring[(d2 * d->inv_c) >> 23] + t];
 }
 
 /* A pixel of the rim, between t_in and t_out: the outline's antialiased
  * edge, or the shading under the dark line inside it. */
-static inline Q16_INLINE void rim_pixel(const frame *f, const disc *d, rgb565 *p, int32_t d2, int32_t h2,
-                                        rgb565 outline)
+static inline Q16_INLINE void rim_pixel(const disc *d, rgb565 *p, int32_t d2, int32_t h2, rgb565 outline)
 {
     int32_t rim = d->r - SUB, dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
     if (dd > rim) {
         blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
     } else {
-        rgb565 c = ball_shade(f, d, (uint32_t)d2, (uint32_t)h2);
+        rgb565 c = ball_shade(d, (uint32_t)d2, (uint32_t)h2);
         *p = dd > rim - SUB ? mix(c, rgb(60, 40, 20), SUB - (rim - dd)) : c;
     }
 }
@@ -265,7 +293,7 @@ static inline Q16_INLINE void rim_pixel(const frame *f, const disc *d, rgb565 *p
  * rim from either side to the plain shading, a run of its own (both are
  * rings, so a row crosses each in at most two pieces), shaded in a loop
  * for the ball's material. */
-static void draw_disc(const frame *f, const target *t, const shape *sh)
+static void draw_disc(const target *t, const shape *sh)
 {
     const disc *d = &sh->s.d;
     rgb565 outline = d->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
@@ -281,18 +309,18 @@ static void draw_disc(const frame *f, const target *t, const shape *sh)
         for (; p <= end && dx * dx + dy2 >= t_out; p++) dx += SUB;
         for (; end >= p && dxe * dxe + dy2 >= t_out; end--) dxe -= SUB;
         for (; p <= end && dx * dx + dy2 > t_in; p++, dx += SUB)
-            rim_pixel(f, d, p, dx * dx + dy2, dx * dx + dy2 + r3x2 * dx + hc, outline);
+            rim_pixel(d, p, dx * dx + dy2, dx * dx + dy2 + r3x2 * dx + hc, outline);
         for (; end > p && dxe * dxe + dy2 > t_in; end--, dxe -= SUB)
-            rim_pixel(f, d, end, dxe * dxe + dy2, dxe * dxe + dy2 + r3x2 * dxe + hc, outline);
+            rim_pixel(d, end, dxe * dxe + dy2, dxe * dxe + dy2 + r3x2 * dxe + hc, outline);
         if (d->mat == MAT_STEEL) {
             for (; p <= end; p++, dx += SUB) {
                 uint32_t u = ((uint32_t)(dx * dx + dy2 + r3x2 * dx + hc) * d->inv_h) >> 23;
-                *p = f->steel[f->level[u > 255 ? 255 : u]];
+                *p = steel[level[u > 255 ? 255 : u]];
             }
         } else {
             for (; p <= end; p++, dx += SUB) {
                 uint32_t d2 = (uint32_t)(dx * dx + dy2), u = ((d2 + (uint32_t)(r3x2 * dx + hc)) * d->inv_h) >> 23;
-                *p = f->wood[f->ring[(d2 * d->inv_c) >> 23] + f->level[u > 255 ? 255 : u]];
+                *p = wood[ring[(d2 * d->inv_c) >> 23] + level[u > 255 ? 255 : u]];
             }
         }
     }
@@ -374,7 +402,6 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
 }
 
 /* Wood: six stripes of grain along the bar, a darker line down each side. */
-#define RGB(r, g, b) ((rgb565)((((r) >> 3) << 11) | (((g) >> 2) << 5) | ((b) >> 3)))
 #define WOOD(grain, edge) RGB(214 - (grain) * 22 - (edge) * 60, 150 - (grain) * 18 - (edge) * 60, \
                               84 - (grain) * 10 - (edge) * 30)
 static const rgb565 wood_side[2][2] = { { WOOD(0, 0), WOOD(0, 1) }, { WOOD(1, 0), WOOD(1, 1) } };
@@ -714,22 +741,6 @@ static Q16_NOINLINE void overlay(const frame *f, const target *t)
 
 /* --------------------------------------------------------------- frame -- */
 
-static void shading_tables(frame *f)
-{
-    int i, t = 0;
-    for (i = 0; i < 256; i++) {
-        while ((t + 1) * (t + 1) <= 256 * i) t++;
-        f->level[i] = (uint8_t)(t >> 2);
-        f->ring[i] = (uint8_t)(((t * 5) >> 8 & 1) * 64);
-    }
-    for (i = 0; i < 64; i++) {
-        int tt = i * 4 + 2, v = 250 - tt * 190 / 256, k = 256 - tt * 110 / 256, ring;
-        f->steel[i] = rgb(v, v, clampi(v + 12, 0, 255));
-        for (ring = 0; ring < 2; ring++)
-            f->wood[ring * 64 + i] = rgb((222 - 18 * ring) * k / 256, (160 - 18 * ring) * k / 256, (92 - 9 * ring) * k / 256);
-    }
-}
-
 /* The body's balls on screen come from m, where render_frame put them. */
 static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b, const render_memory *m)
 {
@@ -796,7 +807,6 @@ static void frame_begin(frame *f, const sim_world *w, const char *const *lines, 
     f->ground_span = maxi(0, f->oy + (int32_t)(((int64_t)WORLD_H * SUB * f->s) >> 16) - f->ground0);
     f->sky_inv = (1u << 24) / (uint32_t)(f->sky_span + 1);
     f->ground_inv = (1u << 24) / (uint32_t)(f->ground_span + 1);
-    shading_tables(f);
     f->nshapes = 0;
     for (b = 0; b < w->nbodies; b++) {
         f->body_shapes[b] = f->nshapes;
@@ -815,7 +825,7 @@ static void draw_clip(const frame *f, const target *t)
     for (i = 0; i < f->nshapes; i++) {
         const shape *sh = &f->shapes[i];
         if (!clip_box(t, sh)) continue;
-        if (sh->kind == SHAPE_DISC) draw_disc(f, t, sh);
+        if (sh->kind == SHAPE_DISC) draw_disc(t, sh);
         else if (sh->kind == SHAPE_BAR) draw_bar(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
         else draw_coil(f, t, &sh->s.c);
     }
