@@ -442,9 +442,18 @@ static Q16_NOINLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32
 {
     if (sy >= 0) {
         for (; p != end && g < lo; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        /* the middle, the most, two pixels at a time while both are in it */
+        for (; end - p >= 2 && g + sy <= hi; p += 2, g += 2 * sy) {
+            p[0] = wood_side[stripe(g, grain)][0];
+            p[1] = wood_side[stripe(g + sy, grain)][0];
+        }
         for (; p != end && g <= hi; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
     } else {
         for (; p != end && g > hi; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        for (; end - p >= 2 && g + sy >= lo; p += 2, g += 2 * sy) {
+            p[0] = wood_side[stripe(g, grain)][0];
+            p[1] = wood_side[stripe(g + sy, grain)][0];
+        }
         for (; p != end && g >= lo; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
     }
     for (; p != end; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
