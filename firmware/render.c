@@ -604,8 +604,21 @@ static Q16_NOINLINE void draw_coil(const frame *f, const target *t, const coil *
 
 /* ----------------------------------------------------------- background -- */
 
+/* The high word of a b, from four 16-bit products (the M0 has no 64-bit
+ * multiply: a call to the library's costs several times as much). */
+static uint32_t mul_hi(uint32_t a, uint32_t b)
+{
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t lh = al * bh, hl = ah * bl;
+    return ah * bh + (lh >> 16) + (hl >> 16) + (((al * bl) >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu)) / 65536u;
+}
+
 static void ground_knots(frame *f)
 {
+    /* SUB per world unit in Q16, under 2^22 for displays up to 4096 wide;
+     * the ground's height below the world's top, a positive Q16 under
+     * 768 units, times it, over 2^32: its depth in SUB */
+    uint32_t per_px = (uint32_t)(f->s * SUB);
     /* world units per SUB in Q16, and the world x of knot 0, both modulo
      * 2^32 (Q16 wraps at 65536 units, a whole number of the waves' turns) */
     uint32_t per_sub = (uint32_t)(((int64_t)1 << 32) / (f->s * SUB));
@@ -616,7 +629,7 @@ static void ground_knots(frame *f)
     for (k = 0; k < f->nknots; k++, wq += per_knot) {
         /* ground height in world units, Q16: 150 plus a slow wave */
         int32_t gh = 150 * 65536 + q16_sin((wq * 96u) >> 16) * 24 + q16_sin(((wq * 41u) >> 16) + 9000u) * 14;
-        int32_t y = (int32_t)(f->oy + (((int64_t)(WORLD_H * 65536 - gh) * SUB * f->s) >> 32));
+        int32_t y = f->oy + (int32_t)mul_hi((uint32_t)(WORLD_H * 65536 - gh), per_px);
         f->knot[k] = y;
         lo = mini(lo, y);
         hi = maxi(hi, y);
