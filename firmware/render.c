@@ -30,7 +30,7 @@ typedef struct {
     int x0, y0, x1, y1;
 } target;
 
-static rgb565 *at(const target *t, int x, int y)
+static inline Q16_INLINE rgb565 *at(const target *t, int x, int y)
 {
     return &t->buf[(y - t->by) * t->stride + (x - t->bx)];
 }
@@ -39,6 +39,9 @@ static rgb565 rgb(int r, int g, int b)
 {
     return (rgb565)(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3));
 }
+
+/* rgb for constants, in tables */
+#define RGB(r, g, b) ((rgb565)((((r) >> 3) << 11) | (((g) >> 2) << 5) | ((b) >> 3)))
 
 static inline Q16_INLINE int clampi(int v, int lo, int hi) { return v < lo ? lo : v > hi ? hi : v; }
 static inline Q16_INLINE int32_t mini(int32_t a, int32_t b) { return a < b ? a : b; }
@@ -149,9 +152,6 @@ typedef struct {
     int hill0, hill1;          /* rows the edge can cross */
     int32_t sky0, sky_span, ground0, ground_span;
     uint32_t sky_inv, ground_inv;  /* 2^24 / (span + 1): t in 0..255 down the span */
-    /* shading: t = 256 sqrt(u / 256) for u in 0..255; colours by t / 4 */
-    uint8_t root[256];
-    rgb565 steel[64], wood[2][64];
     /* the help overlay */
     const char *const *lines;
     int nlines, k, lh, bx0, by0, bw, bh;
@@ -181,19 +181,29 @@ static int clip_box(const target *t, const shape *s)
 
 /* --------------------------------------------------------------- discs -- */
 
-static int disc_setup(disc *d, spt c, int32_t r, int mat)
+/* like, when not 0, a ball of the same radius set up before: its
+ * quotients are taken over rather than divided again (a body's balls
+ * mostly share a radius, and the M0 divides in software). */
+static int disc_setup(disc *d, spt c, int32_t r, int mat, const disc *like)
 {
     int32_t rim = r - SUB, h;
     if (r < 0 || r >= RADIUS_MAX) return 0;
     d->cx = c.x;
     d->cy = c.y;
     d->r = r;
-    d->r3 = r / 3;
     d->mat = (uint8_t)mat;
     d->t_out = (r + SUB_HALF) * (r + SUB_HALF);
     d->t_in = rim - SUB >= 0 ? (rim - SUB) * (rim - SUB) : -1;
     d->c0 = maxi(r - 12, SUB);
     d->c0sq = d->c0 * d->c0;
+    if (like && like->r == r) {
+        d->r3 = like->r3;
+        d->lin = like->lin;
+        d->inv_h = like->inv_h;
+        d->inv_c = like->inv_c;
+        return 1;
+    }
+    d->r3 = r / 3;
     d->lin = (1 << 23) / d->c0;
     h = r + r / 3 + 1;
     d->inv_h = (uint32_t)(0x80000000u / ((uint32_t)h * (uint32_t)h));
@@ -216,7 +226,8 @@ static int disc_covers(int32_t r, int32_t lin, int32_t dist)
 static void add_disc(frame *f, spt c, int32_t r, int mat)
 {
     shape *sh = &f->shapes[f->nshapes];
-    if (!disc_setup(&sh->s.d, c, r, mat)) return;
+    const shape *prev = f->nshapes > 0 && sh[-1].kind == SHAPE_DISC ? &sh[-1] : 0;
+    if (!disc_setup(&sh->s.d, c, r, mat, prev ? &prev->s.d : 0)) return;
     sh->kind = SHAPE_DISC;
     sh->x0 = px_of(c.x - r - SUB_HALF);
     sh->x1 = px_of(c.x + r + SUB_HALF);
@@ -225,39 +236,91 @@ static void add_disc(frame *f, spt c, int32_t r, int mat)
     f->nshapes++;
 }
 
-static inline Q16_INLINE rgb565 ball_shade(const frame *f, const disc *d, uint32_t d2, uint32_t h2)
+/* The balls' shading, made by the compiler: for u in 0..255 (a squared
+ * distance in 256ths of the ball's), t = 256 sqrt(u / 256), the largest t
+ * with t^2 <= 256 u; the colours go by t / 4, and the end grain's five
+ * rings by the parity of 5 t / 256. Both are counts of the thresholds t
+ * has passed: t / 4 >= j where j^2 <= 16 u (j from 1 to 63, t < 256),
+ * 5 t / 256 >= k where ceil(256 k / 5)^2 <= 256 u (k from 1 to 4). Being
+ * constant they sit in flash, not in each frame on the stack. */
+#define LEVEL_GE(u, j) ((j) * (j) <= 16 * (u))
+#define LEVEL8(u, j) (LEVEL_GE(u, j) + LEVEL_GE(u, (j) + 1) + LEVEL_GE(u, (j) + 2) + LEVEL_GE(u, (j) + 3) + \
+                      LEVEL_GE(u, (j) + 4) + LEVEL_GE(u, (j) + 5) + LEVEL_GE(u, (j) + 6) + LEVEL_GE(u, (j) + 7))
+#define LEVEL(u) (LEVEL8(u, 1) + LEVEL8(u, 9) + LEVEL8(u, 17) + LEVEL8(u, 25) + LEVEL8(u, 33) + LEVEL8(u, 41) + \
+                  LEVEL8(u, 49) + LEVEL8(u, 57) - LEVEL_GE(u, 64))
+#define RING_GE(u, k) ((256 * (k) + 4) / 5 * ((256 * (k) + 4) / 5) <= 256 * (u))
+/* 64 on the darker rings: an index into wood[] */
+#define RING(u) (((RING_GE(u, 1) + RING_GE(u, 2) + RING_GE(u, 3) + RING_GE(u, 4)) & 1) * 64)
+#define REP4(m, i) m(i), m((i) + 1), m((i) + 2), m((i) + 3)
+#define REP16(m, i) REP4(m, i), REP4(m, (i) + 4), REP4(m, (i) + 8), REP4(m, (i) + 12)
+#define REP64(m, i) REP16(m, i), REP16(m, (i) + 16), REP16(m, (i) + 32), REP16(m, (i) + 48)
+#define REP256(m) REP64(m, 0), REP64(m, 64), REP64(m, 128), REP64(m, 192)
+static const uint8_t level[256] = { REP256(LEVEL) };
+static const uint8_t ring[256] = { REP256(RING) };
+/* The colours by t / 4 = i, from the middle of its range, tt = 4 i + 2:
+ * steel lighter towards the highlight, wood in two shades for the rings. */
+#define SHADE_V(i) (250 - (4 * (i) + 2) * 190 / 256)
+#define SHADE_K(i) (256 - (4 * (i) + 2) * 110 / 256)
+#define STEEL(i) RGB(SHADE_V(i), SHADE_V(i), SHADE_V(i) + 12 > 255 ? 255 : SHADE_V(i) + 12)
+#define WOOD0(i) RGB(222 * SHADE_K(i) / 256, 160 * SHADE_K(i) / 256, 92 * SHADE_K(i) / 256)
+#define WOOD1(i) RGB(204 * SHADE_K(i) / 256, 142 * SHADE_K(i) / 256, 83 * SHADE_K(i) / 256)
+static const rgb565 steel[64] = { REP64(STEEL, 0) };
+static const rgb565 wood[2 * 64] = { REP64(WOOD0, 0), REP64(WOOD1, 0) };
+
+static inline Q16_INLINE rgb565 ball_shade(const disc *d, uint32_t d2, uint32_t h2)
 {
     uint32_t u = (h2 * d->inv_h) >> 23;
-    int t = f->root[u > 255 ? 255 : u] >> 2;
-    if (d->mat == MAT_STEEL) return f->steel[t];
+    int t = level[u > 255 ? 255 : u];
+    if (d->mat == MAT_STEEL) return steel[t];
     /* the end grain: five rings, from the distance to the centre */
-    return f->wood[((f->root[(d2 * d->inv_c) >> 23] * 5) >> 8) & 1][t];
+    return wood[ring[(d2 * d->inv_c) >> 23] + t];
 }
 
-static void draw_disc(const frame *f, const target *t, const shape *sh)
+/* A pixel of the rim, between t_in and t_out: the outline's antialiased
+ * edge, or the shading under the dark line inside it. */
+static inline Q16_INLINE void rim_pixel(const disc *d, rgb565 *p, int32_t d2, int32_t h2, rgb565 outline)
+{
+    int32_t rim = d->r - SUB, dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
+    if (dd > rim) {
+        blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
+    } else {
+        rgb565 c = ball_shade(d, (uint32_t)d2, (uint32_t)h2);
+        *p = dd > rim - SUB ? mix(c, rgb(60, 40, 20), SUB - (rim - dd)) : c;
+    }
+}
+
+/* Each row: in from either end of the box to the ball, then through the
+ * rim from either side to the plain shading, a run of its own (both are
+ * rings, so a row crosses each in at most two pieces), shaded in a loop
+ * for the ball's material. */
+static void draw_disc(const target *t, const shape *sh)
 {
     const disc *d = &sh->s.d;
     rgb565 outline = d->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
-    rgb565 line = rgb(60, 40, 20);
-    int32_t rim = d->r - SUB;
     int x0 = maxi(sh->x0, t->x0), x1 = mini(sh->x1, t->x1 - 1);
     int y0 = maxi(sh->y0, t->y0), y1 = mini(sh->y1, t->y1 - 1), y;
     for (y = y0; y <= y1; y++) {
         /* d^2 and the squared distance from the highlight, a third of the
          * radius up and to the left: h^2 = d^2 + 2 r3 (dx + dy) + 2 r3^2 */
         int32_t dy = y * SUB + SUB_HALF - d->cy, dx = x0 * SUB + SUB_HALF - d->cx, dy2 = dy * dy;
-        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3;
+        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3, t_out = d->t_out, t_in = d->t_in;
+        int32_t dxe = dx + (x1 - x0) * SUB;
         rgb565 *p = at(t, x0, y), *end = p + (x1 - x0);
-        for (; p <= end; p++, dx += SUB) {
-            int32_t d2 = dx * dx + dy2, dd;
-            if (d2 >= d->t_out) continue;
-            if (d2 <= d->t_in) { *p = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + r3x2 * dx + hc)); continue; }
-            dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
-            if (dd > rim) {
-                blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
-            } else {
-                rgb565 c = ball_shade(f, d, (uint32_t)d2, (uint32_t)(d2 + r3x2 * dx + hc));
-                *p = dd > rim - SUB ? mix(c, line, SUB - (rim - dd)) : c;
+        for (; p <= end && dx * dx + dy2 >= t_out; p++) dx += SUB;
+        for (; end >= p && dxe * dxe + dy2 >= t_out; end--) dxe -= SUB;
+        for (; p <= end && dx * dx + dy2 > t_in; p++, dx += SUB)
+            rim_pixel(d, p, dx * dx + dy2, dx * dx + dy2 + r3x2 * dx + hc, outline);
+        for (; end > p && dxe * dxe + dy2 > t_in; end--, dxe -= SUB)
+            rim_pixel(d, end, dxe * dxe + dy2, dxe * dxe + dy2 + r3x2 * dxe + hc, outline);
+        if (d->mat == MAT_STEEL) {
+            for (; p <= end; p++, dx += SUB) {
+                uint32_t u = ((uint32_t)(dx * dx + dy2 + r3x2 * dx + hc) * d->inv_h) >> 23;
+                *p = steel[level[u > 255 ? 255 : u]];
+            }
+        } else {
+            for (; p <= end; p++, dx += SUB) {
+                uint32_t d2 = (uint32_t)(dx * dx + dy2), u = ((d2 + (uint32_t)(r3x2 * dx + hc)) * d->inv_h) >> 23;
+                *p = wood[ring[(d2 * d->inv_c) >> 23] + level[u > 255 ? 255 : u]];
             }
         }
     }
@@ -279,11 +342,18 @@ static int bar_line(bar *b, spt a, spt e)
     return 1;
 }
 
-static void bar_style(bar *b, int32_t hw, rgb565 colour)
+/* like, when not 0, a bar of the same half width styled before: its
+ * quotients are taken over (a body's sticks mostly share one). */
+static void bar_style(bar *b, int32_t hw, rgb565 colour, const bar *like)
 {
     b->hw = hw;
-    b->lin = (1 << 23) / maxi(hw, SUB);
-    b->grain = 393216 / (2 * hw + 1);
+    if (like && like->hw == hw) {
+        b->lin = like->lin;
+        b->grain = like->grain;
+    } else {
+        b->lin = (1 << 23) / maxi(hw, SUB);
+        b->grain = 393216 / (2 * hw + 1);
+    }
     b->colour = colour;
     b->halfw = -1;
 }
@@ -308,7 +378,7 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
     spt e = { b.x - a.x, b.y - a.y };
     if (hw < 0 || hw >= RADIUS_MAX || !bar_line(br, a, e)) return;
     sh->kind = SHAPE_BAR;
-    bar_style(br, hw, colour);
+    bar_style(br, hw, colour, f->nshapes > 0 && sh[-1].kind == SHAPE_BAR ? &sh[-1].s.b : 0);
     bar_box(sh, a, b, hw, br->len);
     br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
     br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
@@ -332,7 +402,6 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
 }
 
 /* Wood: six stripes of grain along the bar, a darker line down each side. */
-#define RGB(r, g, b) ((rgb565)((((r) >> 3) << 11) | (((g) >> 2) << 5) | ((b) >> 3)))
 #define WOOD(grain, edge) RGB(214 - (grain) * 22 - (edge) * 60, 150 - (grain) * 18 - (edge) * 60, \
                               84 - (grain) * 10 - (edge) * 30)
 static const rgb565 wood_side[2][2] = { { WOOD(0, 0), WOOD(0, 1) }, { WOOD(1, 0), WOOD(1, 1) } };
@@ -344,46 +413,57 @@ static inline Q16_INLINE rgb565 bar_colour(const bar *b, int32_t across, int edg
     return wood_side[(((g > 0 ? g : 0) >> 8) * b->grain >> 20) & 1][edgy];
 }
 
-/* One pixel of a bar, along and across from its start: 1, drawing
- * nothing, when it lies in the solid part beside the bar (the row's run of
- * those is filled apart); otherwise it draws what covers it. Beside the
- * bar the distance is the one across; past an end, the distance to it. */
-static Q16_NOINLINE int bar_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across)
+/* One pixel of a bar past one of its ends (along outside 0..len, inside
+ * amin..amax), along and across from its start: what the round end
+ * covers, from the distance to the end. The pixels beside the bar, the
+ * many, are drawn by draw_bar itself. */
+static Q16_NOINLINE void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across)
 {
-    int32_t hw = b->hw, a = absi(across), rout = (hw + SUB_HALF) * UNIT, o, os, as, d2, c0;
+    int32_t hw = b->hw, o = along < 0 ? -along : along - b->len, os = o >> 12, as = absi(across) >> 12, d2, c0;
     int edgy;
-    if (a >= rout) return 0;
-    if ((uint32_t)along <= (uint32_t)b->len) {
-        if (hw >= SUB_HALF && a <= (hw - SUB_HALF) * UNIT) return 1;
-        blend(p, bar_colour(b, across, hw < SUB || a > (hw - SUB) * UNIT), (rout - a) >> 11);
-        return 0;
-    }
-    if (along < b->amin || along > b->amax) return 0;
-    o = along < 0 ? -along : along - b->len;
-    os = o >> 12;
-    as = a >> 12;
     d2 = os * os + as * as;
-    if (d2 >= (hw + SUB_HALF) * (hw + SUB_HALF)) return 0;
+    if (d2 >= (hw + SUB_HALF) * (hw + SUB_HALF)) return;
     edgy = hw < SUB || d2 > (hw - SUB) * (hw - SUB);
     c0 = maxi(hw, SUB);
     if (hw >= SUB_HALF && d2 <= (hw - SUB_HALF) * (hw - SUB_HALF)) *p = bar_colour(b, across, edgy);
     else blend(p, bar_colour(b, across, edgy),
                clampi((hw + SUB_HALF - (c0 + asr((d2 - c0 * c0) * b->lin, 24))) * 2, 0, OPAQUE));
-    return 0;
 }
 
-/* The solid run of a wooden bar's row, g = across + hw (in along-across
- * units) at its first pixel: the grain's stripe from g, the darker side
- * line where |across| > hw - 1 pixel, i.e. g outside [lo, lo + span]. */
-static void wood_run(rgb565 *p, const rgb565 *q, int32_t g, int32_t sy, int32_t grain, int32_t lo, uint32_t span)
+/* The grain's stripe at g = across + hw (in along-across units). */
+static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain) { return (uint32_t)((g >> 8) * grain) << 11 >> 31; }
+
+/* A wooden bar's solid run of a row, p up to end, g growing by sy a
+ * pixel: the darker side line where g < lo or g > hi (|across| > hw - 1
+ * pixel), the stripes alone between. g runs one way, so in three parts,
+ * each a loop of one test, where one loop worked out both for each pixel. */
+static Q16_NOINLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain, int32_t lo,
+                                  int32_t hi)
 {
-    for (; p <= q; p++, g += sy)
-        *p = wood_side[(uint32_t)((g >> 8) * grain) << 11 >> 31][(uint32_t)(g - lo) > span];
+    if (sy >= 0) {
+        for (; p != end && g < lo; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        /* the middle, the most, two pixels at a time while both are in it */
+        for (; end - p >= 2 && g + sy <= hi; p += 2, g += 2 * sy) {
+            p[0] = wood_side[stripe(g, grain)][0];
+            p[1] = wood_side[stripe(g + sy, grain)][0];
+        }
+        for (; p != end && g <= hi; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
+    } else {
+        for (; p != end && g > hi; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        for (; end - p >= 2 && g + sy >= lo; p += 2, g += 2 * sy) {
+            p[0] = wood_side[stripe(g, grain)][0];
+            p[1] = wood_side[stripe(g + sy, grain)][0];
+        }
+        for (; p != end && g >= lo; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
+    }
+    for (; p != end; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
 }
 
 /* Each row: from either end of its candidate pixels in to the solid run,
- * pixel by pixel, past what lies outside; the run itself by its stripes
- * (a bar's solid pixels in a row are one run, for it is convex). */
+ * pixel by pixel, past what lies outside, blending the antialiased edge
+ * beside the bar here and leaving the round ends to bar_end_pixel; the
+ * run itself by its stripes (a bar's solid pixels in a row are one run,
+ * for it is convex). */
 static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
 {
     int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
@@ -404,12 +484,20 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         }
         if (lo > hi) continue;
         along = (lo * SUB + SUB_HALF - ax) * ux + py * uy;
+        /* along runs one way over the row: a row wholly past an end that
+         * a ball hides (or that its round end does not reach) is empty */
+        ra = along + (hi - lo) * sx;
+        if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) continue;
         across = (lo * SUB + SUB_HALF - ax) * uy - py * ux;
         for (p = at(t, lo, y), q = p + (hi - lo); p <= q; p++, along += sx, across += sy) {
             int32_t a = absi(across);
             if (a >= rout) continue;
-            if ((uint32_t)along <= len && a <= rin) break;
-            bar_pixel(b, p, along, across);
+            if ((uint32_t)along <= len) {
+                if (a <= rin) break;
+                blend(p, bar_colour(b, across, a > edge), (rout - a) >> 11);
+            } else if (along >= b->amin && along <= b->amax) {
+                bar_end_pixel(b, p, along, across);
+            }
         }
         if (p > q) continue;
         ra = along + (int32_t)(q - p) * sx;
@@ -417,12 +505,16 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         for (; q > p; q--, ra -= sx, rc -= sy) {
             int32_t a = absi(rc);
             if (a >= rout) continue;
-            if ((uint32_t)ra <= len && a <= rin) break;
-            bar_pixel(b, q, ra, rc);
+            if ((uint32_t)ra <= len) {
+                if (a <= rin) break;
+                blend(q, bar_colour(b, rc, a > edge), (rout - a) >> 11);
+            } else if (ra >= b->amin && ra <= b->amax) {
+                bar_end_pixel(b, q, ra, rc);
+            }
         }
         if (colour) fill(p, (int)(q - p) + 1, colour);
-        else if (edge >= 0) wood_run(p, q, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, (uint32_t)(2 * edge));
-        else wood_run(p, q, across + hw * UNIT, sy, b->grain, -1, 0); /* under two pixels wide: all side line */
+        else if (edge >= 0) wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, hw * UNIT + edge);
+        else wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, 1, 0); /* under two pixels wide: all side line */
     }
 }
 
@@ -491,7 +583,7 @@ static Q16_NOINLINE void draw_coil(const frame *f, const target *t, const coil *
     bar *b = &piece.s.b;
     spt prev = coil_joint(c, 0);
     int k;
-    bar_style(b, f->coil_hw, f->coil_colour);
+    bar_style(b, f->coil_hw, f->coil_colour, 0);
     for (k = 1; k <= 2 * COILS; k++) {
         spt q = coil_joint(c, k);
         int dir = k == 1 ? 0 : k == 2 * COILS ? 3 : (k & 1 ? 1 : 2);
@@ -512,8 +604,21 @@ static Q16_NOINLINE void draw_coil(const frame *f, const target *t, const coil *
 
 /* ----------------------------------------------------------- background -- */
 
+/* The high word of a b, from four 16-bit products (the M0 has no 64-bit
+ * multiply: a call to the library's costs several times as much). */
+static uint32_t mul_hi(uint32_t a, uint32_t b)
+{
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t lh = al * bh, hl = ah * bl;
+    return ah * bh + (lh >> 16) + (hl >> 16) + (((al * bl) >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu)) / 65536u;
+}
+
 static void ground_knots(frame *f)
 {
+    /* SUB per world unit in Q16, under 2^22 for displays up to 4096 wide;
+     * the ground's height below the world's top, a positive Q16 under
+     * 768 units, times it, over 2^32: its depth in SUB */
+    uint32_t per_px = (uint32_t)(f->s * SUB);
     /* world units per SUB in Q16, and the world x of knot 0, both modulo
      * 2^32 (Q16 wraps at 65536 units, a whole number of the waves' turns) */
     uint32_t per_sub = (uint32_t)(((int64_t)1 << 32) / (f->s * SUB));
@@ -524,7 +629,7 @@ static void ground_knots(frame *f)
     for (k = 0; k < f->nknots; k++, wq += per_knot) {
         /* ground height in world units, Q16: 150 plus a slow wave */
         int32_t gh = 150 * 65536 + q16_sin((wq * 96u) >> 16) * 24 + q16_sin(((wq * 41u) >> 16) + 9000u) * 14;
-        int32_t y = (int32_t)(f->oy + (((int64_t)(WORLD_H * 65536 - gh) * SUB * f->s) >> 32));
+        int32_t y = f->oy + (int32_t)mul_hi((uint32_t)(WORLD_H * 65536 - gh), per_px);
         f->knot[k] = y;
         lo = mini(lo, y);
         hi = maxi(hi, y);
@@ -658,22 +763,8 @@ static Q16_NOINLINE void overlay(const frame *f, const target *t)
 
 /* --------------------------------------------------------------- frame -- */
 
-static void shading_tables(frame *f)
-{
-    int i, t = 0;
-    for (i = 0; i < 256; i++) {
-        while ((t + 1) * (t + 1) <= 256 * i) t++;
-        f->root[i] = (uint8_t)t;
-    }
-    for (i = 0; i < 64; i++) {
-        int tt = i * 4 + 2, v = 250 - tt * 190 / 256, k = 256 - tt * 110 / 256, ring;
-        f->steel[i] = rgb(v, v, clampi(v + 12, 0, 255));
-        for (ring = 0; ring < 2; ring++)
-            f->wood[ring][i] = rgb((222 - 18 * ring) * k / 256, (160 - 18 * ring) * k / 256, (92 - 9 * ring) * k / 256);
-    }
-}
-
-static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b)
+/* The body's balls on screen come from m, where render_frame put them. */
+static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b, const render_memory *m)
 {
     spt s[POOL_POINTS];
     int32_t r[POOL_POINTS], lin[POOL_POINTS];
@@ -681,9 +772,11 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
     /* A body's links join its own points: without points, nothing to draw. */
     if (b->npoints == 0) return;
     for (i = 0; i < b->npoints; i++) {
-        s[i] = to_screen(f, w->pt[b->first_point + i].pos);
-        r[i] = to_px_len(f, w->pt[b->first_point + i].radius);
-        lin[i] = (1 << 23) / maxi(r[i] - 12, SUB);
+        s[i].x = m->sx[b->first_point + i];
+        s[i].y = m->sy[b->first_point + i];
+        r[i] = m->sr[b->first_point + i];
+        /* a body's balls mostly share a radius: divide once for them */
+        lin[i] = i > 0 && r[i] == r[i - 1] ? lin[i - 1] : (1 << 23) / maxi(r[i] - 12, SUB);
     }
     for (i = b->first_link; i < b->first_link + b->nlinks; i++) {
         const sim_link *l = &w->ln[i];
@@ -723,7 +816,7 @@ static void fit(frame *f, int width, int height)
     coil_wire(f);
 }
 
-static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines)
+static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, const render_memory *m)
 {
     int b, width = f->width;
     for (f->shift = 4; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
@@ -736,11 +829,10 @@ static void frame_begin(frame *f, const sim_world *w, const char *const *lines, 
     f->ground_span = maxi(0, f->oy + (int32_t)(((int64_t)WORLD_H * SUB * f->s) >> 16) - f->ground0);
     f->sky_inv = (1u << 24) / (uint32_t)(f->sky_span + 1);
     f->ground_inv = (1u << 24) / (uint32_t)(f->ground_span + 1);
-    shading_tables(f);
     f->nshapes = 0;
     for (b = 0; b < w->nbodies; b++) {
         f->body_shapes[b] = f->nshapes;
-        add_body(f, w, &w->body[b]);
+        add_body(f, w, &w->body[b], m);
     }
     f->body_shapes[w->nbodies] = f->nshapes;
     overlay_layout(f, lines, nlines);
@@ -755,7 +847,7 @@ static void draw_clip(const frame *f, const target *t)
     for (i = 0; i < f->nshapes; i++) {
         const shape *sh = &f->shapes[i];
         if (!clip_box(t, sh)) continue;
-        if (sh->kind == SHAPE_DISC) draw_disc(f, t, sh);
+        if (sh->kind == SHAPE_DISC) draw_disc(t, sh);
         else if (sh->kind == SHAPE_BAR) draw_bar(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
         else draw_coil(f, t, &sh->s.c);
     }
@@ -883,7 +975,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     m->pixels = 0;
     /* A scene at rest costs this much and no more. */
     if (!full && !any && m->help == (nlines > 0)) return;
-    frame_begin(&f, w, lines, nlines);
+    frame_begin(&f, w, lines, nlines, m);
     if (full) {
         invalidate(m, clip_area(d, 0, 0, d->width, d->height));
     } else {
