@@ -109,11 +109,12 @@ static const uint8_t font_glyphs[FONT_LAST - FONT_FIRST + 1][FONT_H] = {
 
 uint8_t font_row(char c, int row)
 {
+    unsigned code;
     if (row < 0 || row >= FONT_H)
         return 0;
     /* Plain char may be signed; going through unsigned char keeps bytes
      * above 127 out of range instead of turning them into negative indices. */
-    unsigned code = (unsigned char)c;
+    code = (unsigned char)c;
     if (code < FONT_FIRST || code > FONT_LAST)
         code = '?';
     return font_glyphs[code - FONT_FIRST][row];

@@ -97,7 +97,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
      * if it has none, nothing. Frames are asked in increasing order. */
     for (i = 0, last = 0; i < s.n; last = f) {
         uint32_t want = 0;
-        f = s.ev[i].frame;
         script_step st;
         int pointer = SCRIPT_BUTTONS;
         f = s.ev[i].frame;

@@ -267,6 +267,13 @@ static void terminal_colours(void)
 
 static void terminal_mouse_reports(void)
 {
+    /* Reports that are no pointer (see the end). */
+    static const char *const bad[] = {
+        "\x1b[<2;5;5M", "\x1b[<1;5;5M", "\x1b[<64;5;5M", "\x1b[<65;5;5M", "\x1b[<0;5M", "\x1b[<0;;5M",
+        "\x1b[<;5;5M", "\x1b[<0;5;5;5M", "\x1b[<0;0;5M", "\x1b[<0;99999999999;5M", "\x1b[<0;5;5X",
+        "\x1b[0;5;5M", "\x1b[<0:5;5M",
+    };
+    size_t k;
     term_input in;
     in = feed(" ");
     CHECK(in.buttons == BTN_IMPULSE && !in.mouse);
@@ -299,12 +306,6 @@ static void terminal_mouse_reports(void)
     CHECK(in.mouse && !in.down);
     /* Not the left button, the wheel, or malformed: no pointer, and no key
      * from the bytes of the report either. */
-    static const char *const bad[] = {
-        "\x1b[<2;5;5M", "\x1b[<1;5;5M", "\x1b[<64;5;5M", "\x1b[<65;5;5M", "\x1b[<0;5M", "\x1b[<0;;5M",
-        "\x1b[<;5;5M", "\x1b[<0;5;5;5M", "\x1b[<0;0;5M", "\x1b[<0;99999999999;5M", "\x1b[<0;5;5X",
-        "\x1b[0;5;5M", "\x1b[<0:5;5M",
-    };
-    size_t k;
     for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
         in = feed(bad[k]);
         CHECK_MSG(!in.mouse && in.buttons == 0, "bad report %zu: mouse %d, buttons %#x", k, in.mouse,

@@ -169,8 +169,9 @@ int main(void)
     board_write("stellaris: 128x64 OLED, 60 Hz\n");
     pacing_start();
     for (;;) {
+        uint32_t buttons;
         frame++;
-        uint32_t buttons = keys_to_buttons(gamepad_read());
+        buttons = keys_to_buttons(gamepad_read());
         log_presses(frame, buttons & ~held);
         held = buttons;
         (void)game_step(&g, buttons); /* sounds: none on this board */

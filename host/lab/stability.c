@@ -402,22 +402,23 @@ static void range_note(char *note, size_t size, int k, const range_kind *rk,
     enum { NB = sizeof broken_why / sizeof broken_why[0] };
     double lo[NB], hi[NB];
     int done[NB] = { 0 };
+    int b, c, s, i, shown;
     size_t n = (size_t)snprintf(note, size, "broken, as each run ends:");
-    for (int b = 0; b < NB; b++) {
+    for (b = 0; b < NB; b++) {
         lo[b] = INFINITY, hi[b] = -INFINITY;
-        for (int s = 0; s < 2; s++)
-            for (int i = 0; i < rk->n; i++)
+        for (s = 0; s < 2; s++)
+            for (i = 0; i < rk->n; i++)
                 if (strcmp(vd[s][i], broken_why[b].verdict) == 0)
                     lo[b] = fmin(lo[b], rk->v[i]), hi[b] = fmax(hi[b], rk->v[i]);
     }
-    for (int shown = 0;; shown++) {
-        int b = -1;
-        for (int c = 0; c < NB; c++)
+    for (shown = 0;; shown++) {
+        char a[32], z[32];
+        b = -1;
+        for (c = 0; c < NB; c++)
             if (!done[c] && lo[c] <= hi[c] && (b < 0 || lo[c] < lo[b])) b = c;
         if (b < 0 && !shown) snprintf(note, size, "no run broken: every one ends ok");
         if (b < 0 || n >= size) break;
         done[b] = 1;
-        char a[32], z[32];
         if (lo[b] == hi[b])
             n += (size_t)snprintf(note + n, size - n, "\n%s at %s:\n\t%s", broken_why[b].verdict,
                                   short_g(a, lo[b]), broken_why[b].why);
