@@ -45,9 +45,11 @@ struct enc {
  * concurrent encoders never race on a lazily built global. */
 static void crc_init(uint32_t t[256])
 {
-    for (uint32_t n = 0; n < 256; n++) {
+    uint32_t n;
+    int k;
+    for (n = 0; n < 256; n++) {
         uint32_t c = n;
-        for (int k = 0; k < 8; k++)
+        for (k = 0; k < 8; k++)
             c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
         t[n] = c;
     }
@@ -103,10 +105,11 @@ static void write_raw(struct enc *e, const void *p, size_t n)
 static void put_chunk(struct enc *e, const char type[4], const uint8_t *data, size_t len)
 {
     uint8_t hdr[8], tail[4];
+    uint32_t crc;
     put_be32(hdr, (uint32_t)len);
     memcpy(hdr + 4, type, 4);
     /* The CRC covers the type and the data but not the length. */
-    uint32_t crc = crc_update(e->crctab, 0xFFFFFFFFu, hdr + 4, 4);
+    crc = crc_update(e->crctab, 0xFFFFFFFFu, hdr + 4, 4);
     crc = crc_update(e->crctab, crc, data, len) ^ 0xFFFFFFFFu;
     put_be32(tail, crc);
     write_raw(e, hdr, sizeof hdr);
@@ -190,13 +193,12 @@ static const uint8_t dist_extra[30] = {
 
 static void put_match(struct enc *e, unsigned len, unsigned dist)
 {
-    unsigned i = 28;
+    unsigned i = 28, j = 29;
     while (len_base[i] > len)
         i--;
     put_litlen(e, 257 + i);
     put_bits(e, len - len_base[i], len_extra[i]);
 
-    unsigned j = 29;
     while (dist_base[j] > dist)
         j--;
     put_bits(e, bit_reverse(j, 5), 5); /* fixed distance codes are 5 bits */
@@ -220,14 +222,14 @@ static void insert(struct enc *e, const uint8_t *data, size_t pos)
 
 static void deflate_fixed(struct enc *e, const uint8_t *data, size_t n)
 {
-    for (size_t k = 0; k < HASH_SIZE; k++)
+    size_t k, p, i = 0;
+    for (k = 0; k < HASH_SIZE; k++)
         e->head[k] = -1;
     /* prev[] needs no init: a slot is only read after its position was inserted. */
 
     put_bits(e, 1, 1); /* BFINAL: one block holds everything */
     put_bits(e, 1, 2); /* BTYPE 01: fixed Huffman */
 
-    size_t i = 0;
     while (i < n) {
         size_t best_len = 0, best_dist = 0;
         if (n - i >= MIN_MATCH) {
@@ -236,12 +238,13 @@ static void deflate_fixed(struct enc *e, const uint8_t *data, size_t n)
             unsigned chain = MAX_CHAIN;
             for (; cand >= 0 && chain > 0; chain--) {
                 size_t dist = i - (size_t)cand;
+                const uint8_t *a = data + cand, *b = data + i;
+                int32_t next;
                 /* Checking the distance before reading prev[] also matters
                  * for correctness: slots further back than the window have
                  * been reused by newer positions. */
                 if (dist > WIN_SIZE)
                     break;
-                const uint8_t *a = data + cand, *b = data + i;
                 /* A candidate can only win if it also matches at best_len. */
                 if (a[best_len] == b[best_len]) {
                     size_t l = 0;
@@ -254,7 +257,7 @@ static void deflate_fixed(struct enc *e, const uint8_t *data, size_t n)
                             break;
                     }
                 }
-                int32_t next = e->prev[(size_t)cand & WIN_MASK];
+                next = e->prev[(size_t)cand & WIN_MASK];
                 if (next >= cand)
                     break; /* chains only go backwards; never loop */
                 cand = next;
@@ -264,7 +267,7 @@ static void deflate_fixed(struct enc *e, const uint8_t *data, size_t n)
         if (best_len >= MIN_MATCH) {
             put_match(e, (unsigned)best_len, (unsigned)best_dist);
             /* Index the covered bytes too, or later runs would miss them. */
-            for (size_t p = i + 1; p < i + best_len && n - p >= MIN_MATCH; p++)
+            for (p = i + 1; p < i + best_len && n - p >= MIN_MATCH; p++)
                 insert(e, data, p);
             i += best_len;
         } else {
@@ -283,12 +286,13 @@ static void deflate_fixed(struct enc *e, const uint8_t *data, size_t n)
 static void filter_image(uint8_t *out, const uint16_t *px, const uint8_t *grey, int w, int h)
 {
     size_t stride = 1 + 3 * (size_t)w;
-    for (int y = 0; y < h; y++) {
+    int x, y;
+    for (y = 0; y < h; y++) {
         uint8_t *row = out + (size_t)y * stride;
         const uint16_t *src = px ? px + (size_t)y * (size_t)w : NULL;
         uint8_t pr = 0, pg = 0, pb = 0; /* Sub treats the pixel left of x=0 as 0 */
         row[0] = 1;
-        for (int x = 0; x < w; x++) {
+        for (x = 0; x < w; x++) {
             unsigned v = src ? src[x] : 0;
             unsigned r5 = v >> 11, g6 = (v >> 5) & 0x3Fu, b5 = v & 0x1Fu;
             /* Bit replication maps full scale to 255 and 0 to 0 exactly. */
@@ -315,14 +319,21 @@ static int dims_ok(int w, int h)
 
 static int encode(FILE *f, const uint16_t *px, const uint8_t *grey, int w, int h, int *err_no)
 {
+    static const uint8_t sig[8] = {137, 'P', 'N', 'G', '\r', '\n', 26, '\n'};
+    uint8_t ihdr[13];
+    uint32_t ad;
+    int rc;
+    size_t n;
+    uint8_t *img;
+    struct enc *e;
     *err_no = 0;
     if (!f || !(px || grey) || !dims_ok(w, h))
         return ENC_ARG;
 
     /* At most 8192 * 24577 bytes, which fits even a 32-bit size_t. */
-    size_t n = (1 + 3 * (size_t)w) * (size_t)h;
-    uint8_t *img = malloc(n);
-    struct enc *e = malloc(sizeof *e);
+    n = (1 + 3 * (size_t)w) * (size_t)h;
+    img = malloc(n);
+    e = malloc(sizeof *e);
     if (!img || !e) {
         free(img);
         free(e);
@@ -338,10 +349,8 @@ static int encode(FILE *f, const uint16_t *px, const uint8_t *grey, int w, int h
 
     filter_image(img, px, grey, w, h);
 
-    static const uint8_t sig[8] = {137, 'P', 'N', 'G', '\r', '\n', 26, '\n'};
     write_raw(e, sig, sizeof sig);
 
-    uint8_t ihdr[13];
     put_be32(ihdr, (uint32_t)w);
     put_be32(ihdr + 4, (uint32_t)h);
     ihdr[8] = 8;  /* bits per channel */
@@ -357,7 +366,7 @@ static int encode(FILE *f, const uint16_t *px, const uint8_t *grey, int w, int h
     zbyte(e, 0x01);
     deflate_fixed(e, img, n);
     align_byte(e);
-    uint32_t ad = adler32(img, n);
+    ad = adler32(img, n);
     zbyte(e, (uint8_t)(ad >> 24));
     zbyte(e, (uint8_t)(ad >> 16));
     zbyte(e, (uint8_t)(ad >> 8));
@@ -375,7 +384,7 @@ static int encode(FILE *f, const uint16_t *px, const uint8_t *grey, int w, int h
         }
     }
 
-    int rc = e->failed ? ENC_IO : ENC_OK;
+    rc = e->failed ? ENC_IO : ENC_OK;
     *err_no = e->saved_errno;
     free(e);
     free(img);
@@ -397,6 +406,10 @@ static void set_err(char *err, size_t errlen, const char *path, const char *why)
 static int write_file(const char *path, const uint16_t *rgb565, const uint8_t *grey, int w, int h,
                       char *err, size_t errlen)
 {
+    size_t plen;
+    char *tmp;
+    FILE *f;
+    int err_no, rc;
     if (err && errlen > 0)
         err[0] = '\0';
     if (!path || !*path) {
@@ -416,8 +429,8 @@ static int write_file(const char *path, const uint16_t *rgb565, const uint8_t *g
 
     /* Write beside the target and rename, so readers of path only ever see
      * a complete image (rename within a directory is atomic on POSIX). */
-    size_t plen = strlen(path);
-    char *tmp = malloc(plen + 5);
+    plen = strlen(path);
+    tmp = malloc(plen + 5);
     if (!tmp) {
         set_err(err, errlen, path, strerror(ENOMEM));
         return -1;
@@ -426,15 +439,14 @@ static int write_file(const char *path, const uint16_t *rgb565, const uint8_t *g
     memcpy(tmp + plen, ".tmp", 5);
 
     errno = 0;
-    FILE *f = fopen(tmp, "wb");
+    f = fopen(tmp, "wb");
     if (!f) {
         set_err(err, errlen, path, strerror(errno ? errno : EIO));
         free(tmp);
         return -1;
     }
 
-    int err_no;
-    int rc = encode(f, rgb565, grey, w, h, &err_no);
+    rc = encode(f, rgb565, grey, w, h, &err_no);
     errno = 0;
     if (fclose(f) != 0 && rc == ENC_OK) {
         rc = ENC_IO;
