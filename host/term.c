@@ -109,8 +109,9 @@ static struct termios raw_from(const struct termios *orig)
  * interrupted half-way by one of our own handlers. */
 static void our_signals(sigset_t *set)
 {
+    int i;
     sigemptyset(set);
-    for (int i = 0; i < N_EXIT_SIGNALS; i++)
+    for (i = 0; i < N_EXIT_SIGNALS; i++)
         sigaddset(set, EXIT_SIGNALS[i]);
     sigaddset(set, SIGWINCH);
     sigaddset(set, SIGTSTP);
@@ -144,6 +145,7 @@ static void on_tstp(int sig)
 {
     int saved_errno = errno;
     struct sigaction dfl, mine;
+    struct termios raw;
     sigset_t set;
 
     (void)sig;
@@ -171,7 +173,7 @@ static void on_tstp(int sig)
     /* The user may have changed settings with stty meanwhile; those become
      * the ones restored at exit. */
     tcgetattr(STDIN_FILENO, &g_saved_tio);
-    struct termios raw = raw_from(&g_saved_tio);
+    raw = raw_from(&g_saved_tio);
     tcsetattr(STDIN_FILENO, TCSADRAIN, &raw);
     write_all(SEQ_ENTER, sizeof SEQ_ENTER - 1);
     g_redraw = 1;
@@ -193,6 +195,7 @@ int term_open(char *err, unsigned long errlen)
     sigset_t block, prev;
     struct sigaction sa;
     struct termios raw;
+    int i;
 
     if (g_active)
         return 0;
@@ -229,7 +232,7 @@ int term_open(char *err, unsigned long errlen)
      * interrupt the SIGINT restore. */
     sa.sa_mask = block;
     sa.sa_handler = on_exit_signal;
-    for (int i = 0; i < N_EXIT_SIGNALS; i++)
+    for (i = 0; i < N_EXIT_SIGNALS; i++)
         sigaction(EXIT_SIGNALS[i], &sa, &g_old_exit[i]);
     /* SA_RESTART so a resize does not make the caller's read()/write() fail. */
     sa.sa_flags = SA_RESTART;
@@ -255,6 +258,7 @@ int term_open(char *err, unsigned long errlen)
 void term_close(void)
 {
     sigset_t block, prev;
+    int i;
 
     /* Blocking first makes the check-and-clear of g_active atomic with
      * respect to our handlers, so restoring never runs twice or half. */
@@ -266,7 +270,7 @@ void term_close(void)
         /* TCSAFLUSH drops keys typed but never read, so they do not spill
          * into the shell after we exit. */
         tcsetattr(STDIN_FILENO, TCSAFLUSH, &g_saved_tio);
-        for (int i = 0; i < N_EXIT_SIGNALS; i++)
+        for (i = 0; i < N_EXIT_SIGNALS; i++)
             sigaction(EXIT_SIGNALS[i], &g_old_exit[i], NULL);
         sigaction(SIGWINCH, &g_old_winch, NULL);
         sigaction(SIGTSTP, &g_old_tstp, NULL);
@@ -294,8 +298,8 @@ void term_size(int *cols, int *rows)
 /* First numeric parameter of a CSI sequence, or -1 if it has none. */
 static int csi_first_param(const unsigned char *p, int n)
 {
-    int v = -1;
-    for (int i = 0; i < n && p[i] >= '0' && p[i] <= '9'; i++)
+    int v = -1, i;
+    for (i = 0; i < n && p[i] >= '0' && p[i] <= '9'; i++)
         v = (v < 0 ? 0 : v) * 10 + (p[i] - '0');
     return v;
 }
@@ -305,8 +309,8 @@ static int csi_first_param(const unsigned char *p, int n)
  * buttons, the wheel, missing numbers) is ignored. */
 static void map_mouse(const unsigned char *params, int np, unsigned char fin, term_input *in)
 {
-    int v[3] = { 0, 0, 0 }, k = 0, digits = 0;
-    for (int i = 1; i < np; i++) {
+    int v[3] = { 0, 0, 0 }, k = 0, digits = 0, i;
+    for (i = 1; i < np; i++) {
         if (params[i] >= '0' && params[i] <= '9') {
             if (v[k] > 100000)
                 return;
@@ -380,6 +384,7 @@ static uint32_t map_byte(unsigned char c)
 static int decode_escape(const unsigned char *b, int n, term_input *in)
 {
     uint32_t *btn = &in->buttons;
+    int j = 2, pend;
     if (b[1] == 'O') {
         /* SS3: F1 and the arrows in application-cursor mode. */
         if (n < 3)
@@ -401,10 +406,9 @@ static int decode_escape(const unsigned char *b, int n, term_input *in)
             *btn |= BTN_HELP;
         return 4;
     }
-    int j = 2;
     while (j < n && b[j] >= 0x30 && b[j] <= 0x3f)   /* parameter bytes */
         j++;
-    int pend = j;
+    pend = j;
     while (j < n && b[j] >= 0x20 && b[j] <= 0x2f)   /* intermediate bytes */
         j++;
     if (j >= n)
@@ -586,28 +590,32 @@ long long term_bytes_written(void) { return g_bytes; }
 
 void term_draw(const rgb565 *image, int w, int h, const char *status)
 {
-    int cols, rows;
+    int cols, rows, dw, trows, x, y, ty;
+    int box[4] = { 0, 0, 0, 0 };
+    size_t slen = status ? strlen(status) : 0, need, ncells;
+    char *p;
+    /* -1 = terminal state unknown/default, forcing the first escape. */
+    long fg = -1, bg = -1;
+    const char *shown = status ? status : "";
 
     term_size(&cols, &rows);
     if (w < 0 || h < 0 || image == NULL)
         w = h = 0;
     /* Clip defensively: with autowrap off, cells past the edge would all pile
      * up in the last column, and rows past the bottom would be lost anyway. */
-    int dw = w < cols ? w : cols;
-    int trows = (h + 1) / 2;
+    dw = w < cols ? w : cols;
+    trows = (h + 1) / 2;
     if (trows > rows - 1)
         trows = rows - 1 > 0 ? rows - 1 : 0;
-    size_t slen = status ? strlen(status) : 0;
     /* The picture centred in the rows above the status line. */
     g_ox = (cols - dw) / 2;
     g_oy = (rows - 1 - trows) / 2;
     if (g_oy < 0)
         g_oy = 0;
     /* The text's box, centred the same way and cut to the screen. */
-    int box[4] = { 0, 0, 0, 0 };
     if (g_ntext > 0) {
-        int longest = 0;
-        for (int i = 0; i < g_ntext; i++)
+        int longest = 0, i;
+        for (i = 0; i < g_ntext; i++)
             if ((int)strlen(g_text[i]) > longest)
                 longest = (int)strlen(g_text[i]);
         box[2] = longest + 4 < cols ? longest + 4 : cols;
@@ -618,7 +626,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
 
     /* Worst case per cell: a cursor move (12), "\x1b[38;2;255;255;255;48;2;
      * 255;255;255m" (36) and the 3-byte glyph; status bytes copied verbatim. */
-    size_t need = (size_t)dw * (size_t)trows * 52 + (size_t)trows * 16 + slen + 128 +
+    need = (size_t)dw * (size_t)trows * 52 + (size_t)trows * 16 + slen + 128 +
                   (size_t)(g_box[3] + box[3]) * (size_t)(g_box[2] + box[2] + 40);
     if (need > g_frame_cap) {
         char *nb = realloc(g_frame, need);
@@ -628,7 +636,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         g_frame_cap = need;
     }
 
-    char *p = g_frame;
+    p = g_frame;
     /* Terminals that know synchronized output show the frame atomically;
      * others ignore the unknown private mode. */
     p = put_str(p, "\x1b[?2026h");
@@ -636,7 +644,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
     /* A resize (or a changed image size) leaves old cells where this frame
      * will not paint, so wipe once and send every cell; otherwise only the
      * cells whose colours changed. */
-    size_t ncells = (size_t)dw * (size_t)trows;
+    ncells = (size_t)dw * (size_t)trows;
     if (ncells > g_cells_cap) {
         uint32_t *nc = realloc(g_cells, ncells * sizeof *nc);
         if (nc == NULL)
@@ -664,26 +672,25 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         /* Take the old box away: blank it, and let the picture's cells
          * under it be sent again. */
         p = put_str(p, "\x1b[0m");
-        for (int y = g_box[1]; y < g_box[1] + g_box[3]; y++) {
+        for (y = g_box[1]; y < g_box[1] + g_box[3]; y++) {
             p = put_goto(p, y + 1, g_box[0] + 1);
-            for (int x = 0; x < g_box[2]; x++)
+            for (x = 0; x < g_box[2]; x++)
                 *p++ = ' ';
-            for (int x = g_box[0]; x < g_box[0] + g_box[2]; x++)
+            for (x = g_box[0]; x < g_box[0] + g_box[2]; x++)
                 if (x >= g_ox && x < g_ox + dw && y >= g_oy && y < g_oy + trows)
                     g_cells[(size_t)(y - g_oy) * (size_t)dw + (size_t)(x - g_ox)] = 0xFFFFFFFFu;
         }
     }
 
-    /* -1 = terminal state unknown/default, forcing the first escape. */
-    long fg = -1, bg = -1;
-    for (int ty = 0; ty < trows; ty++) {
+    for (ty = 0; ty < trows; ty++) {
         const uint16_t *up = image + (size_t)(2 * ty) * (size_t)w;
         const uint16_t *lo = (2 * ty + 1 < h) ? up + w : NULL;
         int at = -1;   /* the column the cursor is at in this row, if known */
-        for (int x = 0; x < dw; x++) {
+        for (x = 0; x < dw; x++) {
             long want_fg = up[x];
             long want_bg = lo ? lo[x] : -2;   /* -2: odd last row, default background */
             uint32_t cell = cell_of(up[x], want_bg);
+            int cf, cb;
             if (box[2] > 0 && g_ox + x >= box[0] && g_ox + x < box[0] + box[2] && g_oy + ty >= box[1] &&
                 g_oy + ty < box[1] + box[3])
                 continue;   /* under the text */
@@ -692,7 +699,8 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
             g_cells[(size_t)ty * (size_t)dw + (size_t)x] = cell;
             if (at != x)
                 p = put_goto(p, g_oy + ty + 1, g_ox + x + 1);
-            int cf = want_fg != fg, cb = want_bg != bg;
+            cf = want_fg != fg;
+            cb = want_bg != bg;
             if (cf || cb) {
                 p = put_str(p, "\x1b[");
                 if (cf) {
@@ -724,9 +732,9 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
      * every colour terminal has), a space and a blank row around it. */
     if (g_text_dirty && box[2] > 0) {
         p = put_str(p, "\x1b[0;97;48;5;18m");
-        for (int y = 0; y < box[3]; y++) {
+        for (y = 0; y < box[3]; y++) {
             const char *line = y >= 1 && y - 1 < g_ntext ? g_text[y - 1] : "";
-            int len = (int)strlen(line), x;
+            int len = (int)strlen(line);
             p = put_goto(p, box[1] + y + 1, box[0] + 1);
             for (x = 0; x < box[2]; x++) {
                 int i = x - 2;
@@ -743,8 +751,9 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
      * the width. Control bytes become '?' so they cannot move the cursor or
      * start escapes; UTF-8 is passed through, one column per character
      * (wide glyphs are not special-cased). */
-    const char *shown = status ? status : "";
     if (g_status == NULL || strcmp(g_status, shown) != 0) {
+        size_t i;
+        int col = 0;
         if (g_status == NULL || slen + 1 > g_status_cap) {
             char *ns = realloc(g_status, slen + 1);
             if (ns == NULL)
@@ -755,8 +764,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         memcpy(g_status, shown, slen + 1);
         p = put_goto(p, rows > 1 ? rows : 1, 1);
         p = put_str(p, "\x1b[0m\x1b[K");
-        int col = 0;
-        for (size_t i = 0; i < slen; i++) {
+        for (i = 0; i < slen; i++) {
             unsigned char c = (unsigned char)status[i];
             int cont = (c & 0xc0) == 0x80;
             if (!cont) {
@@ -775,6 +783,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
 void term_set_text(const char *const *lines, int n)
 {
     int i, same = n == g_ntext;
+    char *c;
     if (n > TEXT_LINES)
         n = TEXT_LINES;
     for (i = 0; i < n && same; i++)
@@ -785,7 +794,7 @@ void term_set_text(const char *const *lines, int n)
         strncpy(g_text[i], lines[i], TEXT_CHARS - 1);
         g_text[i][TEXT_CHARS - 1] = '\0';
         /* Control bytes would move the cursor: shown as '?'. */
-        for (char *c = g_text[i]; *c; c++)
+        for (c = g_text[i]; *c; c++)
             if ((unsigned char)*c < 0x20 || *c == 0x7f)
                 *c = '?';
     }
