@@ -118,7 +118,7 @@ static long inflate_fixed(const uint8_t *z, size_t n, uint8_t *out, size_t cap)
         }
         if (type != 1) return -1; /* dynamic Huffman: not this project's writer */
         for (;;) {
-            int sym = fixed_litlen(&b), len, d, dist, extra;
+            int sym = fixed_litlen(&b), len, d, dist, extra, i;
             if (sym < 0 || sym > 285) return -1;
             if (sym < 256) {
                 if (o == cap) return -1;
@@ -130,7 +130,7 @@ static long inflate_fixed(const uint8_t *z, size_t n, uint8_t *out, size_t cap)
             if ((extra = take(&b, len_extra[sym])) < 0) return -1;
             len = len_base[sym] + extra;
             d = 0;
-            for (int i = 0; i < 5; i++) {
+            for (i = 0; i < 5; i++) {
                 int x = bit(&b);
                 if (x < 0) return -1;
                 d = d << 1 | x;
@@ -155,8 +155,9 @@ static int paeth(int a, int b, int c)
 static int read_png(const char *path, uint8_t *grey, int *w, int *h, const char **why)
 {
     static uint8_t file[MAX_PNG], z[MAX_PNG], raw[MAX_PNG];
-    size_t n, at = 8, zn = 0, stride;
+    size_t n, at = 8, zn = 0, stride, i;
     long rn;
+    int x, y;
     FILE *f = fopen(path, "rb");
     *why = "cannot open";
     if (!f) return -1;
@@ -188,9 +189,9 @@ static int read_png(const char *path, uint8_t *grey, int *w, int *h, const char 
     rn = inflate_fixed(z, zn, raw, sizeof raw);
     *why = "its pixel data does not inflate (stored and fixed blocks only)";
     if (rn != (long)(stride * (size_t)*h)) return -1;
-    for (int y = 0; y < *h; y++) {
+    for (y = 0; y < *h; y++) {
         uint8_t *row = raw + (size_t)y * stride, *up = y ? row - stride : NULL;
-        for (size_t i = 1; i < stride; i++) {
+        for (i = 1; i < stride; i++) {
             int a = i > 3 ? row[i - 3] : 0, b = up ? up[i] : 0, c = up && i > 3 ? up[i - 3] : 0, v = row[i];
             switch (row[0]) {
             case 0: break;
@@ -202,7 +203,7 @@ static int read_png(const char *path, uint8_t *grey, int *w, int *h, const char 
             }
             row[i] = (uint8_t)v;
         }
-        for (int x = 0; x < *w; x++) {
+        for (x = 0; x < *w; x++) {
             const uint8_t *p = row + 1 + 3 * x;
             if (p[0] != p[1] || p[1] != p[2]) {
                 *why = "not grey";
