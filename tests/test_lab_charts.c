@@ -132,7 +132,8 @@ static int make_inputs(void)
  * else (a .tmp) behind. */
 static void remove_tmpdir(void)
 {
-    for (int i = 0; i < (int)(sizeof inputs / sizeof inputs[0]); i++) unlink(test_tmp_path(inputs[i]));
+    int i;
+    for (i = 0; i < (int)(sizeof inputs / sizeof inputs[0]); i++) unlink(test_tmp_path(inputs[i]));
     test_remove_tmpdir(charts, NCHARTS);
 }
 
@@ -141,10 +142,10 @@ static void remove_tmpdir(void)
 static int run_charts(void)
 {
     static const char *const names[2] = { "out.txt", "err.txt" };
-    int saved[2], rc;
+    int saved[2], rc, k;
     fflush(stdout);
     fflush(stderr);
-    for (int k = 0; k < 2; k++) {
+    for (k = 0; k < 2; k++) {
         int fd = open(test_tmp_path(names[k]), O_WRONLY | O_CREAT | O_TRUNC, 0600);
         saved[k] = dup(k + 1);
         if (fd < 0 || saved[k] < 0 || dup2(fd, k + 1) < 0)
@@ -154,7 +155,7 @@ static int run_charts(void)
     rc = lab_charts(test_tmpdir, test_tmpdir, test_tmpdir);
     fflush(stdout);
     fflush(stderr);
-    for (int k = 0; k < 2; k++) {
+    for (k = 0; k < 2; k++) {
         if (saved[k] >= 0) dup2(saved[k], k + 1), close(saved[k]);
     }
     get_file("out.txt", out_text, sizeof out_text);
@@ -188,7 +189,8 @@ static const char *group_colour(const char *id)
 
 static void check_no_charts(void)
 {
-    for (int i = 0; i < NCHARTS; i++) CHECK_MSG(!exists(charts[i]), "%s was written", charts[i]);
+    int i;
+    for (i = 0; i < NCHARTS; i++) CHECK_MSG(!exists(charts[i]), "%s was written", charts[i]);
 }
 
 /* ---- cases ---- */
@@ -207,10 +209,11 @@ static void every_chart_is_written_with_its_title_and_series(void)
     static const int series[NCHARTS] = { 5, 3, 6, 3, 1, 3, 2 };
     static const char *const units[NCHARTS] = { "(ns", "(units)", "(units)",
                                                 "(units)", "(units)", "(%)", "(ns" };
+    int i, k;
     if (make_inputs() < 0) return;
     CHECK_EQ(run_charts(), 0);
     CHECK_MSG(err_text[0] == '\0', "stderr: %s", err_text);
-    for (int i = 0; i < NCHARTS; i++) {
+    for (i = 0; i < NCHARTS; i++) {
         CHECK_STR_HAS(out_text, charts[i]);
         if (read_chart(charts[i]) < 0) continue;
         CHECK_STR_HAS(svg, titles[i]);
@@ -224,7 +227,7 @@ static void every_chart_is_written_with_its_title_and_series(void)
         char legend[1 << 13];
         snprintf(legend, sizeof legend, "%s", test_svg_group(svg, "legend"));
         CHECK_EQ(test_count(legend, "<text"), 3);
-        for (int k = 0; k < 3; k++) {
+        for (k = 0; k < 3; k++) {
             char id[16];
             snprintf(id, sizeof id, "series-%d", k);
             CHECK_STR_HAS(legend, rows[k]);
@@ -250,11 +253,12 @@ static void pareto_front_of_a_tiny_sweep_is_marked(void)
      * float exact (behind), q16 early stop (on it), q16 substeps (behind). */
     static const int marks[] = { 2, 1, 0, 1, 0 };
     char id[16];
+    int k;
     if (make_inputs() < 0) return;
     CHECK_EQ(run_charts(), 0);
     if (read_chart("cost-error-host.svg") == 0) {
         CHECK_EQ(test_count(svg, "class=\"mark\""), 4);
-        for (int k = 0; k < 5; k++) {
+        for (k = 0; k < 5; k++) {
             snprintf(id, sizeof id, "series-%d", k);
             CHECK_MSG(test_count(test_svg_group(svg, id), "class=\"mark\"") == marks[k], "%s: %d marked, want %d", id,
                       test_count(test_svg_group(svg, id), "class=\"mark\""), marks[k]);
@@ -277,13 +281,14 @@ static void pareto_front_of_a_tiny_sweep_is_marked(void)
 
 static void no_target_csv_skips_that_chart_alone(void)
 {
+    int i;
     if (make_inputs() < 0) return;
     unlink(test_tmp_path("target.csv"));
     unlink(test_tmp_path("constraints.csv")); /* needed only with target.csv */
     CHECK_EQ(run_charts(), 0);
     CHECK_STR_HAS(out_text, "target.csv (make bench-target): cost-error-target.svg not drawn");
     CHECK(!exists("cost-error-target.svg"));
-    for (int i = 0; i < NCHARTS; i++)
+    for (i = 0; i < NCHARTS; i++)
         if (i != 1) CHECK_MSG(exists(charts[i]), "%s was not written", charts[i]);
     remove_tmpdir();
 }
