@@ -67,9 +67,10 @@ static void pareto_front_of_a_known_set(void)
      * alone; the equal pair (2, 3) hide neither; non-finite never count. */
     static const unsigned char want[] = { 1, 1, 0, 1, 1, 0, 1, 0, 0, 0, 0 };
     unsigned char got[sizeof want];
+    size_t i;
     memset(got, 7, sizeof got);
     svg_pareto(cost, error, (int)sizeof want, got);
-    for (size_t i = 0; i < sizeof want; i++)
+    for (i = 0; i < sizeof want; i++)
         CHECK_MSG(got[i] == want[i], "point %zu (%g, %g): on_front %d, want %d", i, cost[i],
                   error[i], got[i], want[i]);
     svg_pareto(cost, error, 0, got); /* nothing to do, and no crash */
@@ -178,12 +179,13 @@ static void log_ticks_label_every_power_of_ten(void)
     svg_series s = { "decades", x, y, 3, SVG_LINE_POINTS, NULL, 0, 0 };
     svg_chart c = { "Log", "x", "y", 1, 1, 0, 0, NULL, 0, NULL };
     const char *path;
+    int i;
     if (test_make_tmpdir("svg") < 0) return;
     path = test_tmp_path("log.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         check_well_formed();
-        for (int i = 0; i < 6; i++) CHECK_EQ(test_count(svg, powers[i]), 2); /* on x and on y */
+        for (i = 0; i < 6; i++) CHECK_EQ(test_count(svg, powers[i]), 2); /* on x and on y */
         CHECK_MSG(!strstr(svg, ">1000<") && !strstr(svg, ">0.0001<"), "a tick outside the data");
     }
     /* Linear: steps of 2 over 0..10, of 0.2 over -0.3..0.7, and no "-0". */
@@ -271,7 +273,7 @@ static void map_draws_cells_legend_and_curves(void)
 static void shape_of(const char *p, char *out, size_t size)
 {
     double x[16], y[16], mx = 0, my = 0;
-    int n = 0, used;
+    int n = 0, used, i;
     const char *q;
     out[0] = '\0';
     if (strncmp(p, "<circle", 7) == 0) {
@@ -281,8 +283,8 @@ static void shape_of(const char *p, char *out, size_t size)
     if (strncmp(p, "<polygon", 8) == 0 && (q = strstr(p, "points=\""))) {
         size_t len = 0;
         for (q += 8; n < 16 && sscanf(q, "%lf,%lf%n", &x[n], &y[n], &used) == 2; n++, q += used) {}
-        for (int i = 0; i < n; i++) mx += x[i] / n, my += y[i] / n;
-        for (int i = 0; i < n && len < size; i++)
+        for (i = 0; i < n; i++) mx += x[i] / n, my += y[i] / n;
+        for (i = 0; i < n && len < size; i++)
             len += (size_t)snprintf(out + len, size - len, "%.1f,%.1f ", x[i] - mx + 0.0, y[i] - my + 0.0);
         return;
     }
@@ -339,14 +341,15 @@ static void series_look(int k, char *out, size_t size)
 static void legend_look(const char *legend, int i, char *out, size_t size)
 {
     char colour[32] = "", shape[160] = "", seg[2048];
-    const char *p = legend, *t;
-    for (int r = 0; r < i && p; r++) p = strstr(p + 1, "<text");
+    const char *p = legend, *t, *el;
+    int r;
+    for (r = 0; r < i && p; r++) p = strstr(p + 1, "<text");
     if (!p || !(t = strstr(p + 1, "<text"))) {
         out[0] = '\0';
         return;
     }
     snprintf(seg, sizeof seg, "%.*s", (int)(t - p), p);
-    for (const char *el = seg; (el = strchr(el, '<')); el++) {
+    for (el = seg; (el = strchr(el, '<')); el++) {
         if (strncmp(el, "<circle", 7) == 0 || strncmp(el, "<polygon", 8) == 0) {
             attr_of(el, "fill", colour, sizeof colour);
             shape_of(el, shape, sizeof shape);
@@ -371,23 +374,24 @@ static void many_series_each_look_their_own_in_chart_and_legend(void)
     static char look[24][200];
     svg_series s[24];
     svg_chart c = { "Many", "x", "y", 0, 0, 900, 700, NULL, 0, NULL };
+    int style, k, j;
     if (test_make_tmpdir("svg") < 0) return;
-    for (int style = 0; style < 2; style++) {
+    for (style = 0; style < 2; style++) {
         const char *path = test_tmp_path(names[style]);
-        for (int k = 0; k < 24; k++) {
+        char legend[1 << 14], row[200];
+        for (k = 0; k < 24; k++) {
             y[k][0] = k, y[k][1] = k + 0.5;
             snprintf(label[k], sizeof label[k], "series %d", k);
             s[k] = (svg_series){ label[k], x, y[k], 2, style ? SVG_LINE : SVG_POINTS, NULL, 0, 0 };
         }
         CHECK_MSG(svg_write_chart(path, &c, s, 24, err, sizeof err) == 0, "%s", err);
         if (read_svg(path) != 0) continue;
-        char legend[1 << 14], row[200];
         snprintf(legend, sizeof legend, "%s", test_svg_group(svg, "legend"));
         CHECK_EQ(test_count(legend, "<text"), 24);
-        for (int k = 0; k < 24; k++) {
+        for (k = 0; k < 24; k++) {
             series_look(k, look[k], sizeof look[k]);
             CHECK_MSG(strlen(look[k]) > 9, "%s: series %d has no look: '%s'", names[style], k, look[k]);
-            for (int j = 0; j < k; j++)
+            for (j = 0; j < k; j++)
                 CHECK_MSG(!looks_same(look[j], look[k]), "%s: series %d and %d look alike: %s", names[style], j,
                           k, look[k]);
             if (k > 0) {
@@ -463,7 +467,8 @@ static void legend_lists_only_what_is_drawn(void)
 static int tick_labels(const char *group, char (*label)[32], int max)
 {
     int n = 0;
-    for (const char *p = test_svg_group(svg, group); (p = strstr(p, "<text")) && n < max; p++) {
+    const char *p;
+    for (p = test_svg_group(svg, group); (p = strstr(p, "<text")) && n < max; p++) {
         const char *a = strchr(p, '>');
         if (!a) break;
         snprintf(label[n++], 32, "%.*s", (int)strcspn(a + 1, "<"), a + 1);
@@ -483,17 +488,17 @@ static void log_axes_label_each_tick_once(void)
     svg_chart c = { "Dense", "x", "y", 1, 1, 0, 0, NULL, 0, NULL };
     char label[SVG_NSHAPES * 8][32];
     const char *path;
-    int n;
+    int n, i, j;
     if (test_make_tmpdir("svg") < 0) return;
     path = test_tmp_path("dense.svg");
     CHECK_MSG(svg_write_chart(path, &c, &s, 1, err, sizeof err) == 0, "%s", err);
     if (read_svg(path) == 0) {
         n = tick_labels("xticks", label, 48);
         CHECK_EQ(n, 6);
-        for (int i = 0; i < n && i < 6; i++) CHECK_MSG(strcmp(label[i], want_x[i]) == 0, "x tick %d: '%s', want '%s'", i, label[i], want_x[i]);
+        for (i = 0; i < n && i < 6; i++) CHECK_MSG(strcmp(label[i], want_x[i]) == 0, "x tick %d: '%s', want '%s'", i, label[i], want_x[i]);
         n = tick_labels("yticks", label, 48);
         CHECK_EQ(n, 5);
-        for (int i = 0; i < n && i < 5; i++) CHECK_MSG(strcmp(label[i], want_y[i]) == 0, "y tick %d: '%s', want '%s'", i, label[i], want_y[i]);
+        for (i = 0; i < n && i < 5; i++) CHECK_MSG(strcmp(label[i], want_y[i]) == 0, "y tick %d: '%s', want '%s'", i, label[i], want_y[i]);
     }
     /* Six decades: powers of ten, superscript, each once. */
     s.y = wide_y;
@@ -503,9 +508,9 @@ static void log_axes_label_each_tick_once(void)
                                             "10\u207b\u00b2", "10\u207b\u00b9", "10\u2070" };
         n = tick_labels("yticks", label, 48);
         CHECK_EQ(n, 7);
-        for (int i = 0; i < n && i < 7; i++) CHECK_MSG(strcmp(label[i], want[i]) == 0, "y tick %d: '%s', want '%s'", i, label[i], want[i]);
-        for (int i = 0; i < n; i++)
-            for (int j = 0; j < i; j++) CHECK_MSG(strcmp(label[i], label[j]) != 0, "'%s' labelled twice", label[i]);
+        for (i = 0; i < n && i < 7; i++) CHECK_MSG(strcmp(label[i], want[i]) == 0, "y tick %d: '%s', want '%s'", i, label[i], want[i]);
+        for (i = 0; i < n; i++)
+            for (j = 0; j < i; j++) CHECK_MSG(strcmp(label[i], label[j]) != 0, "'%s' labelled twice", label[i]);
     }
     test_remove_tmpdir(names, 1);
 }
