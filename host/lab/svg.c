@@ -91,6 +91,7 @@ static void log_label(char *out, int m, int k, int plain)
     static const char *const sup[10] = { "\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
                                          "\u2075", "\u2076", "\u2077", "\u2078", "\u2079" };
     char digits[16];
+    const char *d;
     size_t n;
     if (plain) {
         if (k >= 0) snprintf(out, 32, "%.0f", m * pow(10, k));
@@ -100,7 +101,7 @@ static void log_label(char *out, int m, int k, int plain)
     if (m == 1) n = (size_t)snprintf(out, 32, "10%s", k < 0 ? "\u207b" : "");
     else n = (size_t)snprintf(out, 32, "%d\u00d710%s", m, k < 0 ? "\u207b" : "");
     snprintf(digits, sizeof digits, "%d", k < 0 ? -k : k);
-    for (const char *d = digits; *d && n < 24; d++) n += (size_t)snprintf(out + n, 32 - n, "%s", sup[*d - '0']);
+    for (d = digits; *d && n < 24; d++) n += (size_t)snprintf(out + n, 32 - n, "%s", sup[*d - '0']);
 }
 
 /* Log ticks: at 1, 2 and 5 times each power of ten over up to 2.5 decades,
@@ -115,9 +116,9 @@ static int make_ticks(const axis *a, double *u, char (*text)[32])
         static const int mant[3] = { 1, 2, 5 };
         int dense = a->hi - a->lo <= 2.5, k0 = (int)floor(a->lo), k1 = (int)ceil(a->hi);
         int first = (int)ceil(a->lo), step = dense ? 1 : (int)((a->hi - a->lo) / 10) + 1, plain = 1;
-        int km[SVG_MAX_TICKS][2];
-        for (int k = k0; k <= k1; k++)
-            for (int i = 0; i < (dense ? 3 : 1) && n < SVG_MAX_TICKS; i++) {
+        int km[SVG_MAX_TICKS][2], k, i;
+        for (k = k0; k <= k1; k++)
+            for (i = 0; i < (dense ? 3 : 1) && n < SVG_MAX_TICKS; i++) {
                 double v = k + log10(mant[i]);
                 if (v < a->lo - 1e-9 || v > a->hi + 1e-9 || (!dense && (k - first) % step != 0)) continue;
                 u[n] = v;
@@ -125,18 +126,18 @@ static int make_ticks(const axis *a, double *u, char (*text)[32])
                 km[n++][1] = k;
                 plain = plain && k >= -3 && k <= 4;
             }
-        for (int i = 0; i < n; i++) log_label(text[i], km[i][0], km[i][1], plain);
-        return n;
-    }
-    double raw = (a->hi - a->lo) / 6, p = pow(10, floor(log10(raw))), m = raw / p;
-    double step = (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * p, first = ceil(a->lo / step);
-    int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
-    /* An integer times the step: 0 is exact (never "-0" or 1e-17), and a
-     * NaN step, which ax_range rules out anyway, would fail the test. */
-    for (; n < SVG_MAX_TICKS && (first + n) * step <= a->hi; n++) {
-        u[n] = (first + n) * step;
-        if (step >= 1e5 || step < 1e-4) snprintf(text[n], 32, "%g", u[n]);
-        else snprintf(text[n], 32, "%.*f", dec, u[n]);
+        for (i = 0; i < n; i++) log_label(text[i], km[i][0], km[i][1], plain);
+    } else {
+        double raw = (a->hi - a->lo) / 6, p = pow(10, floor(log10(raw))), m = raw / p;
+        double step = (m <= 1 ? 1 : m <= 2 ? 2 : m <= 5 ? 5 : 10) * p, first = ceil(a->lo / step);
+        int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
+        /* An integer times the step: 0 is exact (never "-0" or 1e-17), and a
+         * NaN step, which ax_range rules out anyway, would fail the test. */
+        for (; n < SVG_MAX_TICKS && (first + n) * step <= a->hi; n++) {
+            u[n] = (first + n) * step;
+            if (step >= 1e5 || step < 1e-4) snprintf(text[n], 32, "%g", u[n]);
+            else snprintf(text[n], 32, "%.*f", dec, u[n]);
+        }
     }
     return n;
 }
@@ -179,12 +180,13 @@ static void marker(FILE *f, int k, double x, double y, double r, const char *att
           .4, 1.2, -.4, 1.2, -.4, .4, -1.2, .4, -1.2, -.4, -.4, -.4 }
     };
     static const int ncorners[SVG_NSHAPES - 1] = { 4, 3, 4, 3, 12 };
+    int i;
     if (k == 0) {
         fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"%s/>\n", x, y, r, attrs);
         return;
     }
     fputs("<polygon points=\"", f);
-    for (int i = 0; i < ncorners[k - 1]; i++)
+    for (i = 0; i < ncorners[k - 1]; i++)
         fprintf(f, "%s%.2f,%.2f", i ? " " : "", x + corners[k - 1][2 * i] * r,
                 y + corners[k - 1][2 * i + 1] * r);
     fprintf(f, "\"%s/>\n", attrs);
@@ -229,17 +231,17 @@ static void draw_ticks(FILE *f, const axis *a, int is_x, double base, double acr
 {
     double u[SVG_MAX_TICKS], out = is_x ? 5 : -5;
     char label[SVG_MAX_TICKS][32];
-    int n = make_ticks(a, u, label);
+    int n = make_ticks(a, u, label), i, k, m;
     fputs("<path stroke=\"#dddddd\" d=\"", f);
-    for (int i = 0; i < n; i++) seg(f, a, is_x, u[i], base, across);
+    for (i = 0; i < n; i++) seg(f, a, is_x, u[i], base, across);
     fputs("\"/>\n<path stroke=\"#333333\" d=\"", f);
-    for (int i = 0; i < n; i++) seg(f, a, is_x, u[i], base, out);
-    for (int k = (int)floor(a->lo); a->log && a->hi - a->lo <= 10 && k < a->hi; k++)
-        for (int m = 2; m <= 9; m++)
+    for (i = 0; i < n; i++) seg(f, a, is_x, u[i], base, out);
+    for (k = (int)floor(a->lo); a->log && a->hi - a->lo <= 10 && k < a->hi; k++)
+        for (m = 2; m <= 9; m++)
             if (k + log10(m) > a->lo && k + log10(m) < a->hi)
                 seg(f, a, is_x, k + log10(m), base, out * 0.6);
     fprintf(f, "\"/>\n<g id=\"%s\">\n", is_x ? "xticks" : "yticks");
-    for (int i = 0; i < n; i++) {
+    for (i = 0; i < n; i++) {
         if (is_x) text(f, ax_px(a, u[i]), base + 18, " text-anchor=\"middle\"", label[i]);
         else text(f, base - 8, ax_px(a, u[i]) + 4, " text-anchor=\"end\"", label[i]);
     }
@@ -285,7 +287,8 @@ static void legend_row(legend *l, const char *label)
  * that starts with a tab is indented (SVG would fold spaces). */
 static void legend_note(legend *l, const char *note)
 {
-    for (const char *p = note; p && *p;) {
+    const char *p;
+    for (p = note; p && *p;) {
         size_t len = strcspn(p, "\n");
         l->width = fmax(l->width, 12 + 16 + 10 * (*p == '\t') + SVG_CHAR_PX * 0.92 * (double)len);
         l->notes++;
@@ -315,7 +318,8 @@ static void legend_note_text(FILE *f, const axis *ax, const legend *l, const cha
 {
     char line[256];
     int i = 0;
-    for (const char *p = note; p && *p; i++) {
+    const char *p;
+    for (p = note; p && *p; i++) {
         size_t len = strcspn(p, "\n");
         int indent = *p == '\t';
         snprintf(line, sizeof line, "%.*s", (int)(len - (size_t)indent < 255 ? len - (size_t)indent : 255),
@@ -343,11 +347,11 @@ static void polyline(FILE *f, const axis *ax, const axis *ay, const double *x, c
                      int n, const char *attrs)
 {
     double px, py;
-    int drawable = 0;
-    for (int i = 0; i < n; i++) drawable += point_px(ax, ay, x[i], y[i], &px, &py);
+    int drawable = 0, i;
+    for (i = 0; i < n; i++) drawable += point_px(ax, ay, x[i], y[i], &px, &py);
     if (drawable < 2) return;
     fputs("<polyline fill=\"none\" points=\"", f);
-    for (int i = 0; i < n; i++) /* drawable counts down, so the last point has no space */
+    for (i = 0; i < n; i++) /* drawable counts down, so the last point has no space */
         if (point_px(ax, ay, x[i], y[i], &px, &py))
             fprintf(f, "%.2f,%.2f%s", px, py, --drawable ? " " : "");
     fprintf(f, "\"%s/>\n", attrs);
@@ -381,8 +385,8 @@ static look look_of(const svg_series *s, int k)
 static int series_drawn(const axis *ax, const axis *ay, const svg_series *s, int *marked)
 {
     double px, py;
-    int points = 0;
-    for (int i = 0; i < s->n; i++)
+    int points = 0, i;
+    for (i = 0; i < s->n; i++)
         if (point_px(ax, ay, s->x[i], s->y[i], &px, &py)) {
             points++;
             if (s->mark && s->mark[i] && s->style != SVG_LINE && s->style != SVG_REFERENCE)
@@ -397,9 +401,10 @@ static void draw_series(FILE *f, const axis *ax, const axis *ay, const svg_serie
                         int fade)
 {
     look l = look_of(s, k);
+    int i;
     fprintf(f, "<g id=\"series-%d\" fill=\"%s\">\n", k, l.colour);
     if (l.line) polyline(f, ax, ay, s->x, s->y, s->n, l.stroke);
-    for (int i = 0; l.markers && i < s->n; i++) {
+    for (i = 0; l.markers && i < s->n; i++) {
         double px, py;
         int marked = s->mark && s->mark[i];
         if (!point_px(ax, ay, s->x[i], s->y[i], &px, &py)) continue;
@@ -425,9 +430,10 @@ static void chart_body(FILE *f, const void *arg)
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
     int w = c->width, h = c->height, marked = 0, row = 0;
     legend leg = { 0, 0, 0 };
-    for (int k = 0; k < job->ns; k++) {
+    int k, i, dummy;
+    for (k = 0; k < job->ns; k++) {
         const svg_series *s = &job->s[k];
-        for (int i = 0; i < s->n; i++) {
+        for (i = 0; i < s->n; i++) {
             double ux = ax_unit(ax.log, s->x[i]), uy = ax_unit(ay.log, s->y[i]);
             if (isnan(ux) || isnan(uy)) continue;
             range_add(&xlo, &xhi, ux);
@@ -437,7 +443,7 @@ static void chart_body(FILE *f, const void *arg)
     ax_range(&ax, xlo, xhi, 0.05);
     ax_range(&ay, ylo, yhi, 0.05);
     /* What is drawn depends only on the ranges, not on the plot's place. */
-    for (int k = 0; k < job->ns; k++)
+    for (k = 0; k < job->ns; k++)
         if (series_drawn(&ax, &ay, &job->s[k], &marked) && job->s[k].label)
             legend_row(&leg, job->s[k].label);
     if (marked) legend_row(&leg, mark_label);
@@ -445,14 +451,14 @@ static void chart_body(FILE *f, const void *arg)
     place(&w, &h, leg.width, &ax, &ay);
     begin(f, w, h, c->title);
     draw_axes(f, &ax, &ay, c->xlabel, c->ylabel);
-    for (int k = 0; k < job->ns; k++) draw_series(f, &ax, &ay, &job->s[k], k, c->fade);
+    for (k = 0; k < job->ns; k++) draw_series(f, &ax, &ay, &job->s[k], k, c->fade);
     draw_frame(f, &ax, &ay);
     if (leg.rows + leg.notes == 0) {
         fputs("</svg>\n", f);
         return;
     }
     legend_box(f, &ax, &leg);
-    for (int k = 0, dummy = 0; k < job->ns; k++) {
+    for (k = 0, dummy = 0; k < job->ns; k++) {
         const svg_series *s = &job->s[k];
         look l = look_of(s, k);
         char attrs[48];
@@ -479,11 +485,13 @@ static void chart_body(FILE *f, const void *arg)
  * decade on a log axis) when alone. 0 when centre i cannot be drawn. */
 static int cell_span(const double *v, int n, int log, int i, double *lo, double *hi)
 {
-    double c = ax_unit(log, v[i]), prev = NAN, next = NAN;
+    double c = ax_unit(log, v[i]), prev = NAN, next = NAN, dl, dh;
+    int k;
     if (isnan(c)) return 0;
-    for (int k = i - 1; k >= 0 && isnan(prev); k--) prev = ax_unit(log, v[k]);
-    for (int k = i + 1; k < n && isnan(next); k++) next = ax_unit(log, v[k]);
-    double dl = (c - prev) / 2, dh = (next - c) / 2;
+    for (k = i - 1; k >= 0 && isnan(prev); k--) prev = ax_unit(log, v[k]);
+    for (k = i + 1; k < n && isnan(next); k++) next = ax_unit(log, v[k]);
+    dl = (c - prev) / 2;
+    dh = (next - c) / 2;
     if (isnan(dl)) dl = isnan(dh) ? 0.5 : dh;
     if (isnan(dh)) dh = dl;
     *lo = fmin(c - dl, c + dh); /* the centres may run downwards */
@@ -494,7 +502,8 @@ static int cell_span(const double *v, int n, int log, int i, double *lo, double 
 static void cells_range(const double *v, int n, int log, double *lo, double *hi)
 {
     double a, b;
-    for (int i = 0; i < n; i++)
+    int i;
+    for (i = 0; i < n; i++)
         if (cell_span(v, n, log, i, &a, &b)) range_add(lo, hi, a), range_add(lo, hi, b);
 }
 
@@ -508,12 +517,14 @@ static const char *class_colour(const svg_map *m, int c)
  * set for each class drawn. */
 static void draw_cells(FILE *f, const axis *ax, const axis *ay, const svg_map *m, int *present)
 {
+    int i, j, e;
     if (f) fputs("<g id=\"cells\" shape-rendering=\"crispEdges\">\n", f);
-    for (int j = 0; j < m->ny; j++) {
+    for (j = 0; j < m->ny; j++) {
         const unsigned char *row = m->cls + (size_t)j * (size_t)m->nx;
         double y0, y1, x0, x1, a, b;
         if (!cell_span(m->ys, m->ny, m->ylog, j, &y0, &y1)) continue;
-        for (int i = 0, e = 1; i < m->nx; i = e, e = i + 1) {
+        for (i = 0, e = 1; i < m->nx; i = e, e = i + 1) {
+            double l, r, t;
             if (row[i] >= m->nclass || !cell_span(m->xs, m->nx, m->xlog, i, &x0, &x1)) continue;
             for (; e < m->nx && row[e] == row[i]; e++) {
                 if (!cell_span(m->xs, m->nx, m->xlog, e, &a, &b)) break;
@@ -522,7 +533,9 @@ static void draw_cells(FILE *f, const axis *ax, const axis *ay, const svg_map *m
             }
             present[row[i]] = 1;
             if (!f) continue;
-            double l = ax_px(ax, x0), r = ax_px(ax, x1), t = ax_px(ay, y1);
+            l = ax_px(ax, x0);
+            r = ax_px(ax, x1);
+            t = ax_px(ay, y1);
             fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"/>\n",
                     l, t, r - l, ax_px(ay, y0) - t, class_colour(m, row[i]));
         }
@@ -545,8 +558,8 @@ static const char *class_name(const svg_map *m, int c, char *buf)
 static int curve_drawn(const axis *ax, const axis *ay, const svg_curve *c)
 {
     double px, py;
-    int points = 0;
-    for (int i = 0; c->x && c->y && i < c->n; i++) points += point_px(ax, ay, c->x[i], c->y[i], &px, &py);
+    int points = 0, i;
+    for (i = 0; c->x && c->y && i < c->n; i++) points += point_px(ax, ay, c->x[i], c->y[i], &px, &py);
     return points > 1;
 }
 
@@ -558,10 +571,11 @@ static void map_body(FILE *f, const void *arg)
     int w = m->width, h = m->height, present[SVG_MAP_NCLASS] = { 0 }, row = 0;
     legend leg = { 0, 0, 0 };
     char buf[24];
+    int k, i;
     cells_range(m->xs, m->nx, ax.log, &xlo, &xhi);
     cells_range(m->ys, m->ny, ay.log, &ylo, &yhi);
-    for (int k = 0; k < m->ncurves; k++)
-        for (int i = 0; m->curves[k].x && m->curves[k].y && i < m->curves[k].n; i++) {
+    for (k = 0; k < m->ncurves; k++)
+        for (i = 0; m->curves[k].x && m->curves[k].y && i < m->curves[k].n; i++) {
             double ux = ax_unit(ax.log, m->curves[k].x[i]), uy = ax_unit(ay.log, m->curves[k].y[i]);
             if (isnan(ux) || isnan(uy)) continue;
             range_add(&xlo, &xhi, ux);
@@ -570,16 +584,19 @@ static void map_body(FILE *f, const void *arg)
     ax_range(&ax, xlo, xhi, 0); /* no margin: the cells fill the plot */
     ax_range(&ay, ylo, yhi, 0);
     draw_cells(NULL, &ax, &ay, m, present); /* which classes show, for the legend */
-    for (int c = 0; c < m->nclass; c++)
-        if (present[c]) legend_row(&leg, class_name(m, c, buf));
-    for (int k = 0; k < m->ncurves; k++)
+    {
+        int c; /* a block of its own: the curve loops' c is a curve */
+        for (c = 0; c < m->nclass; c++)
+            if (present[c]) legend_row(&leg, class_name(m, c, buf));
+    }
+    for (k = 0; k < m->ncurves; k++)
         if (curve_drawn(&ax, &ay, &m->curves[k]))
             legend_row(&leg, m->curves[k].label ? m->curves[k].label : "boundary");
     place(&w, &h, leg.width, &ax, &ay);
     begin(f, w, h, m->title);
     draw_axes(f, &ax, &ay, m->xlabel, m->ylabel);
     draw_cells(f, &ax, &ay, m, present);
-    for (int k = 0; k < m->ncurves; k++) {
+    for (k = 0; k < m->ncurves; k++) {
         const svg_curve *c = &m->curves[k];
         if (!curve_drawn(&ax, &ay, c)) continue;
         fprintf(f, "<g id=\"curve-%d\">\n", k);
@@ -589,13 +606,16 @@ static void map_body(FILE *f, const void *arg)
     }
     draw_frame(f, &ax, &ay);
     legend_box(f, &ax, &leg);
-    for (int c = 0; c < m->nclass; c++) {
-        if (!present[c]) continue;
-        fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"24\" height=\"12\" fill=\"%s\"/>\n",
-                ax.p1 + 20, legend_y(row) - 6, class_colour(m, c));
-        legend_label(f, &ax, row++, class_name(m, c, buf));
+    {
+        int c;
+        for (c = 0; c < m->nclass; c++) {
+            if (!present[c]) continue;
+            fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"24\" height=\"12\" fill=\"%s\"/>\n",
+                    ax.p1 + 20, legend_y(row) - 6, class_colour(m, c));
+            legend_label(f, &ax, row++, class_name(m, c, buf));
+        }
     }
-    for (int k = 0; k < m->ncurves; k++) {
+    for (k = 0; k < m->ncurves; k++) {
         const svg_curve *c = &m->curves[k];
         if (!curve_drawn(&ax, &ay, c)) continue;
         fprintf(f, "<path%s d=\"M%.2f %.2fh24\"/>\n<path%s d=\"M%.2f %.2fh24\"/>\n", CURVE_HALO,
@@ -624,11 +644,12 @@ static int write_file(const char *path, void (*body)(FILE *, const void *), cons
     size_t len = strlen(path);
     char *tmp = malloc(len + 5);
     int en = 0;
+    FILE *f;
     if (!tmp) return fail(err, errlen, path, strerror(ENOMEM));
     memcpy(tmp, path, len);
     memcpy(tmp + len, ".tmp", 5);
     errno = 0;
-    FILE *f = fopen(tmp, "w");
+    f = fopen(tmp, "w");
     if (!f) {
         en = errno ? errno : EIO;
     } else {
@@ -648,13 +669,14 @@ static int write_file(const char *path, void (*body)(FILE *, const void *), cons
 int svg_write_chart(const char *path, const svg_chart *c, const svg_series *s, int ns,
                     char *err, size_t errlen)
 {
+    chart_job job = { c, s, ns };
+    int k;
     if (err && errlen > 0) err[0] = '\0';
     if (!path || !*path) return fail(err, errlen, path, "empty file name");
     if (!c || ns < 0 || (ns > 0 && !s)) return fail(err, errlen, path, "no chart given");
-    for (int k = 0; k < ns; k++)
+    for (k = 0; k < ns; k++)
         if (s[k].n < 0 || (s[k].n > 0 && (!s[k].x || !s[k].y)))
             return fail(err, errlen, path, "a series has no data arrays");
-    chart_job job = { c, s, ns };
     return write_file(path, chart_body, &job, err, errlen);
 }
 
@@ -674,9 +696,10 @@ int svg_write_map(const char *path, const svg_map *m, char *err, size_t errlen)
 /* O(n^2), which is nothing for the few hundred runs of a benchmark. */
 void svg_pareto(const double *cost, const double *error, int n, unsigned char *on_front)
 {
-    for (int i = 0; i < n; i++) {
+    int i, k;
+    for (i = 0; i < n; i++) {
         on_front[i] = isfinite(cost[i]) && isfinite(error[i]);
-        for (int k = 0; k < n && on_front[i]; k++)
+        for (k = 0; k < n && on_front[i]; k++)
             if (isfinite(cost[k]) && isfinite(error[k]) && cost[k] <= cost[i] &&
                 error[k] <= error[i] && (cost[k] < cost[i] || error[k] < error[i]))
                 on_front[i] = 0;
