@@ -66,23 +66,25 @@ static int slurp(csv_table *t, int optional)
 static int csv_read(csv_table *t, const char *dir, const char *name, int optional)
 {
     int lines = 1, line = 0, rc;
+    char *p, *next;
     snprintf(t->path, sizeof t->path, "%s/%s", dir, name);
     if ((rc = slurp(t, optional)) != 0) return rc;
     t->ncols = 1;
-    for (char *p = t->text; *p && *p != '\n'; p++) t->ncols += *p == ',';
-    for (char *p = t->text; *p; p++) lines += *p == '\n';
+    for (p = t->text; *p && *p != '\n'; p++) t->ncols += *p == ',';
+    for (p = t->text; *p; p++) lines += *p == '\n';
     t->cell = malloc(sizeof *t->cell * (size_t)lines * (size_t)t->ncols);
     t->line = malloc(sizeof *t->line * (size_t)lines);
     if (!t->cell || !t->line) return file_fail(t->path, "out of memory");
-    for (char *p = t->text, *next; p; p = next) {
+    for (p = t->text; p; p = next) {
         size_t len;
         int c = 0;
+        char *q, *comma;
         line++;
         if ((next = strchr(p, '\n'))) *next++ = '\0';
         if ((len = strlen(p)) > 0 && p[len - 1] == '\r') p[--len] = '\0';
         if (len == 0) continue;
         t->line[t->nrows] = line;
-        for (char *q = p, *comma; q; q = comma ? comma + 1 : NULL, c++) {
+        for (q = p; q; q = comma ? comma + 1 : NULL, c++) {
             if ((comma = strchr(q, ','))) *comma = '\0';
             if (c < t->ncols) t->cell[t->nrows * t->ncols + c] = q;
         }
@@ -106,7 +108,8 @@ static void csv_free(csv_table *t)
 /* The columns named in want, into col, or a message naming the first missing. */
 static int csv_cols(const csv_table *t, const char *const *want, int n, int *col)
 {
-    for (int k = 0; k < n; k++) {
+    int k;
+    for (k = 0; k < n; k++) {
         char msg[96];
         for (col[k] = 0; col[k] < t->ncols && strcmp(t->cell[col[k]], want[k]) != 0; col[k]++) {}
         if (col[k] < t->ncols) continue;
@@ -163,13 +166,14 @@ typedef struct {
 static int set_init(series_set *set, const csv_table *t, int ns, int cap, svg_style style)
 {
     size_t n = (size_t)ns * (size_t)cap + 1;
+    int k;
     set->ns = ns;
     set->cap = cap;
     set->xy = malloc(sizeof(double) * 2 * n);
     set->mark = calloc(n, 1);
     if (ns > MAX_SERIES) return csv_fail(t, 0, "too many series for one chart");
     if (!set->xy || !set->mark) return file_fail(t->path, "out of memory");
-    for (int k = 0; k < ns; k++) {
+    for (k = 0; k < ns; k++) {
         set->label[k][0] = '\0';
         set->s[k] = (svg_series){ set->label[k], set->xy + (size_t)(2 * k) * (size_t)cap,
                                   set->xy + (size_t)(2 * k + 1) * (size_t)cap, 0, style, NULL, 0, 0 };
@@ -205,9 +209,9 @@ static int set_write(const series_set *set, const char *out_dir, const char *nam
 {
     svg_series kept[MAX_SERIES];
     char path[600], err[700];
-    int n = 0;
+    int n = 0, k;
     if (!out_dir) return 0;
-    for (int k = 0; k < set->ns; k++)
+    for (k = 0; k < set->ns; k++)
         if (set->s[k].n > 0) kept[n++] = set->s[k];
     snprintf(path, sizeof path, "%s/%s", out_dir, name);
     if (svg_write_chart(path, c, kept, n, err, sizeof err) < 0) {
@@ -231,7 +235,8 @@ static int config_cmp(const void *pa, const void *pb)
     const config *a = pa, *b = pb;
     double d[] = { a->method - b->method, a->scalar - b->scalar, a->solve - b->solve, a->still - b->still,
                    a->substeps - b->substeps, a->iterations - b->iterations };
-    for (int i = 0; i < 6; i++)
+    int i;
+    for (i = 0; i < 6; i++)
         if (d[i] != 0) return d[i] < 0 ? -1 : 1;
     return 0;
 }
@@ -243,12 +248,12 @@ static int sweep_configs(const csv_table *t, names *sc, names *so, names *me, co
 {
     static const char *const cols[] = { "scalar", "solve", "iterations", "substeps", "still",
                                         "stick_max_units", "ns_per_frame", "method" };
-    int c[8], i;
+    int c[8], i, r;
     *n = 0;
     if (!(*cfg = malloc(sizeof **cfg * (size_t)t->nrows)))
         return file_fail(t->path, "out of memory");
     if (csv_cols(t, cols, 8, c) < 0) return -1;
-    for (int r = 1; r < t->nrows; r++) {
+    for (r = 1; r < t->nrows; r++) {
         config k = { 0, 0, 0, 0, 0, 0, 0, 0, -INFINITY };
         double err, ns;
         if (csv_name(t, r, c[7], me, &k.method) ||
@@ -289,28 +294,29 @@ static int chart_host(const csv_table *t, const char *out)
         rc = file_fail(t->path, "out of memory");
     if (rc == 0) {
         unsigned char *front = (unsigned char *)(ce + 2 * n);
-        for (int i = 0; i < n; i++) ce[i] = cfg[i].ns_sum / cfg[i].n, ce[n + i] = cfg[i].worst;
+        int i, v, s, k;
+        for (i = 0; i < n; i++) ce[i] = cfg[i].ns_sum / cfg[i].n, ce[n + i] = cfg[i].worst;
         svg_pareto(ce, ce + n, n, front);
-        for (int v = 0; v < sc.n; v++) {
-            for (int s = 0; s < so.n; s++)
+        for (v = 0; v < sc.n; v++) {
+            for (s = 0; s < so.n; s++)
                 snprintf(set.label[v * so.n + s], 64, "%s %s", sc.name[v], so.name[s]);
             snprintf(set.label[plain + v], 64, "%s early stop", sc.name[v]);
             snprintf(set.label[plain + sc.n + v], 64, "%s substeps > 1", sc.name[v]);
         }
-        for (int k = 0; k < set.ns; k++) set.s[k].mark = set.mark + (size_t)k * (size_t)n;
+        for (k = 0; k < set.ns; k++) set.s[k].mark = set.mark + (size_t)k * (size_t)n;
         /* Colour the scalar, marker the method (each solve, the early stop,
          * the substeps), when there are colours and markers enough; else
          * each series its own. */
         if (sc.n <= SVG_NCOLOURS && so.n + 2 <= SVG_NSHAPES)
-            for (int v = 0; v < sc.n; v++) {
-                for (int s = 0; s < so.n; s++) series_look(&set, v * so.n + s, v, s);
+            for (v = 0; v < sc.n; v++) {
+                for (s = 0; s < so.n; s++) series_look(&set, v * so.n + s, v, s);
                 series_look(&set, plain + v, v, so.n);
                 series_look(&set, plain + sc.n + v, v, so.n + 1);
             }
-        for (int i = 0; i < n; i++) {
+        for (i = 0; i < n; i++) {
             const config *g = &cfg[i];
-            int k = g->still > 0 ? plain + g->scalar
-                  : g->substeps > 1 ? plain + sc.n + g->scalar : g->scalar * so.n + g->solve;
+            k = g->still > 0 ? plain + g->scalar
+              : g->substeps > 1 ? plain + sc.n + g->scalar : g->scalar * so.n + g->solve;
             /* svg_pareto (svg.c, out of the analyzer's sight) set front[0 .. n):
              * NOLINTNEXTLINE(clang-analyzer-core.CallAndMessage) */
             set_add(&set, k, ce[i], ce[n + i], front[i]);
@@ -340,14 +346,15 @@ static int chart_sweep_lines(const csv_table *t, const char *out, int by_substep
     config *cfg;
     int n, rc = sweep_configs(t, &sc, &so, &me, &cfg, &n), per = by_substeps ? 1 : so.n;
     if (rc == 0 && (rc = set_init(&set, t, sc.n * per, n, SVG_LINE_POINTS)) == 0) {
-        for (int k = 0; k < set.ns; k++)
+        int k, i;
+        for (k = 0; k < set.ns; k++)
             /* NOLINTNEXTLINE(clang-analyzer-core.DivideZero): set.ns is sc.n * per, so per > 0 here */
             snprintf(set.label[k], 64, "%s%s%s", sc.name[k / per], by_substeps ? "" : " ",
                      by_substeps ? "" : so.name[k % per]);
         /* Colour the scalar, marker the solve, as on the cost chart. */
         if (sc.n <= SVG_NCOLOURS && per <= SVG_NSHAPES)
-            for (int k = 0; k < set.ns; k++) series_look(&set, k, k / per, k % per);
-        for (int i = 0; i < n; i++) {
+            for (k = 0; k < set.ns; k++) series_look(&set, k, k / per, k % per);
+        for (i = 0; i < n; i++) {
             const config *g = &cfg[i];
             if (g->still != 0 || g->method != 0) continue;
             if (!by_substeps && g->substeps == 1)
@@ -376,8 +383,9 @@ static int chart_methods(const csv_table *t, const char *out)
     config *cfg;
     int n, rc = sweep_configs(t, &sc, &so, &me, &cfg, &n);
     if (rc == 0 && (rc = set_init(&set, t, me.n, n, SVG_POINTS)) == 0) {
-        for (int k = 0; k < me.n; k++) snprintf(set.label[k], 64, "%s", me.name[k]);
-        for (int i = 0; i < n; i++) {
+        int k, i;
+        for (k = 0; k < me.n; k++) snprintf(set.label[k], 64, "%s", me.name[k]);
+        for (i = 0; i < n; i++) {
             const config *g = &cfg[i];
             /* The passes alone for comparison: with the early stop, one substep. */
             if (g->method == 0 && !(g->still > 0 && g->substeps == 1)) continue;
@@ -414,7 +422,7 @@ static int chart_target(const csv_table *tg, const csv_table *cn, const char *ou
     target_run p[MAX_NAMES * MAX_NAMES];
     names cores = { { NULL }, 0 }, scalars = { { NULL }, 0 };
     series_set set = { .xy = NULL };
-    int tc[4], cc[2], np = 0, rc, i;
+    int tc[4], cc[2], np = 0, rc, i, r;
     if (!tg->text) {
         if (out)
             printf("lab charts: no %s (make bench-target): cost-error-target.svg not drawn\n",
@@ -422,7 +430,7 @@ static int chart_target(const csv_table *tg, const csv_table *cn, const char *ou
         return 0;
     }
     if (csv_cols(tg, tcols, 4, tc) < 0 || csv_cols(cn, ccols, 2, cc) < 0) return -1;
-    for (int r = 1; r < tg->nrows; r++) {
+    for (r = 1; r < tg->nrows; r++) {
         double ins;
         int core, scalar;
         if (csv_name(tg, r, tc[0], &cores, &core) < 0 ||
@@ -435,7 +443,7 @@ static int chart_target(const csv_table *tg, const csv_table *cn, const char *ou
         p[i].sum += ins;
         p[i].n++;
     }
-    for (int r = 1; r < cn->nrows; r++) {
+    for (r = 1; r < cn->nrows; r++) {
         double e;
         if (csv_num(cn, r, cc[1], &e) < 0) return -1;
         for (i = 0; i < np; i++)
@@ -470,15 +478,16 @@ static int chart_deviation(const csv_table *t, const char *out)
     series_set set = { .xy = NULL };
     int c[4], rc = csv_cols(t, cols, 4, c);
     if (rc == 0 && (rc = set_init(&set, t, 6, t->nrows, SVG_LINE)) == 0) {
-        for (int k = 0; k < 6; k++) { /* colour the scene; q16 solid, float dashed */
+        int k, r;
+        for (k = 0; k < 6; k++) { /* colour the scene; q16 solid, float dashed */
             snprintf(set.label[k], 64, "%s %s", scenes[k / 2], k % 2 ? "float" : "q16");
             series_look(&set, k, k / 2, k % 2);
         }
-        for (int r = 1; r < t->nrows && rc == 0; r++) {
+        for (r = 1; r < t->nrows && rc == 0; r++) {
             double f, q, fl;
             if (csv_num(t, r, c[1], &f) || csv_num(t, r, c[2], &q) || csv_num(t, r, c[3], &fl))
                 rc = -1;
-            for (int k = 0; k < 3 && rc == 0; k++) {
+            for (k = 0; k < 3 && rc == 0; k++) {
                 if (strcmp(csv_str(t, r, c[0]), scenes[k]) != 0) continue;
                 set_add(&set, 2 * k, f, q, 0);
                 set_add(&set, 2 * k + 1, f, fl, 0);
@@ -501,7 +510,8 @@ static int chart_springs(const csv_table *t, const char *out)
     series_set set = { .xy = NULL };
     int c[3], rc = csv_cols(t, cols, 3, c);
     if (rc == 0 && (rc = set_init(&set, t, MAX_NAMES, t->nrows, SVG_LINE_POINTS)) == 0) {
-        for (int r = 1; r < t->nrows && rc == 0; r++) {
+        int r;
+        for (r = 1; r < t->nrows && rc == 0; r++) {
             double it, sag;
             int m;
             if (csv_name(t, r, c[0], &models, &m) || csv_num(t, r, c[1], &it) ||
@@ -525,7 +535,7 @@ enum { SWEEP, DEVIATION, SPRINGS, TARGET, CONSTRAINTS, NFILES };
 int lab_charts(const char *acc_dir, const char *bench_dir, const char *out_dir)
 {
     csv_table t[NFILES];
-    int rc;
+    int rc, pass, k;
     memset(t, 0, sizeof t);
     rc = csv_read(&t[SWEEP], acc_dir, "sweep.csv", 0) ||
          csv_read(&t[DEVIATION], acc_dir, "deviation.csv", 0) ||
@@ -535,13 +545,13 @@ int lab_charts(const char *acc_dir, const char *bench_dir, const char *out_dir)
     if (!rc && t[TARGET].text) rc = csv_read(&t[CONSTRAINTS], acc_dir, "constraints.csv", 0) != 0;
     /* Twice: first checking every file (out NULL, nothing written), so bad
      * input leaves the old charts alone; then writing. */
-    for (int pass = 0; pass < 2 && !rc; pass++) {
+    for (pass = 0; pass < 2 && !rc; pass++) {
         const char *out = pass ? out_dir : NULL;
         rc = chart_host(&t[SWEEP], out) || chart_target(&t[TARGET], &t[CONSTRAINTS], out) ||
              chart_deviation(&t[DEVIATION], out) || chart_sweep_lines(&t[SWEEP], out, 0) ||
              chart_sweep_lines(&t[SWEEP], out, 1) || chart_springs(&t[SPRINGS], out) ||
              chart_methods(&t[SWEEP], out);
     }
-    for (int k = 0; k < NFILES; k++) csv_free(&t[k]);
+    for (k = 0; k < NFILES; k++) csv_free(&t[k]);
     return rc ? 2 : 0;
 }
