@@ -23,7 +23,9 @@
 # what depends on it and nothing else, and make -j works.
 
 CC      ?= gcc
-CSTD     = -std=c11 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes
+# -Wdeclaration-after-statement keeps the one style of declarations: at the
+# top of the block (README, "Contributing").
+CSTD     = -std=c11 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wdeclaration-after-statement
 OPT      = -O2 -g
 SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 # -fno-math-errno lets __builtin_sqrt become an instruction in the float builds.
@@ -140,7 +142,7 @@ CROSS_PORTS = cortex-m0 cortex-m3 cortex-m4 riscv32
 DEMO_FRAMES = 1800
 DEMO_CRC_EVERY = 180
 BOARD_SRC = hal/semihost.c hal/libc/mem.c hal/libc/sqrtf.c
-XFLAGS = -std=c11 -Wall -Wextra -Werror -Os -g -ffreestanding -nostdlib \
+XFLAGS = -std=c11 -Wall -Wextra -Werror -Wdeclaration-after-statement -Os -g -ffreestanding -nostdlib \
          -ffunction-sections -fdata-sections -fstack-usage -MMD -MP \
          -DDEMO_FRAMES=$(DEMO_FRAMES) -DDEMO_CRC_EVERY=$(DEMO_CRC_EVERY) -Ibuild/cross
 
