@@ -813,12 +813,12 @@ static void fit(frame *f, int width, int height)
     f->s = sx < sy ? sx : sy;
     f->ox = (int32_t)(((int64_t)width * SUB - ((WORLD_W * SUB * f->s) >> 16)) / 2);
     f->oy = (int32_t)(((int64_t)height * SUB - ((WORLD_H * SUB * f->s) >> 16)) / 2);
-    coil_wire(f);
 }
 
 static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, const render_memory *m)
 {
     int b, width = f->width;
+    coil_wire(f);
     for (f->shift = 4; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
     f->nknots = ((width * SUB - SUB_HALF) >> f->shift) + 2;
     ground_knots(f);
@@ -953,6 +953,7 @@ static void draw_area(const frame *f, const display *d, render_area a)
 void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines, render_memory *m)
 {
     frame f;
+    render_area now[POOL_BODIES], overlay;
     int b, i, moved[POOL_BODIES], any = 0;
     int full = m->width != d->width || m->height != d->height || m->npoints != w->npoints ||
                m->nbodies != w->nbodies;
@@ -976,19 +977,19 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     /* A scene at rest costs this much and no more. */
     if (!full && !any && m->help == (nlines > 0)) return;
     frame_begin(&f, w, lines, nlines, m);
+    for (b = 0; b < w->nbodies; b++) now[b] = body_box(&f, d, b);
+    overlay = nlines > 0 ? clip_area(d, f.bx0, f.by0, f.bx0 + f.bw, f.by0 + f.bh) : clip_area(d, 0, 0, 0, 0);
     if (full) {
         invalidate(m, clip_area(d, 0, 0, d->width, d->height));
     } else {
         /* Each body that moved, where it was and where it is; the overlay
          * where it came or went. */
         for (b = 0; b < w->nbodies; b++) {
-            render_area now = body_box(&f, d, b);
             if (!moved[b]) continue;
             invalidate(m, m->box[b]);
-            invalidate(m, now);
+            invalidate(m, now[b]);
         }
-        if (m->help != (nlines > 0))
-            invalidate(m, nlines > 0 ? clip_area(d, f.bx0, f.by0, f.bx0 + f.bw, f.by0 + f.bh) : m->overlay);
+        if (m->help != (nlines > 0)) invalidate(m, nlines > 0 ? overlay : m->overlay);
     }
     for (i = 0; i < m->nareas; i++) {
         draw_area(&f, d, m->area[i]);
@@ -999,7 +1000,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     m->height = (int16_t)d->height;
     m->npoints = w->npoints;
     m->nbodies = w->nbodies;
-    for (b = 0; b < w->nbodies; b++) m->box[b] = body_box(&f, d, b);
+    for (b = 0; b < w->nbodies; b++) m->box[b] = now[b];
     m->help = nlines > 0;
-    m->overlay = nlines > 0 ? clip_area(d, f.bx0, f.by0, f.bx0 + f.bw, f.by0 + f.bh) : clip_area(d, 0, 0, 0, 0);
+    m->overlay = overlay;
 }
