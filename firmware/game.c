@@ -84,14 +84,11 @@ static void grab(game *g)
     if (pressed) {
         int i = nearest_ball(w, g->pointer_at);
         if (i != (int)WORLD_NONE) world_hold(w, i, g->pointer_at);
-    } else if (!g->pointer_down && w->held != WORLD_NONE) {
-        if (w->body[body_of(w, w->held)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
-        world_release(w);
     }
-    if (w->held != WORLD_NONE) {
-        world_hold(w, w->held, g->pointer_at);
-        if (w->body[body_of(w, w->held)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
-    }
+    if (w->held == WORLD_NONE) return;
+    if (w->body[body_of(w, w->held)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
+    if (g->pointer_down) world_hold(w, w->held, g->pointer_at);
+    else world_release(w);
 }
 
 game_events game_step(game *g, uint32_t buttons)
