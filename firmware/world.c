@@ -131,7 +131,7 @@ static inner_box inner_of(const sim_world *w)
 static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
 {
     scalar r = p->radius;
-    return v2(sc_clamp(q.x, r, sc_sub(SC_INT(WORLD_W), r)), sc_clamp(q.y, r, sc_sub(SC_INT(WORLD_H), r)));
+    return v2(sc_clamp(q.x, r, sc_sub_in(SC_INT(WORLD_W), r)), sc_clamp(q.y, r, sc_sub_in(SC_INT(WORLD_H), r)));
 }
 
 /* The exact correction of link l (see relax_links): c v as
@@ -158,6 +158,15 @@ static Q16_NOINLINE int exact_correction(const sim_link *l, scalar vx, scalar vy
     return 1;
 }
 
+/* correct_at_edges across one axis: ends a and b, each held to its
+ * [lo, hi]; what a could not move, b moves instead. */
+static inline Q16_INLINE void edge_axis(scalar *a, scalar *b, scalar lo0, scalar hi0, scalar lo1, scalar hi1)
+{
+    scalar held = sc_sub_in(sc_clamp(*a, lo0, hi0), *a), nb = sc_add_in(*b, held), cb = sc_clamp(nb, lo1, hi1);
+    *b = cb;
+    *a = sc_clamp(sc_add_in(sc_add_in(*a, held), sc_sub_in(cb, nb)), lo0, hi0);
+}
+
 /* A link update near the edges, after the plain one put p0 and p1 where
  * the correction takes them. The window is a wall of infinite mass: what
  * an end could not move into it, the other end moves instead, so a body
@@ -166,12 +175,16 @@ static Q16_NOINLINE int exact_correction(const sim_link *l, scalar vx, scalar vy
  * coordinates and corrections stay far inside the scalar's range. */
 static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
 {
-    vec2 a = p0->pos, held0 = inside(p0, a), b;
-    held0 = v2(sc_sub_in(held0.x, a.x), sc_sub_in(held0.y, a.y));
-    b = v2(sc_add_in(p1->pos.x, held0.x), sc_add_in(p1->pos.y, held0.y));
-    p1->pos = inside(p1, b);
-    p0->pos = inside(p0, v2(sc_add_in(sc_add_in(a.x, held0.x), sc_sub_in(p1->pos.x, b.x)),
-                            sc_add_in(sc_add_in(a.y, held0.y), sc_sub_in(p1->pos.y, b.y))));
+    scalar r0 = p0->radius, r1 = p1->radius;
+    scalar x0 = sc_sub_in(SC_INT(WORLD_W), r0), x1 = sc_sub_in(SC_INT(WORLD_W), r1);
+    scalar y0 = sc_sub_in(SC_INT(WORLD_H), r0), y1 = sc_sub_in(SC_INT(WORLD_H), r1);
+    /* Each axis on its own, and not at all where both ends are inside
+     * across it: near an edge by the inner box is mostly no more than a
+     * body lying on the floor. */
+    if (!sc_between(p0->pos.x, r0, x0) || !sc_between(p1->pos.x, r1, x1))
+        edge_axis(&p0->pos.x, &p1->pos.x, r0, x0, r1, x1);
+    if (!sc_between(p0->pos.y, r0, y0) || !sc_between(p1->pos.y, r1, y1))
+        edge_axis(&p0->pos.y, &p1->pos.y, r0, y0, r1, y1);
 }
 
 /* A link with one end held (the pointer's grab: infinite mass): the other
