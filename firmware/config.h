@@ -19,7 +19,7 @@
  * (make stress); the figures for each count are in the README, "Speed
  * against accuracy". */
 #ifndef SIM_ITERATIONS
-#define SIM_ITERATIONS 12
+#define SIM_ITERATIONS 10
 #endif
 
 /* The passes stop early once one moves no end of a stick by more than this,
@@ -96,9 +96,18 @@
 #ifndef SIM_SHOCK
 #define SIM_SHOCK SHOCK_NONE
 #endif
-/* Over-relaxation of the sticks: each correction times this (0: none). */
+/* Over-relaxation of the sticks: each correction times this (0: none; at
+ * most 3/2, link.h). 1.2 converges in fewer passes (README, "Methods
+ * against the wall's shock"); not while a pointer holds a ball. */
 #ifndef SIM_OVER
-#define SIM_OVER 0
+#define SIM_OVER SC_RATIO(13, 10)
+#endif
+/* Woody's impacts taken as a rigid body's first (world.c rigid_impact):
+ * from a rigid motion this many units a frame into a wall, at scale 1; 0:
+ * none. A quarter unit is where the lab finds his bones within 0.5 units
+ * with the usual passes (README, "Methods against the wall's shock"). */
+#ifndef SIM_RIGID
+#define SIM_RIGID SC_RATIO(1, 4)
 #endif
 
 /* Fastest a point may move, units per frame per axis at scale 1. Falling

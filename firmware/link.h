@@ -27,7 +27,7 @@ static inline link_inv link_inv_of(scalar d)
 static inline Q16_INLINE int link_fast(scalar vx, scalar vy, link_inv inv, scalar r, scalar *kx, scalar *ky)
 {
     int32_t ux, uy, e, k;
-    if (inv < LINK_INV_MIN) return 0;
+    if (inv < LINK_INV_MIN || r >= SC_RATIO(3, 2)) return 0; /* over-relaxed past 3/2: the exact solve */
     ux = q16_split_mul_u(vx, inv); /* v / d in Q20 */
     uy = q16_split_mul_u(vy, inv);
     if (ux < 0) ux = -ux;
@@ -36,11 +36,11 @@ static inline Q16_INLINE int link_fast(scalar vx, scalar vy, link_inv inv, scala
     ux = (ux + 32) >> 6; /* Q14, below 2^15 */
     uy = (uy + 32) >> 6;
     e = (int32_t)((uint32_t)ux * (uint32_t)ux + (uint32_t)uy * (uint32_t)uy - (1u << 28)); /* Q28 */
-    /* |e| < 1/2, short of it by enough that e in Q16 stays below 2^15 and
-     * its product with r <= 1 fits (the stress test found e = 1/2 overflowing). */
+    /* |e| < 1/2, short of it by enough that e in Q15 stays below 2^14 and
+     * its product with r < 3/2 fits (the stress test found e = 1/2 overflowing). */
     if (e >= (1 << 27) - (1 << 11) || e <= -((1 << 27) - (1 << 11))) return 0;
-    k = q16_shift_round(q16_shift_round(e, 12) * r, 18); /* r e / 4, Q16 */
-    /* |v| < 1.23 d < 630 units and |k| <= 1/8: v in Q8 times k fits. */
+    k = q16_shift_round(q16_shift_round(e, 13) * r, 17); /* r e / 4, Q16 */
+    /* |v| < 1.23 d < 630 units and |k| < 3/16: v in Q8 times k fits. */
     *kx = q16_shift_round(q16_shift_round(vx, 8) * k, 8);
     *ky = q16_shift_round(q16_shift_round(vy, 8) * k, 8);
     return 1;

@@ -140,19 +140,19 @@ static inline Q16_INLINE vec2 inside(const sim_point *p, vec2 q)
  * pushed apart along one of the link's own, the same in every build (a
  * stick of no length would otherwise stay so for good). 0 for a link of
  * no length at rest. */
-static Q16_NOINLINE int exact_correction(const sim_link *l, scalar vx, scalar vy, scalar *cx, scalar *cy)
+static Q16_NOINLINE int exact_correction(const sim_link *l, scalar r, scalar vx, scalar vy, scalar *cx, scalar *cy)
 {
     scalar len = v2_len(v2(vx, vy)), k;
     if (len == 0) {
         /* A direction of the link's own, from its point indices, so that a
          * body collapsed to one point opens out instead of onto a line. */
         uint32_t angle = ((uint32_t)l->a * 40503u + (uint32_t)l->b * 9973u) & (Q16_TURN - 1u);
-        k = sc_neg(sc_half(sc_mul(l->restitution, l->rest)));
+        k = sc_neg(sc_half(sc_mul(r, l->rest)));
         *cx = sc_mul(k, sc_cos(angle));
         *cy = sc_mul(k, sc_sin(angle));
         return l->rest != 0;
     }
-    k = sc_half(sc_mul(l->restitution, sc_sub(len, l->rest)));
+    k = sc_half(sc_mul(r, sc_sub(len, l->rest)));
     *cx = sc_muldiv(vx, k, len);
     *cy = sc_muldiv(vy, k, len);
     return 1;
@@ -247,7 +247,7 @@ static Q16_NOINLINE void relax_general(sim_world *w, const sim_link *l, const re
  * its values in the registers of a small core. Returns whether any end
  * moved by more than `still` in a coordinate. */
 static inline Q16_INLINE int relax_run(sim_world *w, const sim_link *l, const sim_link *end, int fast,
-                                       const inner_box *in, scalar still, int held)
+                                       const inner_box *in, scalar still, int held, scalar over)
 {
     scalar least = sc_neg(still);
     int moved = 0;
@@ -256,10 +256,9 @@ static inline Q16_INLINE int relax_run(sim_world *w, const sim_link *l, const si
         /* Points are inside the window and corrections shorter than the
          * link, so these sums cannot leave the scalar's range (sc_add_in). */
         scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y);
-        scalar cx, cy;
+        scalar cx, cy, r = over ? over : l->restitution;
         int out;
-        if (!(fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
-            !exact_correction(l, vx, vy, &cx, &cy))
+        if (!(fast && link_fast(vx, vy, l->inv_rest, r, &cx, &cy)) && !exact_correction(l, r, vx, vy, &cx, &cy))
             continue;
         if (held >= 0 && (l->a == held || l->b == held)) {
             moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
@@ -280,18 +279,20 @@ static inline Q16_INLINE int relax_run(sim_world *w, const sim_link *l, const si
     return moved;
 }
 
-/* The passes of every frame: no end held, so no test for one. */
+/* The passes of every frame: no end held, so no test for one. over, when
+ * not 0, is every link's r instead of its own (successive over-relaxation
+ * of the sticks: each correction times over). */
 static int relax_links(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in,
-                       scalar still)
+                       scalar still, scalar over)
 {
-    return relax_run(w, l, end, fast, in, still, -1);
+    return relax_run(w, l, end, fast, in, still, -1, over);
 }
 
 /* The passes while the pointer holds point `held`. */
 static Q16_NOINLINE int relax_links_held(sim_world *w, const sim_link *l, const sim_link *end, int fast,
                                          const inner_box *in, scalar still, int held)
 {
-    return relax_run(w, l, end, fast, in, still, held);
+    return relax_run(w, l, end, fast, in, still, held, 0);
 }
 
 /* relax_run for the methods (world.h): n links from l, forwards (dir 1)
@@ -308,15 +309,10 @@ static inline Q16_INLINE int method_run(sim_world *w, const sim_link *l, int n, 
         /* Points are inside the window and corrections shorter than the
          * link, so these sums cannot leave the scalar's range (sc_add_in). */
         scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y);
-        scalar cx, cy;
+        scalar cx, cy, r = h->over ? h->over : l->restitution;
         int out;
-        if (!(fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
-            !exact_correction(l, vx, vy, &cx, &cy))
+        if (!(fast && link_fast(vx, vy, l->inv_rest, r, &cx, &cy)) && !exact_correction(l, r, vx, vy, &cx, &cy))
             continue;
-        if (h->over) {
-            cx = sc_mul(cx, h->over);
-            cy = sc_mul(cy, h->over);
-        }
         if (general) {
             moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
             relax_general(w, l, h, cx, cy);
@@ -396,7 +392,7 @@ static Q16_NOINLINE int shock_pass(sim_world *w, const sim_body *body, const sim
             scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y), cx, cy;
             if ((la < lb ? la : lb) != at) continue;
             if (!(fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
-                !exact_correction(l, vx, vy, &cx, &cy))
+                !exact_correction(l, l->restitution, vx, vy, &cx, &cy))
                 continue;
             moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
             if (la != lb) {
@@ -437,7 +433,7 @@ static Q16_NOINLINE int relax_ordered(sim_world *w, const sim_link *sticks, cons
         sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
         scalar vx = sc_sub_in(p0->pos.x, p1->pos.x), vy = sc_sub_in(p0->pos.y, p1->pos.y), cx, cy;
         if (!(h->fast && link_fast(vx, vy, l->inv_rest, l->restitution, &cx, &cy)) &&
-            !exact_correction(l, vx, vy, &cx, &cy))
+            !exact_correction(l, l->restitution, vx, vy, &cx, &cy))
             continue;
         moved = moved || !sc_between(cx, least, still) || !sc_between(cy, least, still);
         relax_general(w, l, h, cx, cy);
@@ -474,6 +470,7 @@ typedef struct {
     scalar slow;      /* impacts slower than this do not bounce, scaled */
     scalar still;     /* the relaxation's early stop, units per step */
     scalar settle;    /* motion per step held still */
+    scalar rigid;     /* rigid_impact's threshold, units per step; 0: none */
     int steps;        /* steps a frame */
     int methods;      /* any of the methods of world.h is asked for */
 } step_rates;
@@ -491,9 +488,10 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
     r.damping = s->damping;
     r.still = s->still;
     r.settle = s->settle;
+    r.rigid = sc_mul(s->rigid, w->scale);
     r.steps = n;
     r.methods = s->sweep != SWEEP_FORWARD || s->walls != WALLS_EACH_LINK || s->extra || s->shock != SHOCK_NONE ||
-                s->wall_mass > 1 || s->over;
+                s->wall_mass > 1;
     if (n > 1) {
         scalar ns = SC_INT(n);
         r.gravity = sc_div(r.gravity, sc_mul(ns, ns));
@@ -501,6 +499,7 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
         r.slow = sc_div(r.slow, ns);
         r.still = sc_div(r.still, ns);
         r.settle = sc_div(r.settle, ns);
+        r.rigid = sc_div(r.rigid, ns);
         r.damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), r.damping), ns));
     }
     return r;
@@ -570,7 +569,7 @@ static Q16_NOINLINE void relax_with_methods(sim_world *w, const sim_solver *s, c
     how.weight = s->wall_mass >= WALL_MASS_INFINITE ? 0 : sc_div(SC_INT(2), SC_INT(s->wall_mass + 1));
     how.light = sc_sub(SC_INT(2), how.weight);
     how.residual = sc_div(s->residual, per_step);
-    how.over = s->over;
+    how.over = s->springs == SPRINGS_EACH_PASS ? 0 : s->over; /* the sticks' alone */
     how.contact = s->wall_mass > 1 || s->shock != SHOCK_NONE
                       ? at_walls(w, sc_div(sc_mul(s->heavy_above, w->scale), per_step)) : 0;
     how.heavy = s->wall_mass > 1 ? how.contact : 0;
@@ -585,11 +584,171 @@ static Q16_NOINLINE void relax_with_methods(sim_world *w, const sim_solver *s, c
         int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
         if (s->springs == SPRINGS_EACH_PASS) sticks = first;
         else if (held) relax_links_held(w, first, sticks, how.fast, in, 0, w->held);
-        else relax_links(w, first, sticks, how.fast, in, 0);
+        else relax_links(w, first, sticks, how.fast, in, 0, 0);
         w->solves = (uint16_t)(w->solves + (sticks - first));
         relax_methods(w, s, r, body, sticks, body->nlinks - (int)(sticks - first), &how,
                       held || (how.heavy & mine) != 0 || how.project, (how.contact & mine) != 0);
     }
+}
+
+/* Woody's impact as a rigid body's, before the passes. A body of 14 balls
+ * that meets a wall with its head or a foot is stopped there, in the
+ * collision, by that ball alone, while the rest come on; Gauss-Seidel
+ * passes then move that through the body a share a pass, and 12 leave his
+ * bones up to 2.4 units short (README). A rigid body would be stopped
+ * whole in that step. So: the body's motion this step is fitted as a rigid
+ * one, a translation v and a turn om about its centre (least squares: om
+ * is the sum of the arms' cross products with the motion over I, the sum
+ * of the squared arms). Each ball that this rigid motion carries `least`
+ * or more into a wall, each axis on its own, is a contact, and the body
+ * takes the least change of its rigid motion that leaves that ball at the
+ * wall: the impulse of a rigid body, lambda along the axis, which moves
+ * every ball by lambda / n along it and turns the body by lambda k / I (k
+ * the contact's arm across the axis), and so the contact by
+ * lambda (1 / n + k^2 / I). The contacts are taken one after another, each
+ * from the motion the last left, twice round (a later one can push an
+ * earlier one back into its wall). The change is made to where every ball
+ * is, not to where it was: so it is also a change of its motion, and the
+ * impact is an inelastic one (Woody lands and stays down, as his joints
+ * would take the blow up); a ball that a wall stopped loses its bounce
+ * along it too. The passes are left the bending alone.
+ *
+ * The fit is a coarse estimate, worked out in integers (the M0 would spend
+ * a 64-bit product on each Q16.16 one): positions and motion in 1/256
+ * units, arms in whole units, om in 1/65536 units a unit. In the window
+ * the sums stay below 2^31 (arms under 1024, motion under the speed cap). */
+typedef struct {
+    int32_t sx[POOL_POINTS], sy[POOL_POINTS]; /* where the step started */
+    int32_t mx[POOL_POINTS], my[POOL_POINTS]; /* the step's motion */
+    int32_t gx[POOL_POINTS], gy[POOL_POINTS]; /* the gap to the nearer wall across x, y */
+    int32_t r[POOL_POINTS];                   /* radius */
+    int32_t sum[4];                           /* of sx, sy, mx, my */
+    uint32_t near[2];                         /* the balls near an x wall, a y wall */
+} rigid_step;
+
+static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_step *f, const vec2 *before,
+                                      int32_t least)
+{
+    int32_t *ax = f->mx, *ay = f->my; /* the motion, then the arms */
+    int32_t cx, cy, vx, vy, inertia = 0, spin = 0, om, v0x, v0y, om0, per;
+    int i, k, axis, n = body->npoints, hits = 0, round;
+    sim_point *p = &w->pt[body->first_point];
+    /* Means by one quotient: 65536 / n, the centre from 1/16 units (so
+     * that the products stay in 32 bits) */
+    per = 65536 / n;
+    cx = (f->sum[0] / 16 * per) >> 12;
+    cy = (f->sum[1] / 16 * per) >> 12;
+    vx = q16_shift_round(f->sum[2] * per, 16);
+    vy = q16_shift_round(f->sum[3] * per, 16);
+    for (i = 0; i < n; i++) {
+        int32_t mx = f->mx[i] - vx, my = f->my[i] - vy;
+        ax[i] = q16_shift_round(f->sx[i] - cx, 8);
+        ay[i] = q16_shift_round(f->sy[i] - cy, 8);
+        inertia += ax[i] * ax[i] + ay[i] * ay[i];
+        spin += ax[i] * my - ay[i] * mx;
+    }
+    if (inertia == 0) return; /* every ball on one spot: nothing to fit */
+    /* spin * 256 in 32 bits when it fits, as it does but in a spin */
+    om = spin < (1 << 23) && spin > -(1 << 23) ? spin * 256 / inertia : (int32_t)((int64_t)spin * 256 / inertia);
+    om = om > 65536 ? 65536 : om < -65536 ? -65536 : om; /* a turn a frame at most */
+    v0x = vx;
+    v0y = vy;
+    om0 = om;
+    /* each ball near a wall, across the x walls and then the y walls; a
+     * second round only after a first that found a contact */
+    for (round = 0; round < 2 && (round == 0 || hits > 0); round++) {
+        uint32_t m = f->near[0] | f->near[1];
+        for (k = 0; m != 0; k++, m >>= 1) {
+            for (axis = 0; axis < 2; axis++) {
+                int32_t size = (axis ? WORLD_H : WORLD_W) * 256, r = f->r[k], e, arm, depth, den, part, shift, turn;
+                if (!(f->near[axis] >> k & 1u)) continue;
+                /* where the rigid motion takes the ball, and its arm across the axis */
+                e = axis ? f->sy[k] + vy + q16_shift_round(om * ax[k], 8) : f->sx[k] + vx - q16_shift_round(om * ay[k], 8);
+                if (r - e >= least) depth = r - e;
+                else if (e - (size - r) >= least) depth = (size - r) - e;
+                else continue;
+                hits++;
+                /* shares of the contact's motion, in Q16: I / den by the
+                 * translation, n arm / den a unit of arm by the turn (den
+                 * brought under 2^16 for the first quotient, in 32 bits) */
+                arm = axis ? ax[k] : -ay[k];
+                den = inertia + n * arm * arm;
+                part = inertia;
+                turn = n * arm * 65536 / den;
+                while (den >= 65536) {
+                    den >>= 1;
+                    part >>= 1;
+                }
+                shift = q16_shift_round(depth * (int32_t)(((uint32_t)part << 16) / (uint32_t)den), 16);
+                turn = q16_shift_round(depth * turn, 8);
+                if (axis) vy += shift;
+                else vx += shift;
+                om += turn;
+            }
+        }
+    }
+    if (hits == 0) return;
+    for (i = 0; i < n; i++) {
+        int32_t ux = vx - v0x - q16_shift_round((om - om0) * ay[i], 8);
+        int32_t uy = vy - v0y + q16_shift_round((om - om0) * ax[i], 8);
+        vec2 u = v2(sc_from_q16(ux * 256), sc_from_q16(uy * 256));
+        /* A ball a wall stopped stops along it as the body does: collide's
+         * bounce would carry it away from a body the impact has stilled. */
+        if (p[i].pos.x != before[i].x) p[i].old.x = p[i].pos.x;
+        if (p[i].pos.y != before[i].y) p[i].old.y = p[i].pos.y;
+        p[i].pos = inside(&p[i], v2_add(before[i], u));
+    }
+}
+
+/* Woody's collisions: as every body's, and then his rigid impact, but only
+ * when some ball is near enough a wall for a rigid motion of the body this
+ * step to carry it `least` into it: within twice the largest motion of a
+ * ball along an axis (the fit's turn can take an end further than the
+ * ball itself went) and `least` of it. Woody at rest, or in the air,
+ * stops at that. */
+static Q16_NOINLINE void collide_rigid(sim_world *w, sim_body *body, const step_rates *rates)
+{
+    rigid_step f;
+    vec2 before[POOL_POINTS];
+    sim_point *p = &w->pt[body->first_point];
+    int i, n = body->npoints;
+    int32_t most = 0, least = q16_shift_round(sc_to_q16(rates->rigid), 8), reach;
+    f.sum[0] = f.sum[1] = f.sum[2] = f.sum[3] = 0;
+    for (i = 0; i < n; i++) {
+        /* the integration left the step's start in old; inside the
+         * window, so differences cannot overflow */
+        int32_t x = q16_shift_round(sc_to_q16(p[i].old.x), 8), y = q16_shift_round(sc_to_q16(p[i].old.y), 8);
+        int32_t mx = q16_shift_round(sc_to_q16(sc_sub_in(p[i].pos.x, p[i].old.x)), 8);
+        int32_t my = q16_shift_round(sc_to_q16(sc_sub_in(p[i].pos.y, p[i].old.y)), 8);
+        int32_t r = q16_shift_round(sc_to_q16(p[i].radius), 8), gx = x - r, gy = y - r;
+        f.sx[i] = x;
+        f.sy[i] = y;
+        f.mx[i] = mx;
+        f.my[i] = my;
+        f.r[i] = r;
+        if (WORLD_W * 256 - r - x < gx) gx = WORLD_W * 256 - r - x;
+        if (WORLD_H * 256 - r - y < gy) gy = WORLD_H * 256 - r - y;
+        f.gx[i] = gx;
+        f.gy[i] = gy;
+        f.sum[0] += x;
+        f.sum[1] += y;
+        f.sum[2] += mx;
+        f.sum[3] += my;
+        if (mx < 0) mx = -mx;
+        if (my < 0) my = -my;
+        if (mx > most) most = mx;
+        if (my > most) most = my;
+        before[i] = p[i].pos;
+        body->hit = sc_max(body->hit, collide(&p[i], rates->slow));
+    }
+    if (2 * most < least) return;
+    reach = 2 * most + least;
+    f.near[0] = f.near[1] = 0;
+    for (i = 0; i < n; i++) {
+        f.near[0] |= (uint32_t)(f.gx[i] < reach) << i;
+        f.near[1] |= (uint32_t)(f.gy[i] < reach) << i;
+    }
+    if (f.near[0] | f.near[1]) rigid_impact(w, body, &f, before, least);
 }
 
 /* One Verlet step of the world with its collisions and relaxation. The
@@ -598,6 +757,8 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     int fast = s->solve == LINK_FAST;
     scalar vmax = r->vmax, least = sc_neg(vmax);
+    /* over-relaxed sticks; not springs relaxed in every pass with them */
+    scalar over = s->springs == SPRINGS_EACH_PASS ? 0 : s->over;
     inner_box in;
     int i, b, it;
 
@@ -624,6 +785,11 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     }
     for (b = 0; b < w->nbodies; b++) {
         sim_body *body = &w->body[b];
+        int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
+        if (r->rigid > 0 && body->kind == BODY_RAGDOLL && !held) {
+            collide_rigid(w, body, r);
+            continue;
+        }
         for (i = body->first_point; i < body->first_point + body->npoints; i++)
             body->hit = sc_max(body->hit, collide(&w->pt[i], r->slow));
     }
@@ -640,12 +806,12 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
             int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
             if (s->springs == SPRINGS_EACH_PASS) sticks = first;
             else if (held) relax_links_held(w, first, sticks, fast, &in, 0, w->held);
-            else relax_links(w, first, sticks, fast, &in, 0);
+            else relax_links(w, first, sticks, fast, &in, 0, 0);
             w->solves = (uint16_t)(w->solves + (sticks - first));
             for (it = 0; it < s->iterations; it++) {
                 w->solves = (uint16_t)(w->solves + (end - sticks));
                 if (!(held ? relax_links_held(w, sticks, end, fast, &in, r->still, w->held)
-                           : relax_links(w, sticks, end, fast, &in, r->still)))
+                           : relax_links(w, sticks, end, fast, &in, r->still, over)))
                     break;
             }
         }
@@ -668,7 +834,7 @@ void world_solve(sim_world *w, const sim_solver *s)
 sim_solver world_solver(int iterations)
 {
     sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING,
-                     SIM_SETTLE, SIM_SWEEP, SIM_WALLS, SIM_WALL_MASS, SIM_EXTRA, SIM_HEAVY_ABOVE, SIM_RESIDUAL, SIM_SHOCK, SIM_OVER };
+                     SIM_SETTLE, SIM_SWEEP, SIM_WALLS, SIM_WALL_MASS, SIM_EXTRA, SIM_HEAVY_ABOVE, SIM_RESIDUAL, SIM_SHOCK, SIM_OVER, SIM_RIGID };
     return s;
 }
 

@@ -94,6 +94,10 @@ typedef struct {
                            * such a pass */
     scalar over;          /* successive over-relaxation of the sticks: each
                            * correction times this (below 2); 0: none */
+    scalar rigid;         /* Woody's impacts as a rigid body's before the
+                           * passes (world.c rigid_impact), from a rigid
+                           * motion this many units per frame into a wall,
+                           * scaled; 0: none */
 } sim_solver;
 
 /* One frame: move every point, bounce it off the edges, then relax the

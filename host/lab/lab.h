@@ -32,7 +32,8 @@ typedef struct {
     int extra;            /* passes beyond iterations while the residual is large */
     double residual;      /* units */
     int shock;            /* SHOCK_NONE, SHOCK_FIRST, SHOCK_LAST or SHOCK_ORDER */
-    double over;          /* over-relaxation factor; 0: none */
+    double over;          /* over-relaxation factor; 1: none; 0: the firmware's (SIM_OVER) */
+    int no_rigid;         /* 1: without Woody's rigid impact (SIM_RIGID) */
 } lab_spec;
 
 /* What a run records, per frame 0..frames (each array frames + 1 long, or

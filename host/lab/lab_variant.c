@@ -37,7 +37,8 @@ static sim_solver solver_of(const lab_spec *sp)
     s.extra = (uint8_t)sp->extra;
     s.residual = from_units(sp->residual);
     s.shock = (uint8_t)sp->shock;
-    s.over = from_units(sp->over);
+    if (sp->over > 0) s.over = from_units(sp->over);
+    if (sp->no_rigid) s.rigid = 0;
     return s;
 }
 
