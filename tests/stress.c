@@ -21,8 +21,14 @@
  *           table (firmware/scene.h) builds them: no body is ever lost
  *   stick   once no button has been held for SETTLE_FRAMES (5 s), every
  *           stick of a chain or wheel within STICK_TOLERANCE of its length
- *   bone    the same for the ragdoll's sticks (its AI keeps acting while the
- *           buttons are quiet, so this covers hops and flings as well)
+ *   bone    the same for the ragdoll's sticks, within BONE_TOLERANCE (its
+ *           AI keeps acting while the buttons are quiet, so this covers hops
+ *           and flings as well)
+ *   storm   in every frame of an impulse storm (the regimes storm_regime
+ *           names), every bone within STORM_TOLERANCE, unless the pointer
+ *           was down in that frame or the HAND_FRAMES before (a hand drags
+ *           a ball at the speed cap as if of infinite mass: the figures
+ *           with it are printed, not held to a limit)
  * Overflow, division by zero and stray memory accesses are the sanitizers'
  * to find; they abort, and the SIGABRT handler names the sequence and frame. */
 #include "../firmware/game.h"
@@ -75,10 +81,13 @@ static const struct {
 
 #define SETTLE_FRAMES 300       /* 5 s at 60 Hz with no button held */
 #define STICK_TOLERANCE 0.01    /* 1% of the rest length (tests/test_physics.c) */
+#define BONE_TOLERANCE 0.005    /* a settled ragdoll's bones: half a percent */
+#define STORM_TOLERANCE 0.05   /* 5%: a ragdoll bone in any frame of an impulse storm */
+#define HAND_FRAMES 60          /* frames after a release that still count as the hand's */
 #define LINES_PER_KIND 3        /* violation lines printed per sequence and kind */
 
-enum { K_WINDOW, K_FINITE, K_POOL, K_STICK, K_BONE, KINDS };
-static const char *const kind_name[KINDS] = { "window", "finite", "pool", "stick", "bone" };
+enum { K_WINDOW, K_FINITE, K_POOL, K_STICK, K_BONE, K_STORM, KINDS };
+static const char *const kind_name[KINDS] = { "window", "finite", "pool", "stick", "bone", "storm" };
 
 #define SCENE_SIZE(id, label, shape, n) \
     { SCENE_POINTS_OF(shape, n), SCENE_LINKS_OF(shape, n), SCENE_BODIES_OF(shape, n) },
@@ -121,6 +130,8 @@ typedef enum {
 } regime;
 static const char *const regime_name[REGIMES] = { "random", "sparse", "storm", "impulse-held", "impulse-alt",
                                                   "impulse-every", "scale-burst", "scene", "quiet" };
+/* The storms of impulses, where the ragdoll's bones are held to STORM_TOLERANCE. */
+static int storm_regime(int r) { return r == R_STORM || r == R_IMPULSE_HELD || r == R_IMPULSE_ALT || r == R_IMPULSE_EVERY; }
 
 typedef struct {
     uint64_t rng;
@@ -290,6 +301,10 @@ static double worst_settled[SCENE_COUNT];           /* largest settled stick str
 static double worst_bone_pose[POSES];      /* largest settled bone strain by pose */
 static long long twisted_frames[2];        /* frames with the torso twisted: any, settled */
 static double worst_any[SCENE_COUNT];               /* largest stick strain at any frame */
+static int cur_regime, cur_hand;                    /* the frame's regime; the pointer down in it or
+                                                     * in the HAND_FRAMES before */
+static double worst_bone_regime[REGIMES + 1][2];    /* largest bone strain at any frame by regime
+                                                     * (REGIMES: the start), without and with the hand */
 
 static void violation(int kind, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
@@ -403,13 +418,17 @@ static void check_frame(int quiet)
             len = sqrt(dx * dx + dy * dy);
             strain = fabs(len - units(l->rest)) / units(l->rest);
             if (strain > worst_any[g.scene]) worst_any[g.scene] = strain;
+            if (bone && strain > worst_bone_regime[cur_regime][cur_hand]) worst_bone_regime[cur_regime][cur_hand] = strain;
+            if (bone && !cur_hand && storm_regime(cur_regime) && !(strain <= STORM_TOLERANCE))
+                violation(K_STORM, "link %d (points %d-%d) length %.6f, rest %.6f, strain %.5f > %.2f in a storm "
+                          "(%s)", i, l->a, l->b, len, units(l->rest), strain, STORM_TOLERANCE, regime_name[cur_regime]);
             if (quiet < SETTLE_FRAMES) continue;
             if (strain > worst_settled[g.scene]) worst_settled[g.scene] = strain;
             if (bone && strain > worst_bone_pose[pose]) worst_bone_pose[pose] = strain;
-            if (!(strain <= STICK_TOLERANCE))
+            if (!(strain <= (bone ? BONE_TOLERANCE : STICK_TOLERANCE)))
                 violation(bone ? K_BONE : K_STICK, "link %d (points %d-%d) length %.6f, rest %.6f, strain "
-                          "%.5f > %.2f, %d frames quiet%s%s", i, l->a, l->b, len, units(l->rest), strain,
-                          STICK_TOLERANCE, quiet, bone ? ", " : "", bone ? pose_name[pose] : "");
+                          "%.5f > %.3f, %d frames quiet%s%s", i, l->a, l->b, len, units(l->rest), strain,
+                          bone ? BONE_TOLERANCE : STICK_TOLERANCE, quiet, bone ? ", " : "", bone ? pose_name[pose] : "");
         }
     }
     if (quiet >= SETTLE_FRAMES) settled_frames[g.scene]++;
@@ -446,7 +465,7 @@ static void run_sequence(uint64_t seed, int frames, const char *note)
     stream st;
     hand h;
     uint32_t game_seed;
-    int scene, level, f, quiet = 0, setup = 0;
+    int scene, level, f, quiet = 0, setup = 0, since_hand = HAND_FRAMES + 1;
     memset(&st, 0, sizeof st);
     memset(&h, 0, sizeof h);
     st.rng = seed;
@@ -464,15 +483,19 @@ static void run_sequence(uint64_t seed, int frames, const char *note)
     for (f = 1; f <= frames; f++) {
         uint32_t b;
         /* The start scale, pressed as a player would: down, release. */
+        cur_regime = REGIMES;
         if (setup < 2 * level) b = setup++ % 2 == 0 ? BTN_SCALE_DOWN : 0;
         else {
             b = next_buttons(&st);
             regime_frames[st.r]++;
+            cur_regime = (int)st.r;
         }
         cur_frame = (uint32_t)f;
         /* The regressions replay the sequences that found them, untouched. */
         if (!note) next_pointer(&h);
         game_step(&g, b);
+        since_hand = g.pointer_down ? 0 : since_hand + 1;
+        cur_hand = since_hand <= HAND_FRAMES;
         /* Quiet: no button held and nothing held by the pointer. */
         quiet = b || g.pointer_down ? 0 : quiet + 1;
         check_frame(quiet);
@@ -534,6 +557,10 @@ int main(int argc, char **argv)
                worst_any[i]);
     printf("  settled ragdoll bones, worst by pose:");
     for (i = 0; i < POSES; i++) printf(" %s %.5f%s", pose_name[i], worst_bone_pose[i], i < POSES - 1 ? "," : "");
+    printf("\n  ragdoll bones at any frame, worst by regime (without the hand / with it):");
+    for (i = 0; i <= REGIMES; i++)
+        printf(" %s %.4f / %.4f%s", i < REGIMES ? regime_name[i] : "start", worst_bone_regime[i][0], worst_bone_regime[i][1],
+               i < REGIMES ? "," : "");
     printf("\n  ragdoll torso twisted: %lld frames (%lld settled)", twisted_frames[0], twisted_frames[1]);
     printf("\n  violations:");
     for (i = 0; i < KINDS; i++) {
