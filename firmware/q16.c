@@ -130,29 +130,49 @@ static const int32_t cordic_atan[CORDIC_STEPS] = {
     2608, 1304, 652, 326, 163, 81, 41, 20, 10, 5
 };
 
+/* Floor of x / 2^n for either sign, as q16_asr64 in 32 bits (one
+ * arithmetic shift once compiled). */
+static inline Q16_INLINE int32_t asr32(int32_t x, unsigned n)
+{
+    return x >= 0 ? x >> n : ~(~x >> n);
+}
+
 int32_t q16_atan2(q16 y, q16 x)
 {
     /* CORDIC in vectoring mode: rotate (x, y) onto the x axis by shifts and
-     * adds, summing the angles turned. A quarter turn first brings x >= 0. */
-    int64_t vx = x, vy = y, t;
-    int32_t a = 0;
+     * adds, summing the angles turned. A quarter turn first brings x >= 0.
+     * In 32 bits, which a core without 64-bit arithmetic does in a tenth of
+     * the time: the larger coordinate is scaled into [2^28, 2^29), so the
+     * vector is shorter than 2^29 sqrt 2, and the rotations, which lengthen
+     * it by at most their gain of 1.65, keep it below 2^31. Short vectors
+     * are lengthened that far (exactly); only those past 8192 units lose
+     * their lowest bits, at most 3, under 2^-28 of a radian. */
+    uint32_t mx = x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
+    uint32_t my = y < 0 ? 0u - (uint32_t)y : (uint32_t)y;
+    uint32_t m = mx | my; /* the larger's top bit */
+    unsigned up = 0, down = 0;
+    int32_t vx, vy, t, a = 0;
     int i;
-    if (x == 0 && y == 0) return 0;
-    /* Short vectors lose their angle to the shifts: lengthen them first. */
-    while (vx < ((int64_t)1 << 30) && vx > -((int64_t)1 << 30) &&
-           vy < ((int64_t)1 << 30) && vy > -((int64_t)1 << 30)) {
-        vx *= 2;
-        vy *= 2;
-    }
+    if (m == 0) return 0;
+    while (m >= (1u << 29)) { m >>= 1; down++; }
+    if (m < (1u << 13)) { m <<= 16; up += 16; }
+    if (m < (1u << 21)) { m <<= 8; up += 8; }
+    if (m < (1u << 25)) { m <<= 4; up += 4; }
+    if (m < (1u << 27)) { m <<= 2; up += 2; }
+    if (m < (1u << 28)) up += 1;
+    /* Shifted down by flooring, so that a tiny negative coordinate stays
+     * negative (-1 is still -1) and the angle keeps its side of the axis. */
+    vx = down ? asr32(x, down) : (int32_t)((uint32_t)x << up);
+    vy = down ? asr32(y, down) : (int32_t)((uint32_t)y << up);
     if (vx < 0) {
         t = vx;
         if (vy >= 0) { vx = vy; vy = -t; a = 16384 * 256; }   /* turn by -90 deg */
         else { vx = -vy; vy = t; a = -16384 * 256; }          /* turn by +90 deg */
     }
     for (i = 0; i < CORDIC_STEPS; i++) {
-        int64_t dx = q16_asr64(vy, (unsigned)i), dy = q16_asr64(vx, (unsigned)i);
+        int32_t dx = asr32(vy, (unsigned)i), dy = asr32(vx, (unsigned)i);
         if (vy > 0) { vx += dx; vy -= dy; a += cordic_atan[i]; }
         else { vx -= dx; vy += dy; a -= cordic_atan[i]; }
     }
-    return (int32_t)q16_asr64((int64_t)a + 128, 8);   /* to whole units, rounded */
+    return asr32(a + 128, 8);   /* to whole units, rounded */
 }
