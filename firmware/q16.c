@@ -63,6 +63,14 @@ q16 q16_hypot(q16 dx, q16 dy)
     return sat_u32(q16_isqrt64_round(ax * ax + ay * ay));
 }
 
+/* ceil(2^32 / n), as 2^32 - 1 over n, plus one: the excess under 1. */
+#define RECIP(n) (0xFFFFFFFFu / (n) + 1u)
+const uint32_t q16_recip_count[17] = {
+    0, 0, RECIP(2), RECIP(3), RECIP(4), RECIP(5), RECIP(6), RECIP(7), RECIP(8),
+    RECIP(9), RECIP(10), RECIP(11), RECIP(12), RECIP(13), RECIP(14), RECIP(15), RECIP(16),
+};
+#undef RECIP
+
 /* sin(i pi / 512) in Q14.18: two bits beyond Q16.16 so that the
  * interpolation rounds once, at the end. */
 static const int32_t sin_quarter[257] = {

@@ -73,6 +73,32 @@ static inline q16 q16_mul(q16 a, q16 b)
     return q16_sat(q16_asr64((int64_t)a * b + 0x8000, 16));
 }
 
+/* q16_mul's product, bit for bit, in 32-bit products for world-sized
+ * operands (a spin in radians per frame, a scale, 1/256, an arm in
+ * 256-unit steps); otherwise q16_mul itself. A core without a long
+ * multiply pays a library call and a 64-bit shift for the general one.
+ * With a = ah 2^16 + al and 0 <= al < 2^16:
+ *  - |b| < 1/2: (a b + 2^15) / 2^16 = ah b + (al b + 2^15) / 2^16, the
+ *    first whole, so flooring the sum floors the second alone; |ah b| <
+ *    2^30 and |al b| + 2^15 < 2^31, for any a;
+ *  - |b| < 2 and |a| < 8192 units, with b = bh 2^16 + bl likewise:
+ *    a bh + ah bl + (al bl + 2^15) / 2^16, where |a bh| <= 2^30, |ah bl| <
+ *    2^29 and the last, unsigned, < 2^16.
+ * Either way the product is under 2^30: no saturation. */
+static inline Q16_INLINE q16 q16_mul_small(q16 a, q16 b)
+{
+    int32_t ah = a >= 0 ? a >> 16 : ~(~a >> 16), bh, l;
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl;
+    if (b > -Q16_HALF && b < Q16_HALF) {
+        l = (int32_t)al * b + 0x8000;
+        return ah * b + (l >= 0 ? l >> 16 : ~(~l >> 16));
+    }
+    if ((uint32_t)a + 0x20000000u >= 0x40000000u || (uint32_t)b + 0x20000u >= 0x40000u) return q16_mul(a, b);
+    bh = b >= 0 ? b >> 16 : ~(~b >> 16);
+    bl = (uint32_t)b & 0xFFFFu;
+    return a * bh + ah * (int32_t)bl + (int32_t)((al * bl + 0x8000u) >> 16);
+}
+
 /* Product rounded towards zero: |result| <= |exact|, so repeated damping by a
  * factor below one always reaches exactly zero (no creep at rest). */
 static inline q16 q16_mul_trunc(q16 a, q16 b)
@@ -113,6 +139,32 @@ static inline q16 q16_quot(uint64_t num, uint64_t den, int neg)
 static inline q16 q16_div(q16 a, q16 b)
 {
     return q16_quot(q16_mag(a) << 16, q16_mag(b), (a < 0) != (b < 0) && a != 0);
+}
+
+/* ceil(2^32 / n) for n = 2..16, the counts of a body's points (q16.c). */
+extern const uint32_t q16_recip_count[17];
+
+/* a / n for a whole n >= 1, as q16_div(a, q16_from_int(n)) gives it, bit
+ * for bit, without its 64-bit division (a library call of some 400
+ * instructions on the M0): |a| times ceil(2^32 / n), high word, from
+ * 16-bit halves, is the quotient or one more, as |a| <= 2^31 makes the
+ * reciprocal's excess worth under 1/2; the remainder says which, and
+ * rounds. For n up to 16 the reciprocal is a table's, for a constant n
+ * the compiler's; otherwise one 32-bit division finds it. */
+static inline Q16_INLINE q16 q16_div_count(q16 a, uint32_t n)
+{
+    uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a;
+    uint32_t inv, mid, q, r;
+    if (n <= 1) return a;
+    inv = n <= 16 ? q16_recip_count[n] : 0xFFFFFFFFu / n + 1u;
+    /* m < 2^31 + 1, so (m >> 16) * (inv & 0xFFFF) + 0xFFFF and
+     * (m & 0xFFFF) * (inv >> 16) + 0xFFFF stay below 2^32 */
+    mid = (m >> 16) * (inv & 0xFFFFu) + (((m & 0xFFFFu) * (inv & 0xFFFFu)) >> 16);
+    q = (m >> 16) * (inv >> 16) + (mid >> 16) + (((m & 0xFFFFu) * (inv >> 16) + (mid & 0xFFFFu)) >> 16);
+    if (q * n > m) q--;
+    r = m - q * n;
+    q += 2u * r >= n; /* halves away from zero, as q16_div */
+    return a < 0 ? -(q16)q : (q16)q;
 }
 
 /* a * b / c with a 64-bit intermediate: one rounding instead of two. Same
@@ -178,6 +230,14 @@ int32_t q16_atan2(q16 y, q16 x);
  * the bound fails. Its callers pass at most half a turn (ragdoll.c). */
 static inline q16 q16_turn_to_rad(int32_t a)
 {
+    /* Within half a turn, as the AI's angles are, the same bits from 32-bit
+     * products: 105414358 = 1608 * 2^16 + 32470, |a| * 32470 + 2^23 < 2^31,
+     * and the whole part a * 1608 * 2^16 floors away exactly. */
+    if (a <= 32768 && a >= -32768) {
+        int32_t lo = a * 32470 + (1 << 23), t;
+        t = a * 1608 + (lo >= 0 ? lo >> 16 : ~(~lo >> 16));
+        return t >= 0 ? t >> 8 : ~(~t >> 8);
+    }
     return q16_sat(q16_asr64((int64_t)a * 105414358 + (1 << 23), 24));
 }
 

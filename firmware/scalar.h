@@ -30,9 +30,13 @@ static inline Q16_INLINE scalar sc_add(scalar a, scalar b) { return q16_add(a, b
 static inline Q16_INLINE scalar sc_sub(scalar a, scalar b) { return q16_sub(a, b); }
 static inline Q16_INLINE scalar sc_neg(scalar a) { return q16_neg(a); }
 static inline Q16_INLINE scalar sc_mul(scalar a, scalar b) { return q16_mul(a, b); }
+/* The same product, cheaper on 32-bit cores for |a| < 8192 and |b| < 2. */
+static inline Q16_INLINE scalar sc_mul_small(scalar a, scalar b) { return q16_mul_small(a, b); }
 /* b is a damping factor in [0, 1]. */
 static inline Q16_INLINE scalar sc_mul_damp(scalar a, scalar b) { return q16_mul_trunc_frac(a, (uint32_t)b); }
 static inline scalar sc_div(scalar a, scalar b) { return q16_div(a, b); }
+/* a over a whole count n >= 1: sc_div(a, SC_INT(n)), bit for bit, cheaper. */
+static inline Q16_INLINE scalar sc_div_count(scalar a, int n) { return q16_div_count(a, (uint32_t)n); }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return q16_muldiv(a, b, c); }
 static inline Q16_INLINE scalar sc_half(scalar a) { return a / 2; }
 static inline scalar sc_hypot(scalar dx, scalar dy) { return q16_hypot(dx, dy); }
@@ -74,6 +78,7 @@ static inline Q16_INLINE scalar sc_add(scalar a, scalar b) { return a + b; }
 static inline Q16_INLINE scalar sc_sub(scalar a, scalar b) { return a - b; }
 static inline Q16_INLINE scalar sc_neg(scalar a) { return -a; }
 static inline Q16_INLINE scalar sc_mul(scalar a, scalar b) { return a * b; }
+static inline Q16_INLINE scalar sc_mul_small(scalar a, scalar b) { return a * b; }
 static inline scalar sc_mul_damp(scalar a, scalar b) { return a * b; }
 /* Division by zero mirrors Q16.16: saturate rather than produce inf or NaN. */
 static inline scalar sc_div(scalar a, scalar b)
@@ -81,6 +86,7 @@ static inline scalar sc_div(scalar a, scalar b)
     if (b == 0) return a == 0 ? 0 : (a < 0 ? (scalar)-32768 : (scalar)32768);
     return a / b;
 }
+static inline scalar sc_div_count(scalar a, int n) { return a / (scalar)n; }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return sc_div(a * b, c); }
 static inline Q16_INLINE scalar sc_half(scalar a) { return a * (scalar)0.5; }
 /* Built in, so it compiles to the FPU instruction with -fno-math-errno and

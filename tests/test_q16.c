@@ -245,6 +245,55 @@ static void mul_trunc_frac_matches_mul_trunc(void)
     CHECK_EQ(bad, 0);
 }
 
+/* The 32-bit product for |b| < 1/2 gives q16_mul's bits for every a, at
+ * the edges and at random; at 1/2 and beyond it is q16_mul itself. */
+static void mul_small_matches_mul(void)
+{
+    static const q16 factors[] = { 0, 1, -1, 4681 /* 1/14 */, 256, -256, 0x7FFF, -0x7FFF,
+                                   0x8000, -0x8000, 0x10000, Q16_MAX, Q16_MIN };
+    int i, j, bad = 0;
+    init_edges();
+    for (i = 0; i < nedges; i++)
+        for (j = 0; j < (int)(sizeof factors / sizeof factors[0]); j++)
+            bad += q16_mul_small(edges[i], factors[j]) != q16_mul(edges[i], factors[j]);
+    for (i = 0; i < RANDOM_CASES; i++) {
+        q16 a = random_q16(), b = random_q16();
+        if (i & 1) b = (q16)((int32_t)((uint32_t)b % 0xFFFFu) - 0x7FFF); /* within +-1/2 */
+        if (q16_mul_small(a, b) != q16_mul(a, b)) {
+            if (bad++ < 5) TEST_FAIL("q16_mul_small(%d, %d) = %d, q16_mul %d", a, b, q16_mul_small(a, b),
+                                     q16_mul(a, b));
+        }
+    }
+    CHECK_EQ(bad, 0);
+}
+
+/* The division by a whole count gives q16_div's bits, for every a at the
+ * edges and at random, for a body's counts (the table's), for 100 (a
+ * constant) and for counts past the table. */
+static void div_count_matches_div(void)
+{
+    static const uint32_t counts[] = { 1, 2, 3, 5, 7, 13, 14, 16, 17, 100, 255, 1000 };
+    int i, j, bad = 0;
+    init_edges();
+    for (j = 0; j < (int)(sizeof counts / sizeof counts[0]); j++) {
+        q16 n = q16_from_int((int32_t)counts[j]);
+        for (i = 0; i < nedges; i++) bad += q16_div_count(edges[i], counts[j]) != q16_div(edges[i], n);
+        for (i = 0; i < RANDOM_CASES / 4; i++) {
+            q16 a = random_q16();
+            if (q16_div_count(a, counts[j]) != q16_div(a, n)) {
+                if (bad++ < 5) TEST_FAIL("q16_div_count(%d, %u) = %d, q16_div %d", a, (unsigned)counts[j],
+                                         q16_div_count(a, counts[j]), q16_div(a, n));
+            }
+        }
+    }
+    /* and 100 as the compiler sees it, a constant */
+    for (i = 0; i < RANDOM_CASES / 4; i++) {
+        q16 a = random_q16();
+        bad += q16_div_count(a, 100) != q16_div(a, q16_from_int(100));
+    }
+    CHECK_EQ(bad, 0);
+}
+
 static void div_rounds_to_nearest_and_saturates(void)
 {
     double max_err = 0;
@@ -663,16 +712,22 @@ static void atan2_is_monotonic_around_the_circle(void)
 static void turn_to_rad_rounds(void)
 {
     int32_t a;
+    int same_bits_failures = 0;
     double max_err = 0;
     /* Exact: a * 2 pi / 65536 radians is a * 2 pi in Q16.16 LSB. Over the
      * header's domain, two turns either way, every value is within the
      * header's 0.51 LSB: 0.5 of rounding, the rest the constant's excess. */
     for (a = -2 * 65536; a <= 2 * 65536; a++) {
         double exact = a * 2 * PI, e = fabs(q16_turn_to_rad(a) - exact);
+        /* within half a turn it takes 32-bit products: the same bits */
+        q16 wide = q16_sat(q16_asr64((int64_t)a * 105414358 + (1 << 23), 24));
+        if (q16_turn_to_rad(a) != wide && same_bits_failures++ < 5)
+            TEST_FAIL("q16_turn_to_rad(%d) = %d, the 64-bit product gives %d", a, q16_turn_to_rad(a), wide);
         if (e > max_err) max_err = e;
         CHECK_MSG(e <= 0.51, "q16_turn_to_rad(%d) = %d, exact %.4f", a, q16_turn_to_rad(a), exact);
     }
     fprintf(stderr, "    q16_turn_to_rad: max |error| %.4f LSB over -131072..131072 (bound 0.51)\n", max_err);
+    CHECK_EQ(same_bits_failures, 0);
     CHECK_EQ(q16_turn_to_rad(0), 0);
     CHECK_EQ(q16_turn_to_rad(16384), lround(PI / 2 * 65536));
     CHECK_EQ(q16_turn_to_rad(-16384), -lround(PI / 2 * 65536));
@@ -856,7 +911,7 @@ static void rng_range_wide_spans(void)
 TEST_SUITE(q16,
            TEST(mul_rounds_half_up_and_saturates),
            TEST(mul_trunc_rounds_towards_zero),
-           TEST(mul_trunc_frac_matches_mul_trunc),
+           TEST(mul_trunc_frac_matches_mul_trunc), TEST(mul_small_matches_mul), TEST(div_count_matches_div),
            TEST(div_rounds_to_nearest_and_saturates),
            TEST(muldiv_rounds_once),
            TEST(add_sub_neg_abs_saturate),
