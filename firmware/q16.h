@@ -167,6 +167,28 @@ static inline Q16_INLINE q16 q16_div_count(q16 a, uint32_t n)
     return a < 0 ? -(q16)q : (q16)q;
 }
 
+/* a / b for a fraction, 0 <= a / b <= 1 and |b| < 2^22 (a step's share
+ * of a motion under 64 units: the time of impact), as q16_div gives it,
+ * bit for bit, by 16 steps of long division in 32 bits instead of its
+ * 64-bit division; q16_div itself otherwise. */
+static inline Q16_INLINE q16 q16_div_frac(q16 a, q16 b)
+{
+    uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a, d = b < 0 ? 0u - (uint32_t)b : (uint32_t)b, q, r;
+    int i;
+    if (d == 0 || d >= (1u << 22) || m > d || (a < 0) != (b < 0)) return q16_div(a, b);
+    q = m == d;
+    r = m - (q ? d : 0u);
+    for (i = 0; i < 16; i++) { /* r < d < 2^22: 2 r fits */
+        r <<= 1;
+        q <<= 1;
+        if (r >= d) {
+            r -= d;
+            q |= 1u;
+        }
+    }
+    return (q16)(q + (r >= d - d / 2)); /* halves away from zero, as q16_div */
+}
+
 /* a * b / c with a 64-bit intermediate: one rounding instead of two. Same
  * rounding and saturation as q16_div. */
 static inline q16 q16_muldiv(q16 a, q16 b, q16 c)

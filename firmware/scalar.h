@@ -37,6 +37,8 @@ static inline Q16_INLINE scalar sc_mul_damp(scalar a, scalar b) { return q16_mul
 static inline scalar sc_div(scalar a, scalar b) { return q16_div(a, b); }
 /* a over a whole count n >= 1: sc_div(a, SC_INT(n)), bit for bit, cheaper. */
 static inline Q16_INLINE scalar sc_div_count(scalar a, int n) { return q16_div_count(a, (uint32_t)n); }
+/* a / b for a fraction 0 <= a / b <= 1 of a step's motion: sc_div's bits, cheaper. */
+static inline Q16_INLINE scalar sc_div_frac(scalar a, scalar b) { return q16_div_frac(a, b); }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return q16_muldiv(a, b, c); }
 static inline Q16_INLINE scalar sc_half(scalar a) { return a / 2; }
 static inline scalar sc_hypot(scalar dx, scalar dy) { return q16_hypot(dx, dy); }
@@ -87,6 +89,7 @@ static inline scalar sc_div(scalar a, scalar b)
     return a / b;
 }
 static inline scalar sc_div_count(scalar a, int n) { return a / (scalar)n; }
+static inline scalar sc_div_frac(scalar a, scalar b) { return sc_div(a, b); }
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return sc_div(a * b, c); }
 static inline Q16_INLINE scalar sc_half(scalar a) { return a * (scalar)0.5; }
 /* Built in, so it compiles to the FPU instruction with -fno-math-errno and

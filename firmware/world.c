@@ -81,7 +81,7 @@ static scalar bounce(sim_point *p, int axis, scalar edge, int lo, scalar slow)
     /* Fraction of the step taken before touching; a point that started
      * beyond the edge (pushed there by relaxation) is taken as touching now. */
     if (lo ? *old >= edge : *old <= edge) {
-        scalar t = sc_div(sc_sub(*old, edge), sc_sub(*old, *pos));
+        scalar t = sc_div_frac(sc_sub(*old, edge), sc_sub(*old, *pos));
         *opos = sc_add(*oold, sc_mul(ov, t));
     }
     *pos = edge;

@@ -294,6 +294,38 @@ static void div_count_matches_div(void)
     CHECK_EQ(bad, 0);
 }
 
+/* The fraction's division gives q16_div's bits: for fractions of every
+ * size of step up to its 2^22 LSB bound (halves and ones included), and
+ * for what lies outside its domain (past the bound, above one, of mixed
+ * signs, by zero), where it hands over to q16_div. */
+static void div_frac_matches_div(void)
+{
+    static const q16 steps[] = { 1, 2, 3, 7, 255, 65535, 65536, 65537, 1 << 20, (1 << 22) - 1, 1 << 22, Q16_MAX };
+    int i, j, bad = 0;
+    for (j = 0; j < (int)(sizeof steps / sizeof steps[0]); j++) {
+        q16 b = steps[j];
+        q16 as[] = { 0, 1, b / 2, b / 2 + 1, b - 1, b, b + (b < Q16_MAX) };
+        for (i = 0; i < (int)(sizeof as / sizeof as[0]); i++) {
+            bad += q16_div_frac(as[i], b) != q16_div(as[i], b);
+            bad += q16_div_frac(-as[i], -b) != q16_div(-as[i], -b);
+            bad += q16_div_frac(as[i], -b) != q16_div(as[i], -b);
+        }
+    }
+    bad += q16_div_frac(0, 0) != q16_div(0, 0);
+    bad += q16_div_frac(5, 0) != q16_div(5, 0);
+    for (i = 0; i < RANDOM_CASES; i++) {
+        q16 b = (q16)((uint32_t)random_q16() % (1u << 22)), a = b ? (q16)((uint32_t)random_q16() % ((uint32_t)b + 1u)) : 0;
+        if (i & 1) {
+            a = -a;
+            b = -b;
+        }
+        if (q16_div_frac(a, b) != q16_div(a, b)) {
+            if (bad++ < 5) TEST_FAIL("q16_div_frac(%d, %d) = %d, q16_div %d", a, b, q16_div_frac(a, b), q16_div(a, b));
+        }
+    }
+    CHECK_EQ(bad, 0);
+}
+
 static void div_rounds_to_nearest_and_saturates(void)
 {
     double max_err = 0;
@@ -911,7 +943,7 @@ static void rng_range_wide_spans(void)
 TEST_SUITE(q16,
            TEST(mul_rounds_half_up_and_saturates),
            TEST(mul_trunc_rounds_towards_zero),
-           TEST(mul_trunc_frac_matches_mul_trunc), TEST(mul_small_matches_mul), TEST(div_count_matches_div),
+           TEST(mul_trunc_frac_matches_mul_trunc), TEST(mul_small_matches_mul), TEST(div_count_matches_div), TEST(div_frac_matches_div),
            TEST(div_rounds_to_nearest_and_saturates),
            TEST(muldiv_rounds_once),
            TEST(add_sub_neg_abs_saturate),
