@@ -173,18 +173,33 @@ static inline Q16_INLINE void edge_axis(scalar *a, scalar *b, scalar lo0, scalar
  * pressed against an edge still gets its full correction (and every ball
  * stays inside). With both ends inside, this changes nothing. Sums of
  * coordinates and corrections stay far inside the scalar's range. */
-static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
+static Q16_NOINLINE void correct_at_edges_now(sim_point *p0, sim_point *p1)
 {
     scalar r0 = p0->radius, r1 = p1->radius;
     scalar x0 = sc_sub_in(SC_INT(WORLD_W), r0), x1 = sc_sub_in(SC_INT(WORLD_W), r1);
     scalar y0 = sc_sub_in(SC_INT(WORLD_H), r0), y1 = sc_sub_in(SC_INT(WORLD_H), r1);
     /* Each axis on its own, and not at all where both ends are inside
-     * across it: near an edge by the inner box is mostly no more than a
-     * body lying on the floor. */
+     * across it. */
     if (!sc_between(p0->pos.x, r0, x0) || !sc_between(p1->pos.x, r1, x1))
         edge_axis(&p0->pos.x, &p1->pos.x, r0, x0, r1, x1);
     if (!sc_between(p0->pos.y, r0, y0) || !sc_between(p1->pos.y, r1, y1))
         edge_axis(&p0->pos.y, &p1->pos.y, r0, y0, r1, y1);
+}
+
+/* Whether p's ball is wholly inside the window, above the floor first. */
+static inline Q16_INLINE int within_window(const sim_point *p)
+{
+    scalar r = p->radius;
+    return p->pos.y >= r && p->pos.x >= r && p->pos.x <= sc_sub_in(SC_INT(WORLD_W), r) &&
+           p->pos.y <= sc_sub_in(SC_INT(WORLD_H), r);
+}
+
+/* Near an edge by the inner box (shrunk by the widest ball) is mostly no
+ * more than a body lying on the floor, both ends inside: that is tested
+ * first, in a function small enough to save few registers on its way in. */
+static Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
+{
+    if (!within_window(p0) || !within_window(p1)) correct_at_edges_now(p0, p1);
 }
 
 /* A link with one end held (the pointer's grab: infinite mass): the other
