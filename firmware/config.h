@@ -14,20 +14,22 @@
 /* Verlet "friction": the fraction of last frame's motion kept (docs/toy.md: 0.99). */
 #define SIM_DAMPING SC(0, 9900)
 /* Gauss-Seidel passes over the sticks per frame, at most (the passes stop
- * early once converged: SIM_CONVERGED). The fewest that meet the lab's rule
- * (make accuracy) and keep every settled bone of the stress test within 1%
- * (make stress); the figures for each count are in the README, "Speed
- * against accuracy". */
+ * early once converged: SIM_CONVERGED). The lab's rule (make accuracy)
+ * takes 9; with 9, make stress found a settled bone 1.9% long in the air
+ * (float), with 7 storm bones over 5%; 10 keep every bone within 5% in its
+ * storms and 0.5% settled (tests/stress.c keeps those sequences). The
+ * figures for each count are in the README, "Speed against accuracy". */
 #ifndef SIM_ITERATIONS
 #define SIM_ITERATIONS 10
 #endif
 
 /* The passes stop early once one moves no end of a stick by more than this,
- * units per axis: the sticks have converged, and the passes left would
- * move them by less than the settle holds (SIM_SETTLE below). 0 runs every
- * pass. */
+ * units per axis: the sticks have converged. Over-relaxed passes where a
+ * wall holds a ball ring at a few hundredths of a unit and never get below
+ * 1/64 (every pass ran for nothing in those frames, Woody's slowest); 1/32
+ * keeps his bones as well under the lab's script. 0 runs every pass. */
 #ifndef SIM_CONVERGED
-#define SIM_CONVERGED SC_RATIO(1, 64)
+#define SIM_CONVERGED SC_RATIO(1, 32)
 #endif
 
 /* Which link solve the relaxation uses: LINK_EXACT (square root and two

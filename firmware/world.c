@@ -633,18 +633,20 @@ static Q16_NOINLINE void relax_with_methods(sim_world *w, const sim_solver *s, c
  * units, arms in whole units, om in 1/65536 units a unit. In the window
  * the sums stay below 2^31 (arms under 1024, motion under the speed cap). */
 typedef struct {
-    int32_t sx[POOL_POINTS], sy[POOL_POINTS]; /* where the step started */
-    int32_t mx[POOL_POINTS], my[POOL_POINTS]; /* the step's motion */
-    int32_t gx[POOL_POINTS], gy[POOL_POINTS]; /* the gap to the nearer wall across x, y */
-    int32_t r[POOL_POINTS];                   /* radius */
-    int32_t sum[4];                           /* of sx, sy, mx, my */
-    uint32_t near[2];                         /* the balls near an x wall, a y wall */
+    int32_t sx, sy;   /* where the step started */
+    int32_t mx, my;   /* the step's motion, then (rigid_impact) the arm */
+    int32_t gx, gy;   /* the gap to the nearer wall across x, y */
+    int32_t r;        /* radius */
+} rigid_ball;
+typedef struct {
+    rigid_ball b[POOL_POINTS];
+    int32_t sum[4];   /* of sx, sy, mx, my */
+    uint32_t near[2]; /* the balls near an x wall, a y wall */
 } rigid_step;
 
 static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_step *f, const vec2 *before,
                                       int32_t least)
 {
-    int32_t *ax = f->mx, *ay = f->my; /* the motion, then the arms */
     int32_t cx, cy, vx, vy, inertia = 0, spin = 0, om, v0x, v0y, om0, per;
     int i, k, axis, n = body->npoints, hits = 0, round;
     sim_point *p = &w->pt[body->first_point];
@@ -656,11 +658,12 @@ static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_
     vx = q16_shift_round(f->sum[2] * per, 16);
     vy = q16_shift_round(f->sum[3] * per, 16);
     for (i = 0; i < n; i++) {
-        int32_t mx = f->mx[i] - vx, my = f->my[i] - vy;
-        ax[i] = q16_shift_round(f->sx[i] - cx, 8);
-        ay[i] = q16_shift_round(f->sy[i] - cy, 8);
-        inertia += ax[i] * ax[i] + ay[i] * ay[i];
-        spin += ax[i] * my - ay[i] * mx;
+        rigid_ball *q = &f->b[i];
+        int32_t mx = q->mx - vx, my = q->my - vy, ax = q16_shift_round(q->sx - cx, 8), ay = q16_shift_round(q->sy - cy, 8);
+        q->mx = ax; /* the arm, from here on */
+        q->my = ay;
+        inertia += ax * ax + ay * ay;
+        spin += ax * my - ay * mx;
     }
     if (inertia == 0) return; /* every ball on one spot: nothing to fit */
     /* spin * 256 in 32 bits when it fits, as it does but in a spin */
@@ -674,11 +677,12 @@ static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_
     for (round = 0; round < 2 && (round == 0 || hits > 0); round++) {
         uint32_t m = f->near[0] | f->near[1];
         for (k = 0; m != 0; k++, m >>= 1) {
+            const rigid_ball *q = &f->b[k];
             for (axis = 0; axis < 2; axis++) {
-                int32_t size = (axis ? WORLD_H : WORLD_W) * 256, r = f->r[k], e, arm, depth, den, part, shift, turn;
+                int32_t size = (axis ? WORLD_H : WORLD_W) * 256, r = q->r, e, arm, depth, den, part, shift, turn;
                 if (!(f->near[axis] >> k & 1u)) continue;
                 /* where the rigid motion takes the ball, and its arm across the axis */
-                e = axis ? f->sy[k] + vy + q16_shift_round(om * ax[k], 8) : f->sx[k] + vx - q16_shift_round(om * ay[k], 8);
+                e = axis ? q->sy + vy + q16_shift_round(om * q->mx, 8) : q->sx + vx - q16_shift_round(om * q->my, 8);
                 if (r - e >= least) depth = r - e;
                 else if (e - (size - r) >= least) depth = (size - r) - e;
                 else continue;
@@ -686,7 +690,7 @@ static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_
                 /* shares of the contact's motion, in Q16: I / den by the
                  * translation, n arm / den a unit of arm by the turn (den
                  * brought under 2^16 for the first quotient, in 32 bits) */
-                arm = axis ? ax[k] : -ay[k];
+                arm = axis ? q->mx : -q->my;
                 den = inertia + n * arm * arm;
                 part = inertia;
                 turn = n * arm * 65536 / den;
@@ -704,8 +708,8 @@ static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_
     }
     if (hits == 0) return;
     for (i = 0; i < n; i++) {
-        int32_t ux = vx - v0x - q16_shift_round((om - om0) * ay[i], 8);
-        int32_t uy = vy - v0y + q16_shift_round((om - om0) * ax[i], 8);
+        int32_t ux = vx - v0x - q16_shift_round((om - om0) * f->b[i].my, 8);
+        int32_t uy = vy - v0y + q16_shift_round((om - om0) * f->b[i].mx, 8);
         vec2 u = v2(sc_from_q16(ux * 256), sc_from_q16(uy * 256));
         /* A ball a wall stopped stops along it as the body does: collide's
          * bounce would carry it away from a body the impact has stilled. */
@@ -730,21 +734,22 @@ static Q16_NOINLINE void collide_rigid(sim_world *w, sim_body *body, const step_
     int32_t most = 0, least = q16_shift_round(sc_to_q16(rates->rigid), 8), reach;
     f.sum[0] = f.sum[1] = f.sum[2] = f.sum[3] = 0;
     for (i = 0; i < n; i++) {
-        /* the integration left the step's start in old; inside the
-         * window, so differences cannot overflow */
-        int32_t x = q16_shift_round(sc_to_q16(p[i].old.x), 8), y = q16_shift_round(sc_to_q16(p[i].old.y), 8);
+        /* the integration left the step's start in old, inside the window:
+         * coordinates are positive, and differences cannot overflow */
+        rigid_ball *q = &f.b[i];
+        int32_t x = (int32_t)((uint32_t)sc_to_q16(p[i].old.x) >> 8), y = (int32_t)((uint32_t)sc_to_q16(p[i].old.y) >> 8);
         int32_t mx = q16_shift_round(sc_to_q16(sc_sub_in(p[i].pos.x, p[i].old.x)), 8);
         int32_t my = q16_shift_round(sc_to_q16(sc_sub_in(p[i].pos.y, p[i].old.y)), 8);
-        int32_t r = q16_shift_round(sc_to_q16(p[i].radius), 8), gx = x - r, gy = y - r;
-        f.sx[i] = x;
-        f.sy[i] = y;
-        f.mx[i] = mx;
-        f.my[i] = my;
-        f.r[i] = r;
+        int32_t r = (int32_t)((uint32_t)sc_to_q16(p[i].radius) >> 8), gx = x - r, gy = y - r;
         if (WORLD_W * 256 - r - x < gx) gx = WORLD_W * 256 - r - x;
         if (WORLD_H * 256 - r - y < gy) gy = WORLD_H * 256 - r - y;
-        f.gx[i] = gx;
-        f.gy[i] = gy;
+        q->sx = x;
+        q->sy = y;
+        q->mx = mx;
+        q->my = my;
+        q->gx = gx;
+        q->gy = gy;
+        q->r = r;
         f.sum[0] += x;
         f.sum[1] += y;
         f.sum[2] += mx;
@@ -760,8 +765,8 @@ static Q16_NOINLINE void collide_rigid(sim_world *w, sim_body *body, const step_
     reach = 2 * most + least;
     f.near[0] = f.near[1] = 0;
     for (i = 0; i < n; i++) {
-        f.near[0] |= (uint32_t)(f.gx[i] < reach) << i;
-        f.near[1] |= (uint32_t)(f.gy[i] < reach) << i;
+        f.near[0] |= (uint32_t)(f.b[i].gx < reach) << i;
+        f.near[1] |= (uint32_t)(f.b[i].gy < reach) << i;
     }
     if (f.near[0] | f.near[1]) rigid_impact(w, body, &f, before, least);
 }
