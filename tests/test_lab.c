@@ -137,32 +137,47 @@ static double storm(int iterations)
     return m;
 }
 
-/* The default (config.h) meets the rule the lab chooses by, and two passes
- * fewer do not: sticks within 0.5 units under the fixed script (three
- * seeds) in every scene but the ragdoll, within 1% in the storm; springs
- * whose stretch under a load changes by under 10% from 4 to 16 passes. One
- * pass fewer meets the rule but not the stress test's settled bones
- * (config.h; tests/stress.c keeps the sequences that show it). */
-static void the_default_meets_its_rule_and_two_passes_less_do_not(void)
+/* Woody's worst bone under the script, seeds 7 to 9, in units. */
+static double ragdoll_worst(const lab_api *api, const lab_spec *base)
 {
     static double stick[1801];
-    double sag4, sag16, seed4, seed16, fewer;
-    int s;
+    double m = 0;
     uint32_t seed;
-    for (s = 0; s < SCENE_COUNT; s++) {
-        if (s == SCENE_ragdoll) continue;
-        for (seed = 7; seed < 10; seed++) {
-            lab_spec spec = script(s, seed, 1800);
-            lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
-            double e;
-            lab_api_q16.run(&spec, &t);
-            e = worst(stick, 1801);
-            CHECK_MSG(e < 0.5, "%s seed %u: a stick off by %.3f units", scene_label((scene_id)s), seed, e);
-        }
+    for (seed = 7; seed < 10; seed++) {
+        lab_spec spec = *base;
+        lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
+        spec.seed = seed;
+        api->run(&spec, &t);
+        m = fmax(m, worst(stick, 1801));
     }
+    return m;
+}
+
+/* The default (config.h) meets the rule the lab chooses by: sticks within
+ * 0.5 units under the fixed script (three seeds) in every scene, Woody's
+ * bones too, in each of the three scalars; within 1% in the storm; springs
+ * whose stretch under a load changes by under 10% from 4 to 16 passes.
+ * Fewer passes can meet it too (the rule picks the cheapest): the stress
+ * test keeps the sequences whose bones show why the firmware has more
+ * (config.h; tests/stress.c). */
+static void the_default_meets_its_rule_in_every_scene_and_scalar(void)
+{
+    static double stick[1801];
+    double sag4, sag16, seed4, seed16;
+    int s, v;
+    uint32_t seed;
+    for (v = 0; v < 3; v++)
+        for (s = 0; s < SCENE_COUNT; s++)
+            for (seed = 7; seed < 10; seed++) {
+                lab_spec spec = script(s, seed, 1800);
+                lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
+                double e;
+                all[v]->run(&spec, &t);
+                e = worst(stick, 1801);
+                CHECK_MSG(e < 0.5, "%s %s seed %u: a stick off by %.3f units", all[v]->name,
+                          scene_label((scene_id)s), seed, e);
+            }
     CHECK_MSG(storm(SIM_ITERATIONS) < 0.01, "storm: sticks off by %.2f%%", 100 * storm(SIM_ITERATIONS));
-    fewer = storm(SIM_ITERATIONS - 2);
-    CHECK_MSG(fewer >= 0.01, "storm with %d passes: %.2f%%, within the rule", SIM_ITERATIONS - 2, 100 * fewer);
     sag4 = lab_api_q16.spring_sag(150, 4, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
     sag16 = lab_api_q16.spring_sag(150, 16, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
     CHECK_MSG(fabs(sag16 - sag4) < 0.1 * sag4, "springs: %.4f at 4 passes, %.4f at 16", sag4, sag16);
@@ -170,6 +185,24 @@ static void the_default_meets_its_rule_and_two_passes_less_do_not(void)
     seed4 = lab_api_q16.spring_sag(150, 4, SPRINGS_EACH_PASS, 0.03, 600);
     seed16 = lab_api_q16.spring_sag(150, 16, SPRINGS_EACH_PASS, 0.03, 600);
     CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "the original's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
+}
+
+/* Both halves of the firmware's solver are needed: at its passes, without
+ * Woody's rigid impact, or with plain Gauss-Seidel instead of the
+ * over-relaxed passes, some scalar leaves a bone 0.5 units off or more. */
+static void without_either_half_woody_breaks_the_rule(void)
+{
+    lab_spec no_rigid = script(SCENE_ragdoll, 7, 1800), no_over = no_rigid;
+    double e_rigid = 0, e_over = 0;
+    int v;
+    no_rigid.no_rigid = 1;
+    no_over.over = 1;
+    for (v = 0; v < 3; v++) {
+        e_rigid = fmax(e_rigid, ragdoll_worst(all[v], &no_rigid));
+        e_over = fmax(e_over, ragdoll_worst(all[v], &no_over));
+    }
+    CHECK_MSG(e_rigid >= 0.5, "without the rigid impact: within %.3f units", e_rigid);
+    CHECK_MSG(e_over >= 0.5, "without the over-relaxation: within %.3f units", e_over);
 }
 
 /* The methods' own path (world.c relax_with_methods), asked for nothing
@@ -200,32 +233,23 @@ static void the_methods_path_without_a_method_is_the_plain_passes(void)
     free(b);
 }
 
-/* Woody's worst bone under the script, seeds 7 to 9, in units. */
-static double ragdoll_worst(const lab_api *api, const lab_spec *base)
-{
-    static double stick[1801];
-    double m = 0;
-    uint32_t seed;
-    for (seed = 7; seed < 10; seed++) {
-        lab_spec spec = *base;
-        lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
-        spec.seed = seed;
-        api->run(&spec, &t);
-        m = fmax(m, worst(stick, 1801));
-    }
-    return m;
-}
-
-/* What the lab found (README, "Speed against accuracy"): the shock pass,
- * 6 passes over-relaxed by 1.4 and up to 26 more while a pass still moves
- * an end by 0.1 unit keep Woody's bones within 0.5 units under the script
- * in every scalar, where the firmware's 12 plain passes do not. */
+/* What the lab found before the rigid impact (README, "Methods against
+ * the wall's shock"): on the passes as the firmware had them (12, plain,
+ * the early stop at 1/64 unit, no rigid impact), the shock pass, 6 passes
+ * over-relaxed by 1.4 and up to 26 more while a pass still moves an end by
+ * 0.1 unit keep Woody's bones within 0.5 units under the script in every
+ * scalar, where the 12 plain passes do not. */
 static void over_relaxed_adaptive_passes_hold_woody_within_half_a_unit(void)
 {
     int v;
     for (v = 0; v < 3; v++) {
-        lab_spec plain = script(SCENE_ragdoll, 7, 1800), best = plain;
+        lab_spec plain = script(SCENE_ragdoll, 7, 1800), best;
         double e_plain, e_best;
+        plain.iterations = 12;
+        plain.still = 1.0 / 64;
+        plain.no_rigid = 1;
+        plain.over = 1;
+        best = plain;
         best.iterations = 6;
         best.extra = 26;
         best.residual = 0.1;
@@ -240,6 +264,7 @@ static void over_relaxed_adaptive_passes_hold_woody_within_half_a_unit(void)
 
 TEST_SUITE(lab, TEST(each_build_against_itself_deviates_by_nothing), TEST(q16_creep_is_exactly_zero),
            TEST(free_fall_matches_the_closed_form), TEST(every_metric_is_finite),
-           TEST(the_default_meets_its_rule_and_two_passes_less_do_not),
+           TEST(the_default_meets_its_rule_in_every_scene_and_scalar),
+           TEST(without_either_half_woody_breaks_the_rule),
            TEST(the_methods_path_without_a_method_is_the_plain_passes),
            TEST(over_relaxed_adaptive_passes_hold_woody_within_half_a_unit));

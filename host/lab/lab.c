@@ -104,7 +104,7 @@ static lab_spec spec_default(int scene)
     s.solve = SIM_LINK_SOLVE;
     s.springs = SIM_SPRINGS;
     s.substeps = 1;
-    s.still = 1.0 / 64; /* SIM_CONVERGED */
+    s.still = SIM_CONVERGED / 65536.0;
     return s;
 }
 
@@ -415,11 +415,15 @@ static double worst_err(const cost_error *ce)
     return worst(ce->err, SCENE_COUNT);
 }
 
-/* The ways against the wall's shock (world.h sim_solver), each on the
- * firmware's passes with the early stop unless it says otherwise: what
- * method_spec sets. "plain" is the passes alone. */
+/* The ways against the wall's shock (world.h sim_solver). "firmware" is
+ * the firmware's solver, which the pass and substep sweeps vary; "plain"
+ * is the passes alone as the firmware had them before (12, plain
+ * Gauss-Seidel, the early stop at 1/64 unit), and each method (a) to (e)
+ * is that plus what method_spec sets, but the last, which is the
+ * firmware's solver at 12 passes. */
 #define METHOD_TABLE(X)                                                                   \
-    X(plain, "the passes alone")                                                          \
+    X(firmware, "the firmware's: Woody's rigid impact, sticks over-relaxed by 1.3")      \
+    X(plain, "12 plain passes, the firmware's before")                                    \
     X(walls_each_pass, "(a) balls put back inside after each pass (Jakobsen)")            \
     X(alternate, "(b) every other pass backwards (symmetric Gauss-Seidel)")               \
     X(outward, "(b) sticks ordered from the balls at a wall outwards")                    \
@@ -433,7 +437,10 @@ static double worst_err(const cost_error *ce)
     X(shock_extra, "(e) the shock pass first and up to 12 passes more")                   \
     X(over, "(e) over-relaxed sticks, 1.25 times each correction")                        \
     X(over_extra, "(e) 6 passes over-relaxed by 1.4, up to 26 more while one moves 0.1")  \
-    X(shock_over_extra, "(e) the shock pass first, then as over_extra")
+    X(shock_over_extra, "(e) the shock pass first, then as over_extra")                   \
+    X(over_13, "(e) over-relaxed sticks, 1.3 times each correction")                      \
+    X(rigid, "(e) Woody's impact as a rigid body's before the passes")                    \
+    X(rigid_over, "(e) the rigid impact and sticks over-relaxed by 1.3, 12 passes")
 #define METHOD_ID(name, text) METHOD_##name,
 enum { METHOD_TABLE(METHOD_ID) METHODS };
 #undef METHOD_ID
@@ -447,6 +454,13 @@ static const char *const method_texts[METHODS] = { METHOD_TABLE(METHOD_TEXT) };
 static lab_spec method_spec(int m)
 {
     lab_spec s = spec_default(0);
+    if (m == METHOD_firmware) return s;
+    /* the passes as the firmware had them: 12, the early stop at 1/64, no
+     * rigid impact, no over-relaxation (an over-relaxation of 1) */
+    s.iterations = 12;
+    s.still = 1.0 / 64;
+    s.no_rigid = 1;
+    s.over = 1;
     if (m == METHOD_walls_each_pass) s.walls = WALLS_EACH_PASS;
     if (m == METHOD_alternate) s.sweep = SWEEP_ALTERNATE;
     if (m == METHOD_outward) s.shock = SHOCK_ORDER;
@@ -461,6 +475,8 @@ static lab_spec method_spec(int m)
     if (m == METHOD_over) s.over = 1.25;
     if (m == METHOD_over_extra || m == METHOD_shock_over_extra) s.iterations = 6, s.extra = 26, s.residual = 0.1, s.over = 1.4;
     if (m == METHOD_shock_over_extra) s.shock = SHOCK_FIRST;
+    if (m == METHOD_over_13 || m == METHOD_rigid_over) s.over = 1.3;
+    if (m == METHOD_rigid || m == METHOD_rigid_over) s.no_rigid = 0;
     return s;
 }
 
@@ -473,12 +489,18 @@ static void put(csv *c, int v, const lab_spec *spec, const cost_error *ce, int m
                 scene_names[s], ce->err[s], ce->ns[s], ce->solves[s], method_names[method]);
 }
 
-/* The firmware default, chosen from the Q16.16 runs (its scalar): the
- * cheapest variant whose stick error stays under 0.5 units in every scene
- * (the spring half of the rule is
+/* The firmware default: the cheapest variant (by the Q16.16 runs' host
+ * time, the firmware's scalar) whose stick error stays under 0.5 units in
+ * every scene in each of the three scalars (the spring half of the rule is
  * springs(): once a frame, their stretch does not depend on the passes). */
 #define STICK_LIMIT 0.5
-typedef struct { lab_spec spec; cost_error ce; double storm[SCENE_COUNT]; int method; } candidate;
+typedef struct {
+    lab_spec spec;
+    cost_error ce;                /* Q16.16's */
+    double err3[SCENE_COUNT];     /* the worst stick of Q16.16, float and double */
+    double storm[SCENE_COUNT];
+    int method;
+} candidate;
 
 static candidate candidate_of(const lab_spec *spec, const cost_error *ce, int method)
 {
@@ -487,8 +509,30 @@ static candidate candidate_of(const lab_spec *spec, const cost_error *ce, int me
     c.method = method;
     c.spec = *spec;
     c.ce = *ce;
-    for (s = 0; s < SCENE_COUNT; s++) c.storm[s] = s == SCENE_ragdoll ? 0 : storm(Q16, *spec, s);
+    for (s = 0; s < SCENE_COUNT; s++) {
+        c.err3[s] = ce->err[s];
+        c.storm[s] = s == SCENE_ragdoll ? 0 : storm(Q16, *spec, s);
+    }
     return c;
+}
+
+/* The same variant measured in another scalar: its worst sticks count too.
+ * Each scalar runs the variants in the same order, so the k-th of one is
+ * the k-th of the others. */
+static void candidate_also(candidate *c, const cost_error *ce)
+{
+    int s;
+    for (s = 0; s < SCENE_COUNT; s++) c->err3[s] = fmax(c->err3[s], ce->err[s]);
+}
+
+/* Adds the variant just measured in scalar v to the candidates: a new one
+ * for Q16.16 (the first scalar), the k-th for each other. */
+static void candidate_add(candidate *q, int *nq, int *seen, int v, const lab_spec *spec, const cost_error *ce,
+                          int method)
+{
+    if (v == Q16) q[(*nq)++] = candidate_of(spec, ce, method);
+    else candidate_also(&q[seen[v]], ce);
+    seen[v]++;
 }
 
 static int storm_ok(const candidate *c)
@@ -530,34 +574,35 @@ static void choose(const candidate *c, int n)
     const candidate *best = NULL, *cheapest[SCENE_COUNT] = { NULL };
     int i, s, reachable[SCENE_COUNT];
     csv out;
-    printf("\nDefault (q16): the cheapest variant with sticks within %.1f units in every scene\n", STICK_LIMIT);
+    printf("\nDefault: the cheapest variant with sticks within %.1f units in every scene, in every scalar\n",
+           STICK_LIMIT);
     for (s = 0; s < SCENE_COUNT; s++) {
         for (i = 0; i < n; i++)
-            if (c[i].ce.err[s] < STICK_LIMIT && (!cheapest[s] || cheaper(&c[i], cheapest[s], s)))
+            if (c[i].err3[s] < STICK_LIMIT && (!cheapest[s] || cheaper(&c[i], cheapest[s], s)))
                 cheapest[s] = &c[i];
         reachable[s] = cheapest[s] != NULL;
         if (reachable[s])
             printf("  %-8s cheapest within: %s: %.3f units, %.0f ns, %.1f solves\n", scene_names[s],
-                   describe(cheapest[s]), cheapest[s]->ce.err[s], cheapest[s]->ce.ns[s],
+                   describe(cheapest[s]), cheapest[s]->err3[s], cheapest[s]->ce.ns[s],
                    cheapest[s]->ce.solves[s]);
         else
         {
             int k = 0;
             for (i = 1; i < n; i++)
-                if (c[i].ce.err[s] < c[k].ce.err[s]) k = i;
+                if (c[i].err3[s] < c[k].err3[s]) k = i;
             printf("  %-8s none of the %d variants keeps within %.1f units (the best: %.3f, %s)\n", scene_names[s],
-                   n, STICK_LIMIT, c[k].ce.err[s], describe(&c[k]));
+                   n, STICK_LIMIT, c[k].err3[s], describe(&c[k]));
         }
     }
     printf("  storm (an impulse every 4 frames, every scale), worst chain or wheel stick:");
     for (i = 0; i < n; i++)
-        if (c[i].method == METHOD_plain && c[i].spec.still > 0 && c[i].spec.iterations >= 8 && c[i].spec.iterations <= 16)
+        if (c[i].method == METHOD_firmware && c[i].spec.still > 0 && c[i].spec.iterations >= 6 && c[i].spec.iterations <= 12)
             printf(" %d passes %.2f%%;", c[i].spec.iterations, 100 * worst(c[i].storm, SCENE_COUNT));
     printf("\n");
     for (i = 0; i < n; i++) {
         int ok = storm_ok(&c[i]);
         for (s = 0; s < SCENE_COUNT; s++)
-            if (reachable[s] && !(c[i].ce.err[s] < STICK_LIMIT)) ok = 0;
+            if (reachable[s] && !(c[i].err3[s] < STICK_LIMIT)) ok = 0;
         if (ok && (!best || cheaper(&c[i], best, -1))) best = &c[i];
     }
     csv_open(&out, ACC_DIR, "default.csv",
@@ -565,16 +610,15 @@ static void choose(const candidate *c, int n)
     if (best) {
         printf("  chosen: %s: %.0f ns and %.1f solves a frame on average\n", describe(best),
                mean_ns(&best->ce), mean_of(best->ce.solves));
-        if (best->method != METHOD_plain)
-            printf("  the firmware keeps %d plain passes (config.h): on the boards this method costs more than the\n"
-                   "  M0's budget (README, \"Speed against accuracy\")\n", SIM_ITERATIONS);
+        if (best->method != METHOD_firmware)
+            printf("  the firmware keeps its own solver with %d passes (config.h): on the boards this one costs\n"
+                   "  more than the M0's budget (README, \"Speed against accuracy\")\n", SIM_ITERATIONS);
         else if (best->spec.iterations != SIM_ITERATIONS)
-            printf("  the firmware has %d passes (config.h): the stress test's settled bones need them\n",
-                   SIM_ITERATIONS);
+            printf("  the firmware has %d passes (config.h): the stress test's bones need them\n", SIM_ITERATIONS);
         for (s = 0; s < SCENE_COUNT; s++)
             fprintf(out.f, "%s,%d,%s,%d,%d,%.6g,%.6g,%.6g,%.1f,%.2f,%s\n", scene_names[s], reachable[s],
                     best->spec.solve == LINK_FAST ? "fast" : "exact", best->spec.iterations, best->spec.substeps,
-                    best->spec.still, best->ce.err[s], best->storm[s], best->ce.ns[s], best->ce.solves[s],
+                    best->spec.still, best->err3[s], best->storm[s], best->ce.ns[s], best->ce.solves[s],
                     method_names[best->method]);
     }
     csv_close(&out);
@@ -585,7 +629,7 @@ static void sweep(void)
     static const int substeps[] = { 1, 2, 3, 4, 6, 12 };
     static candidate q[2 * 32 + 6 + 32 + METHODS];
     csv c;
-    int v, solve, it, k, m, nq = 0;
+    int v, solve, it, k, m, nq = 0, seen[3] = { 0, 0, 0 };
     csv_open(&c, ACC_DIR, "sweep.csv",
              "scalar,solve,iterations,substeps,still,scene,stick_max_units,ns_per_frame,solves_per_frame,method");
     printf("\nSweep: worst stick error over the scenes (units) and mean host time per frame\n");
@@ -598,8 +642,8 @@ static void sweep(void)
                 spec.solve = solve ? LINK_FAST : LINK_EXACT;
                 spec.still = 0;
                 ce = measure(v, spec);
-                put(&c, v, &spec, &ce, METHOD_plain);
-                if (v == Q16) q[nq++] = candidate_of(&spec, &ce, METHOD_plain);
+                put(&c, v, &spec, &ce, METHOD_firmware);
+                candidate_add(q, &nq, seen, v, &spec, &ce, METHOD_firmware);
                 if (it == 1 || it == 4 || it == 8 || it == 12 || it == 16 || it == 32)
                     printf("%-7s %-6s %2d passes: %9.4f units %8.0f ns\n", variants[v]->name,
                            solve ? "fast" : "exact", it, worst_err(&ce), mean_ns(&ce));
@@ -615,12 +659,12 @@ static void sweep(void)
             spec.solve = LINK_FAST;
             spec.still = 0;
             ce = measure(v, spec);
-            put(&c, v, &spec, &ce, METHOD_plain);
-            if (v == Q16) q[nq++] = candidate_of(&spec, &ce, METHOD_plain);
+            put(&c, v, &spec, &ce, METHOD_firmware);
+            candidate_add(q, &nq, seen, v, &spec, &ce, METHOD_firmware);
             printf("%-7s %2d x %2d: %9.4f units %8.0f ns\n", variants[v]->name, spec.substeps, spec.iterations,
                    worst_err(&ce), mean_ns(&ce));
         }
-    /* The firmware's early stop (a pass moving nothing by 1/64 unit ends
+    /* The firmware's early stop (a pass moving nothing by SIM_CONVERGED ends
      * the frame), at each pass count. */
     printf("\nFast solve with the early stop\n");
     for (v = 0; v < 3; v++)
@@ -629,8 +673,8 @@ static void sweep(void)
             cost_error ce;
             spec.iterations = it;
             ce = measure(v, spec);
-            put(&c, v, &spec, &ce, METHOD_plain);
-            if (v == Q16) q[nq++] = candidate_of(&spec, &ce, METHOD_plain);
+            put(&c, v, &spec, &ce, METHOD_firmware);
+            candidate_add(q, &nq, seen, v, &spec, &ce, METHOD_firmware);
             if (it % 4 == 0)
                 printf("%-7s %2d passes: %9.4f units %8.0f ns\n", variants[v]->name, it, worst_err(&ce), mean_ns(&ce));
         }
@@ -642,7 +686,7 @@ static void sweep(void)
             lab_spec spec = method_spec(m);
             cost_error ce = measure(v, spec);
             put(&c, v, &spec, &ce, m);
-            if (v == Q16) q[nq++] = candidate_of(&spec, &ce, m);
+            candidate_add(q, &nq, seen, v, &spec, &ce, m);
             printf("%-16s %-7s RagDoll %7.3f units, all %7.3f, %6.1f solves, %6.0f ns\n", method_names[m],
                    variants[v]->name, ce.err[SCENE_ragdoll], worst_err(&ce), ce.solves[SCENE_ragdoll], mean_ns(&ce));
         }
