@@ -112,16 +112,25 @@ static void a_throw_keeps_the_pointers_motion(void)
     CHECK_MSG(vx > 5, "thrown right at 10 units a frame, moving %.3f, %.3f", vx, vy);
     run(10);
     CHECK(units(pt(2)->pos.x) > 700);
-    /* A throw faster than the speed cap is capped like any motion. */
+    /* A throw faster than the speed cap is capped like any motion: the
+     * step moves the ball by the cap at most (a copy stepped without the
+     * stick passes, which then correct its position as any other's), and
+     * it keeps that much of the throw. */
     game_init(&g, 1, SCENE_chain2);
     run(120);
     press_on(2);
     drag_to(300, 300, 30);
     drag_to(900, 300, 2);
     release();
+    {
+        sim_world free_flight = g.world;
+        world_step(&free_flight, 0);
+        vx = units(sc_sub(free_flight.pt[2].pos.x, free_flight.pt[2].old.x));
+        CHECK_MSG(vx <= units(SIM_MAX_SPEED), "a throw at 300 units a frame steps %.6f a frame", vx);
+    }
     run(1);
     vx = units(sc_sub(pt(2)->pos.x, pt(2)->old.x));
-    CHECK_MSG(vx <= units(SIM_MAX_SPEED) * 1.01, "a throw at 300 units a frame moves %.3f a frame", vx);
+    CHECK_MSG(vx > 0.9 * units(SIM_MAX_SPEED), "a throw at 300 units a frame moves %.3f a frame", vx);
 }
 
 static void the_window_holds_a_grabbed_ball(void)
