@@ -51,32 +51,41 @@ static const struct {
     uint64_t seed;
     int frames;
     const char *found;
+    int hand;       /* 1: with the pointer's hand, as found (0: from before it) */
 } regressions[] = {
     /* bone, all three builds: an impulse every few frames turned Woody's
      * torso inside out at frame 34 (hips swapped sides under the
      * shoulders); no relaxation undoes the knot, and after 300 quiet frames,
      * standing, the shoulder-hip sticks are 14% long and the pelvis 7.8%
      * short, until a relaunch. */
-    { 1319, 2000, "twisted torso (all builds)" },
+    { 1319, 2000, "twisted torso (all builds)", 0 },
     /* bone, Q16.16 only: the same knot at frame 1072, under an impulse
      * every other frame at scale 1. */
-    { 197, 2000, "twisted torso (q16)" },
+    { 197, 2000, "twisted torso (q16)", 0 },
     /* bone, float and double only: the same knot. */
-    { 272, 2000, "twisted torso (float, double)" },
+    { 272, 2000, "twisted torso (float, double)", 0 },
     /* bone: with 11 passes (SIM_ITERATIONS), Woody settled standing with a
      * shin 1.01% (seed 1775, q16, scale 4/5), 1.02% and 1.05% (1107, 3429,
      * double) short; 12 passes keep them within 1%. */
-    { 1775, 2000, "settled shin 1.01% short with 11 passes (q16)" },
-    { 1107, 2000, "settled shin 1.02% short with 11 passes (double)" },
-    { 3429, 2000, "settled shin 1.05% short with 11 passes (double)" },
+    { 1775, 2000, "settled shin 1.01% short with 11 passes (q16)", 0 },
+    { 1107, 2000, "settled shin 1.02% short with 11 passes (double)", 0 },
+    { 3429, 2000, "settled shin 1.05% short with 11 passes (double)", 0 },
+    /* bone and storm, with Woody's rigid impact and over-relaxed passes
+     * (the lab's rule takes 7): with 7 passes, q16, a storm bone over 5%
+     * and settled ones over 0.5% in the air; with 9, float, settled ones
+     * over 0.5% in the air. 10 passes keep all within. */
+    { 1205, 2000, "storm bone over 5% with 7 passes (q16)", 1 },
+    { 1914, 2000, "settled bone over 0.5% with 7 passes (q16)", 1 },
+    { 4382, 2000, "settled bone over 0.5% with 7 passes (q16)", 1 },
+    { 4952, 2000, "settled bone over 0.5% with 9 passes (float)", 1 },
     /* UBSan, Q16.16, RagDoll at scale level 1: signed overflow in
      * link_fast (link.h), q16_shift_round(e, 12) * r = 32768 * 65536
      * for a stick (r = 1) about 22.5% long, where e rounds to 1/2 but
      * passes the e <= 1/2 test. */
-    { 200, 1298, "q16 overflow in link_fast" },
-    { 2433, 1738, "q16 overflow in link_fast" },
-    { 4918, 1867, "q16 overflow in link_fast" },
-    { 0, 0, NULL },
+    { 200, 1298, "q16 overflow in link_fast", 0 },
+    { 2433, 1738, "q16 overflow in link_fast", 0 },
+    { 4918, 1867, "q16 overflow in link_fast", 0 },
+    { 0, 0, NULL, 0 },
 };
 
 #define SETTLE_FRAMES 300       /* 5 s at 60 Hz with no button held */
@@ -460,7 +469,7 @@ static long long regime_frames[REGIMES];
 static int failed_seeds_shown;
 static long long failed_sequences;
 
-static void run_sequence(uint64_t seed, int frames, const char *note)
+static void run_sequence(uint64_t seed, int frames, const char *note, int with_hand)
 {
     stream st;
     hand h;
@@ -491,8 +500,9 @@ static void run_sequence(uint64_t seed, int frames, const char *note)
             cur_regime = (int)st.r;
         }
         cur_frame = (uint32_t)f;
-        /* The regressions replay the sequences that found them, untouched. */
-        if (!note) next_pointer(&h);
+        /* The regressions replay the sequences that found them, untouched:
+         * the hand only where it was there to find them. */
+        if (!note || with_hand) next_pointer(&h);
         game_step(&g, b);
         since_hand = g.pointer_down ? 0 : since_hand + 1;
         cur_hand = since_hand <= HAND_FRAMES;
@@ -541,8 +551,9 @@ int main(int argc, char **argv)
            getenv("STRESS_NO_REGRESSIONS") ? "" : ", regressions first");
     fflush(stdout);
     if (!getenv("STRESS_NO_REGRESSIONS"))
-        for (i = 0; regressions[i].found; i++, nreg++) run_sequence(regressions[i].seed, regressions[i].frames, regressions[i].found);
-    for (i = 0; (unsigned long long)i < nseq; i++) run_sequence(first + (uint64_t)i, (int)nframes, NULL);
+        for (i = 0; regressions[i].found; i++, nreg++)
+            run_sequence(regressions[i].seed, regressions[i].frames, regressions[i].found, regressions[i].hand);
+    for (i = 0; (unsigned long long)i < nseq; i++) run_sequence(first + (uint64_t)i, (int)nframes, NULL, 1);
 
     printf("covered %lld sequences (%d regressions), %lld frames in %.1f s; %lld sequences with a violation\n",
            sequences_run, nreg, frames_run, now() - t0, failed_sequences);
