@@ -68,6 +68,15 @@ static inline Q16_INLINE rgb565 mix(rgb565 under, rgb565 over, int a)
 
 static inline Q16_INLINE void blend(rgb565 *p, rgb565 c, int a) { *p = mix(*p, c, a); }
 
+/* blend with the colour already spread, so: the same sum as mix's,
+ * under * 32 + (over - under) * a, one product fewer (the differences
+ * wrap, the sum does not). */
+static inline Q16_INLINE void blend_spread(rgb565 *p, uint32_t so, int a)
+{
+    uint32_t su = spread(*p);
+    *p = unspread(((su << 5) + (so - su) * (uint32_t)a) >> 5 & 0x07E0F81Fu);
+}
+
 /* Two pixels a word: the band holds rgb565s, so the word type must be
  * allowed to alias them (a GCC attribute, as Q16_INLINE is). */
 typedef uint32_t __attribute__((may_alias)) pixel_pair;
@@ -405,6 +414,10 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
 #define WOOD(grain, edge) RGB(214 - (grain) * 22 - (edge) * 60, 150 - (grain) * 18 - (edge) * 60, \
                               84 - (grain) * 10 - (edge) * 30)
 static const rgb565 wood_side[2][2] = { { WOOD(0, 0), WOOD(0, 1) }, { WOOD(1, 0), WOOD(1, 1) } };
+/* The side lines' two colours spread, for the edge's blends (spread() for
+ * constants). */
+#define SPREAD(c) (((uint32_t)(c) | (uint32_t)(c) << 16) & 0x07E0F81Fu)
+static const uint32_t wood_edge[2] = { SPREAD(WOOD(0, 1)), SPREAD(WOOD(1, 1)) };
 
 static inline Q16_INLINE rgb565 bar_colour(const bar *b, int32_t across, int edgy)
 {
@@ -437,8 +450,8 @@ static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain) { return (uin
  * pixel: the darker side line where g < lo or g > hi (|across| > hw - 1
  * pixel), the stripes alone between. g runs one way, so in three parts,
  * each a loop of one test, where one loop worked out both for each pixel. */
-static Q16_NOINLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain, int32_t lo,
-                                  int32_t hi)
+static inline Q16_INLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain, int32_t lo,
+                                   int32_t hi)
 {
     if (sy >= 0) {
         for (; p != end && g < lo; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
@@ -459,62 +472,142 @@ static Q16_NOINLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32
     for (; p != end; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
 }
 
-/* Each row: from either end of its candidate pixels in to the solid run,
- * pixel by pixel, past what lies outside, blending the antialiased edge
- * beside the bar here and leaving the round ends to bar_end_pixel; the
- * run itself by its stripes (a bar's solid pixels in a row are one run,
- * for it is convex). */
-static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+/* A bar's solid run of a row, p up to end, across at p growing by sy a
+ * pixel: one colour, or the wood's stripes and side lines. */
+static inline Q16_INLINE void solid_run(const bar *b, rgb565 *p, rgb565 *end, int32_t across, int32_t sy)
+{
+    int32_t hw = b->hw, edge = hw >= SUB ? (hw - SUB) * UNIT : -1;
+    if (b->colour) fill(p, (int)(end - p), b->colour);
+    else if (edge >= 0) wood_run(p, end, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, hw * UNIT + edge);
+    else wood_run(p, end, across + hw * UNIT, sy, b->grain, 1, 0); /* under two pixels wide: all side line */
+}
+
+/* A row of n pixels from p of a bar at least a pixel wide, all between
+ * its ends (along within 0..len), across at p growing by sy a pixel. What
+ * a pixel gets depends on across alone, and across runs one way: walked
+ * so that it grows, the row is outside (across <= -rout), the edge, the
+ * solid run (|across| <= rin), the other edge and outside again, each
+ * part a loop of one test; the solid run is found from both ends, as
+ * bar_row_ends finds it, but without the test of along. */
+static Q16_NOINLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t across, int32_t sy, int32_t rout,
+                                 int32_t rin)
+{
+    int dir = 1;
+    rgb565 *stop, *q;
+    int32_t c = across, e, hwu = b->hw * UNIT, grain = b->grain;
+    /* the edge's colour spread, or 0 for the wood's, by its stripe */
+    uint32_t so = b->colour ? spread(b->colour) : 0;
+    if (sy < 0) {
+        /* walked from the right */
+        p += n - 1;
+        dir = -1;
+        c = across + (n - 1) * sy;
+        sy = -sy;
+    }
+    stop = p + n * dir;
+    for (; p != stop && c <= -rout; p += dir) c += sy;
+    /* here c + hwu, the grain's g, may be just below 0 */
+    for (; p != stop && c < -rin; p += dir, c += sy)
+        blend_spread(p, so ? so : wood_edge[stripe(c + hwu > 0 ? c + hwu : 0, grain)], (rout + c) >> 11);
+    if (p == stop) return;
+    if (c > rin) {
+        /* stepped over the solid run: the row has none */
+        for (; p != stop && c < rout; p += dir, c += sy)
+            blend_spread(p, so ? so : wood_edge[stripe(c + hwu, grain)], (rout - c) >> 11);
+        return;
+    }
+    /* p is solid; the other edge from the far end back to the last solid pixel */
+    q = stop - dir;
+    e = c + (int32_t)((q - p) * dir) * sy;
+    for (; q != p && e >= rout; q -= dir) e -= sy;
+    for (; q != p && e > rin; q -= dir, e -= sy)
+        blend_spread(q, so ? so : wood_edge[stripe(e + hwu, grain)], (rout - e) >> 11);
+    if (dir > 0) solid_run(b, p, q + 1, c, sy);
+    else solid_run(b, q, p + 1, e, -sy);
+}
+
+/* A row of n pixels from p that reaches past an end of the bar, along and
+ * across at p: from either end of it in to the solid run, pixel by pixel,
+ * past what lies outside, blending the antialiased edge beside the bar
+ * here and leaving the round ends to bar_end_pixel; the run itself by its
+ * stripes (a bar's solid pixels in a row are one run, for it is convex). */
+static Q16_NOINLINE void bar_row_ends(const bar *b, rgb565 *p, int n, int32_t along, int32_t across)
 {
     int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
     int32_t edge = hw >= SUB ? (hw - SUB) * UNIT : -1;
-    int32_t sx = SUB * b->ux, sy = SUB * b->uy, ux = b->ux, uy = b->uy, ax = b->ax, ay = b->ay;
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy, ra, rc;
     uint32_t len = (uint32_t)b->len;
-    rgb565 colour = b->colour;
+    rgb565 *q = p + n - 1;
+    for (; p <= q; p++, along += sx, across += sy) {
+        int32_t a = absi(across);
+        if (a >= rout) continue;
+        if ((uint32_t)along <= len) {
+            if (a <= rin) break;
+            blend(p, bar_colour(b, across, a > edge), (rout - a) >> 11);
+        } else if (along >= b->amin && along <= b->amax) {
+            bar_end_pixel(b, p, along, across);
+        }
+    }
+    if (p > q) return;
+    ra = along + (int32_t)(q - p) * sx;
+    rc = across + (int32_t)(q - p) * sy;
+    for (; q > p; q--, ra -= sx, rc -= sy) {
+        int32_t a = absi(rc);
+        if (a >= rout) continue;
+        if ((uint32_t)ra <= len) {
+            if (a <= rin) break;
+            blend(q, bar_colour(b, rc, a > edge), (rout - a) >> 11);
+        } else if (ra >= b->amin && ra <= b->amax) {
+            bar_end_pixel(b, q, ra, rc);
+        }
+    }
+    solid_run(b, p, q + 1, across, sy);
+}
+
+/* Whether along, outside 0..len, is past an end that a ball hides, where
+ * the bar draws nothing. */
+static inline Q16_INLINE int hidden(const bar *b, int32_t along)
+{
+    return along < 0 ? b->amin == 0 : b->amax == b->len;
+}
+
+/* Each row's candidate pixels (near the centre line when the bar is
+ * steep), the rows wholly past a hidden end left out, and the rest drawn
+ * by bar_row between the ends or bar_row_ends. along and across at the
+ * column x0 go from row to row by a step, and from there to the row's
+ * first candidate by another. */
+static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+{
+    int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy;
+    uint32_t len = (uint32_t)b->len;
     int x0 = maxi(bx0, t->x0), x1 = mini(bx1, t->x1 - 1);
     int y0 = maxi(by0, t->y0), y1 = mini(by1, t->y1 - 1), y;
-    for (y = y0; y <= y1; y++) {
-        int32_t py = y * SUB + SUB_HALF - ay, along, across, ra, rc;
+    int32_t px = x0 * SUB + SUB_HALF - b->ax, py = y0 * SUB + SUB_HALF - b->ay;
+    int32_t along0 = px * b->ux + py * b->uy, across0 = px * b->uy - py * b->ux;
+    for (y = y0; y <= y1; y++, py += SUB, along0 += sy, across0 -= sx) {
+        int32_t along, across, ra;
         int lo = x0, hi = x1;
-        rgb565 *p, *q;
         if (b->halfw >= 0) {
-            int32_t xc = ax + asr(py * b->slope, 10);
+            int32_t xc = b->ax + asr(py * b->slope, 10);
             lo = maxi(lo, px_of(xc - b->halfw));
             hi = mini(hi, px_of(xc + b->halfw));
         }
         if (lo > hi) continue;
-        along = (lo * SUB + SUB_HALF - ax) * ux + py * uy;
+        along = along0 + (lo - x0) * sx;
         /* along runs one way over the row: a row wholly past an end that
          * a ball hides (or that its round end does not reach) is empty */
         ra = along + (hi - lo) * sx;
         if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) continue;
-        across = (lo * SUB + SUB_HALF - ax) * uy - py * ux;
-        for (p = at(t, lo, y), q = p + (hi - lo); p <= q; p++, along += sx, across += sy) {
-            int32_t a = absi(across);
-            if (a >= rout) continue;
-            if ((uint32_t)along <= len) {
-                if (a <= rin) break;
-                blend(p, bar_colour(b, across, a > edge), (rout - a) >> 11);
-            } else if (along >= b->amin && along <= b->amax) {
-                bar_end_pixel(b, p, along, across);
-            }
+        across = across0 + (lo - x0) * sy;
+        if (rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) && ((uint32_t)ra <= len || hidden(b, ra))) {
+            /* past a hidden end nothing is drawn: the rest lies between the ends */
+            for (; lo <= hi && (uint32_t)along > len; lo++, along += sx) across += sy;
+            for (; hi >= lo && (uint32_t)ra > len; hi--) ra -= sx;
+            if (lo <= hi) bar_row(b, at(t, lo, y), hi - lo + 1, across, sy, rout, rin);
+        } else {
+            bar_row_ends(b, at(t, lo, y), hi - lo + 1, along, across);
         }
-        if (p > q) continue;
-        ra = along + (int32_t)(q - p) * sx;
-        rc = across + (int32_t)(q - p) * sy;
-        for (; q > p; q--, ra -= sx, rc -= sy) {
-            int32_t a = absi(rc);
-            if (a >= rout) continue;
-            if ((uint32_t)ra <= len) {
-                if (a <= rin) break;
-                blend(q, bar_colour(b, rc, a > edge), (rout - a) >> 11);
-            } else if (ra >= b->amin && ra <= b->amax) {
-                bar_end_pixel(b, q, ra, rc);
-            }
-        }
-        if (colour) fill(p, (int)(q - p) + 1, colour);
-        else if (edge >= 0) wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, hw * UNIT + edge);
-        else wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, 1, 0); /* under two pixels wide: all side line */
     }
 }
 
