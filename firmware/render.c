@@ -489,8 +489,8 @@ static inline Q16_INLINE void solid_run(const bar *b, rgb565 *p, rgb565 *end, in
  * solid run (|across| <= rin), the other edge and outside again, each
  * part a loop of one test; the solid run is found from both ends, as
  * bar_row_ends finds it, but without the test of along. */
-static Q16_NOINLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t across, int32_t sy, int32_t rout,
-                                 int32_t rin)
+static inline Q16_INLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t across, int32_t sy, int32_t rout,
+                                      int32_t rin)
 {
     int dir = 1;
     rgb565 *stop, *q;
