@@ -145,8 +145,9 @@ typedef struct {
 enum { SHAPE_DISC, SHAPE_BAR, SHAPE_COIL };
 
 #define SHAPES_MAX (POOL_LINKS + POOL_POINTS + 2 * POOL_BODIES)
-/* The ground's edge is kept at knots 2^shift SUB apart, from x = 0. */
-#define KNOTS 130
+/* The ground's edge is kept at knots 2^shift SUB apart, from x = 0, in
+ * the render_memory: they depend on the display's size alone. */
+#define KNOTS RENDER_KNOTS
 
 /* Everything a frame's bands share. */
 typedef struct {
@@ -157,7 +158,7 @@ typedef struct {
     int32_t ox, oy;            /* the world's top-left, in SUB */
     /* background */
     int shift, nknots;
-    int32_t knot[KNOTS];       /* ground edge, SUB */
+    const int32_t *knot;       /* ground edge, SUB */
     int hill0, hill1;          /* rows the edge can cross */
     int32_t sky0, sky_span, ground0, ground_span;
     uint32_t sky_inv, ground_inv;  /* 2^24 / (span + 1): t in 0..255 down the span */
@@ -706,7 +707,7 @@ static uint32_t mul_hi(uint32_t a, uint32_t b)
     return ah * bh + (lh >> 16) + (hl >> 16) + (((al * bl) >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu)) / 65536u;
 }
 
-static void ground_knots(frame *f)
+static void ground_knots(const frame *f, render_memory *m)
 {
     /* SUB per world unit in Q16, under 2^22 for displays up to 4096 wide;
      * the ground's height below the world's top, a positive Q16 under
@@ -723,13 +724,12 @@ static void ground_knots(frame *f)
         /* ground height in world units, Q16: 150 plus a slow wave */
         int32_t gh = 150 * 65536 + q16_sin((wq * 96u) >> 16) * 24 + q16_sin(((wq * 41u) >> 16) + 9000u) * 14;
         int32_t y = f->oy + (int32_t)mul_hi((uint32_t)(WORLD_H * 65536 - gh), per_px);
-        f->knot[k] = y;
+        m->knot[k] = y;
         lo = mini(lo, y);
         hi = maxi(hi, y);
     }
-    f->hill0 = px_of(lo);
-    f->hill1 = px_of(hi);
-    f->ground0 = lo;
+    m->knot_lo = lo;
+    m->knot_hi = hi;
 }
 
 static rgb565 sky_colour(const frame *f, int y)
@@ -908,13 +908,20 @@ static void fit(frame *f, int width, int height)
     f->oy = (int32_t)(((int64_t)height * SUB - ((WORLD_H * SUB * f->s) >> 16)) / 2);
 }
 
-static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, const render_memory *m)
+/* knots: whether m's knots are to be worked out (the display's size, or
+ * everything, is new); else they are the last frame's, for this size. */
+static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, render_memory *m,
+                        int knots)
 {
     int b, width = f->width;
     coil_wire(f);
     for (f->shift = 4; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
     f->nknots = ((width * SUB - SUB_HALF) >> f->shift) + 2;
-    ground_knots(f);
+    if (knots) ground_knots(f, m);
+    f->knot = m->knot;
+    f->hill0 = px_of(m->knot_lo);
+    f->hill1 = px_of(m->knot_hi);
+    f->ground0 = m->knot_lo;
     /* the sky brightens down to the ground's mean height, 150 units; the
      * hills darken from their highest point to the world's bottom */
     f->sky0 = f->oy;
@@ -1069,7 +1076,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     m->pixels = 0;
     /* A scene at rest costs this much and no more. */
     if (!full && !any && m->help == (nlines > 0)) return;
-    frame_begin(&f, w, lines, nlines, m);
+    frame_begin(&f, w, lines, nlines, m, full);
     for (b = 0; b < w->nbodies; b++) now[b] = body_box(&f, d, b);
     overlay = nlines > 0 ? clip_area(d, f.bx0, f.by0, f.bx0 + f.bw, f.by0 + f.bh) : clip_area(d, 0, 0, 0, 0);
     if (full) {

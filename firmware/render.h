@@ -12,10 +12,15 @@ typedef struct { int16_t x, y, w, h; } render_area;
 /* At most: the old and new places of every body, and the help overlay. */
 #define RENDER_AREAS (2 * POOL_BODIES + 1)
 
+/* The ground's edge is kept at most at this many knots across. */
+#define RENDER_KNOTS 130
+
 /* What the renderer remembers of the frame it drew last, to draw the next
  * one where it differs and nowhere else. */
 typedef struct {
     int16_t width, height;          /* of the display; 0: draw everything */
+    int32_t knot[RENDER_KNOTS];     /* the ground's edge for that size (SUB) */
+    int32_t knot_lo, knot_hi;       /* its highest and lowest point */
     uint8_t npoints, nbodies, help; /* of the world, and the overlay shown */
     int32_t sx[POOL_POINTS], sy[POOL_POINTS], sr[POOL_POINTS]; /* each ball on screen */
     render_area box[POOL_BODIES];   /* the pixels each body covered */
