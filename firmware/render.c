@@ -532,7 +532,7 @@ static inline Q16_INLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t ac
  * past what lies outside, blending the antialiased edge beside the bar
  * here and leaving the round ends to bar_end_pixel; the run itself by its
  * stripes (a bar's solid pixels in a row are one run, for it is convex). */
-static Q16_NOINLINE void bar_row_ends(const bar *b, rgb565 *p, int n, int32_t along, int32_t across)
+static inline Q16_INLINE void bar_row_ends(const bar *b, rgb565 *p, int n, int32_t along, int32_t across)
 {
     int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
     int32_t edge = hw >= SUB ? (hw - SUB) * UNIT : -1;
@@ -601,7 +601,7 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         ra = along + (hi - lo) * sx;
         if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) continue;
         across = across0 + (lo - x0) * sy;
-        if (rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) && ((uint32_t)ra <= len || hidden(b, ra))) {
+        if (!b->colour && rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) && ((uint32_t)ra <= len || hidden(b, ra))) {
             /* past a hidden end nothing is drawn: the rest lies between the ends */
             for (; lo <= hi && (uint32_t)along > len; lo++, along += sx) across += sy;
             for (; hi >= lo && (uint32_t)ra > len; hi--) ra -= sx;
