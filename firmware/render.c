@@ -120,6 +120,7 @@ typedef struct {
     int32_t ax, ay, ux, uy, len, hw;
     int32_t slope, halfw;
     int32_t amin, amax;       /* the part drawn, along: an end under its ball is left out */
+    int32_t cut;              /* along from a to where the part drawn begins (see add_bar) */
     int32_t lin;              /* 2^24 / (2 max(hw, SUB)): the round ends' edge */
     int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
     rgb565 colour;         /* 0: wood */
@@ -165,6 +166,9 @@ typedef struct {
     /* the help overlay */
     const char *const *lines;
     int nlines, k, lh, bx0, by0, bw, bh;
+    /* the last ball's radius and disc_cover2, and the last sticks' cut
+     * under their balls (add_bar) for a half width and cover2 */
+    int32_t cover_r, cover2, cut_hw, cut_cover2, cut;
     int nshapes;
     shape shapes[SHAPES_MAX];
     uint8_t body_shapes[POOL_BODIES + 1]; /* body b's shapes: from [b] up to [b + 1] */
@@ -221,16 +225,34 @@ static int disc_setup(disc *d, spt c, int32_t r, int mat, const disc *like)
     return 1;
 }
 
-/* Whether draw_disc paints every pixel within dist (SUB) of the centre of
- * a ball of radius r opaquely: the plain shading, or the rim's shading
- * inside the outline (the estimate of the distance grows with its square).
- * The same quantities as disc_setup's, but for the division, lin. */
-static int disc_covers(int32_t r, int32_t lin, int32_t dist)
+/* Whether draw_disc paints a pixel at squared distance d2 (SUB) from the
+ * centre of a ball of radius r opaquely: the plain shading, or the rim's
+ * shading inside the outline (the estimate of the distance grows with its
+ * square, so a ball paints opaquely all it does up to some d2). The same
+ * quantities as disc_setup's, but for the division, lin. */
+static int disc_opaque(int32_t r, int32_t lin, int32_t d2)
 {
-    int32_t d2 = dist * dist, c0 = maxi(r - 12, SUB);
+    int32_t c0 = maxi(r - 12, SUB);
     if (r < 0 || r >= RADIUS_MAX) return 0;
     if (r - 2 * SUB >= 0 && d2 <= (r - 2 * SUB) * (r - 2 * SUB)) return 1;
     return d2 < (r + SUB_HALF) * (r + SUB_HALF) && c0 + asr((d2 - c0 * c0) * lin, 24) <= r - SUB;
+}
+
+/* Whether the ball paints every pixel within dist (SUB) of its centre
+ * opaquely. */
+static int disc_covers(int32_t r, int32_t lin, int32_t dist) { return disc_opaque(r, lin, dist * dist); }
+
+/* The largest squared distance up to which the ball paints every pixel
+ * opaquely, -1 if none, by halving (it is under (r + SUB_HALF)^2). */
+static int32_t disc_cover2(int32_t r, int32_t lin)
+{
+    int32_t lo = -1, hi = r >= 0 && r < RADIUS_MAX ? (r + SUB_HALF) * (r + SUB_HALF) : 0;
+    while (hi - lo > 1) {
+        int32_t mid = lo + (hi - lo) / 2;
+        if (disc_opaque(r, lin, mid)) lo = mid;
+        else hi = mid;
+    }
+    return lo;
 }
 
 static void add_disc(frame *f, spt c, int32_t r, int mat)
@@ -379,19 +401,59 @@ static void bar_box(shape *sh, spt a, spt b, int32_t hw, int32_t len)
     sh->y1 = px_of(maxi(a.y, b.y) + m);
 }
 
+/* How far along from a ball's centre a bar's pixels lie under it, when
+ * the ball paints opaquely up to d2 = cover2 and the pixels lie within
+ * across of the centre line (both SUB): such a pixel's distance^2 is
+ * (along^2 + across^2) / |u|^2, and |u|^2 >= (1 - 2^-10) UNIT^2 (each
+ * component truncated by under one). In along units, 0 for none. */
+static int32_t bar_cover(int32_t cover2, int32_t across)
+{
+    int32_t room = cover2 - (cover2 >> 10) - 1 - across * across;
+    return room > 0 ? (int32_t)q16_isqrt32((uint32_t)room) * UNIT : 0;
+}
+
+/* disc_cover2 of a ball, the last one's taken over for the same radius */
+static int32_t cover2_of(frame *f, int32_t r, int32_t lin)
+{
+    if (f->cover_r != r) {
+        f->cover_r = r;
+        f->cover2 = disc_cover2(r, lin);
+    }
+    return f->cover2;
+}
+
 /* A stick; an end whose ball (drawn later, opaque over the end) hides it
- * is cut off square, and the box shrinks to the corners when both are. */
-static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b)
+ * is cut off square, and the box shrinks to the corners when both are.
+ * Nor is what lies under a hiding ball drawn at all: past a hiding end
+ * the bar is drawn from cut along from the ball's centre, where no pixel
+ * beside it is under the ball any more (bar_cover's for the bar's reach
+ * across, rout, and 1/16 pixel: the end b's ball is at e, which the
+ * rounded unit vector puts skew across and off from len along; off comes
+ * off the cut, and with skew over 1/16 pixel there is no cut at b). The
+ * part drawn then runs along from a + cut, over len less both cuts:
+ * draw_bar takes cut off along, and the rest goes on as before. cover2:
+ * how far the hiding balls paint opaquely, the less of the two. */
+static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b, int32_t cover2)
 {
     shape *sh = &f->shapes[f->nshapes];
     bar *br = &sh->s.b;
     spt e = { b.x - a.x, b.y - a.y };
+    int32_t cut_a = 0, cut_b = 0;
     if (hw < 0 || hw >= RADIUS_MAX || !bar_line(br, a, e)) return;
     sh->kind = SHAPE_BAR;
     bar_style(br, hw, colour, f->nshapes > 0 && sh[-1].kind == SHAPE_BAR ? &sh[-1].s.b : 0);
     bar_box(sh, a, b, hw, br->len);
-    br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
-    br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
+    if (hide_a || hide_b) {
+        /* a body's sticks mostly share it: worked out once for them */
+        if (f->cut_hw != hw || f->cut_cover2 != cover2) {
+            f->cut_hw = hw;
+            f->cut_cover2 = cover2;
+            f->cut = bar_cover(cover2, hw + SUB_HALF + 1);
+        }
+        if (hide_a) cut_a = mini(f->cut, br->len);
+        if (hide_b && absi(e.x * br->uy - e.y * br->ux) <= UNIT)
+            cut_b = mini(maxi(f->cut - absi(e.x * br->ux + e.y * br->uy - br->len), 0), br->len - cut_a);
+    }
     if (hide_a && hide_b) {
         int32_t mx = (hw + SUB_HALF) * absi(br->uy) / UNIT + SUB + (br->len >> 24);
         int32_t my = (hw + SUB_HALF) * absi(br->ux) / UNIT + SUB + (br->len >> 24);
@@ -400,6 +462,10 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
         sh->y0 = px_of(mini(a.y, b.y) - my);
         sh->y1 = px_of(maxi(a.y, b.y) + my);
     }
+    br->cut = cut_a;
+    br->len -= cut_a + cut_b;
+    br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
+    br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
     /* Steep enough, and small enough for the product in 32 bits: each row
      * visits only the pixels near the centre line. The margin covers the
      * slope's truncation (under 1/1024 a SUB of height, rows / 64 SUB in
@@ -585,7 +651,7 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
     int x0 = maxi(bx0, t->x0), x1 = mini(bx1, t->x1 - 1);
     int y0 = maxi(by0, t->y0), y1 = mini(by1, t->y1 - 1), y;
     int32_t px = x0 * SUB + SUB_HALF - b->ax, py = y0 * SUB + SUB_HALF - b->ay;
-    int32_t along0 = px * b->ux + py * b->uy, across0 = px * b->uy - py * b->ux;
+    int32_t along0 = px * b->ux + py * b->uy - b->cut, across0 = px * b->uy - py * b->ux;
     for (y = y0; y <= y1; y++, py += SUB, along0 += sy, across0 -= sx) {
         int32_t along, across, ra;
         int lo = x0, hi = x1;
@@ -688,6 +754,7 @@ static Q16_NOINLINE void draw_coil(const frame *f, const target *t, const coil *
         b->len = c->len[dir == 1 || dir == 2];
         b->slope = c->slope[dir];
         b->halfw = c->halfw[dir];
+        b->cut = 0;
         b->amin = -(b->hw + SUB_HALF) * UNIT;
         b->amax = b->len + (b->hw + SUB_HALF) * UNIT;
         bar_box(&piece, prev, q, b->hw, b->len);
@@ -881,7 +948,10 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
             /* the reach of the stick's end, and 1/16 pixel for the rounding
              * of its unit vector, which can only shorten distances */
             int32_t reach = rr * 3 / 4 + SUB_HALF + 1;
-            add_bar(f, pa, pb, rr * 3 / 4, 0, disc_covers(r[ia], lin[ia], reach), disc_covers(r[ib], lin[ib], reach));
+            int hide_a = disc_covers(r[ia], lin[ia], reach), hide_b = disc_covers(r[ib], lin[ib], reach);
+            int32_t cover2 = hide_a ? cover2_of(f, r[ia], lin[ia]) : 0;
+            if (hide_b) cover2 = hide_a ? mini(cover2, cover2_of(f, r[ib], lin[ib])) : cover2_of(f, r[ib], lin[ib]);
+            add_bar(f, pa, pb, rr * 3 / 4, 0, hide_a, hide_b, cover2);
         }
         /* the ragdoll's stance springs are muscles: not drawn */
     }
@@ -930,6 +1000,8 @@ static void frame_begin(frame *f, const sim_world *w, const char *const *lines, 
     f->sky_inv = (1u << 24) / (uint32_t)(f->sky_span + 1);
     f->ground_inv = (1u << 24) / (uint32_t)(f->ground_span + 1);
     f->nshapes = 0;
+    f->cover_r = -1;
+    f->cut_hw = -1;
     for (b = 0; b < w->nbodies; b++) {
         f->body_shapes[b] = f->nshapes;
         add_body(f, w, &w->body[b], m);
