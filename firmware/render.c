@@ -325,7 +325,7 @@ static inline Q16_INLINE void rim_pixel(const disc *d, rgb565 *p, int32_t d2, in
  * rim from either side to the plain shading, a run of its own (both are
  * rings, so a row crosses each in at most two pieces), shaded in a loop
  * for the ball's material. */
-static Q16_NOINLINE void draw_disc(const target *t, const shape *sh)
+static void draw_disc(const target *t, const shape *sh)
 {
     const disc *d = &sh->s.d;
     rgb565 outline = d->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
