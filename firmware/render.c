@@ -481,8 +481,8 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
 #define WOOD(grain, edge) RGB(214 - (grain) * 22 - (edge) * 60, 150 - (grain) * 18 - (edge) * 60, \
                               84 - (grain) * 10 - (edge) * 30)
 static const rgb565 wood_side[2][2] = { { WOOD(0, 0), WOOD(0, 1) }, { WOOD(1, 0), WOOD(1, 1) } };
-/* The side lines' two colours spread, for the edge's blends (spread() for
- * constants). */
+/* The side lines' two colours spread, for the edge's blends (SPREAD:
+ * spread() for constants). */
 #define SPREAD(c) (((uint32_t)(c) | (uint32_t)(c) << 16) & 0x07E0F81Fu)
 static const uint32_t wood_edge[2] = { SPREAD(WOOD(0, 1)), SPREAD(WOOD(1, 1)) };
 
@@ -517,8 +517,8 @@ static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain) { return (uin
  * pixel: the darker side line where g < lo or g > hi (|across| > hw - 1
  * pixel), the stripes alone between. g runs one way, so in three parts,
  * each a loop of one test, where one loop worked out both for each pixel. */
-static inline Q16_INLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain, int32_t lo,
-                                   int32_t hi)
+static inline Q16_INLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain,
+                                       int32_t lo, int32_t hi)
 {
     if (sy >= 0) {
         for (; p != end && g < lo; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
@@ -667,8 +667,10 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         ra = along + (hi - lo) * sx;
         if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) continue;
         across = across0 + (lo - x0) * sy;
-        if (!b->colour && rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) && ((uint32_t)ra <= len || hidden(b, ra))) {
-            /* past a hidden end nothing is drawn: the rest lies between the ends */
+        /* a wooden bar's row between its ends, or past one a ball hides,
+         * where nothing is drawn: the rest lies between the ends */
+        if (!b->colour && rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) &&
+            ((uint32_t)ra <= len || hidden(b, ra))) {
             for (; lo <= hi && (uint32_t)along > len; lo++, along += sx) across += sy;
             for (; hi >= lo && (uint32_t)ra > len; hi--) ra -= sx;
             if (lo <= hi) bar_row(b, at(t, lo, y), hi - lo + 1, across, sy, rout, rin);
