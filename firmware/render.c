@@ -243,16 +243,19 @@ static int disc_opaque(int32_t r, int32_t lin, int32_t d2)
 static int disc_covers(int32_t r, int32_t lin, int32_t dist) { return disc_opaque(r, lin, dist * dist); }
 
 /* The largest squared distance up to which the ball paints every pixel
- * opaquely, -1 if none, by halving (it is under (r + SUB_HALF)^2). */
+ * opaquely, -1 if none: the plain shading's bound or the rim's, where
+ * asr((d2 - c0^2) lin, 24) <= r - SUB - c0 =: m, that is (d2 - c0^2) lin
+ * <= (m + 1) 2^24 - 1, whichever is further (m < 0: a floor of a negative
+ * quotient), then made sure of by disc_opaque itself. */
 static int32_t disc_cover2(int32_t r, int32_t lin)
 {
-    int32_t lo = -1, hi = r >= 0 && r < RADIUS_MAX ? (r + SUB_HALF) * (r + SUB_HALF) : 0;
-    while (hi - lo > 1) {
-        int32_t mid = lo + (hi - lo) / 2;
-        if (disc_opaque(r, lin, mid)) lo = mid;
-        else hi = mid;
-    }
-    return lo;
+    int32_t c0 = maxi(r - 12, SUB), n = (r - SUB - c0 + 1) * (1 << 24) - 1, d2;
+    if (r < 0 || r >= RADIUS_MAX) return -1;
+    d2 = mini(c0 * c0 + (n >= 0 ? n / lin : -((lin - 1 - n) / lin)), (r + SUB_HALF) * (r + SUB_HALF) - 1);
+    if (r - 2 * SUB >= 0) d2 = maxi(d2, (r - 2 * SUB) * (r - 2 * SUB));
+    while (d2 >= 0 && !disc_opaque(r, lin, d2)) d2--;
+    while (disc_opaque(r, lin, d2 + 1)) d2++;
+    return maxi(d2, -1);
 }
 
 static void add_disc(frame *f, spt c, int32_t r, int mat)
