@@ -249,8 +249,10 @@ static int disc_covers(int32_t r, int32_t lin, int32_t dist) { return disc_opaqu
  * quotient), then made sure of by disc_opaque itself. */
 static int32_t disc_cover2(int32_t r, int32_t lin)
 {
-    int32_t c0 = maxi(r - 12, SUB), n = (r - SUB - c0 + 1) * (1 << 24) - 1, d2;
+    int32_t c0, n, d2;
     if (r < 0 || r >= RADIUS_MAX) return -1;
+    c0 = maxi(r - 12, SUB);
+    n = (r - SUB - c0 + 1) * (1 << 24) - 1;
     d2 = mini(c0 * c0 + (n >= 0 ? n / lin : -((lin - 1 - n) / lin)), (r + SUB_HALF) * (r + SUB_HALF) - 1);
     if (r - 2 * SUB >= 0) d2 = maxi(d2, (r - 2 * SUB) * (r - 2 * SUB));
     while (d2 >= 0 && !disc_opaque(r, lin, d2)) d2--;
