@@ -68,6 +68,15 @@ static inline Q16_INLINE rgb565 mix(rgb565 under, rgb565 over, int a)
 
 static inline Q16_INLINE void blend(rgb565 *p, rgb565 c, int a) { *p = mix(*p, c, a); }
 
+/* blend with the colour already spread, so: the same sum as mix's,
+ * under * 32 + (over - under) * a, one product fewer (the differences
+ * wrap, the sum does not). */
+static inline Q16_INLINE void blend_spread(rgb565 *p, uint32_t so, int a)
+{
+    uint32_t su = spread(*p);
+    *p = unspread(((su << 5) + (so - su) * (uint32_t)a) >> 5 & 0x07E0F81Fu);
+}
+
 /* Two pixels a word: the band holds rgb565s, so the word type must be
  * allowed to alias them (a GCC attribute, as Q16_INLINE is). */
 typedef uint32_t __attribute__((may_alias)) pixel_pair;
@@ -111,6 +120,7 @@ typedef struct {
     int32_t ax, ay, ux, uy, len, hw;
     int32_t slope, halfw;
     int32_t amin, amax;       /* the part drawn, along: an end under its ball is left out */
+    int32_t cut;              /* along from a to where the part drawn begins (see add_bar) */
     int32_t lin;              /* 2^24 / (2 max(hw, SUB)): the round ends' edge */
     int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
     rgb565 colour;         /* 0: wood */
@@ -136,8 +146,9 @@ typedef struct {
 enum { SHAPE_DISC, SHAPE_BAR, SHAPE_COIL };
 
 #define SHAPES_MAX (POOL_LINKS + POOL_POINTS + 2 * POOL_BODIES)
-/* The ground's edge is kept at knots 2^shift SUB apart, from x = 0. */
-#define KNOTS 130
+/* The ground's edge is kept at knots 2^shift SUB apart, from x = 0, in
+ * the render_memory: they depend on the display's size alone. */
+#define KNOTS RENDER_KNOTS
 
 /* Everything a frame's bands share. */
 typedef struct {
@@ -148,13 +159,16 @@ typedef struct {
     int32_t ox, oy;            /* the world's top-left, in SUB */
     /* background */
     int shift, nknots;
-    int32_t knot[KNOTS];       /* ground edge, SUB */
+    const int32_t *knot;       /* ground edge, SUB */
     int hill0, hill1;          /* rows the edge can cross */
     int32_t sky0, sky_span, ground0, ground_span;
     uint32_t sky_inv, ground_inv;  /* 2^24 / (span + 1): t in 0..255 down the span */
     /* the help overlay */
     const char *const *lines;
     int nlines, k, lh, bx0, by0, bw, bh;
+    /* the last ball's radius and disc_cover2, and the last sticks' cut
+     * under their balls (add_bar) for a half width and cover2 */
+    int32_t cover_r, cover2, cut_hw, cut_cover2, cut;
     int nshapes;
     shape shapes[SHAPES_MAX];
     uint8_t body_shapes[POOL_BODIES + 1]; /* body b's shapes: from [b] up to [b + 1] */
@@ -211,16 +225,39 @@ static int disc_setup(disc *d, spt c, int32_t r, int mat, const disc *like)
     return 1;
 }
 
-/* Whether draw_disc paints every pixel within dist (SUB) of the centre of
- * a ball of radius r opaquely: the plain shading, or the rim's shading
- * inside the outline (the estimate of the distance grows with its square).
- * The same quantities as disc_setup's, but for the division, lin. */
-static int disc_covers(int32_t r, int32_t lin, int32_t dist)
+/* Whether draw_disc paints a pixel at squared distance d2 (SUB) from the
+ * centre of a ball of radius r opaquely: the plain shading, or the rim's
+ * shading inside the outline (the estimate of the distance grows with its
+ * square, so a ball paints opaquely all it does up to some d2). The same
+ * quantities as disc_setup's, but for the division, lin. */
+static int disc_opaque(int32_t r, int32_t lin, int32_t d2)
 {
-    int32_t d2 = dist * dist, c0 = maxi(r - 12, SUB);
+    int32_t c0 = maxi(r - 12, SUB);
     if (r < 0 || r >= RADIUS_MAX) return 0;
     if (r - 2 * SUB >= 0 && d2 <= (r - 2 * SUB) * (r - 2 * SUB)) return 1;
     return d2 < (r + SUB_HALF) * (r + SUB_HALF) && c0 + asr((d2 - c0 * c0) * lin, 24) <= r - SUB;
+}
+
+/* Whether the ball paints every pixel within dist (SUB) of its centre
+ * opaquely. */
+static int disc_covers(int32_t r, int32_t lin, int32_t dist) { return disc_opaque(r, lin, dist * dist); }
+
+/* The largest squared distance up to which the ball paints every pixel
+ * opaquely, -1 if none: the plain shading's bound or the rim's, where
+ * asr((d2 - c0^2) lin, 24) <= r - SUB - c0 =: m, that is (d2 - c0^2) lin
+ * <= (m + 1) 2^24 - 1, whichever is further (m < 0: a floor of a negative
+ * quotient), then made sure of by disc_opaque itself. */
+static int32_t disc_cover2(int32_t r, int32_t lin)
+{
+    int32_t c0, n, d2;
+    if (r < 0 || r >= RADIUS_MAX) return -1;
+    c0 = maxi(r - 12, SUB);
+    n = (r - SUB - c0 + 1) * (1 << 24) - 1;
+    d2 = mini(c0 * c0 + (n >= 0 ? n / lin : -((lin - 1 - n) / lin)), (r + SUB_HALF) * (r + SUB_HALF) - 1);
+    if (r - 2 * SUB >= 0) d2 = maxi(d2, (r - 2 * SUB) * (r - 2 * SUB));
+    while (d2 >= 0 && !disc_opaque(r, lin, d2)) d2--;
+    while (disc_opaque(r, lin, d2 + 1)) d2++;
+    return maxi(d2, -1);
 }
 
 static void add_disc(frame *f, spt c, int32_t r, int mat)
@@ -369,19 +406,59 @@ static void bar_box(shape *sh, spt a, spt b, int32_t hw, int32_t len)
     sh->y1 = px_of(maxi(a.y, b.y) + m);
 }
 
+/* How far along from a ball's centre a bar's pixels lie under it, when
+ * the ball paints opaquely up to d2 = cover2 and the pixels lie within
+ * across of the centre line (both SUB): such a pixel's distance^2 is
+ * (along^2 + across^2) / |u|^2, and |u|^2 >= (1 - 2^-10) UNIT^2 (each
+ * component truncated by under one). In along units, 0 for none. */
+static int32_t bar_cover(int32_t cover2, int32_t across)
+{
+    int32_t room = cover2 - (cover2 >> 10) - 1 - across * across;
+    return room > 0 ? (int32_t)q16_isqrt32((uint32_t)room) * UNIT : 0;
+}
+
+/* disc_cover2 of a ball, the last one's taken over for the same radius */
+static int32_t cover2_of(frame *f, int32_t r, int32_t lin)
+{
+    if (f->cover_r != r) {
+        f->cover_r = r;
+        f->cover2 = disc_cover2(r, lin);
+    }
+    return f->cover2;
+}
+
 /* A stick; an end whose ball (drawn later, opaque over the end) hides it
- * is cut off square, and the box shrinks to the corners when both are. */
-static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b)
+ * is cut off square, and the box shrinks to the corners when both are.
+ * Nor is what lies under a hiding ball drawn at all: past a hiding end
+ * the bar is drawn from cut along from the ball's centre, where no pixel
+ * beside it is under the ball any more (bar_cover's for the bar's reach
+ * across, rout, and 1/16 pixel: the end b's ball is at e, which the
+ * rounded unit vector puts skew across and off from len along; off comes
+ * off the cut, and with skew over 1/16 pixel there is no cut at b). The
+ * part drawn then runs along from a + cut, over len less both cuts:
+ * draw_bar takes cut off along, and the rest goes on as before. cover2:
+ * how far the hiding balls paint opaquely, the less of the two. */
+static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b, int32_t cover2)
 {
     shape *sh = &f->shapes[f->nshapes];
     bar *br = &sh->s.b;
     spt e = { b.x - a.x, b.y - a.y };
+    int32_t cut_a = 0, cut_b = 0;
     if (hw < 0 || hw >= RADIUS_MAX || !bar_line(br, a, e)) return;
     sh->kind = SHAPE_BAR;
     bar_style(br, hw, colour, f->nshapes > 0 && sh[-1].kind == SHAPE_BAR ? &sh[-1].s.b : 0);
     bar_box(sh, a, b, hw, br->len);
-    br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
-    br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
+    if (hide_a || hide_b) {
+        /* a body's sticks mostly share it: worked out once for them */
+        if (f->cut_hw != hw || f->cut_cover2 != cover2) {
+            f->cut_hw = hw;
+            f->cut_cover2 = cover2;
+            f->cut = bar_cover(cover2, hw + SUB_HALF + 1);
+        }
+        if (hide_a) cut_a = mini(f->cut, br->len);
+        if (hide_b && absi(e.x * br->uy - e.y * br->ux) <= UNIT)
+            cut_b = mini(maxi(f->cut - absi(e.x * br->ux + e.y * br->uy - br->len), 0), br->len - cut_a);
+    }
     if (hide_a && hide_b) {
         int32_t mx = (hw + SUB_HALF) * absi(br->uy) / UNIT + SUB + (br->len >> 24);
         int32_t my = (hw + SUB_HALF) * absi(br->ux) / UNIT + SUB + (br->len >> 24);
@@ -390,6 +467,10 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
         sh->y0 = px_of(mini(a.y, b.y) - my);
         sh->y1 = px_of(maxi(a.y, b.y) + my);
     }
+    br->cut = cut_a;
+    br->len -= cut_a + cut_b;
+    br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
+    br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
     /* Steep enough, and small enough for the product in 32 bits: each row
      * visits only the pixels near the centre line. The margin covers the
      * slope's truncation (under 1/1024 a SUB of height, rows / 64 SUB in
@@ -405,6 +486,10 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
 #define WOOD(grain, edge) RGB(214 - (grain) * 22 - (edge) * 60, 150 - (grain) * 18 - (edge) * 60, \
                               84 - (grain) * 10 - (edge) * 30)
 static const rgb565 wood_side[2][2] = { { WOOD(0, 0), WOOD(0, 1) }, { WOOD(1, 0), WOOD(1, 1) } };
+/* The side lines' two colours spread, for the edge's blends (SPREAD:
+ * spread() for constants). */
+#define SPREAD(c) (((uint32_t)(c) | (uint32_t)(c) << 16) & 0x07E0F81Fu)
+static const uint32_t wood_edge[2] = { SPREAD(WOOD(0, 1)), SPREAD(WOOD(1, 1)) };
 
 static inline Q16_INLINE rgb565 bar_colour(const bar *b, int32_t across, int edgy)
 {
@@ -437,8 +522,8 @@ static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain) { return (uin
  * pixel: the darker side line where g < lo or g > hi (|across| > hw - 1
  * pixel), the stripes alone between. g runs one way, so in three parts,
  * each a loop of one test, where one loop worked out both for each pixel. */
-static Q16_NOINLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain, int32_t lo,
-                                  int32_t hi)
+static inline Q16_INLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain,
+                                       int32_t lo, int32_t hi)
 {
     if (sy >= 0) {
         for (; p != end && g < lo; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
@@ -459,62 +544,144 @@ static Q16_NOINLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32
     for (; p != end; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
 }
 
-/* Each row: from either end of its candidate pixels in to the solid run,
- * pixel by pixel, past what lies outside, blending the antialiased edge
- * beside the bar here and leaving the round ends to bar_end_pixel; the
- * run itself by its stripes (a bar's solid pixels in a row are one run,
- * for it is convex). */
-static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+/* A bar's solid run of a row, p up to end, across at p growing by sy a
+ * pixel: one colour, or the wood's stripes and side lines. */
+static inline Q16_INLINE void solid_run(const bar *b, rgb565 *p, rgb565 *end, int32_t across, int32_t sy)
+{
+    int32_t hw = b->hw, edge = hw >= SUB ? (hw - SUB) * UNIT : -1;
+    if (b->colour) fill(p, (int)(end - p), b->colour);
+    else if (edge >= 0) wood_run(p, end, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, hw * UNIT + edge);
+    else wood_run(p, end, across + hw * UNIT, sy, b->grain, 1, 0); /* under two pixels wide: all side line */
+}
+
+/* A row of n pixels from p of a bar at least a pixel wide, all between
+ * its ends (along within 0..len), across at p growing by sy a pixel. What
+ * a pixel gets depends on across alone, and across runs one way: walked
+ * so that it grows, the row is outside (across <= -rout), the edge, the
+ * solid run (|across| <= rin), the other edge and outside again, each
+ * part a loop of one test; the solid run is found from both ends, as
+ * bar_row_ends finds it, but without the test of along. */
+static inline Q16_INLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t across, int32_t sy, int32_t rout,
+                                      int32_t rin)
+{
+    int dir = 1;
+    rgb565 *stop, *q;
+    int32_t c = across, e, hwu = b->hw * UNIT, grain = b->grain;
+    /* the edge's colour spread, or 0 for the wood's, by its stripe */
+    uint32_t so = b->colour ? spread(b->colour) : 0;
+    if (sy < 0) {
+        /* walked from the right */
+        p += n - 1;
+        dir = -1;
+        c = across + (n - 1) * sy;
+        sy = -sy;
+    }
+    stop = p + n * dir;
+    for (; p != stop && c <= -rout; p += dir) c += sy;
+    /* here c + hwu, the grain's g, may be just below 0 */
+    for (; p != stop && c < -rin; p += dir, c += sy)
+        blend_spread(p, so ? so : wood_edge[stripe(c + hwu > 0 ? c + hwu : 0, grain)], (rout + c) >> 11);
+    if (p == stop) return;
+    if (c > rin) {
+        /* stepped over the solid run: the row has none */
+        for (; p != stop && c < rout; p += dir, c += sy)
+            blend_spread(p, so ? so : wood_edge[stripe(c + hwu, grain)], (rout - c) >> 11);
+        return;
+    }
+    /* p is solid; the other edge from the far end back to the last solid pixel */
+    q = stop - dir;
+    e = c + (int32_t)((q - p) * dir) * sy;
+    for (; q != p && e >= rout; q -= dir) e -= sy;
+    for (; q != p && e > rin; q -= dir, e -= sy)
+        blend_spread(q, so ? so : wood_edge[stripe(e + hwu, grain)], (rout - e) >> 11);
+    if (dir > 0) solid_run(b, p, q + 1, c, sy);
+    else solid_run(b, q, p + 1, e, -sy);
+}
+
+/* A row of n pixels from p that reaches past an end of the bar, along and
+ * across at p: from either end of it in to the solid run, pixel by pixel,
+ * past what lies outside, blending the antialiased edge beside the bar
+ * here and leaving the round ends to bar_end_pixel; the run itself by its
+ * stripes (a bar's solid pixels in a row are one run, for it is convex). */
+static inline Q16_INLINE void bar_row_ends(const bar *b, rgb565 *p, int n, int32_t along, int32_t across)
 {
     int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
     int32_t edge = hw >= SUB ? (hw - SUB) * UNIT : -1;
-    int32_t sx = SUB * b->ux, sy = SUB * b->uy, ux = b->ux, uy = b->uy, ax = b->ax, ay = b->ay;
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy, ra, rc;
     uint32_t len = (uint32_t)b->len;
-    rgb565 colour = b->colour;
+    rgb565 *q = p + n - 1;
+    for (; p <= q; p++, along += sx, across += sy) {
+        int32_t a = absi(across);
+        if (a >= rout) continue;
+        if ((uint32_t)along <= len) {
+            if (a <= rin) break;
+            blend(p, bar_colour(b, across, a > edge), (rout - a) >> 11);
+        } else if (along >= b->amin && along <= b->amax) {
+            bar_end_pixel(b, p, along, across);
+        }
+    }
+    if (p > q) return;
+    ra = along + (int32_t)(q - p) * sx;
+    rc = across + (int32_t)(q - p) * sy;
+    for (; q > p; q--, ra -= sx, rc -= sy) {
+        int32_t a = absi(rc);
+        if (a >= rout) continue;
+        if ((uint32_t)ra <= len) {
+            if (a <= rin) break;
+            blend(q, bar_colour(b, rc, a > edge), (rout - a) >> 11);
+        } else if (ra >= b->amin && ra <= b->amax) {
+            bar_end_pixel(b, q, ra, rc);
+        }
+    }
+    solid_run(b, p, q + 1, across, sy);
+}
+
+/* Whether along, outside 0..len, is past an end that a ball hides, where
+ * the bar draws nothing. */
+static inline Q16_INLINE int hidden(const bar *b, int32_t along)
+{
+    return along < 0 ? b->amin == 0 : b->amax == b->len;
+}
+
+/* Each row's candidate pixels (near the centre line when the bar is
+ * steep), the rows wholly past a hidden end left out, and the rest drawn
+ * by bar_row between the ends or bar_row_ends. along and across at the
+ * column x0 go from row to row by a step, and from there to the row's
+ * first candidate by another. */
+static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+{
+    int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy;
+    uint32_t len = (uint32_t)b->len;
     int x0 = maxi(bx0, t->x0), x1 = mini(bx1, t->x1 - 1);
     int y0 = maxi(by0, t->y0), y1 = mini(by1, t->y1 - 1), y;
-    for (y = y0; y <= y1; y++) {
-        int32_t py = y * SUB + SUB_HALF - ay, along, across, ra, rc;
+    int32_t px = x0 * SUB + SUB_HALF - b->ax, py = y0 * SUB + SUB_HALF - b->ay;
+    int32_t along0 = px * b->ux + py * b->uy - b->cut, across0 = px * b->uy - py * b->ux;
+    for (y = y0; y <= y1; y++, py += SUB, along0 += sy, across0 -= sx) {
+        int32_t along, across, ra;
         int lo = x0, hi = x1;
-        rgb565 *p, *q;
         if (b->halfw >= 0) {
-            int32_t xc = ax + asr(py * b->slope, 10);
+            int32_t xc = b->ax + asr(py * b->slope, 10);
             lo = maxi(lo, px_of(xc - b->halfw));
             hi = mini(hi, px_of(xc + b->halfw));
         }
         if (lo > hi) continue;
-        along = (lo * SUB + SUB_HALF - ax) * ux + py * uy;
+        along = along0 + (lo - x0) * sx;
         /* along runs one way over the row: a row wholly past an end that
          * a ball hides (or that its round end does not reach) is empty */
         ra = along + (hi - lo) * sx;
         if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) continue;
-        across = (lo * SUB + SUB_HALF - ax) * uy - py * ux;
-        for (p = at(t, lo, y), q = p + (hi - lo); p <= q; p++, along += sx, across += sy) {
-            int32_t a = absi(across);
-            if (a >= rout) continue;
-            if ((uint32_t)along <= len) {
-                if (a <= rin) break;
-                blend(p, bar_colour(b, across, a > edge), (rout - a) >> 11);
-            } else if (along >= b->amin && along <= b->amax) {
-                bar_end_pixel(b, p, along, across);
-            }
+        across = across0 + (lo - x0) * sy;
+        /* a wooden bar's row between its ends, or past one a ball hides,
+         * where nothing is drawn: the rest lies between the ends */
+        if (!b->colour && rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) &&
+            ((uint32_t)ra <= len || hidden(b, ra))) {
+            for (; lo <= hi && (uint32_t)along > len; lo++, along += sx) across += sy;
+            for (; hi >= lo && (uint32_t)ra > len; hi--) ra -= sx;
+            if (lo <= hi) bar_row(b, at(t, lo, y), hi - lo + 1, across, sy, rout, rin);
+        } else {
+            bar_row_ends(b, at(t, lo, y), hi - lo + 1, along, across);
         }
-        if (p > q) continue;
-        ra = along + (int32_t)(q - p) * sx;
-        rc = across + (int32_t)(q - p) * sy;
-        for (; q > p; q--, ra -= sx, rc -= sy) {
-            int32_t a = absi(rc);
-            if (a >= rout) continue;
-            if ((uint32_t)ra <= len) {
-                if (a <= rin) break;
-                blend(q, bar_colour(b, rc, a > edge), (rout - a) >> 11);
-            } else if (ra >= b->amin && ra <= b->amax) {
-                bar_end_pixel(b, q, ra, rc);
-            }
-        }
-        if (colour) fill(p, (int)(q - p) + 1, colour);
-        else if (edge >= 0) wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, hw * UNIT + edge);
-        else wood_run(p, q + 1, across + hw * UNIT, sy, b->grain, 1, 0); /* under two pixels wide: all side line */
     }
 }
 
@@ -594,6 +761,7 @@ static Q16_NOINLINE void draw_coil(const frame *f, const target *t, const coil *
         b->len = c->len[dir == 1 || dir == 2];
         b->slope = c->slope[dir];
         b->halfw = c->halfw[dir];
+        b->cut = 0;
         b->amin = -(b->hw + SUB_HALF) * UNIT;
         b->amax = b->len + (b->hw + SUB_HALF) * UNIT;
         bar_box(&piece, prev, q, b->hw, b->len);
@@ -613,7 +781,7 @@ static uint32_t mul_hi(uint32_t a, uint32_t b)
     return ah * bh + (lh >> 16) + (hl >> 16) + (((al * bl) >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu)) / 65536u;
 }
 
-static void ground_knots(frame *f)
+static void ground_knots(const frame *f, render_memory *m)
 {
     /* SUB per world unit in Q16, under 2^22 for displays up to 4096 wide;
      * the ground's height below the world's top, a positive Q16 under
@@ -630,13 +798,12 @@ static void ground_knots(frame *f)
         /* ground height in world units, Q16: 150 plus a slow wave */
         int32_t gh = 150 * 65536 + q16_sin((wq * 96u) >> 16) * 24 + q16_sin(((wq * 41u) >> 16) + 9000u) * 14;
         int32_t y = f->oy + (int32_t)mul_hi((uint32_t)(WORLD_H * 65536 - gh), per_px);
-        f->knot[k] = y;
+        m->knot[k] = y;
         lo = mini(lo, y);
         hi = maxi(hi, y);
     }
-    f->hill0 = px_of(lo);
-    f->hill1 = px_of(hi);
-    f->ground0 = lo;
+    m->knot_lo = lo;
+    m->knot_hi = hi;
 }
 
 static rgb565 sky_colour(const frame *f, int y)
@@ -788,7 +955,10 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
             /* the reach of the stick's end, and 1/16 pixel for the rounding
              * of its unit vector, which can only shorten distances */
             int32_t reach = rr * 3 / 4 + SUB_HALF + 1;
-            add_bar(f, pa, pb, rr * 3 / 4, 0, disc_covers(r[ia], lin[ia], reach), disc_covers(r[ib], lin[ib], reach));
+            int hide_a = disc_covers(r[ia], lin[ia], reach), hide_b = disc_covers(r[ib], lin[ib], reach);
+            int32_t cover2 = hide_a ? cover2_of(f, r[ia], lin[ia]) : 0;
+            if (hide_b) cover2 = hide_a ? mini(cover2, cover2_of(f, r[ib], lin[ib])) : cover2_of(f, r[ib], lin[ib]);
+            add_bar(f, pa, pb, rr * 3 / 4, 0, hide_a, hide_b, cover2);
         }
         /* the ragdoll's stance springs are muscles: not drawn */
     }
@@ -815,13 +985,20 @@ static void fit(frame *f, int width, int height)
     f->oy = (int32_t)(((int64_t)height * SUB - ((WORLD_H * SUB * f->s) >> 16)) / 2);
 }
 
-static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, const render_memory *m)
+/* knots: whether m's knots are to be worked out (the display's size, or
+ * everything, is new); else they are the last frame's, for this size. */
+static void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, render_memory *m,
+                        int knots)
 {
     int b, width = f->width;
     coil_wire(f);
     for (f->shift = 4; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
     f->nknots = ((width * SUB - SUB_HALF) >> f->shift) + 2;
-    ground_knots(f);
+    if (knots) ground_knots(f, m);
+    f->knot = m->knot;
+    f->hill0 = px_of(m->knot_lo);
+    f->hill1 = px_of(m->knot_hi);
+    f->ground0 = m->knot_lo;
     /* the sky brightens down to the ground's mean height, 150 units; the
      * hills darken from their highest point to the world's bottom */
     f->sky0 = f->oy;
@@ -830,6 +1007,8 @@ static void frame_begin(frame *f, const sim_world *w, const char *const *lines, 
     f->sky_inv = (1u << 24) / (uint32_t)(f->sky_span + 1);
     f->ground_inv = (1u << 24) / (uint32_t)(f->ground_span + 1);
     f->nshapes = 0;
+    f->cover_r = -1;
+    f->cut_hw = -1;
     for (b = 0; b < w->nbodies; b++) {
         f->body_shapes[b] = f->nshapes;
         add_body(f, w, &w->body[b], m);
@@ -976,7 +1155,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     m->pixels = 0;
     /* A scene at rest costs this much and no more. */
     if (!full && !any && m->help == (nlines > 0)) return;
-    frame_begin(&f, w, lines, nlines, m);
+    frame_begin(&f, w, lines, nlines, m, full);
     for (b = 0; b < w->nbodies; b++) now[b] = body_box(&f, d, b);
     overlay = nlines > 0 ? clip_area(d, f.bx0, f.by0, f.bx0 + f.bw, f.by0 + f.bh) : clip_area(d, 0, 0, 0, 0);
     if (full) {
