@@ -24,12 +24,20 @@
 #endif
 
 /* The passes stop early once one moves no end of a stick by more than this,
- * units per axis: the sticks have converged. Over-relaxed passes where a
- * wall holds a ball ring at a few hundredths of a unit and never get below
- * 1/64 (every pass ran for nothing in those frames, Woody's slowest); 1/32
- * keeps his bones as well under the lab's script. 0 runs every pass. */
+ * units per axis: the sticks have converged, and the passes left would
+ * move them by less than the settle holds (SIM_SETTLE below). 0 runs every
+ * pass. */
 #ifndef SIM_CONVERGED
-#define SIM_CONVERGED SC_RATIO(1, 32)
+#define SIM_CONVERGED SC_RATIO(1, 64)
+#endif
+/* The same for Woody. His over-relaxed passes, where a wall holds a ball,
+ * ring at a few hundredths of a unit and never got below 1/64: every pass
+ * ran for nothing in those frames, his slowest. 1/32 stops them there and
+ * keeps his bones as well under the lab's script. (For the chains and
+ * wheels it would not do: a Wheel6 at rest crept 0.03 units in 10 s in
+ * double.) */
+#ifndef SIM_CONVERGED_RAGDOLL
+#define SIM_CONVERGED_RAGDOLL SC_RATIO(1, 32)
 #endif
 
 /* Which link solve the relaxation uses: LINK_EXACT (square root and two

@@ -484,6 +484,7 @@ typedef struct {
     scalar vmax;      /* the speed cap, units per step per axis, scaled */
     scalar slow;      /* impacts slower than this do not bounce, scaled */
     scalar still;     /* the relaxation's early stop, units per step */
+    scalar still_ragdoll; /* the same for Woody */
     scalar settle;    /* motion per step held still */
     scalar rigid;     /* rigid_impact's threshold, units per step; 0: none */
     int steps;        /* steps a frame */
@@ -502,6 +503,7 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
     r.slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
     r.damping = s->damping;
     r.still = s->still;
+    r.still_ragdoll = s->still_ragdoll;
     r.settle = s->settle;
     r.rigid = sc_mul(s->rigid, w->scale);
     r.steps = n;
@@ -513,6 +515,7 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
         r.vmax = sc_div(r.vmax, ns);
         r.slow = sc_div(r.slow, ns);
         r.still = sc_div(r.still, ns);
+        r.still_ragdoll = sc_div(r.still_ragdoll, ns);
         r.settle = sc_div(r.settle, ns);
         r.rigid = sc_div(r.rigid, ns);
         r.damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), r.damping), ns));
@@ -537,7 +540,8 @@ static Q16_NOINLINE void relax_methods(sim_world *w, const sim_solver *s, const 
     for (it = 0; it < passes; it++) {
         /* The early stop; after the usual passes, the extra ones only
          * while a pass still moves an end by more than `residual`. */
-        scalar still = it + 1 == s->iterations && s->extra ? sc_max(r->still, how->residual) : r->still;
+        scalar base = body->kind == BODY_RAGDOLL ? r->still_ragdoll : r->still;
+        scalar still = it + 1 == s->iterations && s->extra ? sc_max(base, how->residual) : base;
         int back = s->sweep == SWEEP_ALTERNATE && (it & 1), moved;
         w->solves = (uint16_t)(w->solves + nsticks);
         if (shock && s->shock == SHOCK_EVERY) moved = shock_pass(w, body, sticks, nsticks, how->contact, how->fast, still);
@@ -640,6 +644,7 @@ typedef struct {
 } rigid_ball;
 typedef struct {
     rigid_ball b[POOL_POINTS];
+    int n;            /* balls in b */
     int32_t sum[4];   /* of sx, sy, mx, my */
     uint32_t near[2]; /* the balls near an x wall, a y wall */
 } rigid_step;
@@ -648,7 +653,7 @@ static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_
                                       int32_t least)
 {
     int32_t cx, cy, vx, vy, inertia = 0, spin = 0, om, v0x, v0y, om0, per;
-    int i, k, axis, n = body->npoints, hits = 0, round;
+    int i, k, axis, n = f->n, hits = 0, round;
     sim_point *p = &w->pt[body->first_point];
     /* Means by one quotient: 65536 / n, the centre from 1/16 units (so
      * that the products stay in 32 bits) */
@@ -763,6 +768,7 @@ static Q16_NOINLINE void collide_rigid(sim_world *w, sim_body *body, const step_
     }
     if (2 * most < least) return;
     reach = 2 * most + least;
+    f.n = n;
     f.near[0] = f.near[1] = 0;
     for (i = 0; i < n; i++) {
         f.near[0] |= (uint32_t)(f.b[i].gx < reach) << i;
@@ -824,14 +830,15 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
             const sim_link *first = &w->ln[body->first_link], *end = first + body->nlinks;
             const sim_link *sticks = first + body->nsprings;
             int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
+            scalar still = body->kind == BODY_RAGDOLL ? r->still_ragdoll : r->still;
             if (s->springs == SPRINGS_EACH_PASS) sticks = first;
             else if (held) relax_links_held(w, first, sticks, fast, &in, 0, w->held);
             else relax_links(w, first, sticks, fast, &in, 0, 0);
             w->solves = (uint16_t)(w->solves + (sticks - first));
             for (it = 0; it < s->iterations; it++) {
                 w->solves = (uint16_t)(w->solves + (end - sticks));
-                if (!(held ? relax_links_held(w, sticks, end, fast, &in, r->still, w->held)
-                           : relax_links(w, sticks, end, fast, &in, r->still, over)))
+                if (!(held ? relax_links_held(w, sticks, end, fast, &in, still, w->held)
+                           : relax_links(w, sticks, end, fast, &in, still, over)))
                     break;
             }
         }
@@ -854,7 +861,7 @@ void world_solve(sim_world *w, const sim_solver *s)
 sim_solver world_solver(int iterations)
 {
     sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING,
-                     SIM_SETTLE, SIM_SWEEP, SIM_WALLS, SIM_WALL_MASS, SIM_EXTRA, SIM_HEAVY_ABOVE, SIM_RESIDUAL, SIM_SHOCK, SIM_OVER, SIM_RIGID };
+                     SIM_SETTLE, SIM_SWEEP, SIM_WALLS, SIM_WALL_MASS, SIM_EXTRA, SIM_HEAVY_ABOVE, SIM_RESIDUAL, SIM_SHOCK, SIM_OVER, SIM_RIGID, SIM_CONVERGED_RAGDOLL };
     return s;
 }
 

@@ -98,6 +98,7 @@ typedef struct {
                            * passes (world.c rigid_impact), from a rigid
                            * motion this many units per frame into a wall,
                            * scaled; 0: none */
+    scalar still_ragdoll; /* `still` for Woody's passes */
 } sim_solver;
 
 /* One frame: move every point, bounce it off the edges, then relax the

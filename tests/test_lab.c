@@ -247,6 +247,7 @@ static void over_relaxed_adaptive_passes_hold_woody_within_half_a_unit(void)
         double e_plain, e_best;
         plain.iterations = 12;
         plain.still = 1.0 / 64;
+        plain.still_ragdoll = -1;
         plain.no_rigid = 1;
         plain.over = 1;
         best = plain;

@@ -304,7 +304,7 @@ static void div_frac_matches_div(void)
     int i, j, bad = 0;
     for (j = 0; j < (int)(sizeof steps / sizeof steps[0]); j++) {
         q16 b = steps[j];
-        q16 as[] = { 0, 1, b / 2, b / 2 + 1, b - 1, b, b + (b < Q16_MAX) };
+        q16 as[] = { 0, 1, b / 2, b / 2 + 1, b - 1, b, b < Q16_MAX ? b + 1 : b };
         for (i = 0; i < (int)(sizeof as / sizeof as[0]); i++) {
             bad += q16_div_frac(as[i], b) != q16_div(as[i], b);
             bad += q16_div_frac(-as[i], -b) != q16_div(-as[i], -b);

@@ -459,6 +459,7 @@ static lab_spec method_spec(int m)
      * rigid impact, no over-relaxation (an over-relaxation of 1) */
     s.iterations = 12;
     s.still = 1.0 / 64;
+    s.still_ragdoll = -1;
     s.no_rigid = 1;
     s.over = 1;
     if (m == METHOD_walls_each_pass) s.walls = WALLS_EACH_PASS;
@@ -641,6 +642,7 @@ static void sweep(void)
                 spec.iterations = it;
                 spec.solve = solve ? LINK_FAST : LINK_EXACT;
                 spec.still = 0;
+                spec.still_ragdoll = -1;
                 ce = measure(v, spec);
                 put(&c, v, &spec, &ce, METHOD_firmware);
                 candidate_add(q, &nq, seen, v, &spec, &ce, METHOD_firmware);
@@ -658,6 +660,7 @@ static void sweep(void)
             spec.iterations = 12 / substeps[k];
             spec.solve = LINK_FAST;
             spec.still = 0;
+            spec.still_ragdoll = -1;
             ce = measure(v, spec);
             put(&c, v, &spec, &ce, METHOD_firmware);
             candidate_add(q, &nq, seen, v, &spec, &ce, METHOD_firmware);

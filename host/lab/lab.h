@@ -20,6 +20,7 @@ typedef struct {
     int springs;          /* SPRINGS_ONCE or SPRINGS_EACH_PASS */
     int substeps;         /* 1 or more */
     double still;         /* units: a pass moving nothing more is the last; 0: all */
+    double still_ragdoll; /* the same for Woody; 0: the firmware's, below 0: as still */
     double spring_r;      /* > 0: every spring's restitution (per pass, or per
                            * frame with SPRINGS_ONCE); 0: the scene's own */
     int no_hold;          /* 1: no settle hold (for a converged reference) */

@@ -29,6 +29,8 @@ static sim_solver solver_of(const lab_spec *sp)
     s.springs = (uint8_t)sp->springs;
     s.substeps = (uint8_t)(sp->substeps > 1 ? sp->substeps : 1);
     s.still = from_units(sp->still);
+    if (sp->still_ragdoll < 0) s.still_ragdoll = s.still;
+    else if (sp->still_ragdoll > 0) s.still_ragdoll = from_units(sp->still_ragdoll);
     if (sp->no_hold) s.settle = 0;
     s.sweep = (uint8_t)sp->sweep;
     s.walls = (uint8_t)sp->walls;
