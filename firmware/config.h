@@ -107,8 +107,9 @@
 #define SIM_SHOCK SHOCK_NONE
 #endif
 /* Over-relaxation of the sticks: each correction times this (0: none; at
- * most 3/2, link.h). 1.2 converges in fewer passes (README, "Methods
- * against the wall's shock"); not while a pointer holds a ball. */
+ * most 3/2, link.h). With it the passes converge in fewer passes (README,
+ * "Methods against the wall's shock"); not while a pointer holds a ball,
+ * nor in a chain's or a wheel's first pass (world.c over_of). */
 #ifndef SIM_OVER
 #define SIM_OVER SC_RATIO(13, 10)
 #endif

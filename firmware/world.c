@@ -523,6 +523,18 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
     return r;
 }
 
+/* The over-relaxation of pass `it` of a body's sticks, 0 for none: none
+ * with springs relaxed in every pass with the sticks, and none in a chain's
+ * or a wheel's first pass. A chain at rest converges in that pass, plain,
+ * and so rests as the plain passes keep it: over-relaxed from the first,
+ * a Chain4 at rest crept 0.01 units in 10 s in Q16.16. Woody, who stands
+ * on muscles, did not; his passes are over-relaxed from the first. */
+static scalar over_of(const sim_solver *s, const sim_body *body, int it)
+{
+    if (s->springs == SPRINGS_EACH_PASS || (it == 0 && body->kind != BODY_RAGDOLL)) return 0;
+    return s->over;
+}
+
 /* The passes of one body over its n sticks from `sticks` with the methods
  * of the solver (world.h): slower per link than the plain passes of
  * step(), which the firmware's solver takes. */
@@ -546,7 +558,11 @@ static Q16_NOINLINE void relax_methods(sim_world *w, const sim_solver *s, const 
         w->solves = (uint16_t)(w->solves + nsticks);
         if (shock && s->shock == SHOCK_EVERY) moved = shock_pass(w, body, sticks, nsticks, how->contact, how->fast, still);
         else if (ordered) moved = relax_ordered(w, sticks, order, nsticks, back, how, still);
-        else moved = relax_pass(w, sticks, nsticks, back, how, still, general);
+        else {
+            relax_how pass = *how;
+            pass.over = over_of(s, body, it);
+            moved = relax_pass(w, sticks, nsticks, back, &pass, still, general);
+        }
         if (how->project) project_inside(w, body);
         if (!moved) break;
     }
@@ -588,7 +604,7 @@ static Q16_NOINLINE void relax_with_methods(sim_world *w, const sim_solver *s, c
     how.weight = s->wall_mass >= WALL_MASS_INFINITE ? 0 : sc_div(SC_INT(2), SC_INT(s->wall_mass + 1));
     how.light = sc_sub(SC_INT(2), how.weight);
     how.residual = sc_div(s->residual, per_step);
-    how.over = s->springs == SPRINGS_EACH_PASS ? 0 : s->over; /* the sticks' alone */
+    how.over = 0; /* each pass's: over_of */
     how.contact = s->wall_mass > 1 || s->shock != SHOCK_NONE
                       ? at_walls(w, sc_div(sc_mul(s->heavy_above, w->scale), per_step)) : 0;
     how.heavy = s->wall_mass > 1 ? how.contact : 0;
@@ -783,8 +799,6 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     int fast = s->solve == LINK_FAST;
     scalar vmax = r->vmax, least = sc_neg(vmax);
-    /* over-relaxed sticks; not springs relaxed in every pass with them */
-    scalar over = s->springs == SPRINGS_EACH_PASS ? 0 : s->over;
     inner_box in;
     int i, b, it;
 
@@ -838,7 +852,7 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
             for (it = 0; it < s->iterations; it++) {
                 w->solves = (uint16_t)(w->solves + (end - sticks));
                 if (!(held ? relax_links_held(w, sticks, end, fast, &in, still, w->held)
-                           : relax_links(w, sticks, end, fast, &in, still, over)))
+                           : relax_links(w, sticks, end, fast, &in, still, over_of(s, body, it))))
                     break;
             }
         }
