@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_NAMES  16 /* distinct scalars, solves, cores, models or methods in a file */
+#define MAX_NAMES  24 /* distinct scalars, solves, cores, models or methods in a file */
 #define MAX_SERIES 42 /* in one chart: as many as svg.c draws distinct */
 
 /* ---- CSV: a whole file split in place, columns looked up by name ---- */
