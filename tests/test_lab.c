@@ -187,6 +187,37 @@ static void the_default_meets_its_rule_in_every_scene_and_scalar(void)
     CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "the original's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
 }
 
+/* The worst stick under the script (three seeds) over every scene and
+ * scalar with `passes` passes, and the storm's, against the rule's 0.5
+ * units and 1%: whether the passes meet the rule. */
+static int meets_the_rule(int passes, double *worst_stick)
+{
+    static double stick[1801];
+    int s, v;
+    uint32_t seed;
+    *worst_stick = 0;
+    for (v = 0; v < 3; v++)
+        for (s = 0; s < SCENE_COUNT; s++)
+            for (seed = 7; seed < 10; seed++) {
+                lab_spec spec = script(s, seed, 1800);
+                lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
+                spec.iterations = passes;
+                all[v]->run(&spec, &t);
+                *worst_stick = fmax(*worst_stick, worst(stick, 1801));
+            }
+    return *worst_stick < 0.5 && storm(passes) < 0.01;
+}
+
+/* The rule takes 9 passes (make accuracy): 9 meet it, 8 do not (a bone of
+ * Woody's in double), so it picks the cheapest. */
+static void the_rules_pick_meets_it_and_one_pass_fewer_does_not(void)
+{
+    double e9, e8;
+    CHECK_MSG(meets_the_rule(9, &e9), "9 passes: a stick off by %.3f units, the storm %.2f%%", e9, 100 * storm(9));
+    CHECK_MSG(!meets_the_rule(8, &e8), "8 passes meet the rule: sticks within %.3f units, the storm %.2f%%", e8,
+              100 * storm(8));
+}
+
 /* Both halves of the firmware's solver are needed: at its passes, without
  * Woody's rigid impact, or with plain Gauss-Seidel instead of the
  * over-relaxed passes, some scalar leaves a bone 0.5 units off or more. */
@@ -266,6 +297,7 @@ static void over_relaxed_adaptive_passes_hold_woody_within_half_a_unit(void)
 TEST_SUITE(lab, TEST(each_build_against_itself_deviates_by_nothing), TEST(q16_creep_is_exactly_zero),
            TEST(free_fall_matches_the_closed_form), TEST(every_metric_is_finite),
            TEST(the_default_meets_its_rule_in_every_scene_and_scalar),
+           TEST(the_rules_pick_meets_it_and_one_pass_fewer_does_not),
            TEST(without_either_half_woody_breaks_the_rule),
            TEST(the_methods_path_without_a_method_is_the_plain_passes),
            TEST(over_relaxed_adaptive_passes_hold_woody_within_half_a_unit));
