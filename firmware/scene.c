@@ -66,6 +66,52 @@ static void wheel(sim_world *w, body_kind kind, int n, vec2 c, scalar scale,
     for (i = 0; i < n; i++) world_add_link(w, (uint8_t)(first + i), hub, restitution);
 }
 
+/* A stick wheel's rim in order round its hub, as wheel() builds it
+ * (counter-clockwise) or mirrored: consecutive rim balls turn one way.
+ * A hand that drags a ball through the hub can leave one between two
+ * others, and no relaxation undoes that knot (the sticks are then 30% off
+ * for good). Its balls look alike, so the rim is put back in order by
+ * handing them their places round the hub in turn, motion and all (each
+ * ball takes the position and the old position of the place it gets),
+ * the way the majority of the rim turns, and ball 0 keeping its own. In
+ * whole units, from their positions: the cross products fit 32 bits. */
+#define RIM_MAX 8
+int scene_untangle(sim_world *w, scene_id s, int b)
+{
+    const sim_body *body = &w->body[b];
+    sim_point *p = &w->pt[body->first_point], place[RIM_MAX];
+    int32_t x[RIM_MAX], y[RIM_MAX], turn[RIM_MAX];
+    int n = body->npoints - 1, i, j, ccw = 0, cw = 0, order[RIM_MAX];
+    if ((unsigned)s >= SCENE_COUNT || forms[s].shape != SHAPE_WHEEL || body->kind != BODY_STICKS || n < 3 || n > RIM_MAX)
+        return 0;
+    if (w->held >= body->first_point && w->held < body->first_point + body->npoints) return 0;
+    for (i = 0; i < n; i++) { /* inside the window, so positive */
+        x[i] = (int32_t)((uint32_t)sc_to_q16(p[i].pos.x) >> 16) - (int32_t)((uint32_t)sc_to_q16(p[n].pos.x) >> 16);
+        y[i] = (int32_t)((uint32_t)sc_to_q16(p[i].pos.y) >> 16) - (int32_t)((uint32_t)sc_to_q16(p[n].pos.y) >> 16);
+    }
+    for (i = 0; i < n; i++) {
+        int32_t c = x[i] * y[(i + 1) % n] - y[i] * x[(i + 1) % n];
+        ccw += c > 0;
+        cw += c < 0;
+    }
+    if (ccw == 0 || cw == 0) return 0; /* in order, one way round or the other */
+    /* the places by their angle round the hub, in the way most of the rim turns */
+    for (i = 0; i < n; i++) {
+        turn[i] = q16_atan2(sc_to_q16(sc_sub(p[i].pos.y, p[n].pos.y)), sc_to_q16(sc_sub(p[i].pos.x, p[n].pos.x)));
+        if (cw > ccw) turn[i] = -turn[i];
+        for (j = i; j > 0 && turn[order[j - 1]] > turn[i]; j--) order[j] = order[j - 1];
+        order[j] = i;
+        place[i] = p[i];
+    }
+    for (j = 0; order[j] != 0; j++) {}
+    for (i = 0; i < n; i++) {
+        const sim_point *q = &place[order[(j + i) % n]];
+        p[i].pos = q->pos;
+        p[i].old = q->old;
+    }
+    return 1;
+}
+
 /* Woody's points (config.h's dimensions), offsets from the sternum, x to
  * the left limbs negative, in point order. */
 #define SHOULDER_X (RAGDOLL_COLLAR_W / 2)

@@ -67,6 +67,9 @@ scalar scene_scale(int level);
 const char *scene_scale_label(int level);
 /* Empties the world and builds scene s at the given scale (1, 4/5, 16/25). */
 void scene_build(struct sim_world *w, scene_id s, scalar scale);
+/* Puts body b's rim back in order round its hub if it is a stick wheel of
+ * scene s whose rim a hand has knotted; returns whether it did. */
+int scene_untangle(struct sim_world *w, scene_id s, int b);
 /* The toy's random impulse: every body hit, `speed` units per frame. */
 void scene_impulse(struct sim_world *w, rng_state *rng, scalar speed);
 

@@ -310,7 +310,56 @@ static void the_fast_link_solve_follows_its_formula(void)
     CHECK(used > 5000 && declined > 2000);
 }
 
+/* A stick wheel whose rim a hand knotted (two rim balls traded places, as
+ * dragging one through the hub leaves them) is put back in order: to the
+ * very positions it was built at, while a wheel in order, or mirrored, is
+ * left alone; and in the game the knotted wheel's sticks come back within
+ * 1%, where without it they stay some 30% off. */
+static void a_knotted_wheel_is_put_back_in_order(void)
+{
+    static sim_world wheel;
+    const sim_body *body;
+    sim_point built[POOL_POINTS], t;
+    int i, b = 1, f;
+    scene_build(&wheel, SCENE_wheel5, SC_INT(1));
+    body = &wheel.body[b];
+    CHECK_EQ(body->kind, BODY_STICKS);
+    for (i = 0; i < wheel.npoints; i++) built[i] = wheel.pt[i];
+    CHECK_EQ(scene_untangle(&wheel, SCENE_wheel5, b), 0);
+    /* mirrored round the hub: in order the other way round */
+    for (i = 0; i < body->npoints; i++) {
+        sim_point *p = &wheel.pt[body->first_point + i];
+        p->pos.x = sc_sub(sc_add(wheel.pt[body->first_point + body->npoints - 1].pos.x,
+                                 wheel.pt[body->first_point + body->npoints - 1].pos.x), p->pos.x);
+        p->old = p->pos;
+    }
+    CHECK_EQ(scene_untangle(&wheel, SCENE_wheel5, b), 0);
+    /* knotted: rim balls 1 and 2 trade places */
+    for (i = 0; i < wheel.npoints; i++) wheel.pt[i] = built[i];
+    t = wheel.pt[body->first_point + 1];
+    wheel.pt[body->first_point + 1] = wheel.pt[body->first_point + 2];
+    wheel.pt[body->first_point + 2] = t;
+    CHECK_EQ(scene_untangle(&wheel, SCENE_wheel5, b), 1);
+    for (i = 0; i < body->npoints; i++) {
+        CHECK(wheel.pt[body->first_point + i].pos.x == built[body->first_point + i].pos.x);
+        CHECK(wheel.pt[body->first_point + i].pos.y == built[body->first_point + i].pos.y);
+    }
+    /* the spring wheel and the other scenes' bodies are not its to touch */
+    CHECK_EQ(scene_untangle(&wheel, SCENE_wheel5, 0), 0);
+    CHECK_EQ(scene_untangle(&wheel, SCENE_chain4, b), 0);
+    /* in the game: knotted in the air, the wheel comes back */
+    start(SCENE_wheel5, 0);
+    for (f = 0; f < 30; f++) step(0);
+    body = &g.world.body[b];
+    t = g.world.pt[body->first_point + 1];
+    g.world.pt[body->first_point + 1] = g.world.pt[body->first_point + 2];
+    g.world.pt[body->first_point + 2] = t;
+    for (f = 0; f < 300; f++) step(0);
+    CHECK_MSG(strain(&g.world, 0) <= 0.01, "the knotted wheel's sticks: %.4f", strain(&g.world, 0));
+}
+
 TEST_SUITE(physics, TEST(the_fast_link_solve_follows_its_formula), TEST(free_fall_matches_the_closed_form), TEST(a_bounce_reflects_at_the_time_of_impact),
            TEST(sticks_keep_their_length_and_springs_give), TEST(the_ragdolls_bones_keep_their_length_standing),
            TEST(no_point_leaves_the_window_in_a_storm),
-           TEST(a_body_at_rest_does_not_creep), TEST(coincident_points_stay_finite));
+           TEST(a_body_at_rest_does_not_creep), TEST(coincident_points_stay_finite),
+           TEST(a_knotted_wheel_is_put_back_in_order));
