@@ -153,40 +153,6 @@ static double ragdoll_worst(const lab_api *api, const lab_spec *base)
     return m;
 }
 
-/* The default (config.h) meets the rule the lab chooses by: sticks within
- * 0.5 units under the fixed script (three seeds) in every scene, Woody's
- * bones too, in each of the three scalars; within 1% in the storm; springs
- * whose stretch under a load changes by under 10% from 4 to 16 passes.
- * Fewer passes can meet it too (the rule picks the cheapest): the stress
- * test keeps the sequences whose bones show why the firmware has more
- * (config.h; tests/stress.c). */
-static void the_default_meets_its_rule_in_every_scene_and_scalar(void)
-{
-    static double stick[1801];
-    double sag4, sag16, seed4, seed16;
-    int s, v;
-    uint32_t seed;
-    for (v = 0; v < 3; v++)
-        for (s = 0; s < SCENE_COUNT; s++)
-            for (seed = 7; seed < 10; seed++) {
-                lab_spec spec = script(s, seed, 1800);
-                lab_trace t = { NULL, stick, NULL, NULL, NULL, NULL };
-                double e;
-                all[v]->run(&spec, &t);
-                e = worst(stick, 1801);
-                CHECK_MSG(e < 0.5, "%s %s seed %u: a stick off by %.3f units", all[v]->name,
-                          scene_label((scene_id)s), seed, e);
-            }
-    CHECK_MSG(storm(SIM_ITERATIONS) < 0.01, "storm: sticks off by %.2f%%", 100 * storm(SIM_ITERATIONS));
-    sag4 = lab_api_q16.spring_sag(150, 4, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
-    sag16 = lab_api_q16.spring_sag(150, 16, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
-    CHECK_MSG(fabs(sag16 - sag4) < 0.1 * sag4, "springs: %.4f at 4 passes, %.4f at 16", sag4, sag16);
-    /* The original's model, 0.03 in every pass, fails the same rule. */
-    seed4 = lab_api_q16.spring_sag(150, 4, SPRINGS_EACH_PASS, 0.03, 600);
-    seed16 = lab_api_q16.spring_sag(150, 16, SPRINGS_EACH_PASS, 0.03, 600);
-    CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "the original's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
-}
-
 /* The worst stick under the script (three seeds) over every scene and
  * scalar with `passes` passes, and the storm's, against the rule's 0.5
  * units and 1%: whether the passes meet the rule. */
@@ -206,6 +172,27 @@ static int meets_the_rule(int passes, double *worst_stick)
                 *worst_stick = fmax(*worst_stick, worst(stick, 1801));
             }
     return *worst_stick < 0.5 && storm(passes) < 0.01;
+}
+
+/* The default (config.h) meets the rule the lab chooses by: sticks within
+ * 0.5 units under the fixed script (three seeds) in every scene, Woody's
+ * bones too, in each of the three scalars; within 1% in the storm; springs
+ * whose stretch under a load changes by under 10% from 4 to 16 passes.
+ * Fewer passes can meet it too (the rule picks the cheapest): the stress
+ * test keeps the sequences whose bones show why the firmware has more
+ * (config.h; tests/stress.c). */
+static void the_default_meets_its_rule_in_every_scene_and_scalar(void)
+{
+    double e, sag4, sag16, seed4, seed16;
+    CHECK_MSG(meets_the_rule(SIM_ITERATIONS, &e), "a stick off by %.3f units, the storm %.2f%%", e,
+              100 * storm(SIM_ITERATIONS));
+    sag4 = lab_api_q16.spring_sag(150, 4, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
+    sag16 = lab_api_q16.spring_sag(150, 16, SIM_SPRINGS, SPRING_RESTITUTION / 65536.0, 600);
+    CHECK_MSG(fabs(sag16 - sag4) < 0.1 * sag4, "springs: %.4f at 4 passes, %.4f at 16", sag4, sag16);
+    /* The original's model, 0.03 in every pass, fails the same rule. */
+    seed4 = lab_api_q16.spring_sag(150, 4, SPRINGS_EACH_PASS, 0.03, 600);
+    seed16 = lab_api_q16.spring_sag(150, 16, SPRINGS_EACH_PASS, 0.03, 600);
+    CHECK_MSG(fabs(seed16 - seed4) >= 0.1 * seed4, "the original's springs: %.4f at 4 passes, %.4f at 16", seed4, seed16);
 }
 
 /* The rule takes 9 passes (make accuracy): 9 meet it, 8 do not (a bone of
