@@ -11,8 +11,10 @@ typedef uint16_t rgb565;
 /* The display as the core draws on it: its size, a caller-owned band buffer
  * of band_lines full-width rows (so no platform needs a whole frame in
  * RAM), and the flush that takes a drawn rectangle: w x h pixels at (x, y),
- * row after row, w to a row, at the start of the band (h <= band_lines). A
- * panel with its own frame memory gets only the pixels that changed. The
+ * row after row, w to a row, at the start of the band (w * h <= width *
+ * band_lines: a rectangle narrower than the display comes in more rows
+ * at a time). A panel with its own frame memory gets only the pixels that
+ * changed. The
  * core is handed this and calls nothing by name, so its objects link
  * against no platform symbol at all. */
 typedef struct {

@@ -1110,18 +1110,19 @@ static void invalidate(render_memory *m, render_area a)
     m->area[m->nareas++] = a;
 }
 
-/* Draws area a of the frame into the band, a band of its own width at a
- * time, and flushes each. */
+/* Draws area a of the frame into the band, as many rows of its own width
+ * at a time as the band holds, and flushes each. */
 static void draw_area(const frame *f, const display *d, render_area a)
 {
     target t;
+    int fit_rows = d->band_lines * d->width / a.w;
     t.buf = d->band;
     t.stride = a.w;
     t.bx = a.x;
     t.x0 = a.x;
     t.x1 = a.x + a.w;
-    for (t.y0 = a.y; t.y0 < a.y + a.h; t.y0 += d->band_lines) {
-        int rows = mini(d->band_lines, a.y + a.h - t.y0);
+    for (t.y0 = a.y; t.y0 < a.y + a.h; t.y0 += fit_rows) {
+        int rows = mini(fit_rows, a.y + a.h - t.y0);
         t.by = t.y0;
         t.y1 = t.y0 + rows;
         draw_clip(f, &t);

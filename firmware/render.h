@@ -38,8 +38,8 @@ void render_forget(render_memory *m);
 vec2 render_world_at(const display *d, int px, int py);
 
 /* Draws on d what changed since the frame m remembers (everything after
- * render_forget, or on a display of another size), in rectangles of at
- * most d->band_lines rows each handed to d->flush, and remembers this one.
+ * render_forget, or on a display of another size), in rectangles that
+ * each fill at most the band handed to d->flush, and remembers this one.
  * With nlines > 0 the help overlay lists the lines. A frame drawn so over
  * the last one is the same picture as one drawn whole. */
 void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines,

@@ -78,7 +78,7 @@ static long flushed;
 
 static void flush(int x, int y, int w, int h)
 {
-    CHECK(x >= 0 && y >= 0 && w >= 1 && h >= 1 && h <= disp.band_lines && x + w <= disp.width &&
+    CHECK(x >= 0 && y >= 0 && w >= 1 && h >= 1 && w * h <= disp.width * disp.band_lines && x + w <= disp.width &&
           y + h <= disp.height, "flush of %dx%d at %d,%d on a %dx%d display in bands of %d", w, h, x, y,
           disp.width, disp.height, disp.band_lines);
     flushed += (long)w * h;

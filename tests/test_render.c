@@ -17,7 +17,7 @@ static long flushed;
 static void flush(int x, int y, int w, int h)
 {
     int row;
-    CHECK_MSG(x >= 0 && y >= 0 && w >= 1 && h >= 1 && h <= disp.band_lines && x + w <= disp.width &&
+    CHECK_MSG(x >= 0 && y >= 0 && w >= 1 && h >= 1 && w * h <= disp.width * disp.band_lines && x + w <= disp.width &&
               y + h <= disp.height, "flush of %dx%d at %d,%d on %dx%d in bands of %d", w, h, x, y,
               disp.width, disp.height, disp.band_lines);
     if (x < 0 || y < 0 || w < 1 || x + w > disp.width || y + h > disp.height) return;

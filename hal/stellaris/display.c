@@ -29,12 +29,13 @@ static unsigned level_at(const rgb565 *row, int x, int w, int px, int y)
     return gray4_level(row[px - x], px, y);
 }
 
-static void flush(int x, int y, int w, int h)
+/* Rows of the rectangle, at most DISPLAY_BAND_LINES of them, from band_rows. */
+static void flush_rows(const rgb565 *band_rows, int x, int y, int w, int h)
 {
     uint8_t packed[DISPLAY_BAND_LINES][ROW_BYTES];
     int bx, row, b0 = x / 2, b1 = (x + w - 1) / 2, bx0 = ROW_BYTES, bx1 = -1, y_first = -1, y_last = -1;
     for (row = 0; row < h; row++) {
-        const rgb565 *src = &band[row * w];
+        const rgb565 *src = &band_rows[row * w];
         for (bx = b0; bx <= b1; bx++) {
             uint8_t b = (uint8_t)(level_at(src, x, w, 2 * bx, y + row) << 4 | level_at(src, x, w, 2 * bx + 1, y + row));
             packed[row][bx] = b;
@@ -53,6 +54,15 @@ static void flush(int x, int y, int w, int h)
             for (bx = bx0; bx <= bx1; bx++) shown[y + row][bx] = packed[row][bx];
         }
     }
+}
+
+/* A rectangle narrower than the panel comes in more rows than the band's
+ * lines: they are packed and sent that many at a time. */
+static void flush(int x, int y, int w, int h)
+{
+    int r;
+    for (r = 0; r < h; r += DISPLAY_BAND_LINES)
+        flush_rows(&band[r * w], x, y + r, w, h - r < DISPLAY_BAND_LINES ? h - r : DISPLAY_BAND_LINES);
     /* The whole panel went out (the first frame draws it all, in order). */
     if (whole && x == 0 && w == SSD0323_W && y + h >= SSD0323_H) whole = 0;
 }
