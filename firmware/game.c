@@ -26,6 +26,7 @@ void game_init(game *g, uint32_t seed, scene_id first)
     g->pointer_was_down = 0;
     g->pointer_at = v2(0, 0);
     sound_init(&g->voice);
+    render_init(&g->drawn);
     launch(g);
 }
 

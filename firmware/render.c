@@ -100,14 +100,14 @@ static void fill(rgb565 *p, int n, rgb565 c)
 
 enum { MAT_STEEL, MAT_WOOD };
 
-/* A ball: centre and radius in SUB. Inside t_in (a squared distance) it is
- * plain shading; from there to t_out, the rim, its outline and the
- * antialiased edge, where the distance comes from the square through
+/* A ball: centre and radius in SUB. Inside (r - 2 pixels)^2 (a squared
+ * distance) it is plain shading; from there to t_out, the rim, its outline
+ * and the antialiased edge, where the distance comes from the square through
  * d = c0 + (d^2 - c0^2) / (2 c0), the tangent of the root at c0, the middle
  * of that ring (within (d - c0)^2 / (2 c0): 0.14 pixel for a 6-pixel ball). */
 typedef struct {
     int32_t cx, cy, r, r3;
-    int32_t t_in, t_out, c0, c0sq;
+    int32_t t_out, c0, c0sq;
     int32_t lin;              /* 2^24 / (2 c0) */
     uint32_t inv_h, inv_c;    /* 2^31 / H^2, H = r + r / 3 + 1, and 2^31 / (r + 1)^2: shading indices */
     uint8_t mat;
@@ -123,6 +123,8 @@ typedef struct {
     int32_t cut;              /* along from a to where the part drawn begins (see add_bar) */
     int32_t lin;              /* 2^24 / (2 max(hw, SUB)): the round ends' edge */
     int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
+    int32_t wout, wside;      /* wood, steep: where |across| = rout and the side line's, as x from the centre line (SUB); wout < 0: none */
+    uint32_t per_sx;          /* and 2^24 / |SUB ux|, pixels per 2^8 along (0 for a bar straight up: a row is wholly in or out) */
     rgb565 colour;         /* 0: wood */
 } bar;
 
@@ -146,8 +148,10 @@ typedef struct {
 enum { SHAPE_DISC, SHAPE_BAR, SHAPE_COIL };
 
 #define SHAPES_MAX (POOL_LINKS + POOL_POINTS + 2 * POOL_BODIES)
-/* The ground's edge is kept at knots 2^shift SUB apart, from x = 0, in
- * the render_memory: they depend on the display's size alone. */
+/* The ground's edge is kept at knots 2^shift SUB apart (at least 8
+ * pixels: its slow waves are straight to a tenth of a pixel over that),
+ * from x = 0, in the render_memory: they depend on the display's size
+ * alone. */
 #define KNOTS RENDER_KNOTS
 
 /* Everything a frame's bands share. */
@@ -169,6 +173,7 @@ typedef struct {
     /* the last ball's radius and disc_cover2, and the last sticks' cut
      * under their balls (add_bar) for a half width and cover2 */
     int32_t cover_r, cover2, cut_hw, cut_cover2, cut;
+    render_memory *kept;       /* its sprites, for the balls like them */
     int nshapes;
     shape shapes[SHAPES_MAX];
     uint8_t body_shapes[POOL_BODIES + 1]; /* body b's shapes: from [b] up to [b + 1] */
@@ -200,14 +205,13 @@ static int clip_box(const target *t, const shape *s)
  * mostly share a radius, and the M0 divides in software). */
 static int disc_setup(disc *d, spt c, int32_t r, int mat, const disc *like)
 {
-    int32_t rim = r - SUB, h;
+    int32_t h;
     if (r < 0 || r >= RADIUS_MAX) return 0;
     d->cx = c.x;
     d->cy = c.y;
     d->r = r;
     d->mat = (uint8_t)mat;
     d->t_out = (r + SUB_HALF) * (r + SUB_HALF);
-    d->t_in = rim - SUB >= 0 ? (rim - SUB) * (rim - SUB) : -1;
     d->c0 = maxi(r - 12, SUB);
     d->c0sq = d->c0 * d->c0;
     if (like && like->r == r) {
@@ -313,42 +317,58 @@ static inline Q16_INLINE rgb565 ball_shade(const disc *d, uint32_t d2, uint32_t 
     return wood[ring[(d2 * d->inv_c) >> 23] + t];
 }
 
-/* A pixel of the rim, between t_in and t_out: the outline's antialiased
- * edge, or the shading under the dark line inside it. */
-static inline Q16_INLINE void rim_pixel(const disc *d, rgb565 *p, int32_t d2, int32_t h2, rgb565 outline)
+/* The ball's zones by d2, the squared distance of a pixel's centre from
+ * the ball's, from outside in: the antialiased edge of the outline past
+ * (r - 1/2 pixel)^2, blended; the outline itself past (r - 1 pixel)^2;
+ * the shading darkened towards the outline past (r - 2 pixels)^2; the
+ * plain shading. Each row crosses each ring in at most two pieces, walked
+ * in from either end, a loop of one test each. The distance in the rings
+ * comes from the square through the tangent, as in disc. */
+static inline Q16_INLINE int32_t ring_sq(int32_t v) { return v > 0 ? v * v : -1; }
+
+static inline Q16_INLINE int32_t rim_dist(const disc *d, int32_t d2) { return d->c0 + asr((d2 - d->c0sq) * d->lin, 24); }
+
+/* the antialiased edge's pixel: the outline blended by its cover */
+static inline Q16_INLINE void edge_px(const disc *d, rgb565 *p, int32_t d2, uint32_t so)
 {
-    int32_t rim = d->r - SUB, dd = d->c0 + asr((d2 - d->c0sq) * d->lin, 24);
-    if (dd > rim) {
-        blend(p, outline, clampi((d->r + SUB_HALF - dd) * 2, 0, OPAQUE));
-    } else {
-        rgb565 c = ball_shade(d, (uint32_t)d2, (uint32_t)h2);
-        *p = dd > rim - SUB ? mix(c, rgb(60, 40, 20), SUB - (rim - dd)) : c;
-    }
+    int a = (d->r + SUB_HALF - rim_dist(d, d2)) * 2;
+    if (a > 0) blend_spread(p, so, a < OPAQUE ? a : OPAQUE);
 }
 
-/* Each row: in from either end of the box to the ball, then through the
- * rim from either side to the plain shading, a run of its own (both are
- * rings, so a row crosses each in at most two pieces), shaded in a loop
- * for the ball's material. */
+/* the shading darkened towards the outline, from half way in at the
+ * outline to none a pixel further in */
+static inline Q16_INLINE void dark_px(const disc *d, rgb565 *p, int32_t d2, int32_t h2)
+{
+    int w = rim_dist(d, d2) - (d->r - 2 * SUB);
+    *p = mix(ball_shade(d, (uint32_t)d2, (uint32_t)h2), rgb(60, 40, 20), clampi(w, 0, SUB));
+}
+
 static void draw_disc(const target *t, const shape *sh)
 {
     const disc *d = &sh->s.d;
     rgb565 outline = d->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
+    uint32_t so = spread(outline);
+    int32_t t_out = d->t_out, t_edge = ring_sq(d->r - SUB_HALF), t_line = ring_sq(d->r - SUB);
+    int32_t t_dark = ring_sq(d->r - 2 * SUB), r3x2 = 2 * d->r3;
     int x0 = maxi(sh->x0, t->x0), x1 = mini(sh->x1, t->x1 - 1);
     int y0 = maxi(sh->y0, t->y0), y1 = mini(sh->y1, t->y1 - 1), y;
     for (y = y0; y <= y1; y++) {
         /* d^2 and the squared distance from the highlight, a third of the
          * radius up and to the left: h^2 = d^2 + 2 r3 (dx + dy) + 2 r3^2 */
         int32_t dy = y * SUB + SUB_HALF - d->cy, dx = x0 * SUB + SUB_HALF - d->cx, dy2 = dy * dy;
-        int32_t hc = 2 * d->r3 * (dy + d->r3), r3x2 = 2 * d->r3, t_out = d->t_out, t_in = d->t_in;
-        int32_t dxe = dx + (x1 - x0) * SUB;
+        int32_t hc = r3x2 * (dy + d->r3), dxe = dx + (x1 - x0) * SUB;
         rgb565 *p = at(t, x0, y), *end = p + (x1 - x0);
+        if (dy2 >= t_out) continue;
         for (; p <= end && dx * dx + dy2 >= t_out; p++) dx += SUB;
         for (; end >= p && dxe * dxe + dy2 >= t_out; end--) dxe -= SUB;
-        for (; p <= end && dx * dx + dy2 > t_in; p++, dx += SUB)
-            rim_pixel(d, p, dx * dx + dy2, dx * dx + dy2 + r3x2 * dx + hc, outline);
-        for (; end > p && dxe * dxe + dy2 > t_in; end--, dxe -= SUB)
-            rim_pixel(d, end, dxe * dxe + dy2, dxe * dxe + dy2 + r3x2 * dxe + hc, outline);
+        for (; p <= end && dx * dx + dy2 > t_edge; p++, dx += SUB) edge_px(d, p, dx * dx + dy2, so);
+        for (; end >= p && dxe * dxe + dy2 > t_edge; end--, dxe -= SUB) edge_px(d, end, dxe * dxe + dy2, so);
+        for (; p <= end && dx * dx + dy2 > t_line; p++, dx += SUB) *p = outline;
+        for (; end >= p && dxe * dxe + dy2 > t_line; end--, dxe -= SUB) *end = outline;
+        for (; p <= end && dx * dx + dy2 > t_dark; p++, dx += SUB)
+            dark_px(d, p, dx * dx + dy2, dx * dx + dy2 + r3x2 * dx + hc);
+        for (; end >= p && dxe * dxe + dy2 > t_dark; end--, dxe -= SUB)
+            dark_px(d, end, dxe * dxe + dy2, dxe * dxe + dy2 + r3x2 * dxe + hc);
         if (d->mat == MAT_STEEL) {
             for (; p <= end; p++, dx += SUB) {
                 uint32_t u = ((uint32_t)(dx * dx + dy2 + r3x2 * dx + hc) * d->inv_h) >> 23;
@@ -360,6 +380,133 @@ static void draw_disc(const target *t, const shape *sh)
                 *p = wood[ring[(d2 * d->inv_c) >> 23] + level[u > 255 ? 255 : u]];
             }
         }
+    }
+}
+
+/* The balls kept: a ball of a radius and material drawn once into one of
+ * m's sprites, centred on a pixel, and then copied to wherever such a
+ * ball is, its centre on the pixel its own centre falls in. A body's
+ * balls mostly share one radius: the copy costs a fraction of drawing
+ * each, the price a ball's place rounded to the pixel. Every ball from 3
+ * pixels of radius up to what fits the big sprite is drawn so, from the
+ * smallest sprite it fits (whatever else the frame holds: a picture drawn
+ * in pieces is the one drawn whole), the sprite made again for a ball
+ * unlike the last; a ball too big, or so small that its copy would save
+ * little, is drawn where it is, to 1/16 pixel. The edge's pixels are the
+ * outline blended: for them the store keeps the cover. */
+#define SPRITE_MIN (3 * SUB)
+
+static int sprite_side(int32_t r) { return 2 * ((r + SUB_HALF - 1) / SUB) + 1; }
+
+/* Whether a ball of radius r is drawn from a sprite. */
+static int sprite_kept(int32_t r) { return r >= SPRITE_MIN && sprite_side(r) <= RENDER_SPRITE_BIG; }
+
+/* The centre of the pixel that c falls in: where such a ball is drawn. */
+static spt sprite_at(spt c)
+{
+    spt p = { px_of(c.x) * SUB + SUB_HALF, px_of(c.y) * SUB + SUB_HALF };
+    return p;
+}
+
+/* The sprite a ball of radius r is drawn from, or 0: a small one of its
+ * material, or the big one. */
+static render_sprite *sprite_for(render_memory *m, int32_t r, int mat)
+{
+    if (!sprite_kept(r)) return 0;
+    return &m->sprite[sprite_side(r) > RENDER_SPRITE_SMALL ? RENDER_SPRITES - 1 : mat == MAT_STEEL];
+}
+
+static void sprite_build(render_memory *m, render_sprite *s, int32_t r, int mat)
+{
+    disc d;
+    int half = (r + SUB_HALF - 1) / SUB, i, j;
+    spt c = { half * SUB + SUB_HALF, half * SUB + SUB_HALF };
+    rgb565 outline = mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
+    int32_t t_edge = ring_sq(r - SUB_HALF), t_line = ring_sq(r - SUB), t_dark = ring_sq(r - 2 * SUB);
+    d.mat = (uint8_t)mat;
+    s->r = -1;
+    if (!disc_setup(&d, c, r, mat, 0)) return;
+    s->r = r;
+    s->mat = (uint8_t)mat;
+    s->half = (uint8_t)half;
+    for (j = 0; j <= 2 * half; j++) {
+        int8_t *row = m->sprite_row[s->row0 + j];
+        rgb565 *px = &m->sprite_px[s->px0 + j * s->side];
+        int32_t dy = (j - half) * SUB;
+        row[0] = row[1] = (int8_t)(2 * half + 1);
+        row[2] = row[3] = -1;
+        for (i = 0; i <= 2 * half; i++) {
+            int32_t dx = (i - half) * SUB, d2 = dx * dx + dy * dy;
+            int32_t h2 = d2 + 2 * d.r3 * (dx + dy) + 2 * d.r3 * d.r3;
+            int a = OPAQUE;
+            rgb565 colour = outline;
+            if (d2 >= d.t_out) a = 0;
+            else if (d2 > t_edge) a = clampi((r + SUB_HALF - rim_dist(&d, d2)) * 2, 0, OPAQUE);
+            else if (d2 <= t_dark) colour = ball_shade(&d, (uint32_t)d2, (uint32_t)h2);
+            else if (d2 <= t_line) dark_px(&d, &colour, d2, h2);
+            px[i] = a == OPAQUE ? colour : (rgb565)a;
+            if (a > 0 && row[0] > i) row[0] = (int8_t)i;
+            if (a > 0) row[3] = (int8_t)i;
+            if (a == OPAQUE && row[1] > i) row[1] = (int8_t)i;
+            if (a == OPAQUE) row[2] = (int8_t)i;
+        }
+        /* a row without an opaque pixel is all edge: its opaque run is
+         * empty, just past the edge */
+        if (row[1] > row[2]) {
+            row[1] = (int8_t)(row[3] + 1);
+            row[2] = row[3];
+        }
+    }
+}
+
+/* n of the sprite's edge pixels from a (covers) blended to p, the colour
+ * the outline's, spread as so. */
+static inline Q16_INLINE void sprite_edge(rgb565 *p, const rgb565 *a, int n, uint32_t so)
+{
+    for (; n > 0; n--, p++, a++)
+        if (*a) blend_spread(p, so, *a);
+}
+
+/* n pixels from q to p: a word at a time where both are aligned alike. */
+static inline Q16_INLINE void copy_px(rgb565 *p, const rgb565 *q, int n)
+{
+    if ((((uintptr_t)p ^ (uintptr_t)q) & 2u) == 0 && n > 0) {
+        const pixel_pair *qw;
+        pixel_pair *pw;
+        if ((uintptr_t)p & 2u) {
+            *p++ = *q++;
+            n--;
+        }
+        for (pw = (pixel_pair *)(void *)p, qw = (const pixel_pair *)(const void *)q; n >= 2; n -= 2) *pw++ = *qw++;
+        p = (rgb565 *)(void *)pw;
+        q = (const rgb565 *)(const void *)qw;
+    }
+    for (; n >= 2; n -= 2, p += 2, q += 2) {
+        p[0] = q[0];
+        p[1] = q[1];
+    }
+    if (n > 0) *p = *q;
+}
+
+static void draw_sprite(const target *t, const render_memory *m, const render_sprite *s, const disc *d)
+{
+    int half = s->half, x = px_of(d->cx) - half, y = px_of(d->cy) - half, j;
+    int j0 = maxi(0, t->y0 - y), j1 = mini(2 * half, t->y1 - 1 - y);
+    int c0 = t->x0 - x, c1 = t->x1 - 1 - x;
+    uint32_t so = spread(s->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28));
+    const rgb565 *q = &m->sprite_px[s->px0 + j0 * s->side];
+    const int8_t(*row)[4] = &m->sprite_row[s->row0 + j0];
+    /* the sprite's pixel i of a row goes to p + i - c0, p the clip's first
+     * pixel of the row (i >= c0) */
+    rgb565 *p = at(t, t->x0, y + j0);
+    for (j = j0; j <= j1; j++, q += s->side, row++) {
+        int e0 = maxi((*row)[0], c0), o0 = clampi((*row)[1], e0, c1 + 1);
+        int o1 = mini((*row)[2], c1), e1 = mini((*row)[3], c1), i;
+        sprite_edge(p + (e0 - c0), q + e0, o0 - e0, so);
+        copy_px(p + (o0 - c0), q + o0, o1 - o0 + 1);
+        i = maxi(o1 + 1, o0);
+        sprite_edge(p + (i - c0), q + i, e1 - i + 1, so);
+        if (j < j1) p += t->stride;
     }
 }
 
@@ -393,6 +540,7 @@ static void bar_style(bar *b, int32_t hw, rgb565 colour, const bar *like)
     }
     b->colour = colour;
     b->halfw = -1;
+    b->wout = -1;
 }
 
 /* The pixels a bar from a to b may touch: its ends' box, widened by the
@@ -474,10 +622,19 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
     /* Steep enough, and small enough for the product in 32 bits: each row
      * visits only the pixels near the centre line. The margin covers the
      * slope's truncation (under 1/1024 a SUB of height, rows / 64 SUB in
-     * all) and the floors (2 SUB). */
+     * all), the floors and the offsets' own rounding (4 SUB). The x
+     * offsets from the centre line come from one division, 2^24 / |uy|
+     * (under 2^17, for |uy| >= UNIT / 16 less the rounding), each a floor
+     * less at most a SUB. */
     if (absi(br->ux) <= 16 * absi(br->uy) && (sh->y1 - sh->y0) < (1 << 12)) {
+        int32_t per = (1 << 24) / absi(br->uy), wout = (hw + SUB_HALF) * per >> 12;
         br->slope = br->ux * 1024 / br->uy;
-        br->halfw = (hw + SUB_HALF) * UNIT / absi(br->uy) + 2 + (sh->y1 - sh->y0) / 64;
+        br->halfw = wout + 4 + (sh->y1 - sh->y0) / 64;
+        if (!colour && hw >= SUB) {
+            br->wout = wout;
+            br->wside = (hw - SUB) * per >> 12;
+            br->per_sx = br->ux ? (1u << 24) / (uint32_t)absi(SUB * br->ux) : 0;
+        }
     }
     f->nshapes++;
 }
@@ -643,44 +800,194 @@ static inline Q16_INLINE int hidden(const bar *b, int32_t along)
     return along < 0 ? b->amin == 0 : b->amax == b->len;
 }
 
-/* Each row's candidate pixels (near the centre line when the bar is
- * steep), the rows wholly past a hidden end left out, and the rest drawn
- * by bar_row between the ends or bar_row_ends. along and across at the
- * column x0 go from row to row by a step, and from there to the row's
- * first candidate by another. */
-static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+/* One row of a bar: its candidate pixels (near the centre line when the
+ * bar is steep), nothing when it lies wholly past a hidden end, and the
+ * rest drawn by bar_row between the ends or bar_row_ends. along and
+ * across at the column x0, and py (SUB) of the row from a. */
+static inline Q16_INLINE void bar_row_at(const target *t, const bar *b, int y, int x0, int x1, int32_t py,
+                                         int32_t along0, int32_t across0)
 {
     int32_t hw = b->hw, rout = (hw + SUB_HALF) * UNIT, rin = hw >= SUB_HALF ? (hw - SUB_HALF) * UNIT : -1;
-    int32_t sx = SUB * b->ux, sy = SUB * b->uy;
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy, along, across, ra;
     uint32_t len = (uint32_t)b->len;
-    int x0 = maxi(bx0, t->x0), x1 = mini(bx1, t->x1 - 1);
-    int y0 = maxi(by0, t->y0), y1 = mini(by1, t->y1 - 1), y;
-    int32_t px = x0 * SUB + SUB_HALF - b->ax, py = y0 * SUB + SUB_HALF - b->ay;
-    int32_t along0 = px * b->ux + py * b->uy - b->cut, across0 = px * b->uy - py * b->ux;
-    for (y = y0; y <= y1; y++, py += SUB, along0 += sy, across0 -= sx) {
-        int32_t along, across, ra;
-        int lo = x0, hi = x1;
-        if (b->halfw >= 0) {
-            int32_t xc = b->ax + asr(py * b->slope, 10);
-            lo = maxi(lo, px_of(xc - b->halfw));
-            hi = mini(hi, px_of(xc + b->halfw));
-        }
-        if (lo > hi) continue;
-        along = along0 + (lo - x0) * sx;
-        /* along runs one way over the row: a row wholly past an end that
-         * a ball hides (or that its round end does not reach) is empty */
+    int lo = x0, hi = x1;
+    if (b->halfw >= 0) {
+        int32_t xc = b->ax + asr(py * b->slope, 10);
+        lo = maxi(lo, px_of(xc - b->halfw));
+        hi = mini(hi, px_of(xc + b->halfw));
+    }
+    if (lo > hi) return;
+    along = along0 + (lo - x0) * sx;
+    /* along runs one way over the row: a row wholly past an end that
+     * a ball hides (or that its round end does not reach) is empty */
+    ra = along + (hi - lo) * sx;
+    if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) return;
+    across = across0 + (lo - x0) * sy;
+    /* a wooden bar's row between its ends, or past one a ball hides,
+     * where nothing is drawn: the rest lies between the ends */
+    if (!b->colour && rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) &&
+        ((uint32_t)ra <= len || hidden(b, ra))) {
+        for (; lo <= hi && (uint32_t)along > len; lo++, along += sx) across += sy;
+        for (; hi >= lo && (uint32_t)ra > len; hi--) ra -= sx;
+        if (lo <= hi) bar_row(b, at(t, lo, y), hi - lo + 1, across, sy, rout, rin);
+    } else {
+        bar_row_ends(b, at(t, lo, y), hi - lo + 1, along, across);
+    }
+}
+
+/* The first row of a bar in the clip: its columns x0..x1 and rows y0..y1,
+ * and py, along and across at (x0, y0). */
+typedef struct { int x0, x1, y0, y1; int32_t py, along0, across0; } bar_clip;
+
+static bar_clip bar_start(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+{
+    bar_clip c;
+    int32_t px;
+    c.x0 = maxi(bx0, t->x0);
+    c.x1 = mini(bx1, t->x1 - 1);
+    c.y0 = maxi(by0, t->y0);
+    c.y1 = mini(by1, t->y1 - 1);
+    px = c.x0 * SUB + SUB_HALF - b->ax;
+    c.py = c.y0 * SUB + SUB_HALF - b->ay;
+    c.along0 = px * b->ux + c.py * b->uy - b->cut;
+    c.across0 = px * b->uy - c.py * b->ux;
+    return c;
+}
+
+/* Each row by bar_row_at; along and across at the column x0 go from row
+ * to row by a step. */
+static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+{
+    bar_clip c = bar_start(t, b, bx0, by0, bx1, by1);
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy;
+    int y;
+    for (y = c.y0; y <= c.y1; y++, c.py += SUB, c.along0 += sy, c.across0 -= sx)
+        bar_row_at(t, b, y, c.x0, c.x1, c.py, c.along0, c.across0);
+}
+
+static const rgb565 wood_plain[2] = { WOOD(0, 0), WOOD(1, 0) };
+static const rgb565 wood_line[2] = { WOOD(0, 1), WOOD(1, 1) };
+/* x offsets from the clip's left edge (SUB), raised by this so that their
+ * shifts see no negative: the bar's box reaches under EXTENT_MAX left of
+ * the clip, the display 2^16 SUB right. */
+#define BIAS (1 << 21)
+
+/* n pixels from p of a row past an end of a bar, along and across at p:
+ * what its round end covers of them. */
+static Q16_NOINLINE void cap_run(const bar *b, rgb565 *p, int n, int32_t along, int32_t across)
+{
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy;
+    for (; n > 0; n--, p++, along += sx, across += sy)
+        if (along >= b->amin && along <= b->amax) bar_end_pixel(b, p, along, across);
+}
+
+/* A steep wooden bar (wout >= 0) at least a pixel wide: in each row its
+ * parts, the edge with the side line inside it, the stripes, the side
+ * line and the edge, lie between x offsets from its centre line worked
+ * out once for the bar, and no pixel is tested but the edge's for its
+ * cover (from across, exact; a full cover is the side line). The side
+ * lines are the outer stripes' colour, one on either side. */
+static Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+{
+    bar_clip c = bar_start(t, b, bx0, by0, bx1, by1);
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy, rout = (b->hw + SUB_HALF) * UNIT;
+    int32_t dg = (int32_t)((uint32_t)(asr(sy, 8) * b->grain) << 11), along0 = c.along0, across0 = c.across0;
+    uint32_t per_sx = b->per_sx, edge_l = wood_edge[sy < 0], edge_r = wood_edge[sy >= 0], len = (uint32_t)b->len;
+    rgb565 line_l = wood_line[sy < 0], line_r = wood_line[sy >= 0];
+    /* two pixels' stripes as a word, the first pixel's stripe bit 0 of
+     * the index (put together in memory: no byte order assumed) */
+    union { pixel_pair w; rgb565 px[2]; } pair[4];
+    /* the centre line's x from the clip's left edge, raised by BIAS, in
+     * 1/1024 SUB: ax + py slope / 1024, a step of SUB slope a row; the
+     * parts' first pixels are (xc + k) / SUB less BIAS / SUB, k from the
+     * offsets: the edge SUB_HALF - 1 - wout, the stripes SUB_HALF - 1 -
+     * wside, the side line SUB_HALF + wside, past the edge SUB_HALF + wout */
+    uint32_t xq = ((uint32_t)(b->ax - c.x0 * SUB + BIAS) << 10) + (uint32_t)(c.py * b->slope);
+    uint32_t k_lo = (uint32_t)(SUB_HALF - 1 - b->wout), k_ls = (uint32_t)(SUB_HALF - 1 - b->wside);
+    uint32_t k_rs = (uint32_t)(SUB_HALF + b->wside), k_hi = (uint32_t)(SUB_HALF + b->wout);
+    int n, w = c.x1 - c.x0;
+    rgb565 *row = at(t, c.x0, c.y0);
+    for (n = 0; n < 4; n++) {
+        pair[n].px[0] = wood_plain[n & 1];
+        pair[n].px[1] = wood_plain[n >> 1];
+    }
+    /* (row moves on while a row follows: never past the buffer) */
+    for (n = c.y1 - c.y0; n >= 0; n--, along0 += sy, across0 -= sx, row += n >= 0 ? t->stride : 0) {
+        uint32_t xc = xq >> 10;
+        int lo = (int)((xc + k_lo) >> 4) - BIAS / SUB, hi = (int)((xc + k_hi) >> 4) - BIAS / SUB - 1;
+        int ls = (int)((xc + k_ls) >> 4) - BIAS / SUB, rs = (int)((xc + k_rs) >> 4) - BIAS / SUB;
+        int32_t along, ra, cc, gg;
+        rgb565 *p, *end;
+        xq += (uint32_t)(SUB * b->slope);
+        along = along0 + lo * sx;
         ra = along + (hi - lo) * sx;
-        if ((along < b->amin && ra < b->amin) || (along > b->amax && ra > b->amax)) continue;
-        across = across0 + (lo - x0) * sy;
-        /* a wooden bar's row between its ends, or past one a ball hides,
-         * where nothing is drawn: the rest lies between the ends */
-        if (!b->colour && rin >= 0 && ((uint32_t)along <= len || hidden(b, along)) &&
-            ((uint32_t)ra <= len || hidden(b, ra))) {
-            for (; lo <= hi && (uint32_t)along > len; lo++, along += sx) across += sy;
+        if (lo < 0 || hi > w || (uint32_t)along > len || (uint32_t)ra > len) {
+            /* cut by the clip, or past an end: a hidden one left out,
+             * a round one's pixels by cap_run */
+            int lo0, hi0;
+            int32_t along_lo;
+            if (lo < 0) {
+                along -= lo * sx;
+                lo = 0;
+            }
+            if (hi > w) {
+                ra -= (hi - w) * sx;
+                hi = w;
+            }
+            if (lo > hi) continue;
+            lo0 = lo;
+            hi0 = hi;
+            along_lo = along;
+            /* in to the first pixel between the ends: most of the way by
+             * the reciprocal of the step, the rest (a pixel) one by one */
+            if ((uint32_t)along > len) {
+                int k = (int)(((uint32_t)(along < 0 ? -along : along - (int32_t)len) >> 8) * per_sx >> 16);
+                k = mini(k, hi - lo + 1);
+                lo += k;
+                along += k * sx;
+            }
+            if ((uint32_t)ra > len) {
+                int k = (int)(((uint32_t)(ra < 0 ? -ra : ra - (int32_t)len) >> 8) * per_sx >> 16);
+                k = mini(k, hi - lo + 1);
+                hi -= k;
+                ra -= k * sx;
+            }
+            for (; lo <= hi && (uint32_t)along > len; lo++) along += sx;
             for (; hi >= lo && (uint32_t)ra > len; hi--) ra -= sx;
-            if (lo <= hi) bar_row(b, at(t, lo, y), hi - lo + 1, across, sy, rout, rin);
-        } else {
-            bar_row_ends(b, at(t, lo, y), hi - lo + 1, along, across);
+            if (lo > lo0 && !hidden(b, along_lo)) cap_run(b, row + lo0, lo - lo0, along_lo, across0 + lo0 * sy);
+            if (hi < hi0 && !hidden(b, along_lo + (hi0 - lo0) * sx))
+                cap_run(b, row + hi + 1, hi0 - hi, along_lo + (hi + 1 - lo0) * sx, across0 + (hi + 1) * sy);
+            if (lo > hi) continue;
+            ls = clampi(ls, lo, hi + 1);
+            rs = clampi(rs, lo, hi + 1);
+        }
+        p = row + lo;
+        cc = across0 + lo * sy;
+        for (end = row + ls; p != end; p++, cc += sy) {
+            int a = (rout - absi(cc)) >> 11;
+            if (a >= OPAQUE) *p = line_l;
+            else if (a > 0) blend_spread(p, edge_l, a);
+        }
+        /* the stripes, by the grain's product stepped (its bit 20 the
+         * stripe, kept as the top bit): two pixels a word where the row
+         * allows it */
+        gg = (int32_t)((uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << 11);
+        end = row + rs;
+        if (p != end && ((uintptr_t)p & 2u)) {
+            *p++ = wood_plain[(uint32_t)gg >> 31];
+            gg = (int32_t)((uint32_t)gg + (uint32_t)dg);
+        }
+        {
+            uint32_t g2 = (uint32_t)gg, d1 = (uint32_t)dg, d2 = 2 * d1;
+            pixel_pair *wp = (pixel_pair *)(void *)p;
+            for (; end - p >= 2; p += 2, wp++, g2 += d2) *wp = pair[g2 >> 31 | (g2 + d1) >> 31 << 1].w;
+            if (p != end) *p++ = wood_plain[g2 >> 31];
+        }
+        cc = across0 + rs * sy;
+        for (end = row + hi + 1; p != end; p++, cc += sy) {
+            int a = (rout - absi(cc)) >> 11;
+            if (a >= OPAQUE) *p = line_r;
+            else if (a > 0) blend_spread(p, edge_r, a);
         }
     }
 }
@@ -808,14 +1115,14 @@ static void ground_knots(const frame *f, render_memory *m)
 
 static rgb565 sky_colour(const frame *f, int y)
 {
-    int t = (int)(((uint32_t)clampi(y * SUB + SUB_HALF - f->sky0, 0, f->sky_span) * f->sky_inv) >> 16);
-    return rgb(80 + t * 110 / 256, 150 + t * 80 / 256, 225 + t * 25 / 256);
+    uint32_t t = ((uint32_t)clampi(y * SUB + SUB_HALF - f->sky0, 0, f->sky_span) * f->sky_inv) >> 16;
+    return rgb((int)(80 + t * 110 / 256), (int)(150 + t * 80 / 256), (int)(225 + t * 25 / 256));
 }
 
 static rgb565 ground_colour(const frame *f, int y)
 {
-    int t = (int)(((uint32_t)clampi(y * SUB + SUB_HALF - f->ground0, 0, f->ground_span) * f->ground_inv) >> 16);
-    return rgb(120 - t * 60 / 256, 190 - t * 60 / 256, 40 - t * 20 / 256);
+    uint32_t t = ((uint32_t)clampi(y * SUB + SUB_HALF - f->ground0, 0, f->ground_span) * f->ground_inv) >> 16;
+    return rgb((int)(120 - t * 60 / 256), (int)(190 - t * 60 / 256), (int)(40 - t * 20 / 256));
 }
 
 /* One row where the hills' edge may cross it: the knots' segments whose
@@ -848,14 +1155,25 @@ static void hills_row(const frame *f, const target *t, int y)
 }
 
 /* Sky brighter towards the horizon, and green hills darker towards the
- * bottom: one colour a row, in runs. */
+ * bottom: one colour a row, in runs; where the clip is the buffer's whole
+ * width, the rows of one colour (the gradient's steps are rows apart) in
+ * one run. */
 static void background(const frame *f, const target *t)
 {
-    int y;
-    for (y = t->y0; y < t->y1; y++) {
-        if (y < f->hill0) fill(at(t, t->x0, y), t->x1 - t->x0, sky_colour(f, y));
-        else if (y > f->hill1) fill(at(t, t->x0, y), t->x1 - t->x0, ground_colour(f, y));
-        else hills_row(f, t, y);
+    int y, n, w = t->x1 - t->x0, whole = w == t->stride;
+    for (y = t->y0; y < t->y1; y += n) {
+        rgb565 c;
+        n = 1;
+        if (y >= f->hill0 && y <= f->hill1) {
+            hills_row(f, t, y);
+            continue;
+        }
+        c = y < f->hill0 ? sky_colour(f, y) : ground_colour(f, y);
+        if (whole)
+            while (y + n < t->y1 && (y + n < f->hill0 ? y < f->hill0 && sky_colour(f, y + n) == c
+                                                      : y + n > f->hill1 && ground_colour(f, y + n) == c))
+                n++;
+        fill(at(t, t->x0, y), n * w, c);
     }
 }
 
@@ -964,8 +1282,9 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
     }
     for (i = 0; i < b->npoints; i++) add_disc(f, s[i], r[i], b->kind == BODY_SPRINGS ? MAT_STEEL : MAT_WOOD);
     if (b->kind == BODY_RAGDOLL && b->npoints > RD_HEAD) {
-        /* two eyes on the head, looking the way the neck leans */
-        spt h = s[RD_HEAD];
+        /* two eyes on the head, looking the way the neck leans, on the
+         * head as it is drawn */
+        spt h = sprite_kept(r[RD_HEAD]) ? sprite_at(s[RD_HEAD]) : s[RD_HEAD];
         int32_t e = r[RD_HEAD] / 3;
         spt le = { h.x - e, h.y - e / 2 }, re = { h.x + e, h.y - e / 2 };
         add_disc(f, le, e / 2, MAT_STEEL);
@@ -992,7 +1311,7 @@ static void frame_begin(frame *f, const sim_world *w, const char *const *lines, 
 {
     int b, width = f->width;
     coil_wire(f);
-    for (f->shift = 4; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
+    for (f->shift = 7; ((width * SUB - SUB_HALF) >> f->shift) + 2 > KNOTS; f->shift++) {}
     f->nknots = ((width * SUB - SUB_HALF) >> f->shift) + 2;
     if (knots) ground_knots(f, m);
     f->knot = m->knot;
@@ -1014,7 +1333,20 @@ static void frame_begin(frame *f, const sim_world *w, const char *const *lines, 
         add_body(f, w, &w->body[b], m);
     }
     f->body_shapes[w->nbodies] = f->nshapes;
+    f->kept = m;
     overlay_layout(f, lines, nlines);
+}
+
+/* A ball from its sprite, made first if it holds another, or drawn. */
+static void draw_ball(const frame *f, const target *t, const shape *sh)
+{
+    render_sprite *s = sprite_for(f->kept, sh->s.d.r, sh->s.d.mat);
+    if (!s) {
+        draw_disc(t, sh);
+        return;
+    }
+    if (s->r != sh->s.d.r || s->mat != sh->s.d.mat) sprite_build(f->kept, s, sh->s.d.r, sh->s.d.mat);
+    draw_sprite(t, f->kept, s, &sh->s.d);
 }
 
 /* Draws the frame's scene into the clip rectangle t. */
@@ -1026,7 +1358,8 @@ static void draw_clip(const frame *f, const target *t)
     for (i = 0; i < f->nshapes; i++) {
         const shape *sh = &f->shapes[i];
         if (!clip_box(t, sh)) continue;
-        if (sh->kind == SHAPE_DISC) draw_disc(t, sh);
+        if (sh->kind == SHAPE_DISC) draw_ball(f, t, sh);
+        else if (sh->kind == SHAPE_BAR && sh->s.b.wout >= 0) draw_wood(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
         else if (sh->kind == SHAPE_BAR) draw_bar(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
         else draw_coil(f, t, &sh->s.c);
     }
@@ -1034,6 +1367,19 @@ static void draw_clip(const frame *f, const target *t)
 }
 
 /* ------------------------------------------------------- what changed -- */
+
+void render_init(render_memory *m)
+{
+    int i;
+    for (i = 0; i < RENDER_SPRITES; i++) {
+        render_sprite s = { -1, 0, 0, RENDER_SPRITE_SMALL, 0, 0 };
+        if (i == RENDER_SPRITES - 1) s.side = RENDER_SPRITE_BIG;
+        s.row0 = (uint8_t)(i * RENDER_SPRITE_SMALL);
+        s.px0 = (uint16_t)(i * RENDER_SPRITE_SMALL * RENDER_SPRITE_SMALL);
+        m->sprite[i] = s;
+    }
+    render_forget(m);
+}
 
 void render_forget(render_memory *m) { m->width = 0; }
 

@@ -15,6 +15,21 @@ typedef struct { int16_t x, y, w, h; } render_area;
 /* The ground's edge is kept at most at this many knots across. */
 #define RENDER_KNOTS 130
 
+/* Balls drawn once and kept, to be copied wherever a ball of the radius
+ * and material is (see render.c): a small one of either material and a
+ * big one, at most this many pixels a side, their pixels in one store. */
+#define RENDER_SPRITE_SMALL 16
+#define RENDER_SPRITE_BIG 24
+#define RENDER_SPRITES 3
+#define RENDER_SPRITE_ROWS (2 * RENDER_SPRITE_SMALL + RENDER_SPRITE_BIG)
+#define RENDER_SPRITE_PX (2 * RENDER_SPRITE_SMALL * RENDER_SPRITE_SMALL + RENDER_SPRITE_BIG * RENDER_SPRITE_BIG)
+typedef struct {
+    int32_t r;                     /* radius (1/16 pixel); < 0: none kept */
+    uint8_t mat, half, side;       /* material; the centre pixel (half, half); pixels a row */
+    uint8_t row0;                  /* its first row in the store */
+    uint16_t px0;                  /* and its first pixel */
+} render_sprite;
+
 /* What the renderer remembers of the frame it drew last, to draw the next
  * one where it differs and nowhere else. */
 typedef struct {
@@ -28,9 +43,18 @@ typedef struct {
     render_area area[RENDER_AREAS]; /* what the last draw flushed, in order */
     uint8_t nareas;
     uint32_t pixels;                /* pixels the last draw flushed */
+    render_sprite sprite[RENDER_SPRITES]; /* the balls it keeps (whatever the frame) */
+    /* each sprite row's first pixel drawn, first opaque, last opaque,
+     * last drawn; each pixel's colour where opaque, else its cover */
+    int8_t sprite_row[RENDER_SPRITE_ROWS][4];
+    rgb565 sprite_px[RENDER_SPRITE_PX];
 } render_memory;
 
-/* Makes the next frame draw everything (a new scene, a new display). */
+/* Sets m up, keeping nothing: its first call. */
+void render_init(render_memory *m);
+
+/* Makes the next frame draw everything (a new scene, a new display). The
+ * balls kept stay: they depend on their radius and material alone. */
 void render_forget(render_memory *m);
 
 /* The world position (units, y up) that pixel (px, py) of d shows: the
