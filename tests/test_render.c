@@ -193,6 +193,46 @@ static void what_redraws_everything(void)
     band = NULL;
 }
 
+/* The balls kept as sprites hold their edge pixels' cover (0..32) where
+ * the others hold colours: none may reach the picture as a colour. Those
+ * values are blacks with at most a little blue, darker than anything the
+ * renderer draws (its darkest, the outlines and the thickest coil, have
+ * red and green): so no frame may hold one, at sizes where the sprites
+ * take Woody's balls and head (320 x 240), his eyes too (640 x 480), and
+ * the chains' balls of either material. */
+static void kept_balls_show_no_cover(void)
+{
+    static const int size[][2] = { { 320, 240 }, { 640, 480 }, { 200, 150 } };
+    static game g;
+    int i;
+    for (i = 0; i < 3; i++) {
+        int w = size[i][0], h = size[i][1], bad = 0;
+        size_t n = (size_t)w * (size_t)h, k;
+        rgb565 *fb = malloc(n * sizeof *fb);
+        uint32_t f;
+        CHECK(fb != NULL);
+        if (!fb || !open_display(fb, w, h, 8)) {
+            free(fb);
+            return;
+        }
+        game_init(&g, 5, SCENE_chain2);
+        for (f = 1; f <= 600 && !bad; f++) {
+            game_step(&g, buttons_at(f));
+            game_draw(&g, &disp);
+            for (k = 0; k < n && fb[k] > 0x001F; k++) {}
+            if (k < n) {
+                bad = 1;
+                TEST_FAIL("%dx%d, frame %u (scene %d): pixel %d,%d is %04x", w, h, (unsigned)f, g.scene,
+                          (int)(k % (size_t)w), (int)(k / (size_t)w), fb[k]);
+            }
+        }
+        CHECK_EQ(bad, 0);
+        free(fb);
+        free(band);
+        band = NULL;
+    }
+}
+
 static double luma(rgb565 c)
 {
     return 0.299 * (c >> 11) * 255.0 / 31 + 0.587 * ((c >> 5) & 63) * 255.0 / 63 + 0.114 * (c & 31) * 255.0 / 31;
@@ -276,4 +316,4 @@ static void springs_stay_apart_on_small_displays(void)
 
 TEST_SUITE(render, TEST(springs_stay_apart_on_small_displays), TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
            TEST(draws_far_apart_still_match), TEST(a_scene_at_rest_flushes_nothing),
-           TEST(what_redraws_everything));
+           TEST(what_redraws_everything), TEST(kept_balls_show_no_cover));
