@@ -868,8 +868,10 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
 static const rgb565 wood_plain[2] = { WOOD(0, 0), WOOD(1, 0) };
 static const rgb565 wood_line[2] = { WOOD(0, 1), WOOD(1, 1) };
 /* x offsets from the clip's left edge (SUB), raised by this so that their
- * shifts see no negative: the bar's box reaches under EXTENT_MAX left of
- * the clip, the display 2^16 SUB right. */
+ * shifts see no negative: a bar's box reaches under 2^18 SUB (EXTENT_MAX
+ * and its margins) to either side of the clip's edge. In 1/1024 SUB, as
+ * draw_wood steps the centre line, that is 2^31 and the offset under
+ * 2^28 either way, with py slope under 2^30: within 32 bits unsigned. */
 #define BIAS (1 << 21)
 
 /* n pixels from p of a row past an end of a bar, along and across at p:
@@ -891,7 +893,8 @@ static Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int b
 {
     bar_clip c = bar_start(t, b, bx0, by0, bx1, by1);
     int32_t sx = SUB * b->ux, sy = SUB * b->uy, rout = (b->hw + SUB_HALF) * UNIT;
-    int32_t dg = (int32_t)((uint32_t)(asr(sy, 8) * b->grain) << 11), along0 = c.along0, across0 = c.across0;
+    int32_t along0 = c.along0, across0 = c.across0;
+    uint32_t dg = (uint32_t)(asr(sy, 8) * b->grain) << 11;
     uint32_t per_sx = b->per_sx, edge_l = wood_edge[sy < 0], edge_r = wood_edge[sy >= 0], len = (uint32_t)b->len;
     rgb565 line_l = wood_line[sy < 0], line_r = wood_line[sy >= 0];
     /* two pixels' stripes as a word, the first pixel's stripe bit 0 of
@@ -916,7 +919,8 @@ static Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int b
         uint32_t xc = xq >> 10;
         int lo = (int)((xc + k_lo) >> 4) - BIAS / SUB, hi = (int)((xc + k_hi) >> 4) - BIAS / SUB - 1;
         int ls = (int)((xc + k_ls) >> 4) - BIAS / SUB, rs = (int)((xc + k_rs) >> 4) - BIAS / SUB;
-        int32_t along, ra, cc, gg;
+        int32_t along, ra, cc;
+        uint32_t gg;
         rgb565 *p, *end;
         xq += (uint32_t)(SUB * b->slope);
         along = along0 + lo * sx;
@@ -971,17 +975,17 @@ static Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int b
         /* the stripes, by the grain's product stepped (its bit 20 the
          * stripe, kept as the top bit): two pixels a word where the row
          * allows it */
-        gg = (int32_t)((uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << 11);
+        gg = (uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << 11;
         end = row + rs;
         if (p != end && ((uintptr_t)p & 2u)) {
-            *p++ = wood_plain[(uint32_t)gg >> 31];
-            gg = (int32_t)((uint32_t)gg + (uint32_t)dg);
+            *p++ = wood_plain[gg >> 31];
+            gg += dg;
         }
         {
-            uint32_t g2 = (uint32_t)gg, d1 = (uint32_t)dg, d2 = 2 * d1;
+            uint32_t d2 = 2 * dg;
             pixel_pair *wp = (pixel_pair *)(void *)p;
-            for (; end - p >= 2; p += 2, wp++, g2 += d2) *wp = pair[g2 >> 31 | (g2 + d1) >> 31 << 1].w;
-            if (p != end) *p++ = wood_plain[g2 >> 31];
+            for (; end - p >= 2; p += 2, wp++, gg += d2) *wp = pair[gg >> 31 | (gg + dg) >> 31 << 1].w;
+            if (p != end) *p++ = wood_plain[gg >> 31];
         }
         cc = across0 + rs * sy;
         for (end = row + hi + 1; p != end; p++, cc += sy) {
