@@ -200,6 +200,14 @@ static int clip_box(const target *t, const shape *s)
 
 /* --------------------------------------------------------------- discs -- */
 
+/* v^2, the inner edge of a ring at radius v; -1 (below any squared
+ * distance) when v is not above 0: in a ball too small for what lies
+ * inside that edge, the ring reaches its centre. */
+static inline Q16_INLINE int32_t ring_sq(int32_t v) { return v > 0 ? v * v : -1; }
+
+/* The outline's colour for a material. */
+static rgb565 outline_of(int mat) { return mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28); }
+
 /* like, when not 0, a ball of the same radius set up before: its
  * quotients are taken over rather than divided again (a body's balls
  * mostly share a radius, and the M0 divides in software). */
@@ -324,15 +332,19 @@ static inline Q16_INLINE rgb565 ball_shade(const disc *d, uint32_t d2, uint32_t 
  * plain shading. Each row crosses each ring in at most two pieces, walked
  * in from either end, a loop of one test each. The distance in the rings
  * comes from the square through the tangent, as in disc. */
-static inline Q16_INLINE int32_t ring_sq(int32_t v) { return v > 0 ? v * v : -1; }
-
 static inline Q16_INLINE int32_t rim_dist(const disc *d, int32_t d2) { return d->c0 + asr((d2 - d->c0sq) * d->lin, 24); }
+
+/* the antialiased edge's cover of a pixel, 0..OPAQUE */
+static inline Q16_INLINE int edge_cover(const disc *d, int32_t d2)
+{
+    return clampi((d->r + SUB_HALF - rim_dist(d, d2)) * 2, 0, OPAQUE);
+}
 
 /* the antialiased edge's pixel: the outline blended by its cover */
 static inline Q16_INLINE void edge_px(const disc *d, rgb565 *p, int32_t d2, uint32_t so)
 {
-    int a = (d->r + SUB_HALF - rim_dist(d, d2)) * 2;
-    if (a > 0) blend_spread(p, so, a < OPAQUE ? a : OPAQUE);
+    int a = edge_cover(d, d2);
+    if (a > 0) blend_spread(p, so, a);
 }
 
 /* the shading darkened towards the outline, from half way in at the
@@ -346,7 +358,7 @@ static inline Q16_INLINE void dark_px(const disc *d, rgb565 *p, int32_t d2, int3
 static void draw_disc(const target *t, const shape *sh)
 {
     const disc *d = &sh->s.d;
-    rgb565 outline = d->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
+    rgb565 outline = outline_of(d->mat);
     uint32_t so = spread(outline);
     int32_t t_out = d->t_out, t_edge = ring_sq(d->r - SUB_HALF), t_line = ring_sq(d->r - SUB);
     int32_t t_dark = ring_sq(d->r - 2 * SUB), r3x2 = 2 * d->r3;
@@ -421,7 +433,7 @@ static void sprite_build(render_memory *m, render_sprite *s, int32_t r, int mat)
     disc d;
     int half = (r + SUB_HALF - 1) / SUB, i, j;
     spt c = { half * SUB + SUB_HALF, half * SUB + SUB_HALF };
-    rgb565 outline = mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28);
+    rgb565 outline = outline_of(mat);
     int32_t t_edge = ring_sq(r - SUB_HALF), t_line = ring_sq(r - SUB), t_dark = ring_sq(r - 2 * SUB);
     d.mat = (uint8_t)mat;
     s->r = -1;
@@ -441,7 +453,7 @@ static void sprite_build(render_memory *m, render_sprite *s, int32_t r, int mat)
             int a = OPAQUE;
             rgb565 colour = outline;
             if (d2 >= d.t_out) a = 0;
-            else if (d2 > t_edge) a = clampi((r + SUB_HALF - rim_dist(&d, d2)) * 2, 0, OPAQUE);
+            else if (d2 > t_edge) a = edge_cover(&d, d2);
             else if (d2 <= t_dark) colour = ball_shade(&d, (uint32_t)d2, (uint32_t)h2);
             else if (d2 <= t_line) dark_px(&d, &colour, d2, h2);
             px[i] = a == OPAQUE ? colour : (rgb565)a;
@@ -493,7 +505,7 @@ static void draw_sprite(const target *t, const render_memory *m, const render_sp
     int half = s->half, x = px_of(d->cx) - half, y = px_of(d->cy) - half, j;
     int j0 = maxi(0, t->y0 - y), j1 = mini(2 * half, t->y1 - 1 - y);
     int c0 = t->x0 - x, c1 = t->x1 - 1 - x;
-    uint32_t so = spread(s->mat == MAT_STEEL ? rgb(40, 44, 52) : rgb(96, 58, 28));
+    uint32_t so = spread(outline_of(s->mat));
     const rgb565 *q = &m->sprite_px[s->px0 + j0 * s->side];
     const int8_t(*row)[4] = &m->sprite_row[s->row0 + j0];
     /* the sprite's pixel i of a row goes to p + i - c0, p the clip's first
@@ -865,8 +877,6 @@ static void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, i
         bar_row_at(t, b, y, c.x0, c.x1, c.py, c.along0, c.across0);
 }
 
-static const rgb565 wood_plain[2] = { WOOD(0, 0), WOOD(1, 0) };
-static const rgb565 wood_line[2] = { WOOD(0, 1), WOOD(1, 1) };
 /* x offsets from the clip's left edge (SUB), raised by this so that their
  * shifts see no negative: a bar's box reaches under 2^18 SUB (EXTENT_MAX
  * and its margins) to either side of the clip's edge. In 1/1024 SUB, as
@@ -896,7 +906,7 @@ static Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int b
     int32_t along0 = c.along0, across0 = c.across0;
     uint32_t dg = (uint32_t)(asr(sy, 8) * b->grain) << 11;
     uint32_t per_sx = b->per_sx, edge_l = wood_edge[sy < 0], edge_r = wood_edge[sy >= 0], len = (uint32_t)b->len;
-    rgb565 line_l = wood_line[sy < 0], line_r = wood_line[sy >= 0];
+    rgb565 line_l = wood_side[sy < 0][1], line_r = wood_side[sy >= 0][1];
     /* two pixels' stripes as a word, the first pixel's stripe bit 0 of
      * the index (put together in memory: no byte order assumed) */
     union { pixel_pair w; rgb565 px[2]; } pair[4];
@@ -911,8 +921,8 @@ static Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int b
     int n, w = c.x1 - c.x0;
     rgb565 *row = at(t, c.x0, c.y0);
     for (n = 0; n < 4; n++) {
-        pair[n].px[0] = wood_plain[n & 1];
-        pair[n].px[1] = wood_plain[n >> 1];
+        pair[n].px[0] = wood_side[n & 1][0];
+        pair[n].px[1] = wood_side[n >> 1][0];
     }
     /* (row moves on while a row follows: never past the buffer) */
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += sy, across0 -= sx, row += n >= 0 ? t->stride : 0) {
@@ -978,14 +988,14 @@ static Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int b
         gg = (uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << 11;
         end = row + rs;
         if (p != end && ((uintptr_t)p & 2u)) {
-            *p++ = wood_plain[gg >> 31];
+            *p++ = wood_side[gg >> 31][0];
             gg += dg;
         }
         {
             uint32_t d2 = 2 * dg;
             pixel_pair *wp = (pixel_pair *)(void *)p;
             for (; end - p >= 2; p += 2, wp++, gg += d2) *wp = pair[gg >> 31 | (gg + dg) >> 31 << 1].w;
-            if (p != end) *p++ = wood_plain[gg >> 31];
+            if (p != end) *p++ = wood_side[gg >> 31][0];
         }
         cc = across0 + rs * sy;
         for (end = row + hi + 1; p != end; p++, cc += sy) {
