@@ -1,5 +1,8 @@
 # Makefile: every entry point of the project.
 #   make            the host toy, build/host/ballspring
+#   make check      the quick check: host unit tests, the command line and
+#                   the golden values, with gcc and make alone (under 2 min)
+#   make golden     rewrites tests/golden.txt from this build, says what changed
 #   make test       unit tests (ASan + UBSan), float, double and exact-solve
 #                   smoke builds, the command line, the firmware's symbols,
 #                   the stress and fuzz runs in short, and the QEMU boards
@@ -74,7 +77,7 @@ link = @mkdir -p $(@D) && $(1) $(2) -o $@ $(filter %.o,$^)
 
 # ---------------------------------------------------------------- host ----
 BIN = build/host/ballspring
-.PHONY: all test cross qemu-test bench-target fuzz bench accuracy charts stability stress docs clean
+.PHONY: all test check golden cross qemu-test bench-target fuzz bench accuracy charts stability stress docs clean
 all: $(BIN)
 $(BIN): $(call obj,host,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
 	$(call link,$(CC),)
@@ -85,6 +88,13 @@ $(BIN): $(call obj,host,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
 # exact link solve.
 build/test/ballspring: $(call obj,san,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
 	$(call link,$(CC),$(SAN))
+# The same program on the float and double builds of the core, for the
+# golden values of those scalars (tests/golden.sh).
+build/test/ballspring-float: $(call obj,san-float,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
+	$(call link,$(CC),$(SAN)) -lm
+build/test/ballspring-double: $(call obj,san-double,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
+	$(call link,$(CC),$(SAN)) -lm
+GOLDEN_BINS = build/test/ballspring build/test/ballspring-float build/test/ballspring-double
 build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
 	$(call link,$(CC),$(SAN)) -lm
 build/test/smoke_float: $(call obj,san-float,$(FW_SRC) $(SMOKE_SRC))
@@ -103,11 +113,24 @@ build/test/stress_double: $(call obj,san-double,tests/stress.c $(FW_SRC))
 	$(call link,$(CC),$(SAN)) -lm
 FREE_OBJ = $(call obj,free,$(FW_SRC))
 
-TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/test/smoke_double \
+TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
 	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
+
+# The quick check for the edit-test loop, with gcc and make alone: the host
+# toy, the unit tests, the command line and the golden values.
+check:
+	$(MAKE) --no-print-directory $(BIN) build/test/unit $(GOLDEN_BINS)
+	tests/check.sh
+
+# Rewrites tests/golden.txt from this build and prints what changed: for a
+# change that means to alter the pictures or the physics (say why in the
+# commit).
+golden:
+	$(MAKE) --no-print-directory $(GOLDEN_BINS)
+	tests/golden.sh --update $(GOLDEN_BINS)
 
 # ---------------------------------------------------------------- docs ----
 # One picture per body type, each from a headless run at the frame named

@@ -21,7 +21,6 @@
 #include <time.h>
 #include <unistd.h>
 
-_Static_assert(SCALAR == SCALAR_Q16, "the host toy runs the firmware's Q16.16 build");
 
 static game g;
 static cli_options opt;

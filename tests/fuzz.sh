@@ -27,7 +27,7 @@ for h in script cli core; do
     cp "${inputs[@]}" "$corpus"/
 
     # Every seed and regression once (a list of files: each is run once).
-    if ! "$bin" -runs=0 "${inputs[@]}" >"$log" 2>&1; then
+    if ! "$bin" -runs=0 -artifact_prefix="$dir/$h-" "${inputs[@]}" >"$log" 2>&1; then
         fail "$(grep -E '^Running: ' "$log" | tail -n 1 | cut -d' ' -f2-) fails"
         continue
     fi

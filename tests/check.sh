@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# check.sh: the quick check (make check), host only: the unit tests, the
+# command line and the golden values; "N passed, N failed" last. make test
+# runs these and everything else.
+set -u
+cd "$(dirname "$0")/.."
+# shellcheck source=tests/tally.sh
+. tests/tally.sh
+run build/test/unit
+run tests/cli.sh build/test/ballspring
+run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double
+total
