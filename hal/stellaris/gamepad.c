@@ -2,14 +2,7 @@
  * PE0..PE3 are up, down, left, right; PF1 is select. */
 #include "gamepad.h"
 
-#define REG(a) (*(volatile uint32_t *)(a))
-#define RCGC2 REG(0x400FE108u)
-#define PORT_E 0x40024000u
-#define PORT_F 0x40025000u
-#define GPIO_DIR(port) REG((port) + 0x400)
-#define GPIO_PUR(port) REG((port) + 0x510)
-#define GPIO_DEN(port) REG((port) + 0x51C)
-#define GPIO_DATA(port, pins) REG((port) + ((uint32_t)(pins) << 2))
+#include "lm3s6965.h"
 
 void gamepad_init(void)
 {

@@ -2,38 +2,13 @@
  * 3, the receive FIFO drained as it fills; PC7 selects data or command. */
 #include "pl022.h"
 
-#define REG(a) (*(volatile uint32_t *)(a))
-#define SSI0 0x40008000u
-#define SSI_CR0 REG(SSI0 + 0x00)
-#define SSI_CR1 REG(SSI0 + 0x04)
-#define SSI_DR REG(SSI0 + 0x08)
-#define SSI_SR REG(SSI0 + 0x0C)
-#define SSI_CPSR REG(SSI0 + 0x10)
-#define SR_TNF 0x02u   /* transmit FIFO not full */
-#define SR_RNE 0x04u   /* receive FIFO not empty */
-#define SR_BSY 0x10u   /* a frame is being shifted */
-
-/* System control: clock gating of the SSI and the GPIO ports (a real part
- * ignores a peripheral's registers until its clock is on). */
-#define RCGC1 REG(0x400FE104u)
-#define RCGC2 REG(0x400FE108u)
-
-/* GPIO: direction, alternate function, digital enable; the data register
- * is address-masked, bits 2..9 of the address choosing the pins written. */
-#define GPIO_DIR(port) REG((port) + 0x400)
-#define GPIO_AFSEL(port) REG((port) + 0x420)
-#define GPIO_DEN(port) REG((port) + 0x51C)
-#define GPIO_DATA(port, pins) REG((port) + ((uint32_t)(pins) << 2))
-#define PORT_A 0x40004000u
-#define PORT_C 0x40006000u
-#define PORT_D 0x40007000u
-#define PIN(n) (1u << (n))
+#include "lm3s6965.h"
 
 uint32_t pl022_bytes;
 
 void pl022_init(void)
 {
-    RCGC1 |= PIN(4);                         /* SSI0 */
+    RCGC1 |= RCGC1_SSI0;
     RCGC2 |= PIN(0) | PIN(2) | PIN(3);       /* ports A, C, D */
     /* PA2, PA3, PA5: the SSI's clock, frame and transmit pins. */
     GPIO_AFSEL(PORT_A) |= PIN(2) | PIN(3) | PIN(5);

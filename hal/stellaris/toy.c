@@ -32,6 +32,7 @@
  * - Semihosting (BKPT 0xAB) writes to QEMU's standard error. */
 #include "display.h"
 #include "gamepad.h"
+#include "lm3s6965.h"
 #include "ssd0323.h"
 #include "../board.h"
 #include "../hal.h"
@@ -43,10 +44,6 @@
  * no interrupt; frames are due every 208333 counts (1/60 s) after the one
  * before, so a frame that runs late, or a wrap QEMU reports late on a
  * loaded host, is made up by the next ones instead of being lost. */
-#define REG(a) (*(volatile uint32_t *)(a))
-#define SYST_CSR REG(0xE000E010u)
-#define SYST_RVR REG(0xE000E014u)
-#define SYST_CVR REG(0xE000E018u)
 #define CORE_HZ 12500000u
 #define FRAME_TICKS (CORE_HZ / 60u)
 #define CATCH_UP_FRAMES 4   /* further behind than this, start afresh */
@@ -56,17 +53,6 @@
  * enabled in the NVIC while PRIMASK stays set, so it pends, which ends a
  * WFI, and is never taken (the vector table has no entry for it). Under
  * QEMU a sleeping core leaves the host's CPU to others. */
-#define RCGC1 REG(0x400FE104u)
-#define GPTM0 0x40030000u
-#define GPTM_CFG REG(GPTM0 + 0x00)
-#define GPTM_TAMR REG(GPTM0 + 0x04)
-#define GPTM_CTL REG(GPTM0 + 0x0C)
-#define GPTM_IMR REG(GPTM0 + 0x18)
-#define GPTM_ICR REG(GPTM0 + 0x24)
-#define GPTM_TAILR REG(GPTM0 + 0x28)
-#define NVIC_ISER0 REG(0xE000E100u)
-#define NVIC_ICPR0 REG(0xE000E280u)
-#define IRQ_TIMER0A 19
 
 static game g;
 
@@ -100,7 +86,7 @@ void hal_wait_frame(void)
 static void pacing_start(void)
 {
     __asm__ volatile("cpsid i" ::: "memory"); /* no interrupt is ever taken */
-    RCGC1 |= 1u << 16;                        /* timer 0's clock */
+    RCGC1 |= RCGC1_TIMER0;
     GPTM_CTL = 0;
     GPTM_CFG = 0;                             /* one 32-bit timer */
     GPTM_TAMR = 2u;                           /* periodic */
