@@ -45,9 +45,10 @@ HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c host/wav.c
 TOY_SRC  = host/main.c host/term.c
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
-TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c tests/test_q16.c tests/test_physics.c \
-           tests/test_ragdoll.c tests/test_game.c tests/test_render.c tests/test_grab.c tests/test_host.c tests/test_svg.c \
-           tests/test_lab_charts.c tests/test_lab.c tests/test_stability.c tests/test_sound.c
+# The unit suites: each tests/test_*.c that defines a TEST_SUITE, listed for
+# test_main.c in build/test/suites.h; a new suite is a new file and no more.
+SUITE_SRC = $(shell grep -l '^TEST_SUITE' tests/test_*.c)
+TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c $(SUITE_SRC)
 SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c
 # The lab's physics in three scalars, combined objects (rules under "lab").
 LAB_OBJ = build/lab/lab-q16.o build/lab/lab-float.o build/lab/lab-double.o
@@ -55,11 +56,19 @@ LAB_TEST_OBJ = build/test/lab-q16.o build/test/lab-float.o build/test/lab-double
 
 # ------------------------------------------------------ configurations ----
 # CONFIG(name, compiler, flags): objects build/obj/NAME/PATH.o from PATH.c.
+# Each configuration's flags are written to build/obj/NAME/flags, which is
+# rewritten only when they change and which every object depends on: a
+# different CC or OPT rebuilds what it changes.
 define CONFIG
-build/obj/$(1)/%.o: %.c
+build/obj/$(1)/flags: FORCE
+	@mkdir -p $$(@D)
+	@echo '$(2) $$(CSTD) $(3)' | cmp -s - $$@ || echo '$(2) $$(CSTD) $(3)' > $$@
+build/obj/$(1)/%.o: %.c build/obj/$(1)/flags
 	@mkdir -p $$(@D)
 	$(2) $$(CSTD) $(3) -MMD -MP -c -o $$@ $$<
 endef
+.PHONY: FORCE
+FORCE:
 $(eval $(call CONFIG,host,$$(CC),$$(OPT) $$(FLOATOPT)))
 $(eval $(call CONFIG,float,$$(CC),$$(OPT) $$(FLOATOPT) -DSCALAR=SCALAR_FLOAT))
 $(eval $(call CONFIG,double,$$(CC),$$(OPT) $$(FLOATOPT) -DSCALAR=SCALAR_DOUBLE))
@@ -95,6 +104,11 @@ build/test/ballspring-float: $(call obj,san-float,$(FW_SRC) $(HOST_SRC) $(TOY_SR
 build/test/ballspring-double: $(call obj,san-double,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
 	$(call link,$(CC),$(SAN)) -lm
 GOLDEN_BINS = build/test/ballspring build/test/ballspring-float build/test/ballspring-double
+build/test/suites.h: FORCE
+	@mkdir -p $(@D)
+	@sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) | cmp -s - $@ || \
+	    sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) > $@
+build/obj/san/tests/test_main.o: build/test/suites.h
 build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
 	$(call link,$(CC),$(SAN)) -lm
 build/test/smoke_float: $(call obj,san-float,$(FW_SRC) $(SMOKE_SRC))
@@ -189,16 +203,23 @@ build/cross/demo_script.h: tests/demo.script hal/programs/script2c.awk firmware/
 # Compiled object by object in a folder per image, so each .su file (stack
 # use per function) stays beside its object. IMAGE(dir, port, flags): the
 # objects and programs of build/cross/DIR for a port, with extra flags.
+# The programs (main) are in hal/programs, or in PORT_PROGRAMS where a port
+# has its own (the Stellaris board's toy and bench). The image's flags are
+# in build/cross/DIR/flags, a dependency of its objects, so a different
+# DEMO_FRAMES rebuilds the demo.
 define IMAGE
 $(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) $$(BOARD_SRC) $$($(2)_SRC)))
-build/cross/$(1)/%.o: %.c
+build/cross/$(1)/flags: FORCE
+	@mkdir -p $$(@D)
+	@echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3)' | cmp -s - $$@ || echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3)' > $$@
+build/cross/$(1)/%.o: %.c build/cross/$(1)/flags
 	@mkdir -p $$(@D)
 	$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3) -c -o $$@ $$<
-build/cross/$(1)/%.o: %.S
+build/cross/$(1)/%.o: %.S build/cross/$(1)/flags
 	@mkdir -p $$(@D)
 	$$($(2)_CC) $$($(2)_ARCH) -c -o $$@ $$<
 build/cross/$(1)/hal/programs/demo.o: build/cross/demo_script.h
-build/cross/$(1)/%.elf: build/cross/$(1)/hal/programs/%.o $$($(1)_OBJ) hal/$(2)/link.ld
+build/cross/$(1)/%.elf: build/cross/$(1)/$(or $($(2)_PROGRAMS),hal/programs)/%.o $$($(1)_OBJ) hal/$(2)/link.ld
 	$$($(2)_CC) $$($(2)_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=$$(basename $$@).map \
 	    -T hal/$(2)/link.ld -o $$@ $$< $$($(1)_OBJ) -lgcc
 endef

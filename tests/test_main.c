@@ -1,14 +1,18 @@
 /* test_main.c: the unit test binary (Q16.16 build): every suite, or those
- * cases whose "suite.case" name contains argv[1]. */
+ * cases whose "suite.case" name contains argv[1]. The suites are the
+ * TEST_SUITEs of tests/test_*.c, which the Makefile lists in suites.h. */
 #include "test.h"
 
-extern const test_suite q16_suite, physics_suite, ragdoll_suite, game_suite, host_suite,
-    svg_suite, lab_charts_suite, lab_suite, stability_suite, render_suite, grab_suite, sound_suite;
+#define SUITE(name) extern const test_suite name##_suite;
+#include "../build/test/suites.h"
+#undef SUITE
 
 int main(int argc, char **argv)
 {
-    const test_suite *const suites[] = { &q16_suite, &physics_suite, &ragdoll_suite,
-                                         &game_suite, &host_suite, &svg_suite,
-                                         &lab_charts_suite, &lab_suite, &stability_suite, &render_suite, &grab_suite, &sound_suite };
+#define SUITE(name) &name##_suite,
+    const test_suite *const suites[] = {
+#include "../build/test/suites.h"
+    };
+#undef SUITE
     return test_run(suites, (int)(sizeof suites / sizeof suites[0]), argc > 1 ? argv[1] : "");
 }

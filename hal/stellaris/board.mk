@@ -6,27 +6,20 @@
 #   make board-bench    instructions and SPI bytes per frame under -icount
 #   make board-picture  docs/board-oled.png, the OLED from a screen dump
 
-STELLARIS_CC = arm-none-eabi-gcc
-STELLARIS_ARCH = -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
-STELLARIS_SRC = $(FW_SRC) hal/cortex-m/startup.c hal/semihost.c hal/libc/mem.c \
-                hal/stellaris/pl022.c hal/stellaris/ssd0323.c hal/stellaris/display.c \
-                hal/stellaris/gamepad.c
-STELLARIS_OBJ = $(patsubst %.c,build/cross/stellaris/%.o,$(STELLARIS_SRC))
+stellaris_CC = arm-none-eabi-gcc
+stellaris_ARCH = -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+stellaris_SRC = hal/cortex-m/startup.c hal/stellaris/pl022.c hal/stellaris/ssd0323.c \
+                hal/stellaris/display.c hal/stellaris/gamepad.c
+stellaris_PROGRAMS = hal/stellaris
+# The image (toy.elf, or bench.elf for make board-bench) by the Makefile's
+# IMAGE rule, as every board's.
+$(eval $(call IMAGE,stellaris,stellaris,))
 STELLARIS_ELF = build/cross/stellaris/toy.elf
 STELLARIS_QEMU = $(shell . tests/qemu_for.sh && qemu_for stellaris) -serial none -semihosting-config enable=on,target=native
 OLED_PPM = build/test/oled_ppm
 
-build/cross/stellaris/%.o: %.c
-	@mkdir -p $(@D)
-	$(STELLARIS_CC) $(XFLAGS) $(STELLARIS_ARCH) -c -o $@ $<
-
-# The image (toy.elf, or bench.elf for make board-bench), and its size:
-# flash (text, rodata, data), static RAM (data, bss: the band, the panel's
-# copy and the game state among it).
-build/cross/stellaris/%.elf: build/cross/stellaris/hal/stellaris/%.o $(STELLARIS_OBJ) hal/stellaris/link.ld
-	$(STELLARIS_CC) $(STELLARIS_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
-	    -T hal/stellaris/link.ld -o $@ $< $(STELLARIS_OBJ) -lgcc
-
+# Its size: flash (text, rodata, data), static RAM (data, bss: the band,
+# the panel's copy and the game state among it).
 .PHONY: stellaris-size
 stellaris-size: $(STELLARIS_ELF)
 	@size -A -d $< | awk '$$1 ~ /^\.(text|rodata|ARM\.exidx)$$/ { t += $$2 } $$1 == ".data" { d += $$2 } \
