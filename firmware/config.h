@@ -14,11 +14,11 @@
 /* Verlet "friction": the fraction of last frame's motion kept (docs/toy.md: 0.99). */
 #define SIM_DAMPING SC(0, 9900)
 /* Gauss-Seidel passes over the sticks per frame, at most (the passes stop
- * early once converged: SIM_CONVERGED). The lab's rule (make accuracy)
- * takes 9; with 9, make stress found a settled bone 1.9% long in the air
- * (float), with 7 storm bones over 5%; 10 keep every bone within 5% in its
- * storms and 0.5% settled (tests/stress.c keeps those sequences). The
- * figures for each count are in the README, "Speed against accuracy". */
+ * early once converged: SIM_CONVERGED): the fewest that keep every bone
+ * within 5% of its length in the stress test's storms and within 0.5% once
+ * settled, in every scalar (tests/stress.c replays the sequences that
+ * decide it; the figures for each count are in the chapter on speed
+ * against accuracy). */
 #ifndef SIM_ITERATIONS
 #define SIM_ITERATIONS 10
 #endif
@@ -30,12 +30,10 @@
 #ifndef SIM_CONVERGED
 #define SIM_CONVERGED SC_RATIO(1, 64)
 #endif
-/* The same for Woody. His over-relaxed passes, where a wall holds a ball,
- * ring at a few hundredths of a unit and never got below 1/64: every pass
- * ran for nothing in those frames, his slowest. 1/32 stops them there and
- * keeps his bones as well under the lab's script. (For the chains and
- * wheels it would not do: a Wheel6 at rest crept 0.03 units in 10 s in
- * double.) */
+/* The same for Woody, coarser: his over-relaxed passes, where a wall holds
+ * a ball, ring at a few hundredths of a unit, and a finer bound would run
+ * every pass for nothing in those frames. The chains and wheels keep the
+ * finer one: at 1/32 a wheel at rest creeps. */
 #ifndef SIM_CONVERGED_RAGDOLL
 #define SIM_CONVERGED_RAGDOLL SC_RATIO(1, 32)
 #endif
@@ -140,9 +138,9 @@
  * every scalar build so that all three run one algorithm. At rest, gravity
  * and the rounding of the link solve settle into cycles that never die out:
  * 1 LSB with the exact solve, tens of LSB with the fast one (its corrections
- * come in steps of about 25 LSB on a 100-unit link). Measured at rest in
- * every scene and scale: a hold of 64 LSB still crept, 128 held; 256 for
- * margin, 0.004 units a frame, far below what shows. */
+ * come in steps of about 25 LSB on a 100-unit link). The hold is twice the
+ * smallest that stops every scene at every scale from creeping: 256 LSB,
+ * 0.004 units a frame, far below what shows. */
 #define SIM_SETTLE SC_RATIO(1, 256)
 
 /* Ball radii, units at scale 1 (measured off the original's pictures: balls about
@@ -159,10 +157,11 @@
 #define STICK_RESTITUTION SC_INT(1)
 #define SPRING_RESTITUTION SC(0, 3062)
 /* The ragdoll's stance springs: stiffer, so it can stand on them (0.15 in
- * each of 12 passes, 1 - 0.85^12 = 0.858 a frame). */
+ * each of the original model's 12 passes, 1 - 0.85^12 = 0.858 a frame). */
 #define STANCE_RESTITUTION SC(0, 8578)
 
-/* Body sizes, units at scale 1 (measured off initial-layouts.png). */
+/* Body sizes, units at scale 1 (measured off the original's picture of its
+ * bodies as each is launched; docs/toy.md). */
 #define CHAIN_LINK_LENGTH 150
 #define WHEEL_RADIUS 100
 /* Woody (docs/toy.md): neck, torso (sternum to hips), collar bone, pelvis,

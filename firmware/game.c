@@ -109,7 +109,8 @@ game_events game_step(game *g, uint32_t buttons)
     } else if (pressed & BTN_RESTART) {
         launch(g);
     }
-    /* Problem 5.1: 4/5 per press between 1 and 16/25, relaunching. */
+    /* The scale of the original's exercise (docs/toy.md, "Controls and
+     * scale"): 4/5 per press between 1 and 16/25, relaunching. */
     if ((pressed & BTN_SCALE_UP) && g->scale_level > 0) {
         g->scale_level--;
         launch(g);

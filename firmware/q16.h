@@ -1,4 +1,5 @@
-/* q16.h: Q16.16 fixed point (16 integer bits, 16 fraction bits) and a PRNG.
+/* q16.h: Q16.16 fixed point (16 integer bits, 16 fraction bits): the
+ * arithmetic, square root, sine, cosine and atan2 (the PRNG is in rng.h).
  * Every operation is integer-only and free of signed-overflow UB. */
 #ifndef BS_Q16_H
 #define BS_Q16_H
@@ -242,8 +243,7 @@ q16 q16_cos(uint32_t angle);
  * around the circle (CORDIC, 20 steps summed in 1/256 units: within 0.56
  * units of the exact value, 0.5 of it the final rounding, 0.02 the last
  * step's reach, 0.04 the table's rounding; tests/test_q16.c). All in 32-bit
- * arithmetic: about 360 instructions on a Cortex-M0, where the 64-bit
- * version took 1,350. */
+ * arithmetic, which a Cortex-M0 does in single instructions. */
 int32_t q16_atan2(q16 y, q16 x);
 /* Turn units to radians: 2 pi / 65536 per unit, so a * 2 pi in Q16.16, with
  * 2 pi held in Q8.24 (105414358). Domain: |a| up to 2 turns (131072 units),

@@ -56,7 +56,7 @@ static void a_held_button_acts_once(void)
 
 static void scale_steps_by_four_fifths_between_one_and_16_25(void)
 {
-    /* Problem 5.1: down to 16/25 and no further, up to 1 and no further,
+    /* The scale (docs/toy.md, "Controls and scale"): down to 16/25 and no further, up to 1 and no further,
      * and each change relaunches the bodies at the new size. */
     static const int expect[] = { 1, 2, 2, 1, 0, 0 };
     static const uint32_t press[] = { BTN_SCALE_DOWN, BTN_SCALE_DOWN, BTN_SCALE_DOWN,
