@@ -38,14 +38,14 @@ FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
            firmware/game.c firmware/render.c firmware/font.c firmware/crc32.c firmware/sound.c
 # The physics alone, which the labs build in three scalars.
 PHYS_SRC = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c
-HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c host/wav.c
+HOST_SRC = host/hal_host.c host/png.c host/outfile.c host/script.c host/cli.c host/wav.c
 TOY_SRC  = host/main.c host/term.c
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c tests/test_q16.c tests/test_physics.c \
            tests/test_ragdoll.c tests/test_game.c tests/test_render.c tests/test_grab.c tests/test_host.c tests/test_svg.c \
            tests/test_lab_charts.c tests/test_lab.c tests/test_stability.c tests/test_sound.c
-SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c
+SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c host/outfile.c
 # The lab's physics in three scalars, combined objects (rules under "lab").
 LAB_OBJ = build/lab/lab-q16.o build/lab/lab-float.o build/lab/lab-double.o
 LAB_TEST_OBJ = build/test/lab-q16.o build/test/lab-float.o build/test/lab-double.o

@@ -5,6 +5,7 @@
 #include "../firmware/scene.h"
 #include "../firmware/io.h"
 #include "../firmware/sound.h"
+#include "wav.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -200,6 +201,10 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
         if (o->gray4 && !shoots)
             return fail(err, errlen, "--gray4 changes screenshots, and this run takes none (add "
                         "--screenshot-at F or a scripted screenshot)");
+        if (o->sound_out && (uint64_t)o->frames * SOUND_FRAME > WAV_MAX_SAMPLES)
+            return fail(err, errlen, "--sound-out with --frames %u: a WAV file holds at most 4 GiB, %u frames "
+                        "of sound (its header's sizes are 32-bit)", o->frames,
+                        (unsigned)(WAV_MAX_SAMPLES / SOUND_FRAME));
         if (o->script.n > 0 && o->script.ev[o->script.n - 1].frame > o->frames)
             return fail(err, errlen, "script frame %u is beyond --frames %u",
                         o->script.ev[o->script.n - 1].frame, o->frames);
@@ -235,7 +240,8 @@ void cli_usage(FILE *f)
             "  --frames N           with --headless: how many, 1 to %u\n"
             "  --script \"F:button,...\"  press a button at frame F (or \"F button\"); buttons:\n"
             "                       %s\n"
-            "                       and drag X Y, release (the pointer, world units)\n"
+            "                       and drag X Y, release (the pointer, world units,\n"
+            "                       up to 9 decimals)\n"
             "  --script-file FILE   the same, one \"F button\" a line, # comments\n"
             "  --trace FILE         headless: CSV frame,body,point,x,y,r for frames 0 to N\n"
             "  --hash               headless: print hash XXXXXXXX, the state's FNV-1a\n"

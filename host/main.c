@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "cli.h"
 #include "hal_host.h"
+#include "outfile.h"
 #include "png.h"
 #include "term.h"
 #include "wav.h"
@@ -25,17 +26,16 @@ _Static_assert(SCALAR == SCALAR_Q16, "the host toy runs the firmware's Q16.16 bu
 
 static game g;
 static cli_options opt;
-static char trace_tmp[4096];
-static FILE *trace_file;
+static outfile trace_out;
+static FILE *trace_file;        /* trace_out.f while the trace is open */
 static wav_file sound_file;
 static uint32_t sound_crc;
 static int pictures;            /* PNGs written by this run */
 
 static void drop_trace(void)
 {
-    if (trace_file) fclose(trace_file);
+    outfile_drop(&trace_out);
     trace_file = NULL;
-    if (trace_tmp[0]) remove(trace_tmp);
     wav_drop(&sound_file);
 }
 
@@ -149,7 +149,8 @@ static int shots_at(uint32_t f)
 {
     char path[4096], err[600];
     if (listed(&opt.shots, f)) {
-        snprintf(path, sizeof path, "%s/frame-%06u.png", opt.out, (unsigned)f);
+        if (snprintf(path, sizeof path, "%s/frame-%06u.png", opt.out, (unsigned)f) >= (int)sizeof path)
+            return die("--out %s: too long a path for frame-%06u.png", opt.out, (unsigned)f);
         if (shoot(path, err, sizeof err) < 0) return die("%s", err);
         pictures++;
     }
@@ -206,12 +207,9 @@ static int headless(void)
         if (access(opt.out, W_OK | X_OK) != 0) return die("--out %s: %s", opt.out, strerror(errno));
     }
     if (opt.trace) {
-        snprintf(trace_tmp, sizeof trace_tmp, "%s.tmp", opt.trace);
-        trace_file = fopen(trace_tmp, "w");
-        if (!trace_file) {
-            trace_tmp[0] = '\0';
-            return die("--trace %s: %s", opt.trace, strerror(errno));
-        }
+        char why[200];
+        if (outfile_open(&trace_out, opt.trace, why, sizeof why) < 0) return die("--trace %s: %s", opt.trace, why);
+        trace_file = trace_out.f;
         fputs("frame,body,point,x,y,r\n", trace_file);
         trace_frame(0);
     }
@@ -232,17 +230,18 @@ static int headless(void)
         if ((rc = shots_at(f)) != 0) return rc;
         if (ev.quit) break;
     }
-    if (trace_file) {
-        int bad = ferror(trace_file);
-        bad |= fclose(trace_file) != 0;
-        trace_file = NULL;
-        if (bad) return die("--trace %s: write failed (disk full?)", opt.trace);
-        if (rename(trace_tmp, opt.trace) != 0) return die("--trace %s: %s", opt.trace, strerror(errno));
-        trace_tmp[0] = '\0';
-    }
-    if ((rc = sound_close()) != 0) return rc;
+    /* The numbers first: if standard output cannot take them, the run
+     * failed, and its files are not put in place. */
     if (opt.hash) printf("hash %08x\n", (unsigned)game_hash(&g));
     if (opt.sound_crc) printf("sound %08x\n", (unsigned)crc32_end(sound_crc));
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) return die("standard output: %s", strerror(errno ? errno : EIO));
+    if (trace_file) {
+        char why[200];
+        trace_file = NULL;
+        if (outfile_close(&trace_out, why, sizeof why) < 0) return die("--trace %s: %s", opt.trace, why);
+    }
+    if ((rc = sound_close()) != 0) return rc;
     if (!opt.quiet) summary(ran);
     return 0;
 }
@@ -265,12 +264,10 @@ static int live(void)
     uint8_t sound = SOUND_NONE;
     /* The help as the terminal's own text, not drawn into the picture. */
     game_help_style(&g, KEYS_KEYBOARD, 0);
+    /* The files first, so that a message about one is seen on the
+     * terminal rather than wiped with the alternate screen. */
+    if (sound_open() != 0) return 2;
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
-    if (sound_open() != 0) {
-        term_close();
-        return 2;
-    }
-    if (sound_file.f) term_unlink_on_signal(sound_file.tmp); /* Ctrl-C leaves no WAV.tmp */
     host_set_paced(1);
     host_set_screenshot_dir(opt.out);
     for (;;) {
@@ -352,27 +349,99 @@ static int live(void)
         hal_wait_frame();
     }
     term_close();
-    term_unlink_on_signal(NULL);
     return sound_close();
+}
+
+/* Two outputs at one file, refused before anything is written: the trace,
+ * the WAV, the PNGs, and standard output when it carries numbers. Returns
+ * 0 or a die() status. */
+static int check_outputs(void)
+{
+    enum { MAXOUT = 2 + CLI_MAX_FRAMES + 1 };
+    static outfile_id id[MAXOUT];
+    static char names[CLI_MAX_FRAMES][4200];
+    static const char *what[MAXOUT];
+    int n = 0, i, j, k, shots = !opt.headless;
+    for (k = 0; k < opt.script.n; k++)
+        if (opt.script.ev[k].buttons & BTN_SCREENSHOT) shots = 1;
+    if (opt.trace) {
+        what[n] = "--trace";
+        outfile_identify(&id[n++], opt.trace);
+    }
+    if (opt.sound_out) {
+        what[n] = "--sound-out";
+        outfile_identify(&id[n++], opt.sound_out);
+    }
+    for (k = 0; k < opt.shots.n; k++) {
+        if (snprintf(names[k], sizeof names[k], "%s/frame-%06u.png", opt.out, (unsigned)opt.shots.f[k]) >=
+            (int)sizeof names[k])
+            return die("--out %s: too long a path", opt.out);
+        what[n] = "--screenshot-at";
+        outfile_identify(&id[n++], names[k]);
+    }
+    if (opt.hash || opt.crcs.n || opt.sound_crc) {
+        what[n] = opt.hash ? "--hash" : opt.crcs.n ? "--crc-at" : "--sound-crc";
+        outfile_identify(&id[n++], "-");
+    }
+    for (i = 0; i < n; i++)
+        for (j = i + 1; j < n; j++)
+            if (outfile_same(&id[i], &id[j]))
+                return die("%s and %s both write %s: give each its own file", what[i], what[j],
+                           id[j].path[0] == '-' && !id[j].path[1] ? "to standard output" : id[i].path);
+    /* A scripted or live screenshot takes the first free DIR/screenshot-NNN.png. */
+    if (shots) {
+        outfile_id dir;
+        outfile_identify(&dir, opt.out);
+        for (i = 0; i < n && i < 2; i++) {
+            const char *b = id[i].base;
+            if (dir.kind == 1 && id[i].ddev == dir.dev && id[i].dino == dir.ino && strncmp(b, "screenshot-", 11) == 0 &&
+                strlen(b) == 18 && strcmp(b + 14, ".png") == 0 && b[11] >= '0' && b[11] <= '9' &&
+                b[12] >= '0' && b[12] <= '9' && b[13] >= '0' && b[13] <= '9')
+                return die("%s %s is where a screenshot may be saved: give it another name", what[i], id[i].path);
+        }
+    }
+    return 0;
+}
+
+/* Standard output flushed and closed: a failure there (a full disk, a
+ * closed descriptor) is the run's failure. Returns rc, or 2. */
+static int close_stdout(int rc)
+{
+    int en = 0;
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) en = errno ? errno : EIO;
+    errno = 0;
+    if (fclose(stdout) != 0 && !en) en = errno ? errno : EIO;
+    if (en) {
+        fprintf(stderr, "ballspring: standard output: %s\n", strerror(en));
+        rc = 2;
+    }
+    /* stderr too: nowhere left to say it, but the status does. */
+    if (fflush(stderr) != 0 || ferror(stderr)) rc = 2;
+    return rc;
 }
 
 int main(int argc, char **argv)
 {
     char err[1200];
+    int rc;
+    outfile_guard_std_fds();
+    outfile_catch_signals();
     if (cli_parse(&opt, argc, argv, err, sizeof err) < 0) {
         fprintf(stderr, "ballspring: %s\n", err);
         return 2;
     }
     if (opt.help) {
         cli_usage(stdout);
-        return 0;
+        return close_stdout(0);
     }
     if (opt.version) {
         printf("%s\n", CLI_VERSION);
-        return 0;
+        return close_stdout(0);
     }
+    if ((rc = check_outputs()) != 0) return rc;
     host_set_gray4(opt.gray4);
     game_init(&g, opt.seed, (scene_id)opt.scene);
     game_help_style(&g, (keys_id)opt.keys, 1);
-    return opt.headless ? headless() : live();
+    return close_stdout(opt.headless ? headless() : live());
 }

@@ -1,6 +1,7 @@
 /* png.c: encodes RGB565 frames as 8-bit RGB PNG files, zlib stream included.
  * DEFLATE is fixed-Huffman with greedy LZ77: simple, and flat colours shrink well. */
 #include "png.h"
+#include "outfile.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -406,9 +407,8 @@ static void set_err(char *err, size_t errlen, const char *path, const char *why)
 static int write_file(const char *path, const uint16_t *rgb565, const uint8_t *grey, int w, int h,
                       char *err, size_t errlen)
 {
-    size_t plen;
-    char *tmp;
-    FILE *f;
+    outfile o;
+    char why[200];
     int err_no, rc;
     if (err && errlen > 0)
         err[0] = '\0';
@@ -427,48 +427,22 @@ static int write_file(const char *path, const uint16_t *rgb565, const uint8_t *g
         return -1;
     }
 
-    /* Write beside the target and rename, so readers of path only ever see
-     * a complete image (rename within a directory is atomic on POSIX). */
-    plen = strlen(path);
-    tmp = malloc(plen + 5);
-    if (!tmp) {
-        set_err(err, errlen, path, strerror(ENOMEM));
+    /* Through outfile.h: a regular file is written beside the target and
+     * renamed over it, so readers of path only ever see a complete image. */
+    if (outfile_open(&o, path, why, sizeof why) < 0) {
+        set_err(err, errlen, path, why);
         return -1;
     }
-    memcpy(tmp, path, plen);
-    memcpy(tmp + plen, ".tmp", 5);
-
-    errno = 0;
-    f = fopen(tmp, "wb");
-    if (!f) {
-        set_err(err, errlen, path, strerror(errno ? errno : EIO));
-        free(tmp);
-        return -1;
-    }
-
-    rc = encode(f, rgb565, grey, w, h, &err_no);
-    errno = 0;
-    if (fclose(f) != 0 && rc == ENC_OK) {
-        rc = ENC_IO;
-        err_no = errno ? errno : EIO;
-    }
+    rc = encode(o.f, rgb565, grey, w, h, &err_no);
     if (rc != ENC_OK) {
-        remove(tmp);
+        outfile_drop(&o);
         set_err(err, errlen, path, strerror(rc == ENC_NOMEM ? ENOMEM : err_no ? err_no : EIO));
-        free(tmp);
         return -1;
     }
-
-    errno = 0;
-    if (rename(tmp, path) != 0) {
-        int en = errno ? errno : EIO;
-        remove(tmp);
-        if (err && errlen > 0)
-            snprintf(err, errlen, "cannot rename %s to %s: %s", tmp, path, strerror(en));
-        free(tmp);
+    if (outfile_close(&o, why, sizeof why) < 0) {
+        set_err(err, errlen, path, why);
         return -1;
     }
-    free(tmp);
     return 0;
 }
 

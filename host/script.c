@@ -41,8 +41,9 @@ static void fail(char *err, size_t errlen, const char *fmt, ...)
 }
 
 /* A coordinate "D[.D...]" (units, up to 9 decimals) at p, within [0, hi]
- * units, as Q16.16 rounded to nearest. Returns the end, or NULL. */
-static const char *coordinate(const char *p, const char *end, uint32_t hi, int32_t *q)
+ * units, as Q16.16 rounded to nearest. Returns the end, or NULL with
+ * *decimals set if the only fault was a tenth decimal or more. */
+static const char *coordinate(const char *p, const char *end, uint32_t hi, int32_t *q, int *decimals)
 {
     uint64_t whole = 0, frac = 0, scale = 1;
     const char *start = p;
@@ -54,7 +55,11 @@ static const char *coordinate(const char *p, const char *end, uint32_t hi, int32
     if (p < end && *p == '.') {
         const char *d = ++p;
         for (; p < end && *p >= '0' && *p <= '9'; p++) {
-            if (scale == 1000000000u) return NULL;
+            if (scale == 1000000000u) {
+                while (p < end && *p >= '0' && *p <= '9') p++;
+                *decimals = p == end;
+                return NULL;
+            }
             frac = frac * 10 + (uint64_t)(*p - '0');
             scale *= 10;
         }
@@ -95,9 +100,10 @@ static int parse_event(script *s, const char *p, const char *end, const char *wh
              where, (int)(p - line) + 1);
         return -1;
     }
-    /* "F:name" or "F name", in a file and inline alike. */
+    /* "F:name" or "F name" (or "F: name"), in a file and inline alike. */
     if (q < end && *q == ':') {
         q++;
+        while (q < end && (*q == ' ' || *q == '\t')) q++;
     } else if (q < end && (*q == ' ' || *q == '\t')) {
         while (q < end && (*q == ' ' || *q == '\t')) q++;
     } else {
@@ -116,6 +122,7 @@ static int parse_event(script *s, const char *p, const char *end, const char *wh
         ev.kind = SCRIPT_DRAG;
         for (k = 0; k < 2; k++) {
             const char *at, *num;
+            int decimals = 0;
             if (q == end || (*q != ' ' && *q != '\t')) {
                 fail(err, errlen, "%s, column %d: drag wants X and Y in units (drag X Y)", where,
                      (int)(q - line) + 1);
@@ -124,10 +131,15 @@ static int parse_event(script *s, const char *p, const char *end, const char *wh
             while (q < end && (*q == ' ' || *q == '\t')) q++;
             num = q;
             while (q < end && *q != ' ' && *q != '\t') q++;
-            at = coordinate(num, q, k == 0 ? WORLD_W : WORLD_H, k == 0 ? &ev.x : &ev.y);
+            at = coordinate(num, q, k == 0 ? WORLD_W : WORLD_H, k == 0 ? &ev.x : &ev.y, &decimals);
+            if (decimals) {
+                fail(err, errlen, "%s, column %d: drag %s '%.*s' has more than 9 decimals (the limit)", where,
+                     (int)(num - line) + 1, k == 0 ? "X" : "Y", (int)(q - num), num);
+                return -1;
+            }
             if (num == q || at != q) {
                 fail(err, errlen, "%s, column %d: drag %s '%.*s' is not a number of units from 0 to %d "
-                     "(decimals allowed)", where, (int)(num - line) + 1, k == 0 ? "X" : "Y",
+                     "(up to 9 decimals)", where, (int)(num - line) + 1, k == 0 ? "X" : "Y",
                      (int)(q - num), num, k == 0 ? WORLD_W : WORLD_H);
                 return -1;
             }
@@ -229,6 +241,12 @@ int script_parse_file(script *s, const char *path, char *err, size_t errlen)
         char *p = line, *hash;
         lineno++;
         snprintf(where, sizeof where, "%s:%d", path, lineno);
+        /* A UTF-8 byte-order mark (some editors write one) is not part of
+         * the first line; columns count from after it. */
+        if (lineno == 1 && len >= 3 && memcmp(line, "\xEF\xBB\xBF", 3) == 0) {
+            memmove(line, line + 3, (size_t)len - 2);
+            len -= 3;
+        }
         if (len == -2) {
             fail(err, errlen, "%s: line longer than %d characters", where, (int)sizeof line - 1);
             goto bad;

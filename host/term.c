@@ -29,8 +29,11 @@ static const char SEQ_ENTER[] =
 static const char SEQ_LEAVE[] =
     "\x1b\x1b[?2026l\x1b[0m\x1b[?1006l\x1b[?1002l\x1b[?1000l\x1b[?7h\x1b[?25h\x1b[?1049l";
 
-/* Signals whose default action would kill us with the terminal still raw. */
-static const int EXIT_SIGNALS[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT };
+/* Signals whose default action would kill us with the terminal still raw:
+ * the asked-for ends, SIGPIPE (a --sound-out FIFO's reader gone), and the
+ * faults (SIGABRT from a failed check among them). */
+static const int EXIT_SIGNALS[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE,
+                                    SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL };
 #define N_EXIT_SIGNALS ((int)(sizeof EXIT_SIGNALS / sizeof EXIT_SIGNALS[0]))
 
 /* Everything below is touched from signal handlers, hence sig_atomic_t for
@@ -117,21 +120,29 @@ static void our_signals(sigset_t *set)
     sigaddset(set, SIGTSTP);
 }
 
-/* A file the program is writing, removed if a signal ends it (unlink is
- * async-signal-safe): no half-written file is left behind. */
-static const char *volatile g_unlink_on_signal;
-
-void term_unlink_on_signal(const char *path) { g_unlink_on_signal = path; }
-
+/* Restores the terminal, and with it the handlers that were there before
+ * term_open (the program's, which remove its temporaries, or the default),
+ * then raises the signal again: blocked while this handler runs, it is
+ * taken by those as soon as this returns, so the program ends as the
+ * signal says (its status 128 + the signal's number). */
 static void on_exit_signal(int sig)
 {
-    if (g_unlink_on_signal)
-        unlink(g_unlink_on_signal);
     term_close();
-    /* exit() is not async-signal-safe (atexit handlers, stdio locks), so
-     * terminate directly; the terminal has already been restored above. */
-    _exit(sig == SIGINT ? 130 : 128 + sig);
+    raise(sig);
 }
+
+/* A sanitizer that stops the program does not raise a signal: it calls
+ * back before it exits, and the terminal is restored there too. */
+#if defined(__SANITIZE_ADDRESS__)
+#define TERM_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define TERM_SANITIZED 1
+#endif
+#endif
+#ifdef TERM_SANITIZED
+void __sanitizer_set_death_callback(void (*callback)(void));
+#endif
 
 static void on_winch(int sig)
 {
@@ -232,8 +243,12 @@ int term_open(char *err, unsigned long errlen)
      * interrupt the SIGINT restore. */
     sa.sa_mask = block;
     sa.sa_handler = on_exit_signal;
-    for (i = 0; i < N_EXIT_SIGNALS; i++)
-        sigaction(EXIT_SIGNALS[i], &sa, &g_old_exit[i]);
+    for (i = 0; i < N_EXIT_SIGNALS; i++) {
+        sigaction(EXIT_SIGNALS[i], NULL, &g_old_exit[i]);
+        /* Ignored when we came (nohup): left ignored. */
+        if (g_old_exit[i].sa_handler != SIG_IGN)
+            sigaction(EXIT_SIGNALS[i], &sa, NULL);
+    }
     /* SA_RESTART so a resize does not make the caller's read()/write() fail. */
     sa.sa_flags = SA_RESTART;
     sa.sa_handler = on_winch;
@@ -244,6 +259,9 @@ int term_open(char *err, unsigned long errlen)
     if (!g_atexit_done) {
         /* Covers a normal exit() or return from main without term_close. */
         atexit(term_close);
+#ifdef TERM_SANITIZED
+        __sanitizer_set_death_callback(term_close);
+#endif
         g_atexit_done = 1;
     }
 
@@ -295,12 +313,15 @@ void term_size(int *cols, int *rows)
         *rows = r;
 }
 
-/* First numeric parameter of a CSI sequence, or -1 if it has none. */
+/* First numeric parameter of a CSI sequence, or -1 if it has none. Held
+ * at CSI_PARAM_MAX, as map_mouse holds its numbers, so that any run of
+ * digits typed or pasted is one key code no key has. */
+#define CSI_PARAM_MAX 100000
 static int csi_first_param(const unsigned char *p, int n)
 {
     int v = -1, i;
     for (i = 0; i < n && p[i] >= '0' && p[i] <= '9'; i++)
-        v = (v < 0 ? 0 : v) * 10 + (p[i] - '0');
+        v = v >= CSI_PARAM_MAX ? CSI_PARAM_MAX : (v < 0 ? 0 : v) * 10 + (p[i] - '0');
     return v;
 }
 

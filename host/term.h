@@ -9,19 +9,17 @@
 #include "../firmware/io.h"
 
 /* Enters raw mode (no echo, non-canonical, non-blocking reads), the alternate
- * screen, hides the cursor, and installs handlers so that SIGINT/SIGTERM/SIGHUP
- * restore the terminal and exit (130 for SIGINT, 128+sig otherwise); atexit
- * restores it too. Returns 0, or -1 with a message in err if stdin/stdout is
+ * screen, hides the cursor, and installs handlers so that SIGINT, SIGTERM, SIGHUP,
+ * SIGQUIT, SIGPIPE and the faults restore the terminal, then take the signal
+ * as the handlers before term_open would have (so the program's own removal
+ * of its temporaries runs, and the exit status is the signal's); atexit and
+ * a sanitizer's end restore it too. Returns 0, or -1 with a message in err if stdin/stdout is
  * not a terminal (err may be NULL). Calling it while already open is a no-op. */
 int term_open(char *err, unsigned long errlen);
 
 /* Restores everything term_open changed. Idempotent and safe to call from a
  * signal handler (only write(), tcsetattr(), sigaction(), sigprocmask()). */
 void term_close(void);
-
-/* A file being written (a .tmp), removed if a signal ends the program;
- * NULL: none. The string must stay valid. */
-void term_unlink_on_signal(const char *path);
 
 /* Current terminal size in character cells; falls back to 80x24. */
 void term_size(int *cols, int *rows);

@@ -39,16 +39,22 @@ static void header(unsigned char h[44], uint32_t rate, uint32_t samples)
 int wav_open(wav_file *w, const char *path, uint32_t rate, char *err, size_t errlen)
 {
     unsigned char h[44];
+    char why[200];
     w->path = path;
     w->rate = rate;
     w->samples = 0;
-    snprintf(w->tmp, sizeof w->tmp, "%s.tmp", path);
-    w->f = fopen(w->tmp, "wb");
-    if (!w->f) {
-        snprintf(err, errlen, "--sound-out %s: %s", path, strerror(errno));
+    w->overflow = 0;
+    w->f = NULL;
+    if (outfile_open(&w->o, path, why, sizeof why) < 0) {
+        snprintf(err, errlen, "--sound-out %s: %s", path, why);
         return -1;
     }
+    w->f = w->o.f;
     header(h, rate, 0);
+    if (!w->o.seekable) {
+        memset(h + 4, 0xFF, 4);
+        memset(h + 40, 0xFF, 4);
+    }
     fwrite(h, 1, sizeof h, w->f);
     return 0;
 }
@@ -57,6 +63,10 @@ void wav_write(wav_file *w, const int16_t *s, int n)
 {
     unsigned char b[512];
     int i, k = 0;
+    if (w->overflow || n > (int)(WAV_MAX_SAMPLES - w->samples)) {
+        w->overflow = 1;
+        return;
+    }
     for (i = 0; i < n; i++) {
         put16(b + k, (uint16_t)s[i]);
         k += 2;
@@ -71,21 +81,27 @@ void wav_write(wav_file *w, const int16_t *s, int n)
 int wav_close(wav_file *w, char *err, size_t errlen)
 {
     unsigned char h[44];
-    int bad;
+    char why[200];
     if (!w->f) return 0;
-    header(h, w->rate, w->samples);
-    bad = fflush(w->f) != 0 || fseek(w->f, 0, SEEK_SET) != 0 || fwrite(h, 1, sizeof h, w->f) != sizeof h;
-    bad |= ferror(w->f);
-    bad |= fclose(w->f) != 0;
-    w->f = NULL;
-    if (bad) {
-        snprintf(err, errlen, "--sound-out %s: write failed (disk full?)", w->path);
-        remove(w->tmp);
+    if (w->overflow) {
+        wav_drop(w);
+        snprintf(err, errlen, "--sound-out %s: the sound grew past the 4 GiB a WAV file's header can "
+                 "describe (%u samples)", w->path, (unsigned)WAV_MAX_SAMPLES);
         return -1;
     }
-    if (rename(w->tmp, w->path) != 0) {
-        snprintf(err, errlen, "--sound-out %s: %s", w->path, strerror(errno));
-        remove(w->tmp);
+    if (w->o.seekable) {
+        header(h, w->rate, w->samples);
+        errno = 0;
+        if (fflush(w->f) != 0 || fseek(w->f, 0, SEEK_SET) != 0 || fwrite(h, 1, sizeof h, w->f) != sizeof h) {
+            snprintf(why, sizeof why, "%s", strerror(errno ? errno : EIO));
+            wav_drop(w);
+            snprintf(err, errlen, "--sound-out %s: %s", w->path, why);
+            return -1;
+        }
+    }
+    w->f = NULL;
+    if (outfile_close(&w->o, why, sizeof why) < 0) {
+        snprintf(err, errlen, "--sound-out %s: %s", w->path, why);
         return -1;
     }
     return 0;
@@ -94,7 +110,6 @@ int wav_close(wav_file *w, char *err, size_t errlen)
 void wav_drop(wav_file *w)
 {
     if (!w->f) return;
-    fclose(w->f);
     w->f = NULL;
-    remove(w->tmp);
+    outfile_drop(&w->o);
 }

@@ -251,15 +251,16 @@ if [ "$rfull" = 0 ] && [ "$rc" = 0 ] && [ "$(ls "$tmp/full-shots" | wc -l)" = 9 
 else fail "redraw_full_and_changed_same_pictures" "status $rfull/$rc, differ:${differ:- none}"; fi
 expect_error "error_redraw_value" "--redraw 'some' is not 'full' or 'changed'" --headless --frames 10 --redraw some "${T[@]}"
 
-# Disk full: the .tmp beside the target is a symlink to /dev/full.
+# Disk full: the PNG's name is a symlink (made here) to /dev/full, which is
+# written through, never renamed over (the link stays a link).
 if [ -w /dev/full ]; then
     mkdir "$tmp/full"
-    ln -s /dev/full "$tmp/full/frame-000010.png.tmp"
+    ln -s /dev/full "$tmp/full/frame-000010.png"
     rm -f "$tmp/e.csv"
     run --headless --frames 10 --screenshot-at 0,10 --out "$tmp/full" --trace "$tmp/e.csv"
-    if [ "$rc" = 2 ] && [ "$(wc -l <"$tmp/err")" = 1 ] && grep -q "No space left" "$tmp/err"; then ok "screenshot_disk_full_error"
+    if [ "$rc" = 2 ] && [ "$(wc -l <"$tmp/err")" = 1 ] && grep -q "frame-000010.png: No space left" "$tmp/err"; then ok "screenshot_disk_full_error"
     else fail "screenshot_disk_full_error" "status $rc: $(one_line)"; fi
-    if [ ! -e "$tmp/full/frame-000010.png" ] && [ ! -L "$tmp/full/frame-000010.png.tmp" ]; then
+    if [ -L "$tmp/full/frame-000010.png" ] && [ -c /dev/full ] && [ "$(ls -A "$tmp/full" | wc -l)" = 2 ]; then
         ok "screenshot_disk_full_no_file"
     else fail "screenshot_disk_full_no_file" "left: $(ls -A "$tmp/full" | tr '\n' ' ')"; fi
     if [ ! -e "$tmp/e.csv" ] && [ ! -e "$tmp/e.csv.tmp" ]; then ok "screenshot_disk_full_no_trace"

@@ -8,6 +8,7 @@
 #include "../firmware/scene.h"
 #include "../host/cli.h"
 #include "../host/hal_host.h"
+#include "../host/outfile.h"
 #include "../host/png.h"
 #include "../host/script.h"
 #include "../host/term.h"
@@ -17,7 +18,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 /* 65536 events each: far too big for the stack. */
@@ -975,19 +980,22 @@ static void png_write_file_and_failures(void)
     CHECK_STR_HAS(err, "No such file");
     CHECK(!exists(missing));
 
-    /* Disk full: path.tmp is a symlink to /dev/full, so every write fails
-     * with ENOSPC; png_write must say so and leave neither name. */
+    /* Disk full: the path is a symlink to /dev/full, so every write fails
+     * with ENOSPC; png_write must say so, write the device in place and
+     * leave the link a link (before, it renamed a file over the link). */
     full = test_tmp_path("full.png");
     full_tmp = test_tmp_path("full.png.tmp");
     if (access("/dev/full", W_OK) != 0) {
         fprintf(stderr, "    note: no writable /dev/full, disk-full case skipped\n");
-    } else if (symlink("/dev/full", full_tmp) != 0) {
+    } else if (symlink("/dev/full", full) != 0) {
         TEST_FAIL("symlink: %s", strerror(errno));
     } else {
+        struct stat st;
         CHECK_EQ(png_write(full, px, 64, 48, err, sizeof err), -1);
         CHECK_STR_HAS(err, "No space left");
         CHECK_STR_HAS(err, full);
-        CHECK(!exists(full));
+        CHECK(lstat(full, &st) == 0 && S_ISLNK(st.st_mode));
+        CHECK(stat("/dev/full", &st) == 0 && S_ISCHR(st.st_mode));
         CHECK(!exists(full_tmp));
     }
 
@@ -1013,7 +1021,7 @@ static void draw_black(int w, int h)
 
 static void live_screenshot_result_in_status_line(void)
 {
-    static const char *const names[] = { "screenshot-001.png", "screenshot-002.png", "screenshot-002.png.tmp" };
+    static const char *const names[] = { "screenshot-001.png", "screenshot-002.png" };
     static const char info[] = "Chain2  scale 1  60 fps";
     char dir[300], not_dir[300], line[512], want[400];
     if (test_make_tmpdir("host") < 0) return;
@@ -1041,21 +1049,8 @@ static void live_screenshot_result_in_status_line(void)
     CHECK_STR_HAS(line, "Not a directory");
     CHECK_STR_HAS(line, info);
 
-    /* Disk full (the .tmp is /dev/full): ENOSPC named, no file left. */
+    /* (A full disk while a PNG is written: outfile_full_disk_keeps_the_old_file.) */
     host_set_screenshot_dir(dir);
-    if (access("/dev/full", W_OK) != 0) {
-        fprintf(stderr, "    note: no writable /dev/full, disk-full case skipped\n");
-    } else if (symlink("/dev/full", test_tmp_path("screenshot-002.png.tmp")) != 0) {
-        TEST_FAIL("symlink: %s", strerror(errno));
-    } else {
-        hal_screenshot();
-        CHECK_EQ(host_screenshot_failed(), 1);
-        host_status_line(line, sizeof line, info, 1);
-        CHECK_MSG(strncmp(line, "cannot write ", 13) == 0, "'%s' should start with the failure", line);
-        CHECK_STR_HAS(line, "screenshot-002.png: No space left on device");
-        CHECK(!exists(test_tmp_path("screenshot-002.png")));
-        CHECK(!exists(test_tmp_path("screenshot-002.png.tmp")));
-    }
 
     /* A failure before the HAL could run (no memory for the frame). */
     host_screenshot_error("out of memory for the screenshot");
@@ -1069,7 +1064,320 @@ static void live_screenshot_result_in_status_line(void)
     CHECK_STR_HAS(line, "60 fps  saved ");
     CHECK_STR_HAS(line, "screenshot-002.png");
     host_set_screenshot_dir(".");
+    test_remove_tmpdir(names, 2);
+}
+
+
+/* ---- output files (host/outfile.c) ---- */
+
+/* How many names a directory holds (. and .. aside), or -1. */
+static int entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    const struct dirent *e;
+    int n = 0;
+    if (!d) return -1;
+    while ((e = readdir(d)) != NULL)
+        if (strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0) n++;
+    closedir(d);
+    return n;
+}
+
+static int file_is(const char *path, const char *want)
+{
+    char buf[256];
+    size_t n;
+    FILE *f = fopen(path, "rb");
+    if (!f) return 0;
+    n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return strcmp(buf, want) == 0;
+}
+
+static int put(const char *path, const char *text)
+{
+    outfile o;
+    char why[200];
+    if (outfile_open(&o, path, why, sizeof why) < 0) {
+        snprintf(err, sizeof err, "%s", why);
+        return -1;
+    }
+    fputs(text, o.f);
+    return outfile_close(&o, err, sizeof err);
+}
+
+/* A regular file is replaced whole, by a temporary whose name is new: an
+ * old "FILE.tmp" is not touched, and until the close the file is as it was. */
+static void outfile_regular_files_replaced_whole(void)
+{
+    static const char *const names[] = { "a.csv", "a.csv.tmp", "b.csv" };
+    const char *a, *atmp;
+    outfile o;
+    char why[200];
+    struct stat st;
+    if (test_make_tmpdir("out") < 0) return;
+    a = test_tmp_path("a.csv");
+    atmp = test_tmp_path("a.csv.tmp");
+    write_tmp("a.csv", "old", 3);
+    write_tmp("a.csv.tmp", "someone's", 9);
+    chmod(a, 0640);
+    CHECK_MSG(outfile_open(&o, a, why, sizeof why) == 0, "%s", why);
+    fputs("new", o.f);
+    fflush(o.f);
+    CHECK(file_is(a, "old"));
+    CHECK_EQ(entries(test_tmpdir), 3); /* a.csv, a.csv.tmp and the temporary */
+    CHECK_MSG(outfile_close(&o, err, sizeof err) == 0, "%s", err);
+    CHECK(file_is(a, "new"));
+    CHECK(file_is(atmp, "someone's"));
+    CHECK(stat(a, &st) == 0 && (st.st_mode & 0777) == 0640);
+    CHECK_EQ(entries(test_tmpdir), 2);
+    /* Dropped: the temporary goes, the file stays as it was. */
+    CHECK(outfile_open(&o, a, why, sizeof why) == 0);
+    fputs("half", o.f);
+    outfile_drop(&o);
+    CHECK(file_is(a, "new"));
+    CHECK_EQ(entries(test_tmpdir), 2);
+    /* A name not there yet. */
+    CHECK_MSG(put(test_tmp_path("b.csv"), "b") == 0, "%s", err);
+    CHECK(file_is(test_tmp_path("b.csv"), "b"));
     test_remove_tmpdir(names, 3);
+}
+
+/* A symlink to a file: the file replaced, the link kept; a link to nothing
+ * refused; a FIFO written in place, never renamed over. */
+static void outfile_links_and_fifos(void)
+{
+    static const char *const names[] = { "target", "link", "dangling", "fifo" };
+    const char *link = test_tmp_path("link"), *fifo;
+    struct stat st;
+    outfile o;
+    char why[200];
+    pid_t pid;
+    int status;
+    if (test_make_tmpdir("out") < 0) return;
+    link = test_tmp_path("link");
+    write_tmp("target", "old", 3);
+    CHECK(symlink("target", link) == 0);
+    CHECK_MSG(put(link, "new") == 0, "%s", err);
+    CHECK(lstat(link, &st) == 0 && S_ISLNK(st.st_mode));
+    CHECK(file_is(test_tmp_path("target"), "new"));
+    CHECK(symlink("nowhere", test_tmp_path("dangling")) == 0);
+    CHECK_EQ(outfile_open(&o, test_tmp_path("dangling"), why, sizeof why), -1);
+    CHECK_STR_HAS(why, "symbolic link to nothing");
+    CHECK(lstat(test_tmp_path("dangling"), &st) == 0 && S_ISLNK(st.st_mode));
+    CHECK(!exists(test_tmp_path("nowhere")));
+
+    fifo = test_tmp_path("fifo");
+    if (mkfifo(fifo, 0600) != 0) {
+        TEST_FAIL("mkfifo: %s", strerror(errno));
+    } else if ((pid = fork()) == 0) {
+        /* The reader: exits 0 if it read exactly "through". */
+        char buf[32];
+        int fd = open(fifo, O_RDONLY);
+        ssize_t n = fd < 0 ? -1 : read(fd, buf, sizeof buf);
+        _exit(n == 7 && memcmp(buf, "through", 7) == 0 ? 0 : 1);
+    } else {
+        CHECK_MSG(outfile_open(&o, fifo, why, sizeof why) == 0, "%s", why);
+        if (o.f) {
+            CHECK_EQ(o.seekable, 0);
+            fputs("through", o.f);
+            CHECK_MSG(outfile_close(&o, err, sizeof err) == 0, "%s", err);
+        }
+        CHECK(waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0);
+        CHECK(lstat(fifo, &st) == 0 && S_ISFIFO(st.st_mode));
+    }
+    test_remove_tmpdir(names, 4);
+}
+
+/* A full disk while a regular file is written (the temporary's descriptor
+ * made /dev/full's): the error named, the temporary gone, the old file as it was. */
+static void outfile_full_disk_keeps_the_old_file(void)
+{
+    static const char *const names[] = { "keep.png" };
+    static char big[65536];
+    const char *keep;
+    outfile o;
+    char why[200];
+    int full = open("/dev/full", O_WRONLY);
+    if (full < 0) {
+        fprintf(stderr, "    note: no /dev/full, disk-full case skipped\n");
+        return;
+    }
+    if (test_make_tmpdir("out") < 0) {
+        close(full);
+        return;
+    }
+    keep = test_tmp_path("keep.png");
+    write_tmp("keep.png", "old", 3);
+    CHECK_MSG(outfile_open(&o, keep, why, sizeof why) == 0, "%s", why);
+    if (o.f) {
+        CHECK(dup2(full, fileno(o.f)) >= 0);
+        fwrite(big, 1, sizeof big, o.f);
+        CHECK_EQ(outfile_close(&o, err, sizeof err), -1);
+        CHECK_STR_HAS(err, "No space left on device");
+    }
+    close(full);
+    CHECK(file_is(keep, "old"));
+    CHECK_EQ(entries(test_tmpdir), 1);
+    test_remove_tmpdir(names, 1);
+}
+
+/* A path of 4095 characters (the longest there is): its temporary cannot
+ * take its name, so a run that fails leaves the old file, and one that
+ * succeeds replaces it. */
+static void outfile_longest_path(void)
+{
+    char path[4096], dir[4096];
+    size_t n;
+    outfile o;
+    char why[200];
+    if (test_make_tmpdir("out") < 0) return;
+    snprintf(dir, sizeof dir, "%s", test_tmpdir);
+    /* Directories of 200 characters, then a file name that ends at 4095. */
+    while (strlen(dir) + 1 + 200 + 1 + 100 < 4095) {
+        n = strlen(dir);
+        dir[n] = '/';
+        memset(dir + n + 1, 'd', 200);
+        dir[n + 201] = '\0';
+        CHECK(mkdir(dir, 0700) == 0);
+    }
+    n = strlen(dir);
+    memcpy(path, dir, n);
+    path[n] = '/';
+    memset(path + n + 1, 'f', 4095 - n - 1);
+    path[4095] = '\0';
+    CHECK_EQ(strlen(path), 4095);
+    {
+        FILE *f = fopen(path, "w");
+        CHECK(f != NULL);
+        if (f) {
+            fputs("old", f);
+            fclose(f);
+        }
+    }
+    CHECK_MSG(outfile_open(&o, path, why, sizeof why) == 0, "%s", why);
+    if (o.f) {
+        fputs("half", o.f);
+        outfile_drop(&o);
+    }
+    CHECK(file_is(path, "old"));
+    CHECK_MSG(put(path, "new") == 0, "%s", err);
+    CHECK(file_is(path, "new"));
+    CHECK_EQ(entries(dir), 1);
+    {
+        char cmd[200];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", test_tmpdir);
+        CHECK(system(cmd) == 0);
+    }
+}
+
+/* A signal while a temporary is open: the temporary removed, and the
+ * program ends by that signal. */
+static void outfile_signal_removes_temporaries(void)
+{
+    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP, SIGPIPE };
+    size_t k;
+    if (test_make_tmpdir("out") < 0) return;
+    for (k = 0; k < sizeof sigs / sizeof sigs[0]; k++) {
+        int status;
+        pid_t pid = fork();
+        if (pid == 0) {
+            outfile a, b;
+            char why[200];
+            signal(sigs[k], SIG_DFL);
+            outfile_catch_signals();
+            if (outfile_open(&a, test_tmp_path("t.csv"), why, sizeof why) < 0 ||
+                outfile_open(&b, test_tmp_path("s.wav"), why, sizeof why) < 0)
+                _exit(3);
+            fputs("half", a.f);
+            fflush(a.f);
+            raise(sigs[k]);
+            _exit(4);
+        }
+        CHECK(waitpid(pid, &status, 0) == pid);
+        CHECK_MSG(WIFSIGNALED(status) && WTERMSIG(status) == sigs[k], "signal %d: status %#x", sigs[k], status);
+        CHECK_MSG(entries(test_tmpdir) == 0, "signal %d left %d files", sigs[k], entries(test_tmpdir));
+    }
+    test_remove_tmpdir(NULL, 0);
+}
+
+/* Two outputs name one file: by name, through a link, and "-". */
+static void outfile_same_file_found(void)
+{
+    static const char *const names[] = { "x", "ln" };
+    outfile_id a, b;
+    char rel[300];
+    if (test_make_tmpdir("out") < 0) return;
+    outfile_identify(&a, test_tmp_path("x"));
+    snprintf(rel, sizeof rel, "%s/./x", test_tmpdir);
+    outfile_identify(&b, rel);
+    CHECK(outfile_same(&a, &b)); /* neither there yet: the directory and name */
+    write_tmp("x", "", 0);
+    CHECK(symlink("x", test_tmp_path("ln")) == 0);
+    outfile_identify(&a, test_tmp_path("x"));
+    outfile_identify(&b, test_tmp_path("ln"));
+    CHECK(outfile_same(&a, &b)); /* there: device and inode */
+    outfile_identify(&b, test_tmp_path("y"));
+    CHECK(!outfile_same(&a, &b));
+    outfile_identify(&a, "-");
+    outfile_identify(&b, "-");
+    CHECK(outfile_same(&a, &b) || a.chardev);
+    outfile_identify(&a, "/dev/null");
+    outfile_identify(&b, "/dev/null");
+    CHECK(!outfile_same(&a, &b)); /* a character device: sharing it is harmless */
+    test_remove_tmpdir(names, 2);
+}
+
+/* The terminal's numbers are held, not overflowed (UBSan stopped here). */
+static void terminal_huge_parameters(void)
+{
+    term_input in = feed("\x1b[99999999999A");
+    CHECK_EQ(in.buttons, BTN_SCALE_UP);
+    in = feed("\x1b[1111111111111111111111~");
+    CHECK_EQ(in.buttons, 0); /* no key is 11 when cut short */
+    in = feed("\x1b[99999999999;5P");
+    CHECK_EQ(in.buttons, 0);
+    in = feed("\x1b[11~");
+    CHECK_EQ(in.buttons, BTN_HELP);
+}
+
+/* A byte-order mark before the first line; "F: name"; the limit of
+ * decimals named as the reason. */
+static void script_bom_colon_space_decimals(void)
+{
+    static const char bom[] = "\xEF\xBB\xBF" "10 help\n20: next\n";
+    static const char *const names[] = { "bom.txt", "bad.txt" };
+    const char *path;
+    if (test_make_tmpdir("host") < 0) return;
+    path = write_tmp("bom.txt", bom, sizeof bom - 1);
+    script_reset();
+    CHECK_MSG(script_parse_file(&sc, path, err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(sc.n, 2);
+    CHECK_EQ(sc.ev[0].buttons, BTN_HELP);
+    CHECK_EQ(sc.ev[1].buttons, BTN_NEXT);
+    path = write_tmp("bad.txt", "\xEF\xBB\xBF" "10 jump\n", 11);
+    script_reset();
+    CHECK_EQ(script_parse_file(&sc, path, err, sizeof err), -1);
+    CHECK_STR_HAS(err, "bad.txt:1, column 4: unknown button 'jump'");
+    script_reset();
+    CHECK_MSG(script_parse_inline(&sc, "10: next,12:\thelp", err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(sc.n, 2);
+    CHECK_EQ(sc.ev[0].buttons, BTN_NEXT);
+    script_reset();
+    CHECK_EQ(script_parse_inline(&sc, "5:drag 0.1234567891 5", err, sizeof err), -1);
+    CHECK_STR_HAS(err, "drag X '0.1234567891' has more than 9 decimals");
+    CHECK_EQ(script_parse_inline(&sc, "5:drag 3 0.123456789", err, sizeof err), 0);
+    test_remove_tmpdir(names, 2);
+}
+
+/* 16.7 M frames of sound fill a WAV's 32-bit sizes: one more is refused. */
+static void cli_wav_over_4_gib(void)
+{
+    CHECK_EQ(cli("--headless", "--frames", "16777215", "--sound-out", "s.wav", NULL), 0);
+    EXPECT_CLI_ERROR(cli("--headless", "--frames", "16777216", "--sound-out", "s.wav", NULL), "4 GiB",
+                     "16777215 frames");
+    CHECK_EQ(cli("--headless", "--frames", "16777216", NULL), 0);
 }
 
 static void crc_at_lists_parse_and_are_checked(void)
@@ -1114,4 +1422,9 @@ TEST_SUITE(host,
            TEST(png_stream_is_valid),
            TEST(png_stream_rejects_bad_sizes),
            TEST(png_write_file_and_failures),
-           TEST(live_screenshot_result_in_status_line));
+           TEST(live_screenshot_result_in_status_line),
+           TEST(outfile_regular_files_replaced_whole), TEST(outfile_links_and_fifos),
+           TEST(outfile_full_disk_keeps_the_old_file), TEST(outfile_longest_path),
+           TEST(outfile_signal_removes_temporaries), TEST(outfile_same_file_found),
+           TEST(terminal_huge_parameters), TEST(script_bom_colon_space_decimals),
+           TEST(cli_wav_over_4_gib));

@@ -33,7 +33,7 @@ stellaris-size: $(STELLARIS_ELF)
 	    $$1 == ".bss" { b += $$2 } END { printf "stellaris: flash %d, static RAM %d bytes (%s)\n", t + d, d + b, "$<" }'
 
 # The screen-dump converter the test and the picture use (host code).
-$(OLED_PPM): $(call obj,san,tests/oled_ppm.c host/png.c)
+$(OLED_PPM): $(call obj,san,tests/oled_ppm.c host/png.c host/outfile.c)
 	$(call link,$(CC),$(SAN))
 
 # make cross and make test build these too (make test's recipe reads the

@@ -738,10 +738,15 @@ static int accuracy(void)
 int main(int argc, char **argv)
 {
     if (argc >= 2 && strcmp(argv[1], "bench") == 0) {
-        char *end;
-        long r = argc > 2 ? strtol(argv[2], &end, 10) : 31;
-        if (argc > 3 || (argc > 2 && (*end || end == argv[2]))) die("usage: lab bench [REPEATS]");
-        return bench((int)r);
+        /* Digit by digit, held once past the range: no wrap, no sign. */
+        const char *p = argc > 2 ? argv[2] : "31";
+        int r = 0;
+        if (argc > 3) die("usage: lab bench [REPEATS]");
+        for (; *p >= '0' && *p <= '9'; p++)
+            if (r <= 256) r = r * 10 + (*p - '0');
+        if (*p || r < 30 || r > 256)
+            die("bench: repeats '%s' is not a whole number from 30 to 256", argc > 2 ? argv[2] : "31");
+        return bench(r);
     }
     if (argc == 2 && strcmp(argv[1], "accuracy") == 0) return accuracy();
     if (argc == 2 && strcmp(argv[1], "charts") == 0) return lab_charts(ACC_DIR, "build/bench", "docs");
