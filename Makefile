@@ -106,7 +106,7 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit build/test/ballspring build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # ---------------------------------------------------------------- docs ----
@@ -207,17 +207,20 @@ qemu-test: $(CROSS_ELF) build/test/ballspring
 
 # ---------------------------------------------------------------- fuzz ----
 # libFuzzer harnesses (clang): the script parser, the command-line parser,
-# and the core fed arbitrary button streams (tests/fuzz_*.c). make test runs
+# the core fed arbitrary button streams, and the terminal's input decoder
+# (tests/fuzz_*.c). make test runs
 # each for a few seconds (tests/run.sh); make fuzz for FUZZ_SECONDS each, in
 # build/fuzz/corpus-NAME, seeded from tests/corpus/NAME and tests/crashes/
 # and kept between runs, so tests/ is never written.
 FUZZ_SECONDS ?= 60
-FUZZ_BINS = build/fuzz/script build/fuzz/cli build/fuzz/core
+FUZZ_BINS = build/fuzz/script build/fuzz/cli build/fuzz/core build/fuzz/term
 build/fuzz/script: $(call obj,fuzz,tests/fuzz_script.c host/script.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
 build/fuzz/cli: $(call obj,fuzz,tests/fuzz_cli.c host/cli.c host/script.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
 build/fuzz/core: $(call obj,fuzz,tests/fuzz_core.c $(FW_SRC))
+	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
+build/fuzz/term: $(call obj,fuzz,tests/fuzz_term.c host/term.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
 fuzz: $(FUZZ_BINS)
 	tests/fuzz.sh $(FUZZ_SECONDS) build/fuzz

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # cli.sh: checks the built program's command line from outside: hashes, error
-# messages and exit status, trace CSV, screenshots. Usage: tests/cli.sh PROGRAM
+# messages and exit status, trace CSV, screenshots, output paths and
+# signals. Usage: tests/cli.sh PROGRAM [LAB]   (LAB: build/lab/lab, whose
+# bench argument is checked too)
 set -u
 
-prog=${1:?usage: tests/cli.sh PROGRAM}
+prog=${1:?usage: tests/cli.sh PROGRAM [LAB]}
+lab=${2:-}
 case $prog in /*) ;; *) prog=$PWD/$prog ;; esac
 if [ ! -x "$prog" ]; then
     echo "cli.sh: $prog is not an executable" >&2
@@ -304,11 +307,34 @@ if command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>
     size=$(stat -c %s "$tmp/live.wav" 2>/dev/null || echo 0)
     if [ "$size" -gt 44 ] && [ $(((size - 44) % 256)) = 0 ] && [ ! -e "$tmp/live.wav.tmp" ]; then ok "live_sound_out"
     else fail "live_sound_out" "$size bytes"; fi
-    # Ctrl-C ends the toy (status 130) with no sound file, whole or half.
+    # Ctrl-C ends the toy (status 130: by the signal) with no sound file,
+    # whole or half, and the terminal given back.
+    leave=$'\e[?1049l'
+    mkdir "$tmp/int"
     (sleep 2; printf '\003'; sleep 1) |
-        $watchdog script -qec "stty cols 100 rows 30; '$prog' --sound-out '$tmp/int.wav'" "$tmp/live4.log" >/dev/null 2>&1
-    if [ ! -e "$tmp/int.wav" ] && [ ! -e "$tmp/int.wav.tmp" ] && grep -aq 'Chain2' "$tmp/live4.log"; then ok "live_interrupt_leaves_no_sound_file"
-    else fail "live_interrupt_leaves_no_sound_file" "$(ls "$tmp" | grep int.wav)"; fi
+        $watchdog script -qec "stty cols 100 rows 30; '$prog' --sound-out '$tmp/int/int.wav'" "$tmp/live4.log" >/dev/null 2>&1
+    rc=$?
+    if [ "$rc" = 130 ] && [ -z "$(ls -A "$tmp/int")" ] && grep -aq 'Chain2' "$tmp/live4.log" && grep -aqF "$leave" "$tmp/live4.log"; then
+        ok "live_interrupt_leaves_no_sound_file"
+    else fail "live_interrupt_leaves_no_sound_file" "status $rc, left: $(ls -A "$tmp/int")"; fi
+    # A WAV that cannot be opened: said where it can be read, not on the
+    # alternate screen that is wiped as the toy ends.
+    (sleep 2; printf q; sleep 1) |
+        $watchdog script -qec "stty cols 100 rows 30; '$prog' --sound-out '$tmp/nodir/x.wav'" "$tmp/live5.log" >/dev/null 2>&1
+    rc=$?
+    log=$(cat -v "$tmp/live5.log")
+    after=${log##*"$(printf '%s' "$leave" | cat -v)"}
+    if [ "$rc" = 2 ] && printf '%s' "$after" | grep -q "ballspring: --sound-out $tmp/nodir/x.wav: No such file"; then ok "live_file_error_seen"
+    else fail "live_file_error_seen" "status $rc; after the terminal was given back: '$(printf '%s' "$after" | tail -c 200)'"; fi
+    # A CSI parameter of 11 digits (signed overflow before): ignored, the
+    # toy goes on and quits normally, the terminal given back last.
+    (sleep 2; printf '\033[99999999999A\033[1111111111111111~'; sleep 1; printf q; sleep 1) |
+        $watchdog script -qec "stty cols 100 rows 30; '$prog'" "$tmp/live6.log" >/dev/null 2>&1
+    rc=$?
+    log=$(cat -v "$tmp/live6.log")
+    after=${log##*"$(printf '%s' "$leave" | cat -v)"}
+    if [ "$rc" = 0 ] && grep -aqF "$leave" "$tmp/live6.log" && ! printf '%s' "$after" | grep -qF '^['; then ok "live_huge_csi_parameter"
+    else fail "live_huge_csi_parameter" "status $rc, $(grep -acF "$leave" "$tmp/live6.log") restores: $(tail -c 200 "$tmp/live6.log" | cat -v)"; fi
     (sleep 2; printf q; sleep 1) |
         TERM=xterm-256color COLORTERM=truecolor $watchdog script -qec "stty cols 100 rows 30; '$prog'" "$tmp/live3.log" >/dev/null 2>&1
     if grep -aq '38;2;' "$tmp/live3.log"; then ok "live_24bit_colours"
@@ -459,6 +485,174 @@ else fail "sound_out_nothing_on_bad_args" "status $rc"; fi
 run --sound-crc
 if [ "$rc" = 2 ] && grep -q -- "--sound-crc need --headless" "$tmp/err"; then ok "sound_crc_needs_headless"
 else fail "sound_crc_needs_headless" "status $rc, '$(one_line)'"; fi
+
+# ---- output paths: nothing at them clobbered (README, "Robustness") ----
+# Only paths made here: a FIFO, links (to /dev/null, /dev/stdout, a file);
+# /dev itself is never named as an output, so an old build that renamed
+# over its outputs could not harm it.
+
+o=$tmp/outs
+mkdir "$o"
+# A FIFO is written in place: its reader gets the CSV, and it stays a FIFO.
+mkfifo "$o/fifo"
+$watchdog cat "$o/fifo" >"$o/fifo.got" &
+catpid=$!
+run --headless --frames 10 --trace "$o/fifo"
+frc=$rc
+if [ -p "$o/fifo" ]; then wait $catpid; else kill $catpid 2>/dev/null; wait $catpid 2>/dev/null; fi
+if [ "$frc" = 0 ] && [ -p "$o/fifo" ] && [ "$(wc -l <"$o/fifo.got")" = 45 ] && [ "$(head -n 1 "$o/fifo.got")" = "frame,body,point,x,y,r" ]; then
+    ok "out_fifo_written_in_place"
+else fail "out_fifo_written_in_place" "status $frc, $(wc -l <"$o/fifo.got") lines read, fifo $(stat -c %F "$o/fifo")"; fi
+# A link to a file: the file replaced whole, the link kept.
+printf 'old\n' >"$o/real.csv"
+ln -s real.csv "$o/link.csv"
+run --headless --frames 10 --trace "$o/link.csv"
+if [ "$rc" = 0 ] && [ -L "$o/link.csv" ] && [ "$(wc -l <"$o/real.csv")" = 45 ]; then ok "out_link_to_file_kept"
+else fail "out_link_to_file_kept" "status $rc, link.csv $(stat -c %F "$o/link.csv"), real.csv $(wc -l <"$o/real.csv") lines"; fi
+# A link to a device (/dev/null): written through, the link kept.
+ln -s /dev/null "$o/null.wav"
+run --headless --frames 10 --sound-out "$o/null.wav"
+if [ "$rc" = 0 ] && [ -L "$o/null.wav" ] && [ -c /dev/null ]; then ok "out_link_to_device_kept"
+else fail "out_link_to_device_kept" "status $rc: $(one_line)"; fi
+# A link to nothing: refused, and left as it was.
+ln -s nowhere "$o/dangling.csv"
+run --headless --frames 10 --trace "$o/dangling.csv"
+if [ "$rc" = 2 ] && grep -q "dangling.csv: a symbolic link to nothing" "$tmp/err" && [ -L "$o/dangling.csv" ] && [ ! -e "$o/nowhere" ]; then
+    ok "out_link_to_nothing_refused"
+else fail "out_link_to_nothing_refused" "status $rc: $(one_line)"; fi
+# - is standard output; so is a link to /dev/stdout, whichever file that is.
+(cd "$o" && $watchdog "$prog" --headless --frames 5 --trace - --quiet >"$o/dash.out" 2>"$tmp/err")
+rc=$?
+if [ "$rc" = 0 ] && [ "$(wc -l <"$o/dash.out")" = 25 ] && [ ! -e "$o/-" ]; then ok "out_dash_is_stdout"
+else fail "out_dash_is_stdout" "status $rc, $(wc -l <"$o/dash.out") lines: $(one_line)"; fi
+ln -s /dev/stdout "$o/so"
+printf 'before\n' >"$o/so.out"
+$watchdog "$prog" --headless --frames 5 --trace "$o/so" --quiet >>"$o/so.out" 2>"$tmp/err"
+rc=$?
+if [ "$rc" = 0 ] && [ -L "$o/so" ] && [ "$(wc -l <"$o/so.out")" = 26 ] && [ "$(head -n 1 "$o/so.out")" = before ]; then
+    ok "out_dev_stdout_written_in_place"
+else fail "out_dev_stdout_written_in_place" "status $rc, so $(stat -c %F "$o/so"), $(wc -l <"$o/so.out") lines: $(one_line)"; fi
+# Piped: the trace streams.
+n=$($watchdog "$prog" --headless --frames 5 --trace "$o/so" --quiet 2>/dev/null | wc -l)
+if [ "$n" = 25 ] && [ -L "$o/so" ]; then ok "out_dev_stdout_piped"; else fail "out_dev_stdout_piped" "$n lines"; fi
+# An old FILE.tmp is someone else's: left alone.
+printf 'keep\n' >"$o/t.csv.tmp"
+run --headless --frames 10 --trace "$o/t.csv"
+if [ "$rc" = 0 ] && [ "$(cat "$o/t.csv.tmp")" = keep ] && [ "$(wc -l <"$o/t.csv")" = 45 ]; then ok "out_old_tmp_left_alone"
+else fail "out_old_tmp_left_alone" "status $rc, t.csv.tmp '$(head -c 40 "$o/t.csv.tmp")'"; fi
+# A path of 4095 characters: a run that fails (its screenshot's name is a
+# directory) leaves the file there as it was; one that succeeds replaces it.
+long=$o
+while [ $((${#long} + 202 + 100)) -lt 4095 ]; do long=$long/$(printf 'd%.0s' $(seq 200)); done
+mkdir -p "$long"
+long=$long/$(printf 'f%.0s' $(seq $((4095 - ${#long} - 1))))
+printf 'keep\n' >"$long"
+mkdir -p "$o/shots/frame-000005.png"
+run --headless --frames 10 --trace "$long" --screenshot-at 5 --out "$o/shots"
+if [ "${#long}" = 4095 ] && [ "$rc" = 2 ] && [ "$(cat "$long" 2>/dev/null)" = keep ]; then ok "out_longest_path_kept_on_failure"
+else fail "out_longest_path_kept_on_failure" "length ${#long}, status $rc, the file: '$(head -c 20 "$long" 2>&1)'"; fi
+run --headless --frames 10 --trace "$long"
+if [ "$rc" = 0 ] && [ "$(wc -l <"$long")" = 45 ] && [ "$(ls -A "$(dirname "$long")" | wc -l)" = 1 ]; then ok "out_longest_path_replaced"
+else fail "out_longest_path_replaced" "status $rc: $(one_line)"; fi
+
+# ---- two outputs at one file: refused before anything is written ----
+mkdir "$o/two"
+expect_error "error_two_outputs_one_file" "--trace and --sound-out both write $o/two/x" --headless --frames 10 --trace "$o/two/x" --sound-out "$o/two/x"
+expect_error "error_two_outputs_by_directory" "both write" --headless --frames 10 --trace "$o/two/x" --sound-out "$o/two/./x"
+expect_error "error_trace_is_a_screenshot" "--trace and --screenshot-at both write" --headless --frames 10 --trace "$o/two/frame-000005.png" --screenshot-at 5 --out "$o/two"
+expect_error "error_trace_with_hash_on_stdout" "--trace and --hash both write to standard output" --headless --frames 10 --trace - --hash
+expect_error "error_sound_is_a_screenshot_name" "where a screenshot may be saved" --headless --frames 10 --sound-out "$o/two/screenshot-001.png" --script 5:screenshot --out "$o/two"
+if [ -z "$(ls -A "$o/two")" ]; then ok "two_outputs_nothing_written"; else fail "two_outputs_nothing_written" "$(ls -A "$o/two")"; fi
+# A WAV's sizes are 32-bit: 16,777,215 frames of sound at most.
+expect_error "error_wav_over_4_gib" "a WAV file holds at most 4 GiB, 16777215 frames" --headless --frames 16777216 --sound-out "$o/two/s.wav"
+
+# ---- standard output: a failed write is exit 2 with a message ----
+# (/dev/full here is only the shell's redirection, never an output path.)
+stdout_check() {
+    if [ "$rc" = 2 ] && grep -q "^ballspring: standard output: $2" "$tmp/err"; then ok "$1"
+    else fail "$1" "status $rc: $(one_line)"; fi
+}
+if [ -w /dev/full ]; then
+    $watchdog "$prog" --headless --frames 10 --hash >/dev/full 2>"$tmp/err"; rc=$?
+    stdout_check "stdout_full_hash" "No space left"
+    $watchdog "$prog" --help >/dev/full 2>"$tmp/err"; rc=$?
+    stdout_check "stdout_full_help" "No space left"
+fi
+$watchdog "$prog" --headless --frames 10 --hash >&- 2>"$tmp/err"; rc=$?
+stdout_check "stdout_closed_hash" "Bad file descriptor"
+$watchdog "$prog" --version >&- 2>"$tmp/err"; rc=$?
+stdout_check "stdout_closed_version" "Bad file descriptor"
+# With stdout closed, the trace must not become descriptor 1 (and get the
+# crc lines); the run fails, and leaves no trace.
+$watchdog "$prog" --headless --frames 10 --trace "$o/fd1.csv" --crc-at 5 >&- 2>"$tmp/err"
+rc=$?
+if [ "$rc" = 2 ] && [ ! -e "$o/fd1.csv" ]; then ok "stdout_closed_trace_not_fd1"
+else fail "stdout_closed_trace_not_fd1" "status $rc, $(grep -c crc "$o/fd1.csv" 2>/dev/null) crc lines in the trace"; fi
+
+# ---- signals: every temporary removed, the signal's status ----
+# sig_run NAME SIGNAL: a long run with a trace and a WAV, the signal sent
+# once both temporaries are there (waited for, not timed).
+sig_run() {
+    local name=$1 sig=$2 num d pid
+    num=$(kill -l "$sig")
+    d=$tmp/sig-$sig
+    mkdir "$d"
+    env --default-signal="$sig" "$prog" --headless --frames 16000000 --trace "$d/t.csv" --sound-out "$d/s.wav" \
+        >/dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 600); do [ "$(ls -A "$d" | wc -l)" -ge 2 ] && break; sleep 0.1; done
+    kill -s "$sig" $pid
+    { wait $pid; } 2>/dev/null
+    rc=$?
+    if [ "$rc" = $((128 + num)) ] && [ -z "$(ls -A "$d")" ]; then ok "$name"
+    else fail "$name" "status $rc, want $((128 + num)); left: $(ls -A "$d" | tr '\n' ' ')"; fi
+}
+if env --default-signal=INT true 2>/dev/null; then
+    sig_run "signal_int_removes_temporaries" INT
+    sig_run "signal_term_removes_temporaries" TERM
+    sig_run "signal_hup_removes_temporaries" HUP
+else echo "note: env has no --default-signal; SIGINT, SIGTERM, SIGHUP not sent"; fi
+# SIGPIPE: the trace's FIFO's reader goes after 1000 bytes.
+d=$tmp/sig-PIPE
+mkdir "$d"
+mkfifo "$d/fifo"
+$watchdog head -c 1000 "$d/fifo" >/dev/null &
+headpid=$!
+$watchdog "$prog" --headless --frames 16000000 --trace "$d/fifo" --sound-out "$d/s.wav" >/dev/null 2>&1
+rc=$?
+kill $headpid 2>/dev/null
+wait $headpid 2>/dev/null
+if [ "$rc" = 141 ] && [ "$(ls -A "$d")" = fifo ]; then ok "signal_pipe_removes_temporaries"
+else fail "signal_pipe_removes_temporaries" "status $rc, want 141; left: $(ls -A "$d" | tr '\n' ' ')"; fi
+
+# ---- scripts: a byte-order mark, "F: name", the limit of decimals ----
+run --headless --frames 30 --script 10:next,20:impulse --hash
+want=$(cat "$tmp/out")
+run --headless --frames 30 --script "10: next,20:  impulse" --hash
+if [ "$rc" = 0 ] && [ "$(cat "$tmp/out")" = "$want" ]; then ok "script_colon_space"
+else fail "script_colon_space" "status $rc: $(one_line)"; fi
+printf '\357\273\27710 next\n20: impulse\n' >"$tmp/bom.txt"
+run --headless --frames 30 --script-file "$tmp/bom.txt" --hash
+if [ "$rc" = 0 ] && [ "$(cat "$tmp/out")" = "$want" ]; then ok "script_file_byte_order_mark"
+else fail "script_file_byte_order_mark" "status $rc: $(one_line)"; fi
+expect_error "error_drag_decimals" "drag X '0.1234567891' has more than 9 decimals" --headless --frames 10 --script "5:drag 0.1234567891 5"
+run --help
+if grep -q "up to 9 decimals" "$tmp/out"; then ok "help_names_the_decimals"; else fail "help_names_the_decimals" "not in --help"; fi
+
+# ---- lab bench REPEATS: range-checked, no wrap ----
+if [ -n "$lab" ]; then
+    bad=
+    for r in 4294967326 99999999999999999999 -31 29 257 "" 3x; do
+        out=$($watchdog "$lab" bench "$r" 2>&1)
+        lrc=$?
+        if [ "$lrc" = 0 ] || ! printf '%s' "$out" | grep -qF "repeats '$r' is not a whole number from 30 to 256"; then
+            bad="$bad '$r' ($lrc: $(printf '%s' "$out" | head -c 80))"
+        fi
+    done
+    if [ -z "$bad" ]; then ok "lab_bench_repeats_checked"; else fail "lab_bench_repeats_checked" "$bad"; fi
+else
+    echo "note: no LAB program given; lab bench's argument not checked"
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" = 0 ]

@@ -19,7 +19,7 @@ fail() {
     failed=$((failed + 1))
 }
 
-for h in script cli core; do
+for h in script cli core term; do
     bin=build/fuzz/$h corpus=$dir/corpus-$h log=$dir/$h.log
     mkdir -p "$corpus"
     inputs=(tests/corpus/$h/*)
