@@ -269,6 +269,16 @@ async function selfTests(page, bin) {
         const got = await page.result(query);
         check(got.state === 'error' && got.text.includes(name), `${query}: "${got.text}"`, `page: ${got.text}`);
     }
+    // A parameter given twice is refused by name (the second one passed the
+    // checks made on the first: its order, its limits, frames).
+    for (const [query, name] of [['?frames=10&script=10:next&script=5:help', 'script'],
+                                 ['?frames=100&script=200:help&script=5:next', 'script'],
+                                 ['?frames=100&crc-at=5&crc-at=6', 'crc-at'], ['?frames=10&seed=1&seed=1', 'seed'],
+                                 ['?demo&demo', 'demo']]) {
+        const got = await page.result(query);
+        check(got.state === 'error' && got.text.startsWith(`${name} is given twice`), `${query}: "${got.text}"`,
+              `page (${got.state}): ${got.text}`);
+    }
 }
 
 const KEY = {

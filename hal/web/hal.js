@@ -207,7 +207,13 @@
     function parseRun(query, buttons, scenes) {
         const run = { scene: 0, seed: 1, frames: 0, events: [], crcs: null, width: 640, height: 480, test: false };
         let demo = false, script = false;
+        const seen = new Set();
         for (const [key, v] of new URLSearchParams(query)) {
+            // Each once: a second script or crc-at would pass the checks
+            // made on the first alone (the order, the limits, frames).
+            if (seen.has(key))
+                throw new ParamError(`${key} is given twice: give it once (a list goes in one, as script=10:next,20:help)`);
+            seen.add(key);
             if (key === 'demo') {
                 demo = true;
                 run.test = true;
@@ -225,10 +231,10 @@
                     throw new ParamError(`unknown scene '${v}' (expected ${[...scenes.keys()].join(' ')})`);
                 run.scene = scenes.get(v);
             } else if (key === 'script') {
-                run.events = run.events.concat(parseInline(v, buttons));
+                run.events = parseInline(v, buttons);
                 script = true;
             } else if (key === 'crc-at') {
-                run.crcs = (run.crcs || []).concat(parseFrames(v, 'crc-at'));
+                run.crcs = parseFrames(v, 'crc-at');
             } else if (key === 'size') {
                 const m = /^([^x]*)x(.*)$/.exec(v);
                 const w = m && wholeNumber(m[1], 1, core.max_side()), h = m && wholeNumber(m[2], 1, core.max_side());
