@@ -68,7 +68,7 @@ start_qemu() {
         # Someone listening there already: take another.
         (exec 4<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null && continue
         # shellcheck disable=SC2046
-        $(qemu_for stellaris) -kernel "$elf" -display none -serial none \
+        $(qemu_for stellaris) -kernel "$elf" -display none -serial none -icount shift=3,sleep=on \
             -semihosting-config enable=on,target=native \
             -monitor "tcp:127.0.0.1:$port,server,nowait" 2>"$tmp/log" &
         qpid=$!
@@ -90,8 +90,9 @@ start_qemu() {
 
 mon() { printf '%s\n' "$*" >&3; }
 
-# frames: drawing and shown (see above) into $drawing and $shown, through
-# `xp`, whose answer is a line "ADDRESS: DRAWING SHOWN".
+# frames: drawing, shown and the board's SysTick counts (see above) into
+# $drawing, $shown and $ticks, through `xp`, whose answer is a line
+# "ADDRESS: DRAWING SHOWN TICKS".
 xp_seen=0
 frames() {
     local n line
@@ -99,18 +100,19 @@ frames() {
         fail qemu "QEMU exited early: $(tail -c 300 "$tmp/log" | tr '\n' ';')"
         finish
     fi
-    mon "xp /2wd 0x$addr"
+    mon "xp /3wx 0x$addr"
     for _ in $(seq 100); do
         n=$(tr -d '\r' <"$tmp/mon" | grep -ac "^0*$addr: ")
         if [ "$n" -gt "$xp_seen" ]; then
             xp_seen=$n
             line=$(tr -d '\r' <"$tmp/mon" | grep -a "^0*$addr: " | tail -n 1)
-            read -r _ drawing shown <<<"$line"
+            read -r _ drawing shown ticks <<<"$line"
+            drawing=$((drawing)) shown=$((shown)) ticks=$((ticks))
             return 0
         fi
         sleep 0.02
     done
-    drawing=-1 shown=-1
+    drawing=-1 shown=-1 ticks=0
     return 1
 }
 
@@ -222,16 +224,21 @@ if [ -n "${BOARD_PICTURE:-}" ]; then
 fi
 
 # ---- (d) 60 Hz, counted while chain2 comes to rest ----
+# Against the board's own clock: its SysTick counts, which under -icount
+# are virtual time (a fixed 8 ns an instruction, the host's sleep while the
+# core sleeps), so a loaded host slows the run but not the count. The two
+# readings are taken between frames (drawing == shown), where the board
+# has just added a frame's wait to its count.
 frames
-f0=$shown t0=$(date +%s%N)
+f0=$shown k0=$ticks
 wait_frame "$rest_frame"
 frames
-f1=$shown t1=$(date +%s%N)
-# Frames per second, to a tenth: 60 with SysTick, a little less when QEMU
-# loses ticks on a loaded machine, far more if the pacing were gone.
-rate=$(( (f1 - f0) * 10000000000 / (t1 - t0) ))
-if [ "$rate" -ge 500 ] && [ "$rate" -le 610 ]; then ok "paced_60hz ($((rate / 10)).$((rate % 10)) frames/s over $((f1 - f0)) frames)"
-else fail "paced_60hz" "$((rate / 10)).$((rate % 10)) frames/s over $((f1 - f0)) frames, expected 50 to 61"; fi
+f1=$shown k1=$ticks
+# Frames per second of board time, to a tenth: 60, give or take the frame
+# or two a reading can fall across; far more if the pacing were gone.
+rate=$(( (f1 - f0) * 125000000 / (((k1 - k0) & 0xFFFFFFFF) > 0 ? ((k1 - k0) & 0xFFFFFFFF) : 1) ))
+if [ "$rate" -ge 590 ] && [ "$rate" -le 610 ]; then ok "paced_60hz ($((rate / 10)).$((rate % 10)) frames a board second over $((f1 - f0)) frames)"
+else fail "paced_60hz" "$((rate / 10)).$((rate % 10)) frames a board second over $((f1 - f0)) frames, expected 59 to 61"; fi
 
 # ---- (a) at rest: the panel is the host's --gray4 picture ----
 mkdir -p "$tmp/rest"

@@ -71,9 +71,11 @@
 static game g;
 
 /* The frame being drawn and the last frame wholly on the panel: equal
- * between frames. The board test reads them through QEMU's monitor to
- * know which frame a screen dump shows, and to count frames. */
-volatile struct { uint32_t drawing, shown; } board_frame;
+ * between frames; and the SysTick counts gone by since pacing began (the
+ * board's own clock, 12.5 MHz, wrapping at 2^32). The board test reads
+ * them through QEMU's monitor to know which frame a screen dump shows, and
+ * to count frames against the board's time rather than the host's. */
+volatile struct { uint32_t drawing, shown, ticks; } board_frame;
 
 display hal_display(void) { return display_info(); }
 /* The host's default seed, so that the host replays a run of the board. */
@@ -84,8 +86,9 @@ static uint32_t last_count, ahead; /* counts since the last frame was due */
 void hal_wait_frame(void)
 {
     for (;;) {
-        uint32_t now = SYST_CVR;
-        ahead += (last_count - now) & 0xFFFFFFu;
+        uint32_t now = SYST_CVR, gone = (last_count - now) & 0xFFFFFFu;
+        ahead += gone;
+        board_frame.ticks += gone;
         last_count = now;
         if (ahead >= FRAME_TICKS) break;
         /* A tick pending since the check ends the WFI at once. */
