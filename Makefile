@@ -41,7 +41,7 @@ FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
            firmware/game.c firmware/render.c firmware/font.c firmware/crc32.c firmware/sound.c
 # The physics alone, which the labs build in three scalars.
 PHYS_SRC = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c
-HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c host/wav.c
+HOST_SRC = host/hal_host.c host/png.c host/outfile.c host/script.c host/cli.c host/wav.c
 TOY_SRC  = host/main.c host/term.c
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
@@ -49,7 +49,7 @@ STAB_SRC = host/lab/stability_kernels.c
 # test_main.c in build/test/suites.h; a new suite is a new file and no more.
 SUITE_SRC = $(shell grep -l '^TEST_SUITE' tests/test_*.c)
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c $(SUITE_SRC)
-SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c
+SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c host/outfile.c
 # The lab's physics in three scalars, combined objects (rules under "lab").
 LAB_OBJ = build/lab/lab-q16.o build/lab/lab-float.o build/lab/lab-double.o
 LAB_TEST_OBJ = build/test/lab-q16.o build/test/lab-float.o build/test/lab-double.o
@@ -130,13 +130,13 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
 # toy, the unit tests, the command line and the golden values.
 check:
-	$(MAKE) --no-print-directory $(BIN) build/test/unit $(GOLDEN_BINS)
+	$(MAKE) --no-print-directory $(BIN) build/test/unit $(GOLDEN_BINS) $(LAB)
 	tests/check.sh
 
 # Rewrites tests/golden.txt from this build and prints what changed: for a
@@ -251,17 +251,20 @@ qemu-test: $(CROSS_ELF) build/test/ballspring
 
 # ---------------------------------------------------------------- fuzz ----
 # libFuzzer harnesses (clang): the script parser, the command-line parser,
-# and the core fed arbitrary button streams (tests/fuzz_*.c). make test runs
+# the core fed arbitrary button streams, and the terminal's input decoder
+# (tests/fuzz_*.c). make test runs
 # each for a few seconds (tests/run.sh); make fuzz for FUZZ_SECONDS each, in
 # build/fuzz/corpus-NAME, seeded from tests/corpus/NAME and tests/crashes/
 # and kept between runs, so tests/ is never written.
 FUZZ_SECONDS ?= 60
-FUZZ_BINS = build/fuzz/script build/fuzz/cli build/fuzz/core
+FUZZ_BINS = build/fuzz/script build/fuzz/cli build/fuzz/core build/fuzz/term
 build/fuzz/script: $(call obj,fuzz,tests/fuzz_script.c host/script.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
 build/fuzz/cli: $(call obj,fuzz,tests/fuzz_cli.c host/cli.c host/script.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
 build/fuzz/core: $(call obj,fuzz,tests/fuzz_core.c $(FW_SRC))
+	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
+build/fuzz/term: $(call obj,fuzz,tests/fuzz_term.c host/term.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
 fuzz: $(FUZZ_BINS)
 	tests/fuzz.sh $(FUZZ_SECONDS) build/fuzz

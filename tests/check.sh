@@ -7,6 +7,6 @@ cd "$(dirname "$0")/.."
 # shellcheck source=tests/tally.sh
 . tests/tally.sh
 run build/test/unit
-run tests/cli.sh build/test/ballspring
+run tests/cli.sh build/test/ballspring build/lab/lab
 run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double
 total

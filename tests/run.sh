@@ -10,7 +10,7 @@ run build/test/unit
 run build/test/smoke_float
 run build/test/smoke_double
 run build/test/smoke_exact
-run tests/cli.sh build/test/ballspring
+run tests/cli.sh build/test/ballspring build/lab/lab   # and lab bench's argument
 run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double   # tests/golden.txt
 run tests/symbols.sh build/obj/free/firmware/*.o
 run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; make stress runs more
