@@ -19,6 +19,7 @@
 #   make web        the toy as one web page, build/web/index.html
 #   make web-test   that page in headless Chromium against the host
 #   make docs       screenshots of every body type into docs/
+#   make docs-figures  the documents' figures from the build (sizes, counts)
 #   make clean      removes build/
 #
 # Every object is compiled once per configuration, by one pattern rule, into
@@ -77,7 +78,7 @@ link = @mkdir -p $(@D) && $(1) $(2) -o $@ $(filter %.o,$^)
 
 # ---------------------------------------------------------------- host ----
 BIN = build/host/ballspring
-.PHONY: all test check golden cross qemu-test bench-target fuzz bench accuracy charts stability stress docs clean
+.PHONY: all test check golden cross qemu-test bench-target fuzz bench accuracy charts stability stress docs clean docs-figures
 all: $(BIN)
 $(BIN): $(call obj,host,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
 	$(call link,$(CC),)
@@ -116,7 +117,7 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
 	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
@@ -274,11 +275,16 @@ bench: $(LAB)
 accuracy: $(LAB)
 	$(LAB) accuracy
 # The charts in docs/ from the CSVs of bench and accuracy (and bench-target's
-# build/bench/target.csv when it is there).
+# build/bench/target.csv when it is there). The two whose axis is host time
+# differ from run to run, so they go to build/charts/ and docs/ keeps only
+# what a second run draws the same.
+HOST_TIME_CHARTS = cost-error-host.svg cost-error-methods.svg
 charts: $(LAB)
 	@[ -f build/bench/host.csv ] || $(LAB) bench
 	@[ -f build/accuracy/sweep.csv ] || $(LAB) accuracy
 	$(LAB) charts
+	@mkdir -p build/charts
+	@for f in $(HOST_TIME_CHARTS); do mv docs/$$f build/charts/$$f && echo "moved: build/charts/$$f"; done
 
 # Where each integrator, relaxation and Q16.16 itself break: the kernels
 # (host/lab/stability_kernels.c) in Q16.16 and float, the toy's limits
@@ -303,5 +309,14 @@ stress: build/test/stress build/test/stress_float build/test/stress_double
 include hal/web/web.mk
 # The Stellaris board with its OLED and gamepad (hal/stellaris/board.mk).
 include hal/stellaris/board.mk
+
+# ------------------------------------------------------------ figures ----
+# The figures in README.md and docs/*.md that change with the code (sizes,
+# the page's bytes, instructions per frame) sit in marked blocks that
+# tests/docs_figures.sh writes from the build; make test checks them
+# against the build exactly. The stack peaks come from make qemu-test.
+FIGURE_DEPS = $(BENCH_ELF) build/cross/stellaris/bench.elf $(WEB_PAGE)
+docs-figures: qemu-test $(FIGURE_DEPS)
+	tests/docs_figures.sh --measure --update
 
 -include $(shell find build -name '*.d' 2>/dev/null)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # check.sh: the quick check (make check), host only: the unit tests, the
-# command line and the golden values; "N passed, N failed" last. make test
-# runs these and everything else.
+# command line, the golden values and the documents' links; "N passed,
+# N failed" last. make test runs these and everything else.
 set -u
 cd "$(dirname "$0")/.."
 # shellcheck source=tests/tally.sh
@@ -9,4 +9,5 @@ cd "$(dirname "$0")/.."
 run build/test/unit
 run tests/cli.sh build/test/ballspring
 run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double
+run tests/docs_check.sh   # links and anchors in README.md and docs/, README's length
 total

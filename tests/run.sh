@@ -17,10 +17,12 @@ run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; mak
 run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs longer
 run tests/web_test.sh build/web/index.html build/test/ballspring   # headless Chromium (make web-test)
 run tests/lint.sh   # cppcheck and clang-tidy: a new finding fails
+run tests/docs_check.sh   # links and anchors in README.md and docs/, README's length
 # The boards under QEMU against the host (make qemu-test), then budgets.
 frames=$1 every=$2
 shift 2
 run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@"
 run tests/cross_checks.sh "$@"
+run tests/docs_figures.sh --measure --check   # the documents' figures against the build (make docs-figures)
 run tests/board_test.sh build/cross/stellaris/toy.elf build/test/ballspring build/test/oled_ppm
 total
