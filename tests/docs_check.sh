@@ -5,8 +5,9 @@
 # First the checker must catch a broken link, a broken anchor and a long
 # README planted in a scratch folder. "N passed, N failed" last.
 # Usage: tests/docs_check.sh
+# shellcheck disable=SC2016  # backticks in quotes here are markdown, not commands
 set -u
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 2
 MAX_LINES=400
 passed=0 failed=0
 ok() { echo "ok   $1"; passed=$((passed + 1)); }

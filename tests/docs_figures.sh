@@ -20,7 +20,7 @@
 #   --check    compares every figure with the build; "N passed, N failed"
 #   --update   rewrites the figures in the documents (make docs-figures)
 set -u
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 2
 # shellcheck source=tests/qemu_for.sh
 . tests/qemu_for.sh
 PORTS="cortex-m0 cortex-m3 cortex-m4 riscv32"
@@ -40,12 +40,16 @@ ok() { echo "ok   $1"; passed=$((passed + 1)); }
 bad() { echo "FAIL $1"; failed=$((failed + 1)); }
 
 if [ "$measure" = 1 ]; then
-    # shellcheck disable=SC2046
+    # shellcheck disable=SC2086  # the ports are words
     tests/bench_target.sh "$TARGET" $PORTS cortex-m0-float cortex-m4-float > /dev/null || exit 1
-    # shellcheck disable=SC2046
-    timeout 300 $(qemu_for stellaris) -serial none -semihosting-config enable=on,target=native \
+    # shellcheck disable=SC2046  # the machine's command is words
+    if ! timeout 300 $(qemu_for stellaris) -serial none -semihosting-config enable=on,target=native \
         -icount shift=0 -display none -monitor none -kernel build/cross/stellaris/bench.elf \
-        > "$BOARD.tmp" 2>&1 && mv "$BOARD.tmp" "$BOARD" || { cat "$BOARD.tmp" >&2; exit 1; }
+        > "$BOARD.tmp" 2>&1; then
+        cat "$BOARD.tmp" >&2
+        exit 1
+    fi
+    mv "$BOARD.tmp" "$BOARD"
 fi
 
 # need FILE...: fails (naming the make target) when an input is missing.
@@ -134,7 +138,7 @@ block() {
         echo "| core | flash | RAM | stack peak |"
         echo "| --- | --- | --- | --- |"
         for p in $PORTS stellaris; do
-            echo "| $p | $(value size $p flash) | $(value size $p ram) | $(value size $p stack) |" || return 1
+            echo "| $p | $(value size "$p" flash) | $(value size "$p" ram) | $(value size "$p" stack) |"
         done ;;
     web-size)
         echo "| file | bytes |"
@@ -197,6 +201,7 @@ for doc in README.md docs/*.md; do
             rm -f "$work/block.$name"
         fi
     done < <(sed -n 's/^<!-- figures: \([a-z0-9-]*\) -->$/\1/p' "$doc")
+    # shellcheck disable=SC2016  # the backticks below are a code span in markdown
     while read -r key; do
         # shellcheck disable=SC2086
         if v=$(value $key 2> "$work/err") && [ -n "$v" ]; then
@@ -252,7 +257,7 @@ for doc in README.md docs/*.md; do
     while IFS= read -r line; do
         case $line in
         "ok   "*) ok "${line#ok   }" ;;
-        "FAIL "*) bad "${line#FAIL }" ;;
+        "FAIL "*) if [ "$mode" = --update ]; then echo "new  ${line#FAIL }"; failed=$((failed + 1)); else bad "${line#FAIL }"; fi ;;
         *) echo "     $line" ;;
         esac
     done < "$work/report"
