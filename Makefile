@@ -28,7 +28,7 @@
 
 CC      ?= gcc
 # -Wdeclaration-after-statement keeps the one style of declarations: at the
-# top of the block (README, "Contributing").
+# top of the block (docs/contributing.md).
 CSTD     = -std=c11 -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wdeclaration-after-statement
 OPT      = -O2 -g
 SAN      = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
