@@ -7,7 +7,7 @@
 #       ...
 #       <!-- end figures: NAME -->
 #   a value inside a sentence:  <!--f:KIND ARGS-->24,536<!--/f-->
-# (KIND: target, target-k, ratio, size, symbol, bytes, board and a few
+# (KIND: target, target-k, ratio, size, symbol, frame, bytes, board and a few
 # worked from them; see value()).
 # The inputs are the images of make cross (sizes; the stack peaks that
 # tests/qemu_test.sh measured), the page of make web, build/bench/target.csv
@@ -114,6 +114,11 @@ value() {
         [ "$1" = stellaris ] && a=build/cross/stellaris/toy.elf
         need "$a" && v=$(nm -S "$a" | awk -v s="$2" '$4 == s { print $2; exit }') && [ -n "$v" ] &&
         n "$((16#$v))" ;;
+    # frame PORT FUNCTION: the bytes of stack a function's own frame takes
+    # (gcc's -fstack-usage, the .su files beside the image's objects)
+    frame) v=$(find "build/cross/$1" -name '*.su' -exec cat {} + 2> /dev/null |
+        awk -F'\t' -v f="$2" '{ n = split($1, a, ":") } a[n] == f { print $2; exit }') && [ -n "$v" ] &&
+        n "$v" ;;
     # ram+stack PORT: static RAM and the stack peak together
     ram+stack) a=$(size_of "$1" ram) && b=$(size_of "$1" stack) && n $((a + b)) ;;
     # spare PORT BUDGET: what static RAM and the stack peak leave of BUDGET bytes
