@@ -122,9 +122,7 @@ game_events game_step(game *g, uint32_t buttons)
     grab(g);
 
     world_step(w, SIM_ITERATIONS);
-    for (b = 0; b < w->nbodies; b++)
-        if (w->body[b].kind == BODY_RAGDOLL) ragdoll_untwist(w, b);
-        else scene_untangle(w, (scene_id)g->scene, b);
+    scene_repair(w, (scene_id)g->scene);
 
     for (b = 0; b < w->nbodies; b++) {
         if (w->body[b].hit < sc_mul(SOUND_MIN_SPEED, w->scale)) continue;

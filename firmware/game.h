@@ -5,6 +5,7 @@
 
 #include <stdint.h>
 #include "world.h"
+#include "scene.h"
 #include "ragdoll.h"
 #include "io.h"
 #include "render.h"

@@ -5,6 +5,7 @@
 
 #include <stdint.h>
 #include "world.h"
+#include "rng.h"
 
 /* Point order of the original (docs/toy.md; the trace relies on it). */
 enum {

@@ -112,6 +112,14 @@ int scene_untangle(sim_world *w, scene_id s, int b)
     return 1;
 }
 
+void scene_repair(sim_world *w, scene_id s)
+{
+    int b;
+    for (b = 0; b < w->nbodies; b++)
+        if (w->body[b].kind == BODY_RAGDOLL) ragdoll_untwist(w, b);
+        else scene_untangle(w, s, b);
+}
+
 /* Woody's points (config.h's dimensions), offsets from the sternum, x to
  * the left limbs negative, in point order. */
 #define SHOULDER_X (RAGDOLL_COLLAR_W / 2)

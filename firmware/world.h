@@ -5,7 +5,7 @@
 
 #include <stdint.h>
 #include "link.h"
-#include "scene.h"
+#include "pool.h"
 
 typedef enum { BODY_SPRINGS, BODY_STICKS, BODY_RAGDOLL } body_kind;
 

@@ -9,6 +9,7 @@
 #define TWO_PI 6.283185307179586
 #include "../../firmware/config.h"
 #include "../../firmware/world.h"
+#include "../../firmware/scene.h"
 #include "../../firmware/ragdoll.h"
 #include "../units.h"
 
