@@ -84,11 +84,11 @@ static void grab(game *g)
     g->pointer_was_down = g->pointer_down;
     if (pressed) {
         int i = nearest_ball(w, g->pointer_at);
-        if (i != (int)WORLD_NONE) world_hold(w, i, g->pointer_at);
+        if (i != (int)WORLD_NONE) world_grab(w, i, g->pointer_at);
     }
-    if (w->held == WORLD_NONE) return;
-    if (w->body[body_of(w, w->held)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
-    if (g->pointer_down) world_hold(w, w->held, g->pointer_at);
+    if (w->grabbed == WORLD_NONE) return;
+    if (w->body[body_of(w, w->grabbed)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
+    if (g->pointer_down) world_grab(w, w->grabbed, g->pointer_at);
     else world_release(w);
 }
 
@@ -238,7 +238,7 @@ uint32_t game_hash(const game *g)
     h = fnv_word(h, g->help);
     h = fnv_word(h, (uint32_t)(int32_t)g->ai.wait);
     h = fnv_word(h, g->ai.content); /* decides whether he says Ok again */
-    h = fnv_word(h, g->pointer_down | (uint32_t)g->pointer_was_down << 1 | (uint32_t)g->world.held << 8);
+    h = fnv_word(h, g->pointer_down | (uint32_t)g->pointer_was_down << 1 | (uint32_t)g->world.grabbed << 8);
     h = fnv_word(h, sc_bits(g->pointer_at.x));
     h = fnv_word(h, sc_bits(g->pointer_at.y));
     for (i = 0; i < w->npoints; i++) {

@@ -84,7 +84,7 @@ int scene_untangle(sim_world *w, scene_id s, int b)
     int n = body->npoints - 1, i, j, ccw = 0, cw = 0, order[RIM_MAX];
     if ((unsigned)s >= SCENE_COUNT || forms[s].shape != SHAPE_WHEEL || body->kind != BODY_STICKS || n < 3 || n > RIM_MAX)
         return 0;
-    if (w->held >= body->first_point && w->held < body->first_point + body->npoints) return 0;
+    if (w->grabbed >= body->first_point && w->grabbed < body->first_point + body->npoints) return 0;
     for (i = 0; i < n; i++) { /* inside the window, so positive */
         x[i] = (int32_t)((uint32_t)sc_to_q16(p[i].pos.x) >> 16) - (int32_t)((uint32_t)sc_to_q16(p[n].pos.x) >> 16);
         y[i] = (int32_t)((uint32_t)sc_to_q16(p[i].pos.y) >> 16) - (int32_t)((uint32_t)sc_to_q16(p[n].pos.y) >> 16);

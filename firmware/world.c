@@ -11,17 +11,17 @@ void world_clear(sim_world *w, scalar scale)
     w->scale = scale;
     w->solves = 0;
     w->widest = 0;
-    w->held = WORLD_NONE;
-    w->held_at = v2(0, 0);
+    w->grabbed = WORLD_NONE;
+    w->grab_at = v2(0, 0);
 }
 
-void world_hold(sim_world *w, int point, vec2 at)
+void world_grab(sim_world *w, int point, vec2 at)
 {
-    w->held = (uint8_t)point;
-    w->held_at = at;
+    w->grabbed = (uint8_t)point;
+    w->grab_at = at;
 }
 
-void world_release(sim_world *w) { w->held = WORLD_NONE; }
+void world_release(sim_world *w) { w->grabbed = WORLD_NONE; }
 
 void world_begin_body(sim_world *w, body_kind kind)
 {
@@ -52,7 +52,8 @@ void world_add_link(sim_world *w, uint8_t a, uint8_t b, scalar restitution)
     sim_body *body = &w->body[w->nbodies - 1];
     /* A body lists its springs first (scene.c builds them so); a spring
      * after a stick would be relaxed as a stick. */
-    if (restitution < STICK_RESTITUTION && body->nsprings == body->nlinks) body->nsprings++;
+    l->kind = restitution < STICK_RESTITUTION ? LINK_SPRING : LINK_STICK;
+    if (l->kind == LINK_SPRING && body->nsprings == body->nlinks) body->nsprings++;
     l->a = a;
     l->b = b;
     l->rest = v2_len(v2_sub(w->pt[a].pos, w->pt[b].pos));
@@ -610,15 +611,15 @@ static Q16_NOINLINE void relax_with_methods(sim_world *w, const sim_solver *s, c
     how.heavy = s->wall_mass > 1 ? how.contact : 0;
     how.in = in;
     how.fast = s->solve == LINK_FAST;
-    how.held = w->held == WORLD_NONE ? -1 : w->held;
+    how.held = w->grabbed == WORLD_NONE ? -1 : w->grabbed;
     how.project = s->walls == WALLS_EACH_PASS;
     for (b = 0; b < w->nbodies; b++) {
         const sim_body *body = &w->body[b];
         const sim_link *first = &w->ln[body->first_link], *sticks = first + body->nsprings;
         uint32_t mine = POINT_MASK(body->first_point + body->npoints) & ~POINT_MASK(body->first_point);
-        int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
+        int held = w->grabbed >= body->first_point && w->grabbed < body->first_point + body->npoints;
         if (s->springs == SPRINGS_EACH_PASS) sticks = first;
-        else if (held) relax_links_held(w, first, sticks, how.fast, in, 0, w->held);
+        else if (held) relax_links_held(w, first, sticks, how.fast, in, 0, w->grabbed);
         else relax_links(w, first, sticks, how.fast, in, 0, 0);
         w->solves = (uint16_t)(w->solves + (sticks - first));
         relax_methods(w, s, r, body, sticks, body->nlinks - (int)(sticks - first), &how,
@@ -817,15 +818,15 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
      * speed cap lets any point go (a pointer can jump across the window in
      * a frame; what the ball pulls could not follow). pos - old is then its
      * motion, which a release keeps. */
-    if (w->held != WORLD_NONE) {
-        sim_point *p = &w->pt[w->held];
-        vec2 to = inside(p, w->held_at);
+    if (w->grabbed != WORLD_NONE) {
+        sim_point *p = &w->pt[w->grabbed];
+        vec2 to = inside(p, w->grab_at);
         p->pos = v2(sc_add(p->old.x, sc_clamp(sc_sub(to.x, p->old.x), least, vmax)),
                     sc_add(p->old.y, sc_clamp(sc_sub(to.y, p->old.y), least, vmax)));
     }
     for (b = 0; b < w->nbodies; b++) {
         sim_body *body = &w->body[b];
-        int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
+        int held = w->grabbed >= body->first_point && w->grabbed < body->first_point + body->npoints;
         if (r->rigid > 0 && body->kind == BODY_RAGDOLL && !held) {
             collide_rigid(w, body, r);
             continue;
@@ -843,21 +844,21 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
             const sim_body *body = &w->body[b];
             const sim_link *first = &w->ln[body->first_link], *end = first + body->nlinks;
             const sim_link *sticks = first + body->nsprings;
-            int held = w->held >= body->first_point && w->held < body->first_point + body->npoints;
+            int held = w->grabbed >= body->first_point && w->grabbed < body->first_point + body->npoints;
             scalar still = body->kind == BODY_RAGDOLL ? r->still_ragdoll : r->still;
             if (s->springs == SPRINGS_EACH_PASS) sticks = first;
-            else if (held) relax_links_held(w, first, sticks, fast, &in, 0, w->held);
+            else if (held) relax_links_held(w, first, sticks, fast, &in, 0, w->grabbed);
             else relax_links(w, first, sticks, fast, &in, 0, 0);
             w->solves = (uint16_t)(w->solves + (sticks - first));
             for (it = 0; it < s->iterations; it++) {
                 w->solves = (uint16_t)(w->solves + (end - sticks));
-                if (!(held ? relax_links_held(w, sticks, end, fast, &in, still, w->held)
+                if (!(held ? relax_links_held(w, sticks, end, fast, &in, still, w->grabbed)
                            : relax_links(w, sticks, end, fast, &in, still, over_of(s, body, it))))
                     break;
             }
         }
     for (i = 0; i < w->npoints; i++)
-        if (i != w->held) settle(&w->pt[i], r->settle);
+        if (i != w->grabbed) settle(&w->pt[i], r->settle);
 }
 
 void world_solve(sim_world *w, const sim_solver *s)

@@ -14,8 +14,11 @@ typedef struct {
     scalar radius;
 } sim_point;
 
+typedef enum { LINK_SPRING, LINK_STICK } link_kind;
+
 typedef struct {
     uint8_t a, b;         /* point indices */
+    uint8_t kind;         /* link_kind, from the restitution it was built with */
     scalar rest;          /* rest length d */
     link_inv inv_rest;    /* 1 / d, for the fast solve (link.h) */
     scalar restitution;   /* r: 1 for a stick, below 1 for a spring */
@@ -36,8 +39,8 @@ typedef struct sim_world {
     scalar scale;         /* 1, 4/5 or 16/25: scales gravity */
     uint16_t solves;      /* link solves in the last step: its cost */
     scalar widest;        /* the largest ball's radius (world_add_point) */
-    uint8_t held;         /* the point a pointer holds, or WORLD_NONE */
-    vec2 held_at;         /* where it holds it */
+    uint8_t grabbed;      /* the point a pointer holds, or WORLD_NONE */
+    vec2 grab_at;         /* where it holds it */
 } sim_world;
 
 #define WORLD_NONE 255u
@@ -109,10 +112,10 @@ sim_solver world_solver(int iterations);
 /* world_solve with world_solver(iterations). */
 void world_step(sim_world *w, int iterations);
 
-/* Holds `point` at `at` (a grab: it goes there each step, inside the
+/* Grabs `point` and holds it at `at` (it goes there each step, inside the
  * window, as a point of infinite mass: the links it pulls move their other
  * ends only), until world_release; its motion then carries on. */
-void world_hold(sim_world *w, int point, vec2 at);
+void world_grab(sim_world *w, int point, vec2 at);
 void world_release(sim_world *w);
 
 /* A point's velocity in units per frame: Verlet's pos - old. */

@@ -50,23 +50,23 @@ static void a_press_grabs_the_nearest_ball_within_reach(void)
     /* A little off its centre, within twice its radius: that ball. */
     game_point_world(&g, v2(sc_add(p->pos.x, SC_INT(30)), p->pos.y), 1);
     game_step(&g, 0);
-    CHECK_EQ(g.world.held, 4);
+    CHECK_EQ(g.world.grabbed, 4);
     release();
-    CHECK_EQ(g.world.held, WORLD_NONE);
+    CHECK_EQ(g.world.grabbed, WORLD_NONE);
     /* Empty sky: nothing. */
     game_point_world(&g, v2(SC_INT(512), SC_INT(700)), 1);
     game_step(&g, 0);
-    CHECK_EQ(g.world.held, WORLD_NONE);
+    CHECK_EQ(g.world.grabbed, WORLD_NONE);
     /* Just beyond twice the radius: nothing either. */
     release();
     game_point_world(&g, v2(sc_add(pt(4)->pos.x, SC_INT(41)), pt(4)->pos.y), 1);
     game_step(&g, 0);
-    CHECK_EQ(g.world.held, WORLD_NONE);
+    CHECK_EQ(g.world.grabbed, WORLD_NONE);
     /* Dragging the pointer onto a ball while pressed does not grab it: only
      * a press does. */
     game_point_world(&g, pt(4)->pos, 1);
     game_step(&g, 0);
-    CHECK_EQ(g.world.held, WORLD_NONE);
+    CHECK_EQ(g.world.grabbed, WORLD_NONE);
 }
 
 static void a_chain_held_by_one_end_hangs_straight_down(void)
@@ -75,7 +75,7 @@ static void a_chain_held_by_one_end_hangs_straight_down(void)
     game_init(&g, 1, SCENE_chain4);
     run(120);
     press_on(4); /* the stick chain's first ball */
-    CHECK_EQ(g.world.held, 4);
+    CHECK_EQ(g.world.grabbed, 4);
     drag_to(683, 700, 60);
     run(900); /* the swing dies out */
     CHECK_NEAR(units(pt(4)->pos.x), 683, 1e-3);
@@ -103,7 +103,7 @@ static void a_throw_keeps_the_pointers_motion(void)
     game_init(&g, 1, SCENE_chain2);
     run(120);
     press_on(2);
-    CHECK_EQ(g.world.held, 2);
+    CHECK_EQ(g.world.grabbed, 2);
     drag_to(500, 400, 40);
     drag_to(700, 400, 20); /* 10 units a frame to the right */
     release();
@@ -139,7 +139,7 @@ static void the_window_holds_a_grabbed_ball(void)
     game_init(&g, 1, SCENE_wheel5);
     run(120);
     press_on(6);
-    CHECK_EQ(g.world.held, 6);
+    CHECK_EQ(g.world.grabbed, 6);
     p = pt(6);
     drag_to(1000, 760, 30);
     game_point_world(&g, v2(SC_INT(1300), SC_INT(900)), 1); /* off the window altogether */
@@ -161,13 +161,13 @@ static void scale_and_scene_changes_drop_the_grab(void)
         if (press[i] == BTN_SCALE_UP) game_step(&g, BTN_SCALE_DOWN);
         run(120);
         press_on(3);
-        CHECK_EQ(g.world.held, 3);
+        CHECK_EQ(g.world.grabbed, 3);
         game_step(&g, press[i]);
-        CHECK_MSG(g.world.held == WORLD_NONE, "button %#x left ball %d held", (unsigned)press[i], g.world.held);
+        CHECK_MSG(g.world.grabbed == WORLD_NONE, "button %#x left ball %d held", (unsigned)press[i], g.world.grabbed);
         /* The pointer still pressed grabs nothing until pressed again. */
         game_point_world(&g, pt(3)->pos, 1);
         run(5);
-        CHECK_EQ(g.world.held, WORLD_NONE);
+        CHECK_EQ(g.world.grabbed, WORLD_NONE);
     }
 }
 
@@ -185,7 +185,7 @@ static void the_hash_covers_the_pointer(void)
     game_point_world(&a, g.pointer_at, 1);
     CHECK(game_hash(&a) != h);
     a = g;
-    world_hold(&a.world, 1, g.pointer_at);
+    world_grab(&a.world, 1, g.pointer_at);
     CHECK(game_hash(&a) != h);
 }
 
@@ -211,7 +211,7 @@ static void woody_lifted_by_the_head_and_dropped_gets_up(void)
             for (k = 0; k < level; k++) game_step(&g, BTN_SCALE_DOWN);
             run(90);
             press_on(RD_HEAD);
-            CHECK_EQ(g.world.held, RD_HEAD);
+            CHECK_EQ(g.world.grabbed, RD_HEAD);
             top = WORLD_H - units(pt(RD_HEAD)->radius);
             drag_to(300, top, 60); /* up to the top, off to one side */
             /* held 2 s: he hangs, and does not fling himself out of the hand */

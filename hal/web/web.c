@@ -146,7 +146,7 @@ EXPORT(whole_crc) uint32_t web_whole_crc(int w, int h)
 
 /* For a test of the pointer: the ball held (255: none), and where ball i
  * is, world units in Q16.16. */
-EXPORT(held) int web_held(void) { return g.world.held; }
+EXPORT(held) int web_held(void) { return g.world.grabbed; }
 EXPORT(ball_x) int32_t web_ball_x(int i) { return sc_to_q16(g.world.pt[i].pos.x); }
 EXPORT(ball_y) int32_t web_ball_y(int i) { return sc_to_q16(g.world.pt[i].pos.y); }
 
