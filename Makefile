@@ -37,10 +37,15 @@ FUZZ_CC ?= clang
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 # ------------------------------------------------------------ sources ----
-FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
+# The world's stages (firmware/world/); the lab's methods are built only
+# into the lab (LAB_METHODS_SRC, with WORLD_LAB_METHODS: LABOBJ below).
+WORLD_SRC = firmware/world/build.c firmware/world/step.c firmware/world/walls.c \
+            firmware/world/passes.c firmware/world/rigid.c firmware/world/push.c
+LAB_METHODS_SRC = firmware/world/lab_methods.c
+FW_SRC   = firmware/q16.c $(WORLD_SRC) firmware/scene.c firmware/ragdoll.c \
            firmware/game.c firmware/render.c firmware/font.c firmware/crc32.c firmware/sound.c
 # The physics alone, which the labs build in three scalars.
-PHYS_SRC = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c
+PHYS_SRC = firmware/q16.c $(WORLD_SRC) firmware/scene.c firmware/ragdoll.c
 HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c host/wav.c
 TOY_SRC  = host/main.c host/term.c
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
@@ -67,6 +72,14 @@ $(eval $(call CONFIG,san,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN)))
 $(eval $(call CONFIG,san-float,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) -DSCALAR=SCALAR_FLOAT))
 $(eval $(call CONFIG,san-double,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) -DSCALAR=SCALAR_DOUBLE))
 $(eval $(call CONFIG,san-exact,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) -DSIM_LINK_SOLVE=LINK_EXACT))
+# The lab's builds of the physics, with its methods built in.
+LAB_FLAGS = -DWORLD_LAB_METHODS=1
+$(eval $(call CONFIG,lab,$$(CC),$$(OPT) $$(FLOATOPT) $$(LAB_FLAGS)))
+$(eval $(call CONFIG,lab-float,$$(CC),$$(OPT) $$(FLOATOPT) $$(LAB_FLAGS) -DSCALAR=SCALAR_FLOAT))
+$(eval $(call CONFIG,lab-double,$$(CC),$$(OPT) $$(FLOATOPT) $$(LAB_FLAGS) -DSCALAR=SCALAR_DOUBLE))
+$(eval $(call CONFIG,san-lab,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) $$(LAB_FLAGS)))
+$(eval $(call CONFIG,san-lab-float,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) $$(LAB_FLAGS) -DSCALAR=SCALAR_FLOAT))
+$(eval $(call CONFIG,san-lab-double,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) $$(LAB_FLAGS) -DSCALAR=SCALAR_DOUBLE))
 # The firmware on its own, freestanding, for the symbol check.
 $(eval $(call CONFIG,free,$$(CC),-O2 -ffreestanding))
 $(eval $(call CONFIG,fuzz,$$(FUZZ_CC),$$(FUZZ_FLAGS)))
@@ -117,7 +130,7 @@ TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smo
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
 	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
-	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
+	FREE_OBJ="$(FREE_OBJ)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
 # toy, the unit tests, the command line and the golden values.
@@ -247,22 +260,23 @@ fuzz: $(FUZZ_BINS)
 
 # ----------------------------------------------------------------- lab ----
 # The physics in three scalars in one program: host/lab/lab_variant.c and
-# the physics, compiled per scalar and combined (ld -r) into one object that
-# keeps only its lab_api_SCALAR global, so the three link side by side.
+# the physics with the lab's methods (WORLD_LAB_METHODS), compiled per
+# scalar and combined (ld -r) into one object that keeps only its
+# lab_api_SCALAR global, so the three link side by side.
 # LABOBJ(output, config, scalar): the combined object.
 define LABOBJ
-$(1): $$(call obj,$(2),$$(PHYS_SRC) host/lab/lab_variant.c)
+$(1): $$(call obj,$(2),$$(PHYS_SRC) $$(LAB_METHODS_SRC) host/lab/lab_variant.c)
 	@mkdir -p $$(@D)
 	ld -r -o $$@.tmp $$^
 	objcopy --keep-global-symbol=lab_api_$(3) $$@.tmp $$@ && rm $$@.tmp
 endef
-$(eval $(call LABOBJ,build/lab/lab-q16.o,host,q16))
-$(eval $(call LABOBJ,build/lab/lab-float.o,float,float))
-$(eval $(call LABOBJ,build/lab/lab-double.o,double,double))
+$(eval $(call LABOBJ,build/lab/lab-q16.o,lab,q16))
+$(eval $(call LABOBJ,build/lab/lab-float.o,lab-float,float))
+$(eval $(call LABOBJ,build/lab/lab-double.o,lab-double,double))
 # The same, sanitized, for tests/test_lab.c.
-$(eval $(call LABOBJ,build/test/lab-q16.o,san,q16))
-$(eval $(call LABOBJ,build/test/lab-float.o,san-float,float))
-$(eval $(call LABOBJ,build/test/lab-double.o,san-double,double))
+$(eval $(call LABOBJ,build/test/lab-q16.o,san-lab,q16))
+$(eval $(call LABOBJ,build/test/lab-float.o,san-lab-float,float))
+$(eval $(call LABOBJ,build/test/lab-double.o,san-lab-double,double))
 
 LAB = build/lab/lab
 $(LAB): $(call obj,host,host/lab/lab.c $(LAB_SRC)) $(LAB_OBJ)

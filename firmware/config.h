@@ -42,7 +42,7 @@
 
 /* Which link solve the relaxation uses: LINK_EXACT (square root and two
  * divisions each time) or LINK_FAST (products only, near the rest length;
- * world.c), chosen for the M0's lack of a divider and long multiply. */
+ * world/passes.c), chosen for the M0's lack of a divider and long multiply. */
 #define LINK_EXACT 0
 #define LINK_FAST 1
 #ifndef SIM_LINK_SOLVE
@@ -109,11 +109,11 @@
 /* Over-relaxation of the sticks: each correction times this (0: none; at
  * most 3/2, link.h). With it the passes converge in fewer passes (README,
  * "Methods against the wall's shock"); not while a pointer holds a ball,
- * nor in a chain's or a wheel's first pass (world.c over_of). */
+ * nor in a chain's or a wheel's first pass (world/internal.h over_of). */
 #ifndef SIM_OVER
 #define SIM_OVER SC_RATIO(13, 10)
 #endif
-/* Woody's impacts taken as a rigid body's first (world.c rigid_impact):
+/* Woody's impacts taken as a rigid body's first (world/rigid.c rigid_impact):
  * from a rigid motion this many units a frame into a wall, at scale 1; 0:
  * none. A quarter unit is where the lab finds his bones within 0.5 units
  * with the usual passes (README, "Methods against the wall's shock"). */
@@ -136,7 +136,7 @@
  * and must stay resting. Twice that leaves real bounces alone. */
 #define SIM_BOUNCE_MIN SC(0, 4000)
 
-/* Motion per frame below which a point is held still (world.c), the same in
+/* Motion per frame below which a point is held still (world/step.c settle), the same in
  * every scalar build so that all three run one algorithm. At rest, gravity
  * and the rounding of the link solve settle into cycles that never die out:
  * 1 LSB with the exact solve, tens of LSB with the fast one (its corrections

@@ -7,7 +7,7 @@
 
 #if SCALAR == SCALAR_Q16
 
-/* The fast link solve (world.c) in 32-bit multiplies only, for cores whose
+/* The fast link solve (world/passes.c) in 32-bit multiplies only, for cores whose
  * 64-bit arithmetic is a library call (Cortex-M0: no long multiply, no
  * divide). A link keeps 2^20 / d, its rest length's reciprocal in Q20,
  * rounded (to 13 bits on a 150-unit link: its sticks settle within
@@ -19,7 +19,7 @@ static inline link_inv link_inv_of(scalar d)
     return d >= SC_INT(16) ? (uint32_t)((((uint64_t)1 << 36) + (uint64_t)d / 2) / (uint64_t)d) : 0;
 }
 
-/* The fast link solve, first order (world.c): k = r e / 4 with
+/* The fast link solve, first order (world/passes.c): k = r e / 4 with
  * e = |v|^2 / d^2 - 1, from u = v / d in Q20, rounded to Q14 for the
  * squares so that each fits 32 bits (to 1e-4 in e). Declines |e| > 1/2
  * (a link 29% short or 22% long), and links under 16 or over 512 units. */

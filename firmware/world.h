@@ -91,14 +91,14 @@ typedef struct {
     uint8_t shock;        /* SHOCK_NONE; in a step with a ball at a wall
                            * (moving at heavy_above or faster): SHOCK_FIRST
                            * or SHOCK_LAST, one pass from the wall outwards
-                           * (world.c shock_pass) before the passes or after
+                           * (world/lab_methods.c lab_pass_shock) before the passes or after
                            * passes that did not converge; SHOCK_ORDER, the
                            * passes in that order; SHOCK_EVERY, every pass
                            * such a pass */
     scalar over;          /* successive over-relaxation of the sticks: each
                            * correction times this (below 2); 0: none */
     scalar rigid;         /* Woody's impacts as a rigid body's before the
-                           * passes (world.c rigid_impact), from a rigid
+                           * passes (world/rigid.c rigid_impact), from a rigid
                            * motion this many units per frame into a wall,
                            * scaled; 0: none */
     scalar still_ragdoll; /* `still` for Woody's passes */

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run.sh: runs every test program make test built and totals their
 # "N passed, N failed" lines into the last line.
-# Usage (from make test): tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY PORT...
+# Usage (from make test): FREE_OBJ="OBJECT..." tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY PORT...
 set -u
 cd "$(dirname "$0")/.."
 # shellcheck source=tests/tally.sh
@@ -12,7 +12,10 @@ run build/test/smoke_double
 run build/test/smoke_exact
 run tests/cli.sh build/test/ballspring
 run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double   # tests/golden.txt
-run tests/symbols.sh build/obj/free/firmware/*.o
+# The firmware's freestanding objects, as make lists them (FREE_OBJ): a
+# glob would also take objects of sources since moved.
+# shellcheck disable=SC2086
+run tests/symbols.sh ${FREE_OBJ:?FREE_OBJ: the objects of make's FREE_OBJ (make test sets it)}
 run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; make stress runs more
 run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs longer
 run tests/web_test.sh build/web/index.html build/test/ballspring   # headless Chromium (make web-test)

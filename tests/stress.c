@@ -12,7 +12,7 @@
  *
  * Invariants, one check each (the last line is "N passed, N failed"):
  *   window  every ball wholly inside the window after every frame, with the
- *           edges computed in the scalar as world.c computes them
+ *           edges computed in the scalar as firmware/world/ computes them
  *   finite  every position, old position and impact speed finite (float,
  *           double) or unsaturated (Q16.16: a saturated sum is an overflow
  *           the arithmetic absorbed)
@@ -399,7 +399,7 @@ static void check_frame(int quiet)
                       units(pt->old.x), units(pt->old.y));
             continue;
         }
-        /* As world.c's inside(): r <= x <= W - r, r <= y <= H - r. */
+        /* As clamp_to_window (firmware/world/internal.h): r <= x <= W - r, r <= y <= H - r. */
         if (!(pt->pos.x >= r && pt->pos.x <= sc_sub(SC_INT(WORLD_W), r) && pt->pos.y >= r &&
               pt->pos.y <= sc_sub(SC_INT(WORLD_H), r)))
             violation(K_WINDOW, "point %d at (%.6f, %.6f), old (%.6f, %.6f), radius %.6f: outside "

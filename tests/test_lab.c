@@ -223,7 +223,7 @@ static void without_either_half_woody_breaks_the_rule(void)
     CHECK_MSG(e_over >= 0.5, "without the over-relaxation: within %.3f units", e_over);
 }
 
-/* The methods' own path (world.c relax_with_methods), asked for nothing
+/* The methods' own path (world/lab_methods.c lab_relax), asked for nothing
  * it changes (one extra pass that never runs), takes the firmware's
  * passes bit for bit. */
 static void the_methods_path_without_a_method_is_the_plain_passes(void)

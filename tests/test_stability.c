@@ -143,7 +143,7 @@ static void coincident_points_open_out_in_every_scalar(void)
         CHECK_MSG(p.finite && !p.saturated && p.inside, "%s: finite %d saturated %d inside %d", all[v]->name,
                   p.finite, p.saturated, p.inside);
         /* A stick of no length is pushed apart along a direction of its
-         * own (world.c), so a wheel collapsed to its hub opens out. */
+         * own (world/passes.c), so a wheel collapsed to its hub opens out. */
         CHECK_MSG(p.recovered >= 0 && p.recovered <= 5, "%s: recovered at frame %d", all[v]->name, p.recovered);
     }
 }

@@ -335,7 +335,7 @@ static void range_probe(int kind, double value, int frames, lab_probe *out)
          * nothing but the step's arithmetic at those coordinates. The
          * window is a compile-time constant (config.h), so its walls are
          * moved out by value instead, with a negative ball radius: a ball
-         * is kept within [r, W - r] (world.c collide), and none reaches it. */
+         * is kept within [r, W - r] (world/walls.c collide_walls), and none reaches it. */
         double cx = WORLD_W / 2.0 + value, cy = WORLD_H / 2.0 + value, r = WHEEL_RADIUS;
         scalar radius = from_sat(-value);
         off = value;

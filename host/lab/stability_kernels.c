@@ -195,7 +195,7 @@ static double residual_of(int links, const double *x, const double *y)
 }
 
 /* One pass in Q16.16, the correction as the firmware's exact solve
- * computes it (world.c exact_correction): one rounding in v k / |v|. */
+ * computes it (world/passes.c link_exact): one rounding in v k / |v|. */
 static void pass_q16(stab_relaxer m, int links, q16 *x, q16 *y, q16 w)
 {
     q16 dx[STAB_MAX_LINKS + 1] = { 0 }, dy[STAB_MAX_LINKS + 1] = { 0 };

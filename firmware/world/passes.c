@@ -1,0 +1,103 @@
+/* passes.c: the relaxation: one link's correction, fast or exact, and the
+ * Gauss-Seidel passes over a body's springs and sticks that the firmware's
+ * solver takes (the lab's other ways round are in lab_methods.c). */
+#include "internal.h"
+
+/* The exact correction of link l: c v as v (|v| - d) / |v| with one
+ * rounding (sc_muldiv), a square root and two divisions. Coincident points
+ * give no direction to push along: they are pushed apart along one of the
+ * link's own, the same in every build (a stick of no length would
+ * otherwise stay so for good). 0 for a link of no length at rest. */
+Q16_NOINLINE int link_exact(const sim_link *l, scalar r, scalar vx, scalar vy, scalar *cx, scalar *cy)
+{
+    scalar len = v2_len(v2(vx, vy)), k;
+    if (len == 0) {
+        /* A direction of the link's own, from its point indices, so that a
+         * body collapsed to one point opens out instead of onto a line. */
+        uint32_t angle = ((uint32_t)l->a * 40503u + (uint32_t)l->b * 9973u) & (Q16_TURN - 1u);
+        k = sc_neg(sc_half(sc_mul(r, l->rest)));
+        *cx = sc_mul(k, sc_cos(angle));
+        *cy = sc_mul(k, sc_sin(angle));
+        return l->rest != 0;
+    }
+    k = sc_half(sc_mul(r, sc_sub(len, l->rest)));
+    *cx = sc_muldiv(vx, k, len);
+    *cy = sc_muldiv(vy, k, len);
+    return 1;
+}
+
+/* The grabbed end (the pointer's: infinite mass) stays; the other end
+ * takes the whole correction, and stays in the window. c is the share p0
+ * would lose and p1 gain. */
+Q16_NOINLINE void link_update_held(sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy)
+{
+    sim_point *free = p0_held ? p1 : p0;
+    scalar kx = sc_add_in(cx, cx), ky = sc_add_in(cy, cy);
+    if (!p0_held) {
+        kx = sc_neg(kx);
+        ky = sc_neg(ky);
+    }
+    free->pos = clamp_to_window(free, v2(sc_add_in(free->pos.x, kx), sc_add_in(free->pos.y, ky)));
+}
+
+/* One Gauss-Seidel pass over links [l, end) (docs/toy.md):
+ * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
+ * Fast, while the link is within about 12% of its length: with
+ * e = |v|^2 / d^2 - 1, 1 - d/|v| = 1 - (1 + e)^(-1/2) = e/2 - 3e^2/8 + ...,
+ * and the first term alone, c = r e / 2, needs only products, with 1/d
+ * kept per link (link.h). It has the exact solve's zero and sign, so the
+ * passes still converge to the rest length; a stretch d (1 + s) becomes
+ * about d (1 - 3 s^2 / 2) in one pass instead of d. Past its reach, the
+ * exact solve. The rare paths are out of line, so that the common one keeps
+ * its values in the registers of a small core. Returns whether any end
+ * moved by more than `still` in a coordinate. */
+static inline Q16_INLINE int run_pass(sim_world *w, const sim_link *l, const sim_link *end, int fast,
+                                      const inner_box *in, scalar still, int grabbed, scalar over)
+{
+    scalar least = sc_neg(still);
+    int moved = 0;
+    for (; l < end; l++) {
+        sim_point *p0 = &w->pt[l->a], *p1 = &w->pt[l->b];
+        scalar cx, cy;
+        if (!link_correction(l, p0, p1, fast, over ? over : l->restitution, &cx, &cy)) continue;
+        moved = moved || moves_more(cx, cy, least, still);
+        if (grabbed >= 0 && (l->a == grabbed || l->b == grabbed)) link_update_held(p0, p1, l->a == grabbed, cx, cy);
+        else link_update(p0, p1, in, cx, cy);
+    }
+    return moved;
+}
+
+/* The passes of every frame: no end grabbed, so no test for one. */
+int pass_free(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in, scalar still,
+              scalar over)
+{
+    return run_pass(w, l, end, fast, in, still, -1, over);
+}
+
+Q16_NOINLINE int pass_grabbed(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in,
+                              scalar still, int grabbed)
+{
+    return run_pass(w, l, end, fast, in, still, grabbed, 0);
+}
+
+/* Bodies share no links, so relaxing them one after another is the same
+ * Gauss-Seidel sweep as interleaving their passes. Each body's springs
+ * once, then up to s->iterations passes over its sticks, until one moves
+ * no end by more than the body's `still`. */
+void relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r)
+{
+    inner_box in = inner_of(w);
+    int fast = s->solve == LINK_FAST, b, it;
+    for (b = 0; b < w->nbodies; b++) {
+        const sim_body *body = &w->body[b];
+        const sim_link *sticks = relax_springs(w, s, body, &in, fast), *end = &w->ln[body->first_link + body->nlinks];
+        int grabbed = body_grabbed(w, body);
+        scalar still = body->kind == BODY_RAGDOLL ? r->still_ragdoll : r->still;
+        for (it = 0; it < s->iterations; it++) {
+            w->solves = (uint16_t)(w->solves + (end - sticks));
+            if (!(grabbed ? pass_grabbed(w, sticks, end, fast, &in, still, w->grabbed)
+                          : pass_free(w, sticks, end, fast, &in, still, over_of(s, body, it))))
+                break;
+        }
+    }
+}

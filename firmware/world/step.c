@@ -1,0 +1,145 @@
+/* step.c: one frame of the world: the rates of a step, the Verlet move,
+ * the grabbed point, the collisions, the relaxation (passes.c) and the
+ * settle; world_solve and the firmware's solver. */
+#include "internal.h"
+
+#if !WORLD_LAB_METHODS
+_Static_assert(SIM_SWEEP == SWEEP_FORWARD && SIM_WALLS == WALLS_EACH_LINK && SIM_WALL_MASS <= 1 && SIM_EXTRA == 0 &&
+                   SIM_SHOCK == SHOCK_NONE,
+               "the lab's methods are built in only with WORLD_LAB_METHODS (the lab's builds)");
+#endif
+
+/* The solver's per-frame values for steps of 1/n frame: gravity acts n^2
+ * times less per step, speeds and thresholds are n times less, and the
+ * damping per step is 1 - (1 - d) / n (to first order in 1 - d, d^(1/n)).
+ * One step a frame takes them as they are, with no division. */
+static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
+{
+    step_rates r;
+    r.gravity = sc_mul(s->gravity, w->scale);
+    r.vmax = sc_mul(SIM_MAX_SPEED, w->scale);
+    r.slow = sc_mul(SIM_BOUNCE_MIN, w->scale);
+    r.damping = s->damping;
+    r.still = s->still;
+    r.still_ragdoll = s->still_ragdoll;
+    r.settle = s->settle;
+    r.rigid = sc_mul(s->rigid, w->scale);
+    r.steps = n;
+#if WORLD_LAB_METHODS
+    r.methods = s->sweep != SWEEP_FORWARD || s->walls != WALLS_EACH_LINK || s->extra || s->shock != SHOCK_NONE ||
+                s->wall_mass > 1;
+#else
+    r.methods = 0; /* the solver's method fields are the lab's alone */
+#endif
+    if (n > 1) {
+        scalar ns = SC_INT(n);
+        r.gravity = sc_div(r.gravity, sc_mul(ns, ns));
+        r.vmax = sc_div(r.vmax, ns);
+        r.slow = sc_div(r.slow, ns);
+        r.still = sc_div(r.still, ns);
+        r.still_ragdoll = sc_div(r.still_ragdoll, ns);
+        r.settle = sc_div(r.settle, ns);
+        r.rigid = sc_div(r.rigid, ns);
+        r.damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), r.damping), ns));
+    }
+    return r;
+}
+
+/* Verlet with friction (the original): s' = s + 0.99 (s - s_old) + a, the
+ * motion capped per axis. The damping product rounds towards zero so that
+ * motion dies out exactly. A grabbed point then goes where it is held,
+ * inside the window, as fast as the speed cap lets any point go (a pointer
+ * can jump across the window in a frame; what the ball pulls could not
+ * follow). pos - old is then its motion, which a release keeps. */
+static void move(sim_world *w, const step_rates *r)
+{
+    scalar vmax = r->vmax, least = sc_neg(vmax);
+    int i;
+    for (i = 0; i < w->npoints; i++) {
+        sim_point *p = &w->pt[i];
+        vec2 d = v2_sub(p->pos, p->old);
+        d = v2(sc_clamp(d.x, least, vmax), sc_clamp(d.y, least, vmax));
+        p->old = p->pos;
+        p->pos.x = sc_add(p->pos.x, sc_mul_damp(d.x, r->damping));
+        p->pos.y = sc_sub(sc_add(p->pos.y, sc_mul_damp(d.y, r->damping)), r->gravity);
+    }
+    if (w->grabbed != WORLD_NONE) {
+        sim_point *p = &w->pt[w->grabbed];
+        vec2 to = clamp_to_window(p, w->grab_at);
+        p->pos = v2(sc_add(p->old.x, sc_clamp(sc_sub(to.x, p->old.x), least, vmax)),
+                    sc_add(p->old.y, sc_clamp(sc_sub(to.y, p->old.y), least, vmax)));
+    }
+}
+
+/* Every ball off the edges it crossed (walls.c), Woody's as a rigid
+ * body's too (rigid.c) unless a pointer holds him; the bodies' fastest
+ * impacts add to body->hit. */
+static void collide(sim_world *w, const step_rates *r)
+{
+    int i, b;
+    for (b = 0; b < w->nbodies; b++) {
+        sim_body *body = &w->body[b];
+        if (r->rigid > 0 && body->kind == BODY_RAGDOLL && !body_grabbed(w, body)) {
+            collide_rigid(w, body, r);
+            continue;
+        }
+        for (i = body->first_point; i < body->first_point + body->npoints; i++)
+            body->hit = sc_max(body->hit, collide_walls(&w->pt[i], r->slow));
+    }
+}
+
+/* A point that moved by no more than SIM_SETTLE in a coordinate this frame
+ * stays where it was. At rest, gravity and the rounding of the link solve
+ * can otherwise settle into small cycles that never die out (creep, the
+ * reason for config.h's SIM_SETTLE). Motion this slow does not show. */
+static void settle(sim_point *p, scalar hold)
+{
+    scalar dx = sc_sub(p->pos.x, p->old.x), dy = sc_sub(p->pos.y, p->old.y), r = p->radius;
+    /* A bounce reflects the old position beyond the edge: never held there. */
+    if (sc_between(dx, sc_neg(hold), hold) && sc_between(p->old.x, r, sc_sub(SC_INT(WORLD_W), r)))
+        p->pos.x = p->old.x;
+    if (sc_between(dy, sc_neg(hold), hold) && sc_between(p->old.y, r, sc_sub(SC_INT(WORLD_H), r)))
+        p->pos.y = p->old.y;
+}
+
+/* One Verlet step of the world with its collisions and relaxation. */
+static void step(sim_world *w, const sim_solver *s, const step_rates *r)
+{
+    int i;
+    move(w, r);
+    collide(w, r);
+#if WORLD_LAB_METHODS
+    if (r->methods) {
+        inner_box in = inner_of(w);
+        lab_relax(w, s, r, &in);
+    } else
+#endif
+        relax_bodies(w, s, r);
+    for (i = 0; i < w->npoints; i++)
+        if (i != w->grabbed) settle(&w->pt[i], r->settle);
+}
+
+void world_solve(sim_world *w, const sim_solver *s)
+{
+    int b, k, n = s->substeps > 1 ? s->substeps : 1;
+    step_rates r = rates_of(w, s, n);
+    for (b = 0; b < w->nbodies; b++) w->body[b].hit = 0;
+    w->solves = 0;
+    for (k = 0; k < n; k++) step(w, s, &r);
+    /* Impacts in units per frame, whatever the step. */
+    if (n > 1)
+        for (b = 0; b < w->nbodies; b++) w->body[b].hit = sc_mul(w->body[b].hit, SC_INT(n));
+}
+
+sim_solver world_solver(int iterations)
+{
+    sim_solver s = { (uint8_t)iterations, SIM_LINK_SOLVE, SIM_SPRINGS, 1, SIM_CONVERGED, SIM_GRAVITY, SIM_DAMPING,
+                     SIM_SETTLE, SIM_SWEEP, SIM_WALLS, SIM_WALL_MASS, SIM_EXTRA, SIM_HEAVY_ABOVE, SIM_RESIDUAL, SIM_SHOCK, SIM_OVER, SIM_RIGID, SIM_CONVERGED_RAGDOLL };
+    return s;
+}
+
+void world_step(sim_world *w, int iterations)
+{
+    sim_solver s = world_solver(iterations);
+    world_solve(w, &s);
+}
