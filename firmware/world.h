@@ -71,7 +71,10 @@ typedef struct {
     scalar gravity;       /* units per frame per frame at scale 1 */
     scalar damping;       /* share of the motion kept per frame, at most 1 */
     scalar settle;        /* motion per frame held still (settle); 0: none */
-    /* The methods the lab weighs against the plain passes (config.h): */
+    /* The methods the lab weighs against the plain passes (config.h),
+     * read only where they are built in (world/lab_methods.c, the lab's
+     * builds: WORLD_LAB_METHODS); elsewhere the plain passes take every
+     * frame whatever these say: */
     uint8_t sweep;        /* SWEEP_FORWARD, or SWEEP_ALTERNATE: every other
                            * pass runs the links backwards (symmetric
                            * Gauss-Seidel) */

@@ -15,7 +15,7 @@ run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test
 # The firmware's freestanding objects, as make lists them (FREE_OBJ): a
 # glob would also take objects of sources since moved.
 # shellcheck disable=SC2086
-run tests/symbols.sh ${FREE_OBJ:?FREE_OBJ: the objects of make's FREE_OBJ (make test sets it)}
+run tests/symbols.sh ${FREE_OBJ:?the firmware objects, as make test sets it}
 run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; make stress runs more
 run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs longer
 run tests/web_test.sh build/web/index.html build/test/ballspring   # headless Chromium (make web-test)
