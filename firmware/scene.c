@@ -84,7 +84,7 @@ int scene_untangle(sim_world *w, scene_id s, int b)
     int n = body->npoints - 1, i, j, ccw = 0, cw = 0, order[RIM_MAX];
     if ((unsigned)s >= SCENE_COUNT || forms[s].shape != SHAPE_WHEEL || body->kind != BODY_STICKS || n < 3 || n > RIM_MAX)
         return 0;
-    if (w->held >= body->first_point && w->held < body->first_point + body->npoints) return 0;
+    if (w->grabbed >= body->first_point && w->grabbed < body->first_point + body->npoints) return 0;
     for (i = 0; i < n; i++) { /* inside the window, so positive */
         x[i] = (int32_t)((uint32_t)sc_to_q16(p[i].pos.x) >> 16) - (int32_t)((uint32_t)sc_to_q16(p[n].pos.x) >> 16);
         y[i] = (int32_t)((uint32_t)sc_to_q16(p[i].pos.y) >> 16) - (int32_t)((uint32_t)sc_to_q16(p[n].pos.y) >> 16);
@@ -110,6 +110,14 @@ int scene_untangle(sim_world *w, scene_id s, int b)
         p[i].old = q->old;
     }
     return 1;
+}
+
+void scene_repair(sim_world *w, scene_id s)
+{
+    int b;
+    for (b = 0; b < w->nbodies; b++)
+        if (w->body[b].kind == BODY_RAGDOLL) ragdoll_untwist(w, b);
+        else scene_untangle(w, s, b);
 }
 
 /* Woody's points (config.h's dimensions), offsets from the sternum, x to

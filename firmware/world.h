@@ -5,7 +5,7 @@
 
 #include <stdint.h>
 #include "link.h"
-#include "scene.h"
+#include "pool.h"
 
 typedef enum { BODY_SPRINGS, BODY_STICKS, BODY_RAGDOLL } body_kind;
 
@@ -14,8 +14,11 @@ typedef struct {
     scalar radius;
 } sim_point;
 
+typedef enum { LINK_SPRING, LINK_STICK } link_kind;
+
 typedef struct {
     uint8_t a, b;         /* point indices */
+    uint8_t kind;         /* link_kind, from the restitution it was built with */
     scalar rest;          /* rest length d */
     link_inv inv_rest;    /* 1 / d, for the fast solve (link.h) */
     scalar restitution;   /* r: 1 for a stick, below 1 for a spring */
@@ -36,8 +39,8 @@ typedef struct sim_world {
     scalar scale;         /* 1, 4/5 or 16/25: scales gravity */
     uint16_t solves;      /* link solves in the last step: its cost */
     scalar widest;        /* the largest ball's radius (world_add_point) */
-    uint8_t held;         /* the point a pointer holds, or WORLD_NONE */
-    vec2 held_at;         /* where it holds it */
+    uint8_t grabbed;      /* the point a pointer holds, or WORLD_NONE */
+    vec2 grab_at;         /* where it holds it */
 } sim_world;
 
 #define WORLD_NONE 255u
@@ -68,7 +71,10 @@ typedef struct {
     scalar gravity;       /* units per frame per frame at scale 1 */
     scalar damping;       /* share of the motion kept per frame, at most 1 */
     scalar settle;        /* motion per frame held still (settle); 0: none */
-    /* The methods the lab weighs against the plain passes (config.h): */
+    /* The methods the lab weighs against the plain passes (config.h),
+     * read only where they are built in (world/lab_methods.c, the lab's
+     * builds: WORLD_LAB_METHODS); elsewhere the plain passes take every
+     * frame whatever these say: */
     uint8_t sweep;        /* SWEEP_FORWARD, or SWEEP_ALTERNATE: every other
                            * pass runs the links backwards (symmetric
                            * Gauss-Seidel) */
@@ -88,14 +94,14 @@ typedef struct {
     uint8_t shock;        /* SHOCK_NONE; in a step with a ball at a wall
                            * (moving at heavy_above or faster): SHOCK_FIRST
                            * or SHOCK_LAST, one pass from the wall outwards
-                           * (world.c shock_pass) before the passes or after
+                           * (world/lab_methods.c lab_pass_shock) before the passes or after
                            * passes that did not converge; SHOCK_ORDER, the
                            * passes in that order; SHOCK_EVERY, every pass
                            * such a pass */
     scalar over;          /* successive over-relaxation of the sticks: each
                            * correction times this (below 2); 0: none */
     scalar rigid;         /* Woody's impacts as a rigid body's before the
-                           * passes (world.c rigid_impact), from a rigid
+                           * passes (world/rigid.c rigid_impact), from a rigid
                            * motion this many units per frame into a wall,
                            * scaled; 0: none */
     scalar still_ragdoll; /* `still` for Woody's passes */
@@ -109,10 +115,10 @@ sim_solver world_solver(int iterations);
 /* world_solve with world_solver(iterations). */
 void world_step(sim_world *w, int iterations);
 
-/* Holds `point` at `at` (a grab: it goes there each step, inside the
+/* Grabs `point` and holds it at `at` (it goes there each step, inside the
  * window, as a point of infinite mass: the links it pulls move their other
  * ends only), until world_release; its motion then carries on. */
-void world_hold(sim_world *w, int point, vec2 at);
+void world_grab(sim_world *w, int point, vec2 at);
 void world_release(sim_world *w);
 
 /* A point's velocity in units per frame: Verlet's pos - old. */
