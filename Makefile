@@ -43,6 +43,13 @@ FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
 PHYS_SRC = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c
 HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c host/wav.c
 TOY_SRC  = host/main.c host/term.c
+# What the toy's own code takes from the firmware beside the cores.
+TOY_FW   = firmware/crc32.c
+# The game core in three scalars for the toy's --scalar, combined objects
+# (rules under "cores").
+CORE_SRC = $(FW_SRC) hal/core_api.c
+CORE_OBJ = build/host/core-q16.o build/host/core-float.o build/host/core-double.o
+CORE_TEST_OBJ = build/test/core-q16.o build/test/core-float.o build/test/core-double.o
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
 TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c tests/test_q16.c tests/test_physics.c \
@@ -79,22 +86,37 @@ link = @mkdir -p $(@D) && $(1) $(2) -o $@ $(filter %.o,$^)
 BIN = build/host/ballspring
 .PHONY: all test check golden cross qemu-test bench-target fuzz bench accuracy charts stability stress docs clean
 all: $(BIN)
-$(BIN): $(call obj,host,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
+$(BIN): $(call obj,host,$(HOST_SRC) $(TOY_SRC) $(TOY_FW)) $(CORE_OBJ)
 	$(call link,$(CC),)
+
+# --------------------------------------------------------------- cores ----
+# The game core in three scalars in one program, as the lab has its physics:
+# the firmware and hal/core_api.c compiled per scalar and combined (ld -r)
+# into one object that keeps only its core_api_SCALAR global, so the three
+# link side by side and main.c calls the one --scalar names.
+# COREOBJ(output, config, scalar): the combined object.
+define COREOBJ
+$(1): $$(call obj,$(2),$$(CORE_SRC))
+	@mkdir -p $$(@D)
+	ld -r -o $$@.tmp $$^
+	objcopy --keep-global-symbol=core_api_$(3) $$@.tmp $$@ && rm $$@.tmp
+endef
+$(eval $(call COREOBJ,build/host/core-q16.o,host,q16))
+$(eval $(call COREOBJ,build/host/core-float.o,float,float))
+$(eval $(call COREOBJ,build/host/core-double.o,double,double))
+$(eval $(call COREOBJ,build/test/core-q16.o,san,q16))
+$(eval $(call COREOBJ,build/test/core-float.o,san-float,float))
+$(eval $(call COREOBJ,build/test/core-double.o,san-double,double))
 
 # ---------------------------------------------------------------- test ----
 # The unit tests and the program under test, both with the sanitizers on;
 # the smoke builds run the physics tests as float, double and with the
 # exact link solve.
-build/test/ballspring: $(call obj,san,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
+# The program carries the core in all three scalars (--scalar), so the
+# golden values of each come from it (tests/golden.sh).
+build/test/ballspring: $(call obj,san,$(HOST_SRC) $(TOY_SRC) $(TOY_FW)) $(CORE_TEST_OBJ)
 	$(call link,$(CC),$(SAN))
-# The same program on the float and double builds of the core, for the
-# golden values of those scalars (tests/golden.sh).
-build/test/ballspring-float: $(call obj,san-float,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
-	$(call link,$(CC),$(SAN)) -lm
-build/test/ballspring-double: $(call obj,san-double,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
-	$(call link,$(CC),$(SAN)) -lm
-GOLDEN_BINS = build/test/ballspring build/test/ballspring-float build/test/ballspring-double
+GOLDEN_BINS = build/test/ballspring
 build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
 	$(call link,$(CC),$(SAN)) -lm
 build/test/smoke_float: $(call obj,san-float,$(FW_SRC) $(SMOKE_SRC))
@@ -130,7 +152,7 @@ check:
 # commit).
 golden:
 	$(MAKE) --no-print-directory $(GOLDEN_BINS)
-	tests/golden.sh --update $(GOLDEN_BINS)
+	tests/golden.sh --update build/test/ballspring
 
 # ---------------------------------------------------------------- docs ----
 # One picture per body type, each from a headless run at the frame named

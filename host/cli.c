@@ -83,6 +83,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->height = 480;
     o->gray4 = 0;
     o->keys = KEYS_KEYBOARD;
+    o->scalar = CLI_Q16;
     o->quiet = 0;
     o->sound_out = NULL;
     o->sound_crc = 0;
@@ -100,7 +101,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                     strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--crc-at") == 0 ||
                     strcmp(a, "--out") == 0 || strcmp(a, "--redraw") == 0 ||
                     strcmp(a, "--size") == 0 || strcmp(a, "--sound-out") == 0 ||
-                    strcmp(a, "--keys") == 0;
+                    strcmp(a, "--keys") == 0 || strcmp(a, "--scalar") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             o->help = 1;
             return 0;
@@ -170,6 +171,13 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
             if (k == 3)
                 return fail(err, errlen, "argument %d: --keys '%s' is not keyboard, gamepad or words", i, v);
             o->keys = k;
+        } else if (strcmp(a, "--scalar") == 0) {
+            static const char *const kinds[] = { [CLI_Q16] = "q16", [CLI_FLOAT] = "float", [CLI_DOUBLE] = "double" };
+            int k;
+            for (k = 0; k < 3 && strcmp(v, kinds[k]) != 0; k++) {}
+            if (k == 3)
+                return fail(err, errlen, "argument %d: --scalar '%s' is not q16, float or double", i, v);
+            o->scalar = k;
         } else if (strcmp(a, "--sound-out") == 0) {
             o->sound_out = v;
         } else if (strcmp(a, "--redraw") == 0) {
@@ -245,6 +253,8 @@ void cli_usage(FILE *f)
             "  --gray4              PNGs in the 16 greys of a board's panel\n"
             "  --keys KIND          the keys the help names in pictures: keyboard (default),\n"
             "                       gamepad (the Stellaris board's) or words (script words)\n"
+            "  --scalar KIND        the core's arithmetic: q16 (Q16.16, default, as the\n"
+            "                       boards run it), float or double\n"
             "  --redraw full|changed  draw every frame whole, or what changed (default)\n"
             "  --quiet              no summary line on stderr after a headless run\n"
             "  --help, --version    print this, or the version, and exit\n"

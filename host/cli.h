@@ -33,12 +33,16 @@ typedef struct {
     int redraw_full;          /* --redraw full: every frame drawn whole */
     int gray4;                /* --gray4: PNGs in a board panel's 16 greys */
     int keys;                 /* keys_id: the keys the help overlay names */
+    int scalar;               /* cli_scalar: the core's arithmetic */
     int quiet;                /* --quiet: no summary on stderr */
     const char *sound_out;    /* --sound-out: WAV path or NULL */
     int sound_crc;            /* --sound-crc: print the samples' CRC-32 */
     int help, version;        /* --help, --version: print, exit 0 */
     script script;
 } cli_options;
+
+/* --scalar: which build of the core runs (hal/core_api.h). */
+enum { CLI_Q16, CLI_FLOAT, CLI_DOUBLE };
 
 /* Fills o from argv. Returns 0, or -1 with a one-line message in err.
  * --help and --version end the parse where they stand (the rest unread). */

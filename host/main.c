@@ -7,10 +7,8 @@
 #include "term.h"
 #include "wav.h"
 #include "../firmware/crc32.h"
-#include "../firmware/game.h"
-#include "../firmware/scene.h"
-#include "../firmware/config.h"
-#include "units.h"
+#include "../firmware/sound.h"
+#include "../hal/core_api.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -22,7 +20,15 @@
 #include <unistd.h>
 
 
-static game g;
+/* The core in the scalar --scalar names (hal/core_api.h). */
+static const core_api *core = &core_api_q16;
+
+static const core_api *host_core(int kind)
+{
+    if (kind == CLI_FLOAT) return &core_api_float;
+    if (kind == CLI_DOUBLE) return &core_api_double;
+    return &core_api_q16;
+}
 static cli_options opt;
 static char trace_tmp[4096];
 static FILE *trace_file;
@@ -66,7 +72,7 @@ static int sound_open(void)
 static void sound_frame(void)
 {
     int16_t s[SOUND_FRAME];
-    game_sound(&g, s);
+    core->sound(s);
     sound_crc = crc32_add_pixels(sound_crc, (const uint16_t *)s, SOUND_FRAME);
     if (sound_file.f) wav_write(&sound_file, s, SOUND_FRAME);
 }
@@ -90,13 +96,14 @@ static int draw(int w, int h)
 {
     display d;
     int made = host_display_size(w, h);
+    uint32_t frame = core->state().frame;
     if (made < 0) return -1;
-    if (g.frame == drawn_frame && w == drawn_w && h == drawn_h && made == 0) return 0;
-    if (made || opt.redraw_full) game_redraw(&g);
+    if (frame == drawn_frame && w == drawn_w && h == drawn_h && made == 0) return 0;
+    if (made || opt.redraw_full) core->redraw();
     d = hal_display();
     host_flushed_reset();
-    game_draw(&g, &d);
-    drawn_frame = g.frame;
+    core->draw(&d);
+    drawn_frame = frame;
     drawn_w = w;
     drawn_h = h;
     drawn_crc = host_flushed_crc();
@@ -105,14 +112,11 @@ static int draw(int w, int h)
 
 static void trace_frame(uint32_t f)
 {
-    const sim_world *w = &g.world;
-    int b, i;
-    for (b = 0; b < w->nbodies; b++)
-        for (i = 0; i < w->body[b].npoints; i++) {
-            const sim_point *p = &w->pt[w->body[b].first_point + i];
-            fprintf(trace_file, "%u,%d,%d,%.5f,%.5f,%.5f\n", (unsigned)f, b, i,
-                    units(p->pos.x), units(p->pos.y), units(p->radius));
-        }
+    int i, n = core->state().npoints;
+    for (i = 0; i < n; i++) {
+        core_ball p = core->ball(i);
+        fprintf(trace_file, "%u,%d,%d,%.5f,%.5f,%.5f\n", (unsigned)f, p.body, p.index, p.x, p.y, p.r);
+    }
 }
 
 /* Draws the current state at --size and writes it as a PNG at path. */
@@ -191,7 +195,7 @@ static void summary(uint32_t ran)
     if (opt.sound_out && n < sizeof files)
         snprintf(files + n, sizeof files - n, "; the sound in %s", opt.sound_out);
     fprintf(stderr, "ballspring: ran %u frame%s, %s at the end%s\n", (unsigned)ran, ran == 1 ? "" : "s",
-            scene_label((scene_id)g.scene), files[0] ? files : "; wrote no file");
+            core->scene_label(core->state().scene), files[0] ? files : "; wrote no file");
 }
 
 static int headless(void)
@@ -218,12 +222,12 @@ static int headless(void)
     host_set_screenshot_dir(opt.out);
     if ((rc = shots_at(0)) != 0) return rc;
     for (f = 1; f <= opt.frames; f++) {
-        game_events ev;
+        core_events ev;
         script_step st = script_at(&opt.script, f);
         /* A pointer event holds until the next one. */
-        if (st.pointer == SCRIPT_DRAG) game_point_world(&g, v2(sc_from_q16(st.x), sc_from_q16(st.y)), 1);
-        if (st.pointer == SCRIPT_RELEASE) game_point_world(&g, g.pointer_at, 0);
-        ev = game_step(&g, st.buttons);
+        if (st.pointer == SCRIPT_DRAG) core->point_world(st.x, st.y, 1);
+        if (st.pointer == SCRIPT_RELEASE) core->release();
+        ev = core->step(st.buttons);
         ran = f;
         sound_frame();
         if (trace_file) trace_frame(f);
@@ -240,7 +244,7 @@ static int headless(void)
         trace_tmp[0] = '\0';
     }
     if ((rc = sound_close()) != 0) return rc;
-    if (opt.hash) printf("hash %08x\n", (unsigned)game_hash(&g));
+    if (opt.hash) printf("hash %08x\n", (unsigned)core->hash());
     if (opt.sound_crc) printf("sound %08x\n", (unsigned)crc32_end(sound_crc));
     if (!opt.quiet) summary(ran);
     return 0;
@@ -263,7 +267,7 @@ static int live(void)
     int fps = 0, frames = 0, shot_shown = 0, note_shown = 0, pic_w = 0, pic_h = 0;
     uint8_t sound = SOUND_NONE;
     /* The help as the terminal's own text, not drawn into the picture. */
-    game_help_style(&g, KEYS_KEYBOARD, 0);
+    core->help_style(KEYS_KEYBOARD, 0);
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
     if (sound_open() != 0) {
         term_close();
@@ -275,10 +279,11 @@ static int live(void)
     for (;;) {
         int cols, rows, w, h;
         double t0, t1;
-        game_events ev;
+        core_events ev;
+        core_state now = core->state();
         term_input in = term_read_input();
-        uint32_t pressed = in.buttons & ~g.held;
-        int level = g.scale_level;
+        uint32_t pressed = in.buttons & ~now.held;
+        int level = now.scale_level;
         if (in.mouse && pic_w > 0) {
             /* A cell is a pixel across and two down (half blocks): the
              * pointer is at the cell's upper half, on the picture last drawn
@@ -290,27 +295,28 @@ static int live(void)
             p.x = in.col - ox;
             p.y = 2 * (in.row - oy);
             p.down = (uint8_t)in.down;
-            game_point(&g, &d, &p);
+            core->point(&d, &p);
         }
         t0 = seconds();
-        ev = game_step(&g, in.buttons);
+        ev = core->step(in.buttons);
         t1 = seconds();
+        now = core->state();
         /* A press that cannot change the scale says why, for three seconds. */
         if ((pressed & BTN_SCALE_UP) && level == 0) {
-            snprintf(note, sizeof note, "scale %s is the largest already  ", scene_scale_label(0));
+            snprintf(note, sizeof note, "scale %s is the largest already  ", core->scale_label(0));
             note_shown = 180;
-        } else if ((pressed & BTN_SCALE_DOWN) && level == SCALE_LEVELS - 1) {
-            snprintf(note, sizeof note, "scale %s is the smallest already  ", scene_scale_label(SCALE_LEVELS - 1));
+        } else if ((pressed & BTN_SCALE_DOWN) && level == CORE_SCALE_LEVELS - 1) {
+            snprintf(note, sizeof note, "scale %s is the smallest already  ", core->scale_label(CORE_SCALE_LEVELS - 1));
             note_shown = 180;
         }
-        if (g.help) {
-            char lines[GAME_HELP_LINES + 1][GAME_HELP_CHARS];
-            const char *text[GAME_HELP_LINES + 1];
-            int i, col = 0, n = game_help_lines(&g, lines);
+        if (now.help) {
+            char lines[CORE_HELP_LINES + 1][CORE_HELP_CHARS];
+            const char *text[CORE_HELP_LINES + 1];
+            int i, col = 0, n = core->help_lines(lines);
             /* The pointer's line, its words in the column the others use. */
             while (lines[1][col] && !(lines[1][col] == ' ' && lines[1][col + 1] == ' ')) col++;
             while (lines[1][col] == ' ') col++;
-            snprintf(lines[n++], GAME_HELP_CHARS, "%-*s%s", col, "mouse", "grab, throw");
+            snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, "mouse", "grab, throw");
             for (i = 0; i < n; i++) text[i] = lines[i];
             term_set_text(text, n);
         } else {
@@ -330,7 +336,7 @@ static int live(void)
             term_draw(NULL, 0, 0, "terminal too small");
         } else {
             snprintf(info, sizeof info, "%s%s  scale %s  %d fps  physics %.1f us  sound %s",
-                     note_shown > 0 ? note : "", scene_label((scene_id)g.scene), scene_scale_label(g.scale_level), fps, phys_shown,
+                     note_shown > 0 ? note : "", core->scene_label(now.scene), core->scale_label(now.scale_level), fps, phys_shown,
                      sound_names[sound]);
             host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);
@@ -371,7 +377,8 @@ int main(int argc, char **argv)
         return 0;
     }
     host_set_gray4(opt.gray4);
-    game_init(&g, opt.seed, (scene_id)opt.scene);
-    game_help_style(&g, (keys_id)opt.keys, 1);
+    core = host_core(opt.scalar);
+    core->init(opt.seed, opt.scene);
+    core->help_style((keys_id)opt.keys, 1);
     return opt.headless ? headless() : live();
 }

@@ -8,5 +8,5 @@ cd "$(dirname "$0")/.."
 . tests/tally.sh
 run build/test/unit
 run tests/cli.sh build/test/ballspring
-run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double
+run tests/golden.sh build/test/ballspring
 total

@@ -417,6 +417,27 @@ if [ "$krc" = 0 ] && [ -s "$tmp/kg/frame-000020.png" ] && ! cmp -s "$tmp/kk/fram
 else fail "keys_change_the_help_only" "status $krc"; fi
 expect_error "error_keys" "argument 2: --keys 'mouse' is not keyboard, gamepad or words" --keys mouse
 
+# ---- --scalar ----
+
+# Each scalar runs its own build of the core: the same run gives three
+# hashes, each repeatable, and the trace, the CRCs and the sound in each.
+sc_all=
+for sc in q16 float double; do
+    run --scalar $sc --headless --frames 300 --scene wheel5 --script 60:impulse --hash --crc-at 300 --sound-crc \
+        --trace "$tmp/sc-$sc.csv" --quiet
+    a=$(cat "$tmp/out") arc=$rc
+    run --headless --frames 300 --scene wheel5 --script 60:impulse --hash --crc-at 300 --sound-crc --quiet --scalar $sc
+    if [ "$arc" = 0 ] && [ "$rc" = 0 ] && [ "$a" = "$(cat "$tmp/out")" ] && [ "$(echo "$a" | wc -l)" = 3 ] &&
+       [ "$(wc -l < "$tmp/sc-$sc.csv")" = $((1 + 301 * 12)) ]; then ok "scalar_${sc}_runs"
+    else fail "scalar_${sc}_runs" "status $arc/$rc: $a"; fi
+    sc_all="$sc_all $(echo "$a" | awk '$1 == "hash" { print $2 }')"
+done
+run --headless --frames 300 --scene wheel5 --script 60:impulse --hash
+if [ "$(echo $sc_all | tr ' ' '\n' | sort -u | wc -l)" = 3 ] && [ "$(cat "$tmp/out")" = "hash $(echo $sc_all | cut -d' ' -f1)" ]
+then ok "scalar_three_cores_q16_default"
+else fail "scalar_three_cores_q16_default" "hashes$sc_all, default $(cat "$tmp/out")"; fi
+expect_error "error_scalar" "argument 2: --scalar 'fixed' is not q16, float or double" --scalar fixed
+
 # ---- --sound-out, --sound-crc ----
 
 # le32 FILE OFFSET: the little-endian 32-bit word there.

@@ -10,14 +10,14 @@
 # against the host, a whole redraw against a changed one, the physics
 # tests); these say a change changed nothing, or what it changed.
 #
-# Usage: tests/golden.sh [--update] Q16_PROGRAM FLOAT_PROGRAM DOUBLE_PROGRAM
+# Usage: tests/golden.sh [--update] PROGRAM (the toy, each scalar by --scalar)
 #   --update  rewrite tests/golden.txt and print what changed (make golden)
 set -u
 cd "$(dirname "$0")/.."
 update=0
 [ "${1:-}" = --update ] && { update=1; shift; }
-[ $# -eq 3 ] || { echo "usage: tests/golden.sh [--update] Q16_PROGRAM FLOAT_PROGRAM DOUBLE_PROGRAM" >&2; exit 2; }
-q16=$1 float=$2 double=$3
+[ $# -eq 1 ] || { echo "usage: tests/golden.sh [--update] PROGRAM" >&2; exit 2; }
+q16=$1
 golden=tests/golden.txt
 scenes="chain2 chain3 chain4 wheel4 wheel5 wheel6 ragdoll"
 # The demo as the boards run it (tests/qemu_test.sh): 320 x 240, a CRC
@@ -35,14 +35,13 @@ trap 'rm -rf "$tmp"' EXIT
 
 # measure: every value, one "name value" a line, in a fixed order.
 measure() {
-    local s p prog frame
+    local s p frame
     "$q16" --headless --frames $demo_frames --script-file tests/demo.script --size 320x240 \
         --crc-at "1$(seq -s '' -f ",%g" $demo_every $demo_every $demo_frames)" --hash --sound-crc --quiet |
         awk '$1 == "crc" { print "demo.crc." $2, $3; next } { print "demo." $1, $2 }'
     for s in $scenes; do
         for p in q16 float double; do
-            eval "prog=\$$p"
-            "$prog" --headless --frames 1800 --scene "$s" --script "$impulses" --hash --quiet |
+            "$q16" --scalar "$p" --headless --frames 1800 --scene "$s" --script "$impulses" --hash --quiet |
                 awk -v n="$s.$p.hash" '{ print n, $2 }'
         done
     done
