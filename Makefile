@@ -138,8 +138,8 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS)
-	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS)
+	tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS)
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
 # toy, the unit tests, the command line and the golden values.
@@ -225,14 +225,16 @@ build/cross/$(1)/%.elf: build/cross/$(1)/hal/programs/%.o $$($(1)_OBJ) hal/$(2)/
 	    -T hal/$(2)/link.ld -o $$@ $$< $$($(1)_OBJ) -lgcc
 endef
 $(foreach p,$(CROSS_PORTS),$(eval $(call IMAGE,$(p),$(p),)))
-# The float build of the same physics, for the benchmark: soft float on the
-# M0, the FPU on the M4F.
+# The float build of the same physics, for the benchmark and the demo
+# against the host's --scalar float: soft float on the M0, the FPU on the M4F.
 FLOAT_PORTS = cortex-m0 cortex-m4
 $(foreach p,$(FLOAT_PORTS),$(eval $(call IMAGE,$(p)-float,$(p),-DSCALAR=SCALAR_FLOAT -fno-math-errno -ffp-contract=off)))
 # The images are kept with their objects' .su files (not intermediate).
 .SECONDARY:
 
 CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/demo.elf)
+FLOAT_IMAGES = $(foreach p,$(FLOAT_PORTS),$(p)-float)
+FLOAT_DEMO_ELF = $(foreach p,$(FLOAT_IMAGES),build/cross/$(p)/demo.elf)
 BENCH_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/bench.elf) \
             $(foreach p,$(FLOAT_PORTS),build/cross/$(p)-float/bench.elf)
 cross: $(CROSS_ELF)
@@ -245,10 +247,11 @@ bench-target: $(BENCH_ELF)
 
 # The demo on every board against the host, bit for bit; then the budgets
 # and the no-float checks (the stack peaks come from the QEMU runs).
-qemu-test: $(CROSS_ELF) build/test/ballspring
-	tests/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS)
+# The float images run the same demo against the host's --scalar float.
+qemu-test: $(CROSS_ELF) $(FLOAT_DEMO_ELF) build/test/ballspring
+	tests/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS) $(FLOAT_IMAGES)
 	tests/cross_checks.sh $(CROSS_PORTS)
-	@tests/sizes.sh $(CROSS_PORTS)
+	@tests/sizes.sh $(CROSS_PORTS) $(FLOAT_IMAGES)
 
 # ---------------------------------------------------------------- fuzz ----
 # libFuzzer harnesses (clang): the script parser, the command-line parser,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run.sh: runs every test program make test built and totals their
 # "N passed, N failed" lines into the last line.
-# Usage (from make test): tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY PORT...
+# Usage (from make test): tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY "FLOAT_IMAGE..." PORT...
 set -u
 cd "$(dirname "$0")/.."
 # shellcheck source=tests/tally.sh
@@ -18,9 +18,10 @@ run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs
 run tests/web_test.sh build/web/index.html build/test/ballspring   # headless Chromium (make web-test)
 run tests/lint.sh   # cppcheck and clang-tidy: a new finding fails
 # The boards under QEMU against the host (make qemu-test), then budgets.
-frames=$1 every=$2
-shift 2
-run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@"
+frames=$1 every=$2 float_images=$3
+shift 3
+# shellcheck disable=SC2086
+run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@" $float_images
 run tests/cross_checks.sh "$@"
 run tests/board_test.sh build/cross/stellaris/toy.elf build/test/ballspring build/test/oled_ppm
 total

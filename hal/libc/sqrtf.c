@@ -14,13 +14,13 @@ float sqrtf(float x)
     if (v.u >> 31) { v.u = 0x7FC00000u; return v.f; }   /* negative: NaN */
     if (e == 0) { while (!(m & 0x800000u)) { m <<= 1; e--; } e++; m &= 0x7FFFFFu; } /* subnormal */
     m |= 0x800000u;
-    /* x = m 2^(e - 150); make the exponent even, then sqrt(m 2^k) with 48
-     * bits of m gives a 24-bit root. */
+    /* x = m 2^(e - 150) = n 2^k with n of 48 bits and k even, so that the
+     * root of n has exactly the 24 bits of the result, rounded once. */
     {
         int32_t k = (int32_t)e - 150;
-        if (k & 1) { m <<= 1; k--; }
-        n = (uint64_t)m << 24;          /* x = n 2^(k - 24) */
-        k -= 24;
+        int shift = k & 1 ? 23 : 24;
+        n = (uint64_t)m << shift;
+        k -= shift;
         for (bit = (uint64_t)1 << 62; bit > n; bit >>= 2) {}
         while (bit) {
             if (n >= r + bit) { n -= r + bit; r = (r >> 1) + bit; }
