@@ -3,7 +3,7 @@
 # stack peak of each cross-built image, as a table.
 set -u
 unmeasured=
-printf '%-10s %8s %8s %8s\n' core flash ram stack
+printf '%-16s %8s %8s %8s\n' core flash ram stack
 for port in "$@"; do
     elf=build/cross/$port/demo.elf
     read -r text data bss _ < <(size -A -d "$elf" | awk '
@@ -13,6 +13,6 @@ for port in "$@"; do
         END { print t + 0, d + 0, b + 0 }')
     stack=$(cat "build/cross/$port/stack" 2>/dev/null || echo "-")
     [ "$stack" = "-" ] && unmeasured=1
-    printf '%-10s %8d %8d %8s\n' "$port" $((text + data)) $((data + bss)) "$stack"
+    printf '%-16s %8d %8d %8s\n' "$port" $((text + data)) $((data + bss)) "$stack"
 done
 echo "bytes; the stack peak is measured by painting the stack under QEMU${unmeasured:+ (make qemu-test fills it in)}"

@@ -271,9 +271,82 @@ async function selfTests(page, bin) {
     }
 }
 
+// The compare page's self-test: three cores in lock step, each one's hash
+// as the host's --scalar run prints it, and the largest distance from
+// double, the same on a second run.
+function compareRuns() {
+    return [
+        { name: 'Wheel5 with impulses', query: '?compare&scene=wheel5&seed=3&frames=900&script=' +
+              encodeURIComponent('60:impulse,400:impulse'),
+          args: ['--scene', 'wheel5', '--seed', '3', '--frames', '900', '--script', '60:impulse,400:impulse'] },
+        { name: 'Woody dragged and let go', query: '?scene=ragdoll&frames=700&compare&script=' +
+              encodeURIComponent('100:drag 500 300,101:drag 600 600,200:release,500:impulse'),
+          args: ['--scene', 'ragdoll', '--frames', '700', '--script', '100:drag 500 300,101:drag 600 600,200:release,500:impulse'] },
+        { name: 'quit part way', query: '?compare&frames=400&script=250:quit',
+          args: ['--frames', '400', '--script', '250:quit'] },
+    ];
+}
+
+async function compareTests(page, bin) {
+    for (const run of compareRuns()) {
+        const want = ['q16', 'float', 'double'].map((s) => {
+            const r = host(bin, ['--headless', '--quiet', '--hash', '--scalar', s, ...run.args]);
+            return r.status === 0 ? `hash ${s} ${r.out.replace(/^hash /, '')}` : `host exit ${r.status}: ${r.err}`;
+        });
+        const got = await page.result(run.query), again = await page.result(run.query);
+        const lines = got.text.split('\n'), dev = lines.slice(3).map((l) => /^deviation (q16|float) ([0-9]+\.[0-9]{4})$/.exec(l));
+        check(got.state === 'done' && lines.slice(0, 3).join('\n') === want.join('\n'),
+              `compare, ${run.name}: the three hashes are the host's --scalar runs`,
+              `host:\n${want.join('\n')}\npage (${got.state}):\n${got.text}`);
+        check(dev.length === 2 && dev.every((m) => m) && dev[0][1] === 'q16' && dev[1][1] === 'float' &&
+              +dev[0][2] > 0 && again.text === got.text,
+              `compare, ${run.name}: deviations ${dev.map((m) => m && m[2]).join(' and ')} units, repeatable`, got.text);
+    }
+    for (const query of ['?compare=1&frames=10', '?compare&compare&frames=10']) {
+        const got = await page.result(query);
+        check(got.state === 'error' && got.text.includes('compare'), `${query}: "${got.text}"`, got.text);
+    }
+}
+
+// The live compare page: the outlines and the chart drawn, the Q16.16
+// canvas still the core's frame, and pause and single step on their keys.
+async function compareLiveTests(page) {
+    await page.send('Emulation.setDeviceMetricsOverride', { width: 800, height: 600, deviceScaleFactor: 1, mobile: false });
+    await page.open('?compare&scene=wheel6');
+    const started = await page.until(`/fps/.test(document.getElementById('status').textContent) &&
+        /from double/.test(document.getElementById('chart-legend').textContent)`, 10000);
+    check(started, 'compare live: the status line and the chart\'s figures come up');
+    await sleep(1500);
+    const c = await page.eval(CANVAS_PROBE);
+    const drawn = await page.eval(`(() => {
+        const count = (id) => { const c = document.getElementById(id), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+            let n = 0; for (let i = 3; i < d.length; i += 4) if (d[i] && (d[i - 3] !== 17 || d[i - 2] !== 17)) n++; return n; };
+        return { ghosts: count('ghosts'), chart: count('chart'), legend: document.getElementById('chart-legend').textContent }; })()`);
+    check(c.crc === c.core && drawn.ghosts > 100 && drawn.chart > 100,
+          `compare live: Q16.16 on the canvas (CRC ${c.crc}), ${drawn.ghosts} outline pixels over it, ${drawn.chart} on the chart`,
+          JSON.stringify({ c, drawn }));
+    console.log(`     ${drawn.legend}`);
+    await press(page, 's');
+    await sleep(300);
+    const f0 = await page.eval(`+document.getElementById('screen').dataset.frame`);
+    await sleep(700);
+    const f1 = await page.eval(`+document.getElementById('screen').dataset.frame`);
+    const st = await page.eval(`document.getElementById('status').textContent`);
+    await press(page, '.');
+    const stepped = await page.until(`+document.getElementById('screen').dataset.frame === ${f1 + 1}`, 5000);
+    await sleep(500);
+    const f2 = await page.eval(`+document.getElementById('screen').dataset.frame`);
+    await press(page, 's');
+    const going = await page.until(`+document.getElementById('screen').dataset.frame > ${f2 + 10}`, 5000);
+    check(f0 === f1 && /PAUSED/.test(st) && stepped && f2 === f1 + 1 && going,
+          `compare live: s pauses (frame ${f0} stays ${f1}), . steps one frame (${f2}), s goes on`, st);
+}
+
 const KEY = {
     n: { key: 'n', code: 'KeyN', text: 'n', windowsVirtualKeyCode: 78 },
     ArrowDown: { key: 'ArrowDown', code: 'ArrowDown', windowsVirtualKeyCode: 40 },
+    s: { key: 's', code: 'KeyS', text: 's', windowsVirtualKeyCode: 83 },
+    '.': { key: '.', code: 'Period', text: '.', windowsVirtualKeyCode: 190 },
 };
 async function press(page, name) {
     await page.send('Input.dispatchKeyEvent', { type: 'keyDown', ...KEY[name] });
@@ -469,9 +542,12 @@ async function main() {
         const wasm = fs.readFileSync(path.join(path.dirname(file), 'core.wasm'));
         const imports = WebAssembly.Module.imports(new WebAssembly.Module(wasm));
         check(imports.length === 1 && imports[0].module === 'env' && imports[0].name === 'rect',
-              `the module (${wasm.length} bytes) imports only the rectangle flush`, JSON.stringify(imports));
+              `the module (${wasm.length} bytes, the core in three scalars) imports only the rectangle flush`,
+              JSON.stringify(imports));
         await selfTests(page, arg);
+        await compareTests(page, arg);
         await liveTests(page);
+        await compareLiveTests(page);
         await pacingTests(page);
         console.log(`${passed} passed, ${failed} failed`);
     }

@@ -1,5 +1,6 @@
 // hal.js: the browser's half of the web board: it loads the core (web.c as
-// WebAssembly), runs it live on the canvas, or as a self-test (?demo, ?frames=N).
+// WebAssembly), runs it live on the canvas, or as a self-test (?demo, ?frames=N);
+// with ?compare, in its three scalars at once (compare.js).
 'use strict';
 
 (function () {
@@ -317,8 +318,30 @@
         ArrowUp: 'scale_up', ArrowDown: 'scale_down',
     };
 
+    // The page's own keys, beside the core's buttons: the loop's pause and
+    // single step (the core needs neither).
+    const PAGE_KEYS = { s: 'pause', S: 'pause', '.': 'step' };
+
+    // In compare mode every input goes to the three cores, Q16.16 last so
+    // that it stays the one the other exports speak to; fn(k)'s value for it.
+    let cores = 1;
+    function onAll(fn) {
+        let v;
+        for (let k = cores - 1; k >= 0; k--) {
+            core.use(k);
+            v = fn(k);
+        }
+        return v;
+    }
+
     function live(run, buttons) {
         const status = $('status');
+        const cmp = run.compare ? Compare.live(core, canvas, $('ghosts'), $('chart'), $('chart-legend')) : null;
+        let paused = false, stepOnce = false;
+        if (cmp) {
+            $('mode').href = '?';
+            $('mode').textContent = 'the toy alone';
+        }
         let held = 0;        // buttons down now (keys and on-screen buttons)
         let pressed = 0;     // down since the last step, so a tap between steps counts
         let last = null, acc = 0, stopped = false, shots = 0, sound = '-';
@@ -327,13 +350,24 @@
         let physUs = 0, drawMs = 0, fps = 0, fpsT0 = null, dirty = true;
         let draws = 0, drawSum = 0, steps = 0, stepSum = 0;
 
-        core.init(run.seed, run.scene);
+        cores = cmp ? 3 : 1;
+        onAll(() => core.init(run.seed, run.scene));
 
         const press = (bit) => { held |= bit; pressed |= bit; };
         const release = (bit) => { held &= ~bit; };
         addEventListener('keydown', (e) => {
-            const name = KEYS[e.key];
-            if (!name || e.ctrlKey || e.metaKey || e.altKey) return;
+            const name = KEYS[e.key], own = PAGE_KEYS[e.key];
+            if ((!name && !own) || e.ctrlKey || e.metaKey || e.altKey) return;
+            if (own) {
+                e.preventDefault();
+                if (own === 'pause' && !e.repeat) paused = !paused;
+                if (own === 'step') {
+                    paused = true;
+                    stepOnce = true;
+                }
+                schedule();
+                return;
+            }
             e.preventDefault();
             if (!e.repeat) press(buttons.get(name));
         });
@@ -434,6 +468,7 @@
             // core's frame number is there for a test to read.
             core.draw(canvas.width, canvas.height, 1);
             canvas.dataset.frame = core.frame();
+            if (cmp) cmp.draw();
             drawSum += performance.now() - t0;
             draws++;
             dirty = false;
@@ -442,7 +477,8 @@
         function showStatus() {
             status.textContent = `${cString(core.scene_label(core.scene()))}  scale ${SCALES[core.scale_level()]}  ` +
                 `${fps} fps  physics ${physUs.toFixed(1)} us  draw ${drawMs.toFixed(1)} ms  ` +
-                `${canvas.width}x${canvas.height}  sound ${sound}`;
+                `${canvas.width}x${canvas.height}  sound ${sound}${paused ? '  PAUSED (s: go on, .: one step)' : ''}  ` +
+                'h: help';
         }
 
         // The display's refresh paces drawing only: the core steps at 60 Hz
@@ -453,14 +489,22 @@
             if (last === null) last = now;
             acc += Math.min(now - last, MAX_CATCH_UP_MS);
             last = now;
+            // Paused, time stands still but for a single step asked for.
+            if (paused) acc = stepOnce ? STEP_MS : 0;
+            stepOnce = false;
             while (acc >= STEP_MS) {
                 acc -= STEP_MS;
-                if (ptr) core.point(ptr.x, ptr.y, ptr.down || tap ? 1 : 0, canvas.width, canvas.height);
+                if (ptr) onAll(() => core.point(ptr.x, ptr.y, ptr.down || tap ? 1 : 0, canvas.width, canvas.height));
                 tap = false;
-                const t0 = performance.now();
-                const ev = core.step(held | pressed);
-                stepSum += performance.now() - t0;
+                const ms = [0, 0, 0];
+                const ev = onAll((k) => {
+                    const t0 = performance.now(), e = core.step(held | pressed);
+                    ms[k] = performance.now() - t0;
+                    return e;
+                });
+                stepSum += ms[0];
                 steps++;
+                if (cmp) cmp.sample(ms);
                 play(core.sound());
                 pressed = 0;
                 dirty = true;
@@ -509,9 +553,15 @@
         }
         const buttons = table(core.button_count(), core.button_name, core.button_bit);
         const scenes = table(core.scene_count(), core.scene_name, (i) => i);
-        let run;
+        let run, compare = false;
         try {
-            run = parseRun(location.search, buttons, scenes);
+            // ?compare is the compare page's; the rest is the run's, as ever.
+            const q = new URLSearchParams(location.search), given = q.getAll('compare');
+            if (given.length > 1 || (given.length && given[0] !== ''))
+                throw new ParamError('compare takes no value and comes once (?compare&scene=...)');
+            compare = given.length === 1;
+            q.delete('compare');
+            run = parseRun(compare ? (q.toString() ? `?${q}` : '') : location.search, buttons, scenes);
         } catch (e) {
             if (!(e instanceof ParamError)) throw e;   // shown by main's caller
             document.body.classList.add('test');
@@ -519,13 +569,15 @@
             result.dataset.state = 'error';
             return;
         }
+        run.compare = compare;
         if (!run.test) {
+            if (compare) document.body.classList.add('compare');
             live(run, buttons);
             return;
         }
         document.body.classList.add('test');
         result.textContent = 'running';
-        result.textContent = selfTest(run);
+        result.textContent = compare ? Compare.selfTest(core, run, hex) : selfTest(run);
         result.dataset.state = 'done';
     }
 

@@ -1,9 +1,12 @@
 /* web.c: the browser as one more board: the core's display and buttons for a
- * canvas, exported to the page's script (hal/web/hal.js), which owns the loop. */
+ * canvas, exported to the page's script (hal/web/hal.js), which owns the loop.
+ * The module holds the core in three scalars (hal/core_api.h); every export
+ * speaks to the one chosen by use(), Q16.16 unless told. */
 #include "../hal.h"
+#include "../core_api.h"
 #include "../../firmware/crc32.h"
-#include "../../firmware/game.h"
 #include "../../firmware/scene.h"
+#include "../../firmware/sound.h"
 
 #define EXPORT(name) __attribute__((export_name(#name)))
 #define IMPORT(name) __attribute__((import_module("env"), import_name(#name)))
@@ -14,7 +17,8 @@
 #define WEB_MAX_SIDE 4096
 #define WEB_BAND_LINES 8
 
-static game g;
+static const core_api *const cores[3] = { &core_api_q16, &core_api_float, &core_api_double };
+static const core_api *core = &core_api_q16;
 static rgb565 band[WEB_MAX_SIDE * WEB_BAND_LINES];
 static uint32_t rgba[WEB_MAX_SIDE * WEB_BAND_LINES];
 static int width = 640, height = 480;
@@ -72,13 +76,18 @@ EXPORT(button_bit) uint32_t web_button_bit(int i) { return 1u << i; }
 EXPORT(sound_name) const char *web_sound_name(int i) { return sound_labels[i]; }
 EXPORT(scene_count) int web_scene_count(void) { return SCENE_COUNT; }
 EXPORT(scene_name) const char *web_scene_name(int i) { return scene_names[i]; }
-EXPORT(scene_label) const char *web_scene_label(int i) { return scene_label((scene_id)i); }
+EXPORT(scene_label) const char *web_scene_label(int i) { return core->scene_label(i); }
 EXPORT(max_side) int web_max_side(void) { return WEB_MAX_SIDE; }
 EXPORT(rgba) uint32_t *web_rgba(void) { return rgba; }
 
+/* The core the exports below speak to: 0 Q16.16, 1 float, 2 double; its
+ * name. Each keeps its own game; the sound's CRC is the platform's, one. */
+EXPORT(use) void web_use(int i) { core = cores[i < 0 || i > 2 ? 0 : i]; }
+EXPORT(scalar_name) const char *web_scalar_name(void) { return core->scalar; }
+
 EXPORT(init) void web_init(uint32_t seed, int scene)
 {
-    game_init(&g, seed, (scene_id)scene);
+    core->init(seed, scene);
     sound_crc = crc32_begin();
 }
 
@@ -86,7 +95,7 @@ EXPORT(init) void web_init(uint32_t seed, int scene)
  * screenshot, bits 8..15 the sound. */
 EXPORT(step) uint32_t web_step(uint32_t buttons_held)
 {
-    game_events ev = game_step(&g, buttons_held);
+    core_events ev = core->step(buttons_held);
     return (uint32_t)ev.quit | (uint32_t)ev.screenshot << 1 | (uint32_t)ev.sound << 8;
 }
 
@@ -94,7 +103,7 @@ EXPORT(step) uint32_t web_step(uint32_t buttons_held)
  * Called once a step, heard or not, so the sound keeps time with the toy. */
 EXPORT(sound) const int16_t *web_sound(void)
 {
-    game_sound(&g, samples);
+    core->sound(samples);
     sound_crc = crc32_add_pixels(sound_crc, (const uint16_t *)samples, SOUND_FRAME);
     return samples;
 }
@@ -111,19 +120,16 @@ EXPORT(point) void web_point(int x, int y, int down, int w, int h)
 {
     display d = { w, h, 0, 0, 0 };
     pointer p = { x, y, (uint8_t)(down != 0) };
-    game_point(&g, &d, &p);
+    core->point(&d, &p);
 }
-EXPORT(point_world) void web_point_world(int32_t x, int32_t y, int down)
-{
-    game_point_world(&g, v2(sc_from_q16(x), sc_from_q16(y)), down);
-}
-EXPORT(point_release) void web_point_release(void) { game_point_world(&g, g.pointer_at, 0); }
+EXPORT(point_world) void web_point_world(int32_t x, int32_t y, int down) { core->point_world(x, y, down); }
+EXPORT(point_release) void web_point_release(void) { core->release(); }
 
 /* Draws what changed since the last draw at w x h (all of it on a new size
  * or after redraw; the page keeps within 1 .. WEB_MAX_SIDE, and so does
  * this), to the canvas or only into the CRC; returns the CRC-32 of what it
  * flushed, as the host's --crc-at prints it. */
-EXPORT(redraw) void web_redraw(void) { game_redraw(&g); }
+EXPORT(redraw) void web_redraw(void) { core->redraw(); }
 EXPORT(draw) uint32_t web_draw(int w, int h, int canvas)
 {
     display d;
@@ -132,7 +138,7 @@ EXPORT(draw) uint32_t web_draw(int w, int h, int canvas)
     to_canvas = canvas;
     frame_crc = crc32_begin();
     d = hal_display();
-    game_draw(&g, &d);
+    core->draw(&d);
     return crc32_end(frame_crc);
 }
 
@@ -140,17 +146,25 @@ EXPORT(draw) uint32_t web_draw(int w, int h, int canvas)
  * test to hold against the canvas; the canvas is not touched. */
 EXPORT(whole_crc) uint32_t web_whole_crc(int w, int h)
 {
-    game_redraw(&g);
+    core->redraw();
     return web_draw(w, h, 0);
 }
 
 /* For a test of the pointer: the ball held (255: none), and where ball i
- * is, world units in Q16.16. */
-EXPORT(held) int web_held(void) { return g.world.held; }
-EXPORT(ball_x) int32_t web_ball_x(int i) { return sc_to_q16(g.world.pt[i].pos.x); }
-EXPORT(ball_y) int32_t web_ball_y(int i) { return sc_to_q16(g.world.pt[i].pos.y); }
+ * is, world units in Q16.16 (truncated). */
+EXPORT(held) int web_held(void) { return core->state().held_ball; }
+EXPORT(ball_x) int32_t web_ball_x(int i) { return (int32_t)(core->ball(i).x * 65536.0); }
+EXPORT(ball_y) int32_t web_ball_y(int i) { return (int32_t)(core->ball(i).y * 65536.0); }
 
-EXPORT(hash) uint32_t web_hash(void) { return game_hash(&g); }
-EXPORT(frame) uint32_t web_frame(void) { return g.frame; }
-EXPORT(scene) int web_scene(void) { return g.scene; }
-EXPORT(scale_level) int web_scale_level(void) { return g.scale_level; }
+/* For the compare page: how many balls, each one's centre and radius in
+ * world units, and the worst stick's error (hal/core_api.h). */
+EXPORT(balls) int web_balls(void) { return core->state().npoints; }
+EXPORT(ball_wx) double web_ball_wx(int i) { return core->ball(i).x; }
+EXPORT(ball_wy) double web_ball_wy(int i) { return core->ball(i).y; }
+EXPORT(ball_r) double web_ball_r(int i) { return core->ball(i).r; }
+EXPORT(stick_error) double web_stick_error(void) { return core->stick_error(); }
+
+EXPORT(hash) uint32_t web_hash(void) { return core->hash(); }
+EXPORT(frame) uint32_t web_frame(void) { return core->state().frame; }
+EXPORT(scene) int web_scene(void) { return core->state().scene; }
+EXPORT(scale_level) int web_scale_level(void) { return core->state().scale_level; }
