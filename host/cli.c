@@ -263,4 +263,6 @@ void cli_usage(FILE *f)
             SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS);
     for (i = 0; i < BUTTON_COUNT; i++) fprintf(f, "  %-13s%s\n", keys[i], does[i]);
     fprintf(f, "  %-13s%s\n", "mouse", "grab a ball, throw it");
+    fprintf(f, "  %-13s%s\n", "s", "pause, go on");
+    fprintf(f, "  %-13s%s\n", ".", "one step (while paused)");
 }

@@ -154,6 +154,6 @@ void host_status_line(char *buf, size_t len, const char *info, int show_shot)
     if (show_shot && shot_failed)
         snprintf(buf, len, "%s  %s", shot_msg, info);
     else
-        snprintf(buf, len, "%s  %s", info, show_shot ? shot_msg : "h: help  q: quit");
+        snprintf(buf, len, "%s  %s", info, show_shot ? shot_msg : "h: help  s: pause  q: quit");
 }
 

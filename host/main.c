@@ -266,6 +266,8 @@ static int live(void)
     double fps_t0 = seconds(), phys_us = 0, phys_shown = 0;
     int fps = 0, frames = 0, shot_shown = 0, note_shown = 0, pic_w = 0, pic_h = 0;
     uint8_t sound = SOUND_NONE;
+    int paused = 0;
+    uint32_t waiting = 0;   /* buttons pressed while paused */
     /* The help as the terminal's own text, not drawn into the picture. */
     core->help_style(KEYS_KEYBOARD, 0);
     if (term_open(err, sizeof err) < 0) return die("%s (use --headless --frames N)", err);
@@ -297,9 +299,22 @@ static int live(void)
             p.down = (uint8_t)in.down;
             core->point(&d, &p);
         }
-        t0 = seconds();
-        ev = core->step(in.buttons);
-        t1 = seconds();
+        /* Paused (s), the toy stands still but for a single step (.); the
+         * buttons pressed meanwhile wait for the next step, but quit. */
+        if (in.pause & 1) paused = !paused;
+        if (in.step) paused = 1;
+        waiting |= in.buttons;
+        if (paused && !in.step) {
+            if (waiting & BTN_QUIT) break;
+            ev = (core_events){ 0, 0, SOUND_NONE };
+            t0 = t1 = seconds();
+        } else {
+            t0 = seconds();
+            ev = core->step(waiting);
+            t1 = seconds();
+            waiting = 0;
+            sound_frame();
+        }
         now = core->state();
         /* A press that cannot change the scale says why, for three seconds. */
         if ((pressed & BTN_SCALE_UP) && level == 0) {
@@ -310,20 +325,21 @@ static int live(void)
             note_shown = 180;
         }
         if (now.help) {
-            char lines[CORE_HELP_LINES + 1][CORE_HELP_CHARS];
-            const char *text[CORE_HELP_LINES + 1];
+            char lines[CORE_HELP_LINES + 3][CORE_HELP_CHARS];
+            const char *text[CORE_HELP_LINES + 3];
             int i, col = 0, n = core->help_lines(lines);
             /* The pointer's line, its words in the column the others use. */
             while (lines[1][col] && !(lines[1][col] == ' ' && lines[1][col + 1] == ' ')) col++;
             while (lines[1][col] == ' ') col++;
             snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, "mouse", "grab, throw");
+            snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, "s", "pause, go on");
+            snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, ".", "one step");
             for (i = 0; i < n; i++) text[i] = lines[i];
             term_set_text(text, n);
         } else {
             term_set_text(NULL, 0);
         }
-        phys_us = phys_us * 0.9 + (t1 - t0) * 1e6 * 0.1;
-        sound_frame();
+        if (t1 > t0) phys_us = phys_us * 0.9 + (t1 - t0) * 1e6 * 0.1;
         if (ev.sound != SOUND_NONE) sound = ev.sound;
         if (ev.quit) break;
         if (ev.screenshot) {
@@ -335,8 +351,8 @@ static int live(void)
         if (w < 4 || h < 4 || draw(w, h) < 0) {
             term_draw(NULL, 0, 0, "terminal too small");
         } else {
-            snprintf(info, sizeof info, "%s%s  scale %s  %d fps  physics %.1f us  sound %s",
-                     note_shown > 0 ? note : "", core->scene_label(now.scene), core->scale_label(now.scale_level), fps, phys_shown,
+            snprintf(info, sizeof info, "%s%s%s  scale %s  %d fps  physics %.1f us  sound %s",
+                     paused ? "PAUSED (s: go on, .: one step)  " : "", note_shown > 0 ? note : "", core->scene_label(now.scene), core->scale_label(now.scale_level), fps, phys_shown,
                      sound_names[sound]);
             host_status_line(status, sizeof status, info, shot_shown > 0);
             term_draw(host_frame(), w, h, status);

@@ -427,7 +427,7 @@ static int decode_escape(const unsigned char *b, int n, term_input *in)
  * at the next read, so that the quickest click still reaches a frame. */
 term_input term_parse(const unsigned char *bytes, int count)
 {
-    term_input in = { 0, 0, 0, 0, 0, 0 };
+    term_input in = { 0, 0, 0, 0, 0, 0, 0, 0 };
     int i = 0, n;
     static term_input pending;   /* a release held back for the next read */
     unsigned char b[CARRY_MAX + 4096];
@@ -444,11 +444,14 @@ term_input term_parse(const unsigned char *bytes, int count)
     if (pending.mouse) {
         in = pending;
         in.buttons = 0;
+        in.pause = in.step = 0;
         pending.mouse = 0;
     }
     while (i < n) {
         if (b[i] != 0x1b) {
             in.buttons |= map_byte(b[i]);
+            in.pause += b[i] == 's' || b[i] == 'S';
+            in.step += b[i] == '.';
             i++;
         } else if (i + 1 >= n || (b[i + 1] != '[' && b[i + 1] != 'O')) {
             /* A lone Esc, or Esc before an ordinary key (Alt+key): the byte
@@ -485,7 +488,7 @@ term_input term_read_input(void)
 {
     unsigned char buf[4096];
     int n, got = 0;
-    term_input none = { 0, 0, 0, 0, 0, 0 };
+    term_input none = { 0, 0, 0, 0, 0, 0, 0, 0 };
 
     /* Without raw mode read() would block until a whole line is typed. */
     if (!g_active)
@@ -538,22 +541,123 @@ int term_truecolor(const char *colorterm, const char *term)
     return n >= 7 && strcmp(term + n - 7, "-direct") == 0;
 }
 
-/* The nearest of xterm's 256 colours: its 6 x 6 x 6 cube (levels 0, 95,
- * 135, ..., 255) or its 24 greys (8, 18, ..., 238), by squared distance. */
+/* xterm's 256 colours are a 6 x 6 x 6 cube (levels 0, 95, 135, ..., 255)
+ * and 24 greys (8, 18, ..., 238). Colours are compared in OKLab, where a
+ * distance is about what the eye sees: a plain RGB distance sends a sky's
+ * gradient through greys and neighbouring hues. */
+static int xterm_level(int i, int k)
+{
+    if (i >= 232) return 8 + 10 * (i - 232);
+    k = k == 0 ? (i - 16) / 36 : k == 1 ? (i - 16) / 6 % 6 : (i - 16) % 6;
+    return k ? 55 + 40 * k : 0;
+}
+
+static double cube_root(double v)
+{
+    double r = v > 1 ? v : 1;
+    int k;
+    if (v <= 0) return 0;
+    for (k = 0; k < 40; k++) r = (2 * r + v / (r * r)) / 3;
+    return r;
+}
+
+static double srgb_linear(int v)
+{
+    double c = v / 255.0, r = c;
+    int k;
+    if (c <= 0.04045) return c / 12.92;
+    /* ((c + 0.055) / 1.055)^2.4 as x^2 times x^0.4, the fifth root by Newton */
+    c = (c + 0.055) / 1.055;
+    for (k = 0; k < 40; k++) r = (4 * r + c * c / (r * r * r * r)) / 5;
+    return c * c * r;
+}
+
+static void oklab(int r8, int g8, int b8, double lab[3])
+{
+    double r = srgb_linear(r8), g = srgb_linear(g8), b = srgb_linear(b8);
+    double l = cube_root(0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b);
+    double m = cube_root(0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b);
+    double s = cube_root(0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b);
+    lab[0] = 0.2104542553 * l + 0.7936177850 * m - 0.0040720468 * s;
+    lab[1] = 1.9779984951 * l - 2.4285922050 * m + 0.4505937099 * s;
+    lab[2] = 0.0259040371 * l + 0.7827717662 * m - 0.8086757660 * s;
+}
+
+static double lab_dist2(const double a[3], const double b[3])
+{
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+}
+
+/* Where v (0..255) lies between two palette levels, in linear light (where
+ * pixels side by side add up): the lower level's place in levels[], and
+ * how far towards the next, in 16ths. */
+static void bracket(int v, const int *levels, int n, uint8_t *at, uint8_t *frac)
+{
+    double x = srgb_linear(v), lo, hi;
+    int j = 0;
+    while (j + 2 < n && srgb_linear(levels[j + 1]) <= x) j++;
+    lo = srgb_linear(levels[j]);
+    hi = srgb_linear(levels[j + 1]);
+    *at = (uint8_t)j;
+    *frac = (uint8_t)(x <= lo ? 0 : x >= hi ? 16 : (x - lo) / (hi - lo) * 16 + 0.5);
+}
+
+/* For each RGB565 colour, found once: the nearest palette colour; whether
+ * that is a grey, and so the picture's pixels of it mix two greys, else
+ * colours of the cube; and the levels each channel mixes (bracket). */
+static struct { uint8_t near, grey, at[3], frac[3], found; } g_pick[65536];
+static double g_palette[256][3];
+
+static void pick(uint16_t c)
+{
+    static const int cube[6] = { 0, 95, 135, 175, 215, 255 };
+    static int greys[26];
+    int r = (c >> 11 & 0x1f) * 255 / 31, g = (c >> 5 & 0x3f) * 255 / 63, b = (c & 0x1f) * 255 / 31;
+    int v[3] = { r, g, b }, i, near = 16;
+    double lab[3], best = 1e9;
+    if (!g_palette[255][0]) {
+        for (i = 16; i < 256; i++) oklab(xterm_level(i, 0), xterm_level(i, 1), xterm_level(i, 2), g_palette[i]);
+        greys[0] = 0;
+        for (i = 0; i < 24; i++) greys[i + 1] = 8 + 10 * i;
+        greys[25] = 255;
+    }
+    oklab(r, g, b, lab);
+    for (i = 16; i < 256; i++)
+        if (lab_dist2(lab, g_palette[i]) < best) {
+            best = lab_dist2(lab, g_palette[i]);
+            near = i;
+        }
+    g_pick[c].near = (uint8_t)near;
+    g_pick[c].grey = near >= 232 || (xterm_level(near, 0) == xterm_level(near, 1) &&
+                                     xterm_level(near, 1) == xterm_level(near, 2));
+    if (g_pick[c].grey) bracket((r * 2126 + g * 7152 + b * 722) / 10000, greys, 26, &g_pick[c].at[0], &g_pick[c].frac[0]);
+    else
+        for (i = 0; i < 3; i++) bracket(v[i], cube, 6, &g_pick[c].at[i], &g_pick[c].frac[i]);
+    g_pick[c].found = 1;
+}
+
 int term_xterm256(uint16_t c)
 {
-    int r = (c >> 11 & 0x1f) * 255 / 31, g = (c >> 5 & 0x3f) * 255 / 63, b = (c & 0x1f) * 255 / 31;
-    int v[3] = { r, g, b }, q[3], lv[3], k, grey, gv, dc = 0, dg = 0;
-    for (k = 0; k < 3; k++) {
-        q[k] = v[k] < 48 ? 0 : v[k] < 115 ? 1 : (v[k] - 35) / 40;
-        lv[k] = q[k] ? 55 + 40 * q[k] : 0;
-        dc += (v[k] - lv[k]) * (v[k] - lv[k]);
+    if (!g_pick[c].found) pick(c);
+    return g_pick[c].near;
+}
+
+/* Ordered dithering (Bayer, 4 x 4): each channel takes its upper level
+ * where its share passes the pixel's threshold, so a 4 x 4 block mixes the
+ * levels in the colour's own proportion, a gradient reads as one, and the
+ * index depends on the colour and the place alone: a still picture stays
+ * still. */
+int term_xterm256_at(uint16_t c, int x, int y)
+{
+    static const uint8_t bayer[4][4] = { { 0, 8, 2, 10 }, { 12, 4, 14, 6 }, { 3, 11, 1, 9 }, { 15, 7, 13, 5 } };
+    int t = bayer[y & 3][x & 3], q[3], k;
+    if (!g_pick[c].found) pick(c);
+    if (g_pick[c].grey) {
+        k = g_pick[c].at[0] + (g_pick[c].frac[0] > t);
+        return k == 0 ? 16 : k == 25 ? 231 : 232 + k - 1;
     }
-    grey = ((r + g + b) / 3 - 3) / 10;
-    grey = grey < 0 ? 0 : grey > 23 ? 23 : grey;
-    gv = 8 + 10 * grey;
-    for (k = 0; k < 3; k++) dg += (v[k] - gv) * (v[k] - gv);
-    return dg < dc ? 232 + grey : 16 + 36 * q[0] + 6 * q[1] + q[2];
+    for (k = 0; k < 3; k++) q[k] = g_pick[c].at[k] + (g_pick[c].frac[k] > t);
+    return 16 + 36 * q[0] + 6 * q[1] + q[2];
 }
 
 static char *put_rgb(char *p, uint16_t c)
@@ -687,9 +791,11 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
         const uint16_t *lo = (2 * ty + 1 < h) ? up + w : NULL;
         int at = -1;   /* the column the cursor is at in this row, if known */
         for (x = 0; x < dw; x++) {
-            long want_fg = up[x];
-            long want_bg = lo ? lo[x] : -2;   /* -2: odd last row, default background */
-            uint32_t cell = cell_of(up[x], want_bg);
+            /* The colours as sent: RGB565, or a palette index dithered by
+             * the pixel's place. */
+            long want_fg = g_truecolor ? up[x] : term_xterm256_at(up[x], x, 2 * ty);
+            long want_bg = !lo ? -2 : g_truecolor ? lo[x] : term_xterm256_at(lo[x], x, 2 * ty + 1);   /* -2: odd last row, default background */
+            uint32_t cell = cell_of(up[x], lo ? lo[x] : -2);
             int cf, cb;
             if (box[2] > 0 && g_ox + x >= box[0] && g_ox + x < box[0] + box[2] && g_oy + ty >= box[1] &&
                 g_oy + ty < box[1] + box[3])
@@ -705,8 +811,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
                 p = put_str(p, "\x1b[");
                 if (cf) {
                     p = put_str(p, g_truecolor ? "38;2;" : "38;5;");
-                    p = g_truecolor ? put_rgb(p, (uint16_t)want_fg)
-                                    : put_uint(p, (unsigned)term_xterm256((uint16_t)want_fg));
+                    p = g_truecolor ? put_rgb(p, (uint16_t)want_fg) : put_uint(p, (unsigned)want_fg);
                 }
                 if (cb) {
                     if (cf)
@@ -715,8 +820,7 @@ void term_draw(const rgb565 *image, int w, int h, const char *status)
                         p = put_str(p, "49");
                     else {
                         p = put_str(p, g_truecolor ? "48;2;" : "48;5;");
-                        p = g_truecolor ? put_rgb(p, (uint16_t)want_bg)
-                                        : put_uint(p, (unsigned)term_xterm256((uint16_t)want_bg));
+                        p = g_truecolor ? put_rgb(p, (uint16_t)want_bg) : put_uint(p, (unsigned)want_bg);
                     }
                 }
                 *p++ = 'm';

@@ -35,6 +35,7 @@ typedef struct {
     int col, row;        /* where */
     int down;            /* the left button is held */
     int released;        /* (while decoding: a release came) */
+    int pause, step;     /* the loop's own keys, s and '.': times pressed */
 } term_input;
 
 /* Reads all pending input without blocking (nothing if the terminal is not
@@ -62,8 +63,12 @@ void term_origin(int *col, int *row);
 /* 1 if COLORTERM and TERM (either may be NULL) say the terminal takes
  * 24-bit colour (COLORTERM truecolor or 24bit, or a TERM ending -direct). */
 int term_truecolor(const char *colorterm, const char *term);
-/* The xterm 256-colour palette index nearest to an RGB565 colour. */
+/* The xterm 256-colour palette index nearest to an RGB565 colour, by a
+ * perceptual distance (OKLab); and the index for the colour at pixel (x, y)
+ * of a picture, dithered by that place between the nearest and the colour
+ * on its other side (ordered, the same every frame). */
 int term_xterm256(uint16_t c);
+int term_xterm256_at(uint16_t c, int x, int y);
 /* Bytes term_draw has written so far (the live view reports its rate). */
 long long term_bytes_written(void);
 

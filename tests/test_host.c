@@ -14,6 +14,7 @@
 
 #include <errno.h>
 #include <stdint.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -263,6 +264,84 @@ static void terminal_colours(void)
     CHECK_EQ(term_xterm256(0x07E0), 46);                    /* pure green: 16 + 6 * 5 */
     CHECK_EQ(term_xterm256(0x001F), 21);                    /* pure blue */
     CHECK_EQ(term_xterm256((uint16_t)(16 << 11 | 32 << 5 | 16)), 244); /* mid grey (132): grey 12 is 128 */
+}
+
+/* The palette's value of channel k (0 red, 1 green, 2 blue) of index i. */
+static int palette_level(int i, int k)
+{
+    int q;
+    if (i >= 232) return 8 + 10 * (i - 232);
+    q = k == 0 ? (i - 16) / 36 : k == 1 ? (i - 16) / 6 % 6 : (i - 16) % 6;
+    return q ? 55 + 40 * q : 0;
+}
+
+static uint16_t rgb565_of(int r, int g, int b) { return (uint16_t)((r >> 3) << 11 | (g >> 2) << 5 | (b >> 3)); }
+
+/* A palette level in linear light, where pixels side by side add up. */
+static double linear_of(int v)
+{
+    double c = v / 255.0;
+    return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+/* Without 24-bit colour a sky's gradient reads as one: dithered by place,
+ * each 4 x 4 block's light follows it in steps less than half the nearest
+ * colour's bands and never falls back by more than 1%, and in every channel
+ * it comes to the colour asked for much closer than the nearest palette
+ * colour alone; no pixel takes a hue off the gradient (red above blue), and
+ * a pixel gets the same index on every call and in every block (nothing
+ * shimmers). */
+static void terminal_256_gradient(void)
+{
+    int s, x, y, k, off_hue = 0, still = 1, back = 0;
+    double last = 0, last_plain = 0, worst = 0, worst_plain = 0, jump = 0, jump_plain = 0;
+    for (s = 0; s <= 64; s++) {
+        int want[3] = { 40 + 110 * s / 64, 80 + 110 * s / 64, 160 + 80 * s / 64 };
+        uint16_t c = rgb565_of(want[0], want[1], want[2]);
+        double mean[3] = { 0, 0, 0 }, plain_rgb[3], luma, luma_plain;
+        int plain = term_xterm256(c);
+        for (y = 0; y < 4; y++)
+            for (x = 0; x < 4; x++) {
+                int i = term_xterm256_at(c, x, y);
+                if (i != term_xterm256_at(c, x + 4, y + 8)) still = 0;
+                if (palette_level(i, 0) > palette_level(i, 2)) off_hue++;
+                for (k = 0; k < 3; k++) mean[k] += linear_of(palette_level(i, k)) / 16;
+            }
+        for (k = 0; k < 3; k++) {
+            double have = linear_of((c >> (k == 0 ? 11 : k == 1 ? 5 : 0) & (k == 1 ? 63 : 31)) * 255 / (k == 1 ? 63 : 31));
+            plain_rgb[k] = linear_of(palette_level(plain, k));
+            worst = fmax(worst, fabs(mean[k] - have));
+            worst_plain = fmax(worst_plain, fabs(plain_rgb[k] - have));
+        }
+        luma = 0.2126 * mean[0] + 0.7152 * mean[1] + 0.0722 * mean[2];
+        luma_plain = 0.2126 * plain_rgb[0] + 0.7152 * plain_rgb[1] + 0.0722 * plain_rgb[2];
+        if (s > 0) {
+            jump = fmax(jump, fabs(luma - last));
+            jump_plain = fmax(jump_plain, fabs(luma_plain - last_plain));
+            if (luma < last * 0.99) back++;
+        }
+        last = luma;
+        last_plain = luma_plain;
+    }
+    printf("    256 colours along a sky: light steps %.4f (nearest alone %.4f), off by %.4f (%.4f)\n", jump, jump_plain,
+           worst, worst_plain);
+    CHECK(jump < jump_plain / 2);
+    CHECK_EQ(back, 0);
+    CHECK(worst < worst_plain / 2);
+    CHECK_EQ(off_hue, 0);
+    CHECK(still);
+}
+
+/* The loop's own keys: s pauses (each press counted), '.' steps; neither is
+ * a button of the core. */
+static void terminal_pause_and_step(void)
+{
+    term_input in = feed("s");
+    CHECK(in.pause == 1 && in.step == 0 && in.buttons == 0);
+    in = feed("S.");
+    CHECK(in.pause == 1 && in.step == 1 && in.buttons == 0);
+    in = feed("..n");
+    CHECK(in.pause == 0 && in.step == 2 && in.buttons == BTN_NEXT);
 }
 
 static void terminal_mouse_reports(void)
@@ -1030,7 +1109,7 @@ static void live_screenshot_result_in_status_line(void)
     snprintf(want, sizeof want, "%s  saved %s", info, not_dir);
     CHECK_MSG(strcmp(line, want) == 0, "'%s', want '%s'", line, want);
     host_status_line(line, sizeof line, info, 0);
-    CHECK_MSG(strcmp(line, "Chain2  scale 1  60 fps  h: help  q: quit") == 0, "'%s'", line);
+    CHECK_MSG(strcmp(line, "Chain2  scale 1  60 fps  h: help  s: pause  q: quit") == 0, "'%s'", line);
 
     /* --out is a file: the reason, not "no free name"; it comes first. */
     host_set_screenshot_dir(not_dir);
@@ -1101,7 +1180,7 @@ TEST_SUITE(host,
            TEST(every_button_name),
            TEST(buttons_at_ors_same_frame),
            TEST(malformed_inline_scripts), TEST(both_forms_and_pointer_events),
-           TEST(malformed_pointer_events), TEST(terminal_mouse_reports), TEST(terminal_colours),
+           TEST(malformed_pointer_events), TEST(terminal_mouse_reports), TEST(terminal_colours), TEST(terminal_256_gradient), TEST(terminal_pause_and_step),
            TEST(script_file_parses_comments_blanks_crlf),
            TEST(script_file_errors),
            TEST(script_file_missing_or_unreadable),
