@@ -2,7 +2,7 @@
 // DevTools protocol (node's built-ins only) and checks it against the host.
 // Usage: node tests/web_test.js test PORT_FILE PAGE HOST
 //        node tests/web_test.js bench PORT_FILE PAGE HOST
-//        node tests/web_test.js shot PORT_FILE PAGE OUT.png
+//        node tests/web_test.js shot PORT_FILE PAGE OUT.png [QUERY]
 'use strict';
 const crypto = require('crypto');
 const fs = require('fs');
@@ -522,7 +522,7 @@ async function pacingTests(page) {
 }
 
 async function main() {
-    const [mode, portFile, file, arg] = process.argv.slice(2);
+    const [mode, portFile, file, arg, query] = process.argv.slice(2);
     const [port, wsPath] = fs.readFileSync(portFile, 'utf8').trim().split('\n');
     const cdp = new Session(await connect(`ws://127.0.0.1:${port}${wsPath}`));
     const { targetId } = await cdp.send('Target.createTarget', { url: 'about:blank' });
@@ -530,7 +530,7 @@ async function main() {
     const page = new Page(cdp, sessionId, file);
     if (mode === 'shot') {
         await page.send('Emulation.setDeviceMetricsOverride', { width: 960, height: 600, deviceScaleFactor: 1, mobile: false });
-        await page.open('?scene=ragdoll');
+        await page.open(query || '?scene=ragdoll');
         await sleep(6000);   // Woody on his feet
         const { data } = await page.send('Page.captureScreenshot', { format: 'png' });
         fs.writeFileSync(arg + '.tmp', Buffer.from(data, 'base64'));

@@ -2,7 +2,7 @@
 # web_test.sh: the web page in headless Chromium against the host program
 # (tests/web_test.js), or its live screenshot; the browser is always stopped.
 # Usage: tests/web_test.sh PAGE HOST_PROGRAM
-#        tests/web_test.sh --bench PAGE HOST_PROGRAM | --shot PAGE OUT.png
+#        tests/web_test.sh --bench PAGE HOST_PROGRAM | --shot PAGE OUT.png [QUERY]
 set -u
 cd "$(dirname "$0")/.."
 if [ $# -lt 2 ] || { [ "${1#--}" != "$1" ] && [ $# -lt 3 ]; }; then
@@ -10,8 +10,8 @@ if [ $# -lt 2 ] || { [ "${1#--}" != "$1" ] && [ $# -lt 3 ]; }; then
     exit 2
 fi
 case $1 in
---shot|--bench) mode=${1#--} page=$2 arg=$3 ;;
-*) mode=test page=$1 arg=$2 ;;
+--shot|--bench) mode=${1#--} page=$2 arg=$3 query=${4:-} ;;
+*) mode=test page=$1 arg=$2 query= ;;
 esac
 tmp=$(mktemp -d)
 browser=
@@ -42,4 +42,4 @@ if [ ! -s "$tmp/profile/DevToolsActivePort" ]; then
     echo "0 passed, 1 failed"
     exit 1
 fi
-timeout -k 5 300 node tests/web_test.js "$mode" "$tmp/profile/DevToolsActivePort" "$page" "$arg"
+timeout -k 5 300 node tests/web_test.js "$mode" "$tmp/profile/DevToolsActivePort" "$page" "$arg" "$query"

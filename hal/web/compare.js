@@ -173,9 +173,9 @@ const Compare = (function () {
             g.setLineDash([]);
             const now = history[history.length - 1];
             legend.textContent = now
-                ? `from double: Q16.16 ${now.dev[0].toFixed(3)}  float ${now.dev[1].toFixed(5)} units` +
-                  `   worst stick (dotted): ${now.stick.map((v, k) => `${NAMES[k]} ${v.toFixed(3)}`).join('  ')}` +
-                  `   step: ${costShown.map((v, k) => `${NAMES[k]} ${v.toFixed(1)}`).join('  ')} us`
+                ? `from double: Q16.16 ${now.dev[0].toFixed(3)} float ${now.dev[1].toFixed(5)}` +
+                  ` | worst stick: ${now.stick.map((v) => v.toFixed(3)).join(' ')}` +
+                  ` | step us: ${costShown.map((v) => v.toFixed(1)).join(' ')}`
                 : '';
         }
 

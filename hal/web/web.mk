@@ -3,7 +3,8 @@
 #   make web       build/web/index.html, one file that runs from file://
 #   make web-test  headless Chromium against the host, bit for bit
 #   make web-bench physics and drawing per frame, page against host; live fps
-#   make web-shot  docs/web.png, the live page in headless Chromium
+#   make web-shot  docs/web.png and docs/compare.png, the live page and the
+#                  compare page in headless Chromium
 
 WASM_CC ?= clang
 WASM_LD ?= wasm-ld
@@ -54,3 +55,4 @@ web-bench: $(WEB_PAGE) $(BIN)
 
 web-shot: $(WEB_PAGE)
 	tests/web_test.sh --shot $(WEB_PAGE) docs/web.png
+	tests/web_test.sh --shot $(WEB_PAGE) docs/compare.png '?compare&scene=ragdoll'
