@@ -49,6 +49,13 @@ FW_SRC   = firmware/q16.c $(WORLD_SRC) firmware/scene.c firmware/ragdoll.c \
 PHYS_SRC = firmware/q16.c $(WORLD_SRC) firmware/scene.c firmware/ragdoll.c
 HOST_SRC = host/hal_host.c host/png.c host/outfile.c host/script.c host/cli.c host/wav.c
 TOY_SRC  = host/main.c host/term.c
+# What the toy's own code takes from the firmware beside the cores.
+TOY_FW   = firmware/crc32.c
+# The game core in three scalars for the toy's --scalar, combined objects
+# (rules under "cores").
+CORE_SRC = $(FW_SRC) hal/core_api.c
+CORE_OBJ = build/host/core-q16.o build/host/core-float.o build/host/core-double.o
+CORE_TEST_OBJ = build/test/core-q16.o build/test/core-float.o build/test/core-double.o
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
 # The unit suites: each tests/test_*.c that defines a TEST_SUITE, listed for
@@ -102,22 +109,37 @@ link = @mkdir -p $(@D) && $(1) $(2) -o $@ $(filter %.o,$^)
 BIN = build/host/ballspring
 .PHONY: all test check golden cross qemu-test bench-target fuzz bench accuracy charts stability stress docs clean docs-figures
 all: $(BIN)
-$(BIN): $(call obj,host,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
+$(BIN): $(call obj,host,$(HOST_SRC) $(TOY_SRC) $(TOY_FW)) $(CORE_OBJ)
 	$(call link,$(CC),)
+
+# --------------------------------------------------------------- cores ----
+# The game core in three scalars in one program, as the lab has its physics:
+# the firmware and hal/core_api.c compiled per scalar and combined (ld -r)
+# into one object that keeps only its core_api_SCALAR global, so the three
+# link side by side and main.c calls the one --scalar names.
+# COREOBJ(output, config, scalar): the combined object.
+define COREOBJ
+$(1): $$(call obj,$(2),$$(CORE_SRC))
+	@mkdir -p $$(@D)
+	ld -r -o $$@.tmp $$^
+	objcopy --keep-global-symbol=core_api_$(3) $$@.tmp $$@ && rm $$@.tmp
+endef
+$(eval $(call COREOBJ,build/host/core-q16.o,host,q16))
+$(eval $(call COREOBJ,build/host/core-float.o,float,float))
+$(eval $(call COREOBJ,build/host/core-double.o,double,double))
+$(eval $(call COREOBJ,build/test/core-q16.o,san,q16))
+$(eval $(call COREOBJ,build/test/core-float.o,san-float,float))
+$(eval $(call COREOBJ,build/test/core-double.o,san-double,double))
 
 # ---------------------------------------------------------------- test ----
 # The unit tests and the program under test, both with the sanitizers on;
 # the smoke builds run the physics tests as float, double and with the
 # exact link solve.
-build/test/ballspring: $(call obj,san,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
+# The program carries the core in all three scalars (--scalar), so the
+# golden values of each come from it (tests/golden.sh).
+build/test/ballspring: $(call obj,san,$(HOST_SRC) $(TOY_SRC) $(TOY_FW)) $(CORE_TEST_OBJ)
 	$(call link,$(CC),$(SAN))
-# The same program on the float and double builds of the core, for the
-# golden values of those scalars (tests/golden.sh).
-build/test/ballspring-float: $(call obj,san-float,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
-	$(call link,$(CC),$(SAN)) -lm
-build/test/ballspring-double: $(call obj,san-double,$(FW_SRC) $(HOST_SRC) $(TOY_SRC))
-	$(call link,$(CC),$(SAN)) -lm
-GOLDEN_BINS = build/test/ballspring build/test/ballspring-float build/test/ballspring-double
+GOLDEN_BINS = build/test/ballspring
 build/test/suites.h: FORCE
 	@mkdir -p $(@D)
 	@sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) | cmp -s - $@ || \
@@ -144,8 +166,8 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
-	FREE_OBJ="$(FREE_OBJ)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" $(CROSS_PORTS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
+	FREE_OBJ="$(FREE_OBJ)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS)
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
 # toy, the unit tests, the command line and the golden values.
@@ -158,7 +180,7 @@ check:
 # commit).
 golden:
 	$(MAKE) --no-print-directory $(GOLDEN_BINS)
-	tests/golden.sh --update $(GOLDEN_BINS)
+	tests/golden.sh --update build/test/ballspring
 
 # ---------------------------------------------------------------- docs ----
 # One picture per body type, each from a headless run at the frame named
@@ -238,14 +260,16 @@ build/cross/$(1)/%.elf: build/cross/$(1)/$(or $($(2)_PROGRAMS),hal/programs)/%.o
 	    -T hal/$(2)/link.ld -o $$@ $$< $$($(1)_OBJ) -lgcc
 endef
 $(foreach p,$(CROSS_PORTS),$(eval $(call IMAGE,$(p),$(p),)))
-# The float build of the same physics, for the benchmark: soft float on the
-# M0, the FPU on the M4F.
+# The float build of the same physics, for the benchmark and the demo
+# against the host's --scalar float: soft float on the M0, the FPU on the M4F.
 FLOAT_PORTS = cortex-m0 cortex-m4
 $(foreach p,$(FLOAT_PORTS),$(eval $(call IMAGE,$(p)-float,$(p),-DSCALAR=SCALAR_FLOAT -fno-math-errno -ffp-contract=off)))
 # The images are kept with their objects' .su files (not intermediate).
 .SECONDARY:
 
 CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/demo.elf)
+FLOAT_IMAGES = $(foreach p,$(FLOAT_PORTS),$(p)-float)
+FLOAT_DEMO_ELF = $(foreach p,$(FLOAT_IMAGES),build/cross/$(p)/demo.elf)
 BENCH_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/bench.elf) \
             $(foreach p,$(FLOAT_PORTS),build/cross/$(p)-float/bench.elf)
 cross: $(CROSS_ELF)
@@ -258,10 +282,11 @@ bench-target: $(BENCH_ELF)
 
 # The demo on every board against the host, bit for bit; then the budgets
 # and the no-float checks (the stack peaks come from the QEMU runs).
-qemu-test: $(CROSS_ELF) build/test/ballspring
-	tests/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS)
+# The float images run the same demo against the host's --scalar float.
+qemu-test: $(CROSS_ELF) $(FLOAT_DEMO_ELF) build/test/ballspring
+	tests/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS) $(FLOAT_IMAGES)
 	tests/cross_checks.sh $(CROSS_PORTS)
-	@tests/sizes.sh $(CROSS_PORTS)
+	@tests/sizes.sh $(CROSS_PORTS) $(FLOAT_IMAGES)
 
 # ---------------------------------------------------------------- fuzz ----
 # libFuzzer harnesses (clang): the script parser, the command-line parser,

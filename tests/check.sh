@@ -8,6 +8,6 @@ cd "$(dirname "$0")/.."
 . tests/tally.sh
 run build/test/unit
 run tests/cli.sh build/test/ballspring build/lab/lab
-run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double
+run tests/golden.sh build/test/ballspring
 run tests/docs_check.sh   # links and anchors in README.md and docs/, README's length
 total

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run.sh: runs every test program make test built and totals their
 # "N passed, N failed" lines into the last line.
-# Usage (from make test): FREE_OBJ="OBJECT..." tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY PORT...
+# Usage (from make test): FREE_OBJ="OBJECT..." tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY "FLOAT_IMAGE..." PORT...
 set -u
 cd "$(dirname "$0")/.."
 # shellcheck source=tests/tally.sh
@@ -11,7 +11,7 @@ run build/test/smoke_float
 run build/test/smoke_double
 run build/test/smoke_exact
 run tests/cli.sh build/test/ballspring build/lab/lab   # and lab bench's argument
-run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double   # tests/golden.txt
+run tests/golden.sh build/test/ballspring   # tests/golden.txt
 # The firmware's freestanding objects, as make lists them (FREE_OBJ): a
 # glob would also take objects of sources since moved.
 # shellcheck disable=SC2086
@@ -22,9 +22,10 @@ run tests/web_test.sh build/web/index.html build/test/ballspring   # headless Ch
 run tests/lint.sh   # cppcheck and clang-tidy: a new finding fails
 run tests/docs_check.sh   # links and anchors in README.md and docs/, README's length
 # The boards under QEMU against the host (make qemu-test), then budgets.
-frames=$1 every=$2
-shift 2
-run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@"
+frames=$1 every=$2 float_images=$3
+shift 3
+# shellcheck disable=SC2086
+run tests/qemu_test.sh build/test/ballspring "$frames" "$every" "$@" $float_images
 run tests/cross_checks.sh "$@"
 run tests/docs_figures.sh --measure --check   # the documents' figures against the build (make docs-figures)
 run tests/board_test.sh build/cross/stellaris/toy.elf build/test/ballspring build/test/oled_ppm
