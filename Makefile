@@ -37,8 +37,10 @@ FUZZ_CC ?= clang
 FUZZ_FLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 # ------------------------------------------------------------ sources ----
+# The drawing, a room per thing drawn (firmware/render/).
+RENDER_SRC = $(addprefix firmware/render/,render.c shapes.c balls.c bars.c wood.c coils.c background.c overlay.c)
 FW_SRC   = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c \
-           firmware/game.c firmware/render.c firmware/font.c firmware/crc32.c firmware/sound.c
+           firmware/game.c $(RENDER_SRC) firmware/font.c firmware/crc32.c firmware/sound.c
 # The physics alone, which the labs build in three scalars.
 PHYS_SRC = firmware/q16.c firmware/world.c firmware/scene.c firmware/ragdoll.c
 HOST_SRC = host/hal_host.c host/png.c host/script.c host/cli.c host/wav.c

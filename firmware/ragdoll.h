@@ -1,17 +1,11 @@
-/* ragdoll.h: Woody's point names and his rule-based AI (docs/toy.md):
- * predicates on where his hands, elbows and feet are; impulses as actions. */
+/* ragdoll.h: Woody's rule-based AI (docs/toy.md): predicates on where his
+ * hands, elbows and feet are (woody_points.h names them); impulses as actions. */
 #ifndef BS_RAGDOLL_H
 #define BS_RAGDOLL_H
 
 #include <stdint.h>
 #include "world.h"
-
-/* Point order of the original (docs/toy.md; the trace relies on it). */
-enum {
-    RD_HEAD, RD_STERNUM, RD_LSHLDR, RD_RSHLDR, RD_LELBOW, RD_RELBOW,
-    RD_LHAND, RD_RHAND, RD_LHIP, RD_RHIP, RD_LKNEE, RD_RKNEE,
-    RD_LFOOT, RD_RFOOT
-};
+#include "woody_points.h"
 
 typedef enum {
     POSE_AIRBORNE,      /* nothing below touches: wait */

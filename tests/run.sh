@@ -12,7 +12,7 @@ run build/test/smoke_double
 run build/test/smoke_exact
 run tests/cli.sh build/test/ballspring
 run tests/golden.sh build/test/ballspring build/test/ballspring-float build/test/ballspring-double   # tests/golden.txt
-run tests/symbols.sh build/obj/free/firmware/*.o
+run tests/symbols.sh build/obj/free/firmware/*.o build/obj/free/firmware/render/*.o
 run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; make stress runs more
 run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs longer
 run tests/web_test.sh build/web/index.html build/test/ballspring   # headless Chromium (make web-test)
