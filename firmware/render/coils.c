@@ -54,7 +54,7 @@ void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
     f->nshapes++;
 }
 
-static spt coil_joint(const coil *c, int k)
+static inline Q16_INLINE spt coil_joint(const coil *c, int k)
 {
     int off = k == 0 || k == 2 * COILS ? 0 : (k & 1 ? 1 : -1);
     spt q = { c->ax + asr(c->stepx * k, 8) + off * c->nx, c->ay + asr(c->stepy * k, 8) + off * c->ny };

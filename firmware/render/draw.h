@@ -259,7 +259,7 @@ void draw_coil(const frame *f, const target *t, const coil *c);
 /* The sky's and the ground's gradients for the frame; knots: the ground's
  * edge worked out afresh into m, else m's kept. */
 void background_begin(frame *f, render_memory *m, int knots);
-void draw_background(const frame *f, const target *t);
+/* (the drawing itself, draw_background, is in background.h) */
 
 /* ------------------------------------------ overlay.c: the help overlay -- */
 

@@ -3,6 +3,7 @@
  * last frame are then drawn from them band by band, each shape by its own
  * room (balls.c, bars.c, wood.c, coils.c, background.c, overlay.c). */
 #include "draw.h"
+#include "background.h"
 #include "../config.h"
 
 static spt to_screen(const frame *f, vec2 p)
