@@ -20,40 +20,6 @@ void coil_wire(frame *f)
     f->coil_colour = coil_shade(thin, COIL_HW - COIL_HW_MIN);
 }
 
-void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
-{
-    shape *sh = &f->shapes[f->nshapes];
-    coil *c = &sh->s.c;
-    spt e = { b.x - a.x, b.y - a.y };
-    uint32_t len;
-    int i;
-    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX || amp < 0 || amp >= RADIUS_MAX) return;
-    len = q16_isqrt64((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
-    if (len == 0) return;
-    sh->kind = SHAPE_COIL;
-    bar_box(sh, a, b, amp + hw, 0);
-    c->ax = a.x;
-    c->ay = a.y;
-    c->stepx = e.x * 256 / (2 * COILS);
-    c->stepy = e.y * 256 / (2 * COILS);
-    c->nx = -e.y * amp / (int32_t)len;
-    c->ny = e.x * amp / (int32_t)len;
-    for (i = 0; i < 4; i++) {
-        static const int8_t across[4] = { 1, 2, -2, -1 };
-        int32_t dx = asr(c->stepx, 8) + across[i] * c->nx, dy = asr(c->stepy, 8) + across[i] * c->ny;
-        int32_t l = (int32_t)q16_isqrt32((uint32_t)(dx * dx + dy * dy));
-        if (l == 0) { c->u[i][0] = UNIT; c->u[i][1] = 0; }
-        else { c->u[i][0] = (int16_t)(dx * UNIT / l); c->u[i][1] = (int16_t)(dy * UNIT / l); }
-        c->len[i == 1 || i == 2] = l * UNIT;
-        c->halfw[i] = -1;
-        if (c->u[i][1] != 0 && steep(sh, c->u[i][0], c->u[i][1])) {
-            c->slope[i] = (int16_t)(c->u[i][0] * 1024 / c->u[i][1]);
-            c->halfw[i] = (int16_t)((hw + SUB_HALF) * UNIT / absi(c->u[i][1]) + 2 + (sh->y1 - sh->y0) / 64);
-        }
-    }
-    f->nshapes++;
-}
-
 static inline Q16_INLINE spt coil_joint(const coil *c, int k)
 {
     int off = k == 0 || k == 2 * COILS ? 0 : (k & 1 ? 1 : -1);

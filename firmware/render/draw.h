@@ -185,10 +185,23 @@ static inline Q16_INLINE spt sprite_at(spt c)
 extern const rgb565 wood_side[2][2];
 extern const uint32_t wood_edge[2];
 
-void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b, int32_t cover2);
 /* A bar's half width and colour (0: wood); like, when not 0, a bar of the
  * same half width styled before, whose quotients are taken over. */
-void bar_style(bar *b, int32_t hw, rgb565 colour, const bar *like);
+static inline Q16_INLINE void bar_style(bar *b, int32_t hw, rgb565 colour, const bar *like)
+{
+    b->hw = hw;
+    if (like && like->hw == hw) {
+        b->lin = like->lin;
+        b->grain = like->grain;
+    } else {
+        b->lin = tangent_lin(maxi(hw, SUB));
+        b->grain = 393216 / (2 * hw + 1);
+    }
+    b->colour = colour;
+    b->halfw = -1;
+    b->wout = -1;
+}
+
 /* One pixel of a bar past an end, along and across from its start. */
 void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
 /* One pixel of a bar by its geometry alone, along and across at it: what
@@ -248,7 +261,6 @@ static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain)
 
 /* The springs' wire for the frame's scale: its half width and colour. */
 void coil_wire(frame *f);
-void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw);
 /* Piece k (1 ..  2 COILS) of a coil, from its joint k - 1 to k, as a bar
  * of the frame's wire in sh (its box) and sh->s.b. */
 void coil_piece(const frame *f, const coil *c, int k, shape *sh);

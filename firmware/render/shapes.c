@@ -4,6 +4,7 @@
 #include "draw.h"
 #include "../config.h"
 #include "../woody_points.h"
+#include "../q16.h"
 
 /* disc_cover2 of a ball, the last one's taken over for the same radius */
 static int32_t cover2_of(frame *f, int32_t r, int32_t lin)
@@ -13,6 +14,130 @@ static int32_t cover2_of(frame *f, int32_t r, int32_t lin)
         f->cover2 = disc_cover2(r, lin);
     }
     return f->cover2;
+}
+
+/* The bar's unit vector and length from a to b; 0 when it is too big. */
+static int bar_line(bar *b, spt a, spt e)
+{
+    uint32_t len;
+    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX) return 0;
+    len = q16_isqrt64((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
+    b->ax = a.x;
+    b->ay = a.y;
+    if (len == 0) { b->ux = UNIT; b->uy = 0; }
+    else { b->ux = e.x * UNIT / (int32_t)len; b->uy = e.y * UNIT / (int32_t)len; }
+    b->len = (int32_t)len * UNIT;
+    return 1;
+}
+
+/* How far along from a ball's centre a bar's pixels lie under it, when
+ * the ball paints opaquely up to d2 = cover2 and the pixels lie within
+ * across of the centre line (both SUB): such a pixel's distance^2 is
+ * (along^2 + across^2) / |u|^2, and |u|^2 >= (1 - 2^-10) UNIT^2 (each
+ * component truncated by under one). In along units, 0 for none. */
+static int32_t bar_cover(int32_t cover2, int32_t across)
+{
+    int32_t room = cover2 - (cover2 >> 10) - 1 - across * across;
+    return room > 0 ? (int32_t)q16_isqrt32((uint32_t)room) * UNIT : 0;
+}
+
+/* A stick; an end whose ball (drawn later, opaque over the end) hides it
+ * is cut off square, and the box shrinks to the corners when both are.
+ * Nor is what lies under a hiding ball drawn at all: past a hiding end
+ * the bar is drawn from cut along from the ball's centre, where no pixel
+ * beside it is under the ball any more (bar_cover's for the bar's reach
+ * across, rout, and 1/16 pixel: the end b's ball is at e, which the
+ * rounded unit vector puts skew across and off from len along; off comes
+ * off the cut, and with skew over 1/16 pixel there is no cut at b). The
+ * part drawn then runs along from a + cut, over len less both cuts:
+ * draw_bar takes cut off along, and the rest goes on as before. cover2:
+ * how far the hiding balls paint opaquely, the less of the two. */
+static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b, int32_t cover2)
+{
+    shape *sh = &f->shapes[f->nshapes];
+    bar *br = &sh->s.b;
+    spt e = { b.x - a.x, b.y - a.y };
+    int32_t cut_a = 0, cut_b = 0;
+    if (hw < 0 || hw >= RADIUS_MAX || !bar_line(br, a, e)) return;
+    sh->kind = SHAPE_BAR;
+    bar_style(br, hw, colour, f->nshapes > 0 && sh[-1].kind == SHAPE_BAR ? &sh[-1].s.b : 0);
+    bar_box(sh, a, b, hw, br->len);
+    if (hide_a || hide_b) {
+        /* a body's sticks mostly share it: worked out once for them */
+        if (f->cut_hw != hw || f->cut_cover2 != cover2) {
+            f->cut_hw = hw;
+            f->cut_cover2 = cover2;
+            f->cut = bar_cover(cover2, hw + SUB_HALF + 1);
+        }
+        if (hide_a) cut_a = mini(f->cut, br->len);
+        if (hide_b && absi(e.x * br->uy - e.y * br->ux) <= UNIT)
+            cut_b = mini(maxi(f->cut - absi(e.x * br->ux + e.y * br->uy - br->len), 0), br->len - cut_a);
+    }
+    if (hide_a && hide_b) {
+        int32_t mx = (hw + SUB_HALF) * absi(br->uy) / UNIT + SUB + (br->len >> 24);
+        int32_t my = (hw + SUB_HALF) * absi(br->ux) / UNIT + SUB + (br->len >> 24);
+        sh->x0 = px_of(mini(a.x, b.x) - mx);
+        sh->x1 = px_of(maxi(a.x, b.x) + mx);
+        sh->y0 = px_of(mini(a.y, b.y) - my);
+        sh->y1 = px_of(maxi(a.y, b.y) + my);
+    }
+    br->cut = cut_a;
+    br->len -= cut_a + cut_b;
+    br->amin = hide_a ? 0 : -(hw + SUB_HALF) * UNIT;
+    br->amax = hide_b ? br->len : br->len + (hw + SUB_HALF) * UNIT;
+    /* Steep enough, and small enough for the product in 32 bits: each row
+     * visits only the pixels near the centre line. The margin covers the
+     * slope's truncation (under 1/1024 a SUB of height, rows / 64 SUB in
+     * all), the floors and the offsets' own rounding (4 SUB). The x
+     * offsets from the centre line come from one division, 2^24 / |uy|
+     * (under 2^17, for |uy| >= UNIT / 16 less the rounding), each a floor
+     * less at most a SUB. */
+    if (steep(sh, br->ux, br->uy)) {
+        int32_t per = (1 << 24) / absi(br->uy), wout = (hw + SUB_HALF) * per >> 12;
+        br->slope = br->ux * 1024 / br->uy;
+        br->halfw = wout + 4 + (sh->y1 - sh->y0) / 64;
+        if (!colour && hw >= SUB) {
+            br->wout = wout;
+            br->wside = (hw - SUB) * per >> 12;
+            br->per_sx = br->ux ? (1u << 24) / (uint32_t)absi(SUB * br->ux) : 0;
+        }
+    }
+    f->nshapes++;
+}
+
+/* A spring from a to b, its coil amp across (SUB) and of wire hw. */
+static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
+{
+    shape *sh = &f->shapes[f->nshapes];
+    coil *c = &sh->s.c;
+    spt e = { b.x - a.x, b.y - a.y };
+    uint32_t len;
+    int i;
+    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX || amp < 0 || amp >= RADIUS_MAX) return;
+    len = q16_isqrt64((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
+    if (len == 0) return;
+    sh->kind = SHAPE_COIL;
+    bar_box(sh, a, b, amp + hw, 0);
+    c->ax = a.x;
+    c->ay = a.y;
+    c->stepx = e.x * 256 / (2 * COILS);
+    c->stepy = e.y * 256 / (2 * COILS);
+    c->nx = -e.y * amp / (int32_t)len;
+    c->ny = e.x * amp / (int32_t)len;
+    for (i = 0; i < 4; i++) {
+        static const int8_t across[4] = { 1, 2, -2, -1 };
+        int32_t dx = asr(c->stepx, 8) + across[i] * c->nx, dy = asr(c->stepy, 8) + across[i] * c->ny;
+        int32_t l = (int32_t)q16_isqrt32((uint32_t)(dx * dx + dy * dy));
+        if (l == 0) { c->u[i][0] = UNIT; c->u[i][1] = 0; }
+        else { c->u[i][0] = (int16_t)(dx * UNIT / l); c->u[i][1] = (int16_t)(dy * UNIT / l); }
+        c->len[i == 1 || i == 2] = l * UNIT;
+        c->halfw[i] = -1;
+        if (c->u[i][1] != 0 && steep(sh, c->u[i][0], c->u[i][1])) {
+            c->slope[i] = (int16_t)(c->u[i][0] * 1024 / c->u[i][1]);
+            c->halfw[i] = (int16_t)((hw + SUB_HALF) * UNIT / absi(c->u[i][1]) + 2 + (sh->y1 - sh->y0) / 64);
+        }
+    }
+    f->nshapes++;
 }
 
 /* The body's balls on screen come from m, where render_frame put them. */
