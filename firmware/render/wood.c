@@ -38,12 +38,15 @@ typedef struct {
 typedef struct { int lo, ls, rs, hi; } wood_parts;
 
 /* Two pixels' stripes as a word, the first pixel's stripe bit 0 of the
- * index (put together in memory: no byte order assumed). */
+ * index, the second's bit 1 (put together by halves in memory: no byte
+ * order assumed). A constant table: its address is one load where the
+ * stripes' loop needs it. */
 typedef union { pixel_pair w; rgb565 px[2]; } wood_pair;
+#define PAIR(first, second) { .px = { STICK_WOOD(first, 0), STICK_WOOD(second, 0) } }
+static const wood_pair wood_pairs[4] = { PAIR(0, 0), PAIR(1, 0), PAIR(0, 1), PAIR(1, 1) };
 
-static inline Q16_INLINE void wood_begin(wood_walk *k, wood_pair pair[4], const bar *b, const bar_clip *c)
+static inline Q16_INLINE void wood_begin(wood_walk *k, const bar *b, const bar_clip *c)
 {
-    int n;
     k->sx = SUB * b->ux;
     k->sy = SUB * b->uy;
     k->rout = (b->hw + SUB_HALF) * UNIT;
@@ -65,10 +68,6 @@ static inline Q16_INLINE void wood_begin(wood_walk *k, wood_pair pair[4], const 
     k->k_rs = (uint32_t)(SUB_HALF + b->wside);
     k->k_hi = (uint32_t)(SUB_HALF + b->wout);
     k->w = c->x1 - c->x0;
-    for (n = 0; n < 4; n++) {
-        pair[n].px[0] = wood_side[n & 1][0];
-        pair[n].px[1] = wood_side[n >> 1][0];
-    }
 }
 
 /* This row's parts, and the centre line on to the next row. */
@@ -150,8 +149,7 @@ static inline Q16_INLINE int32_t wood_line_run(rgb565 *p, const rgb565 *end, int
 /* The stripes from p up to end, by the grain's product gg stepped by dg a
  * pixel (its bit GRAIN_BIT the stripe, kept as the top bit): two pixels a
  * word where the row allows it. */
-static inline Q16_INLINE void wood_stripes(const wood_pair pair[4], rgb565 *p, const rgb565 *end, uint32_t gg,
-                                           uint32_t dg)
+static inline Q16_INLINE void wood_stripes(rgb565 *p, const rgb565 *end, uint32_t gg, uint32_t dg)
 {
     uint32_t d2 = 2 * dg;
     pixel_pair *wp;
@@ -160,7 +158,7 @@ static inline Q16_INLINE void wood_stripes(const wood_pair pair[4], rgb565 *p, c
         gg += dg;
     }
     wp = (pixel_pair *)(void *)p;
-    for (; end - p >= 2; p += 2, wp++, gg += d2) *wp = pair[gg >> 31 | (gg + dg) >> 31 << 1].w;
+    for (; end - p >= 2; p += 2, wp++, gg += d2) *wp = wood_pairs[gg >> 31 | (gg + dg) >> 31 << 1].w;
     if (p != end) *p = wood_side[gg >> 31][0];
 }
 
@@ -174,11 +172,10 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
 {
     bar_clip c = bar_start(t, b, bx0, by0, bx1, by1);
     wood_walk k;
-    wood_pair pair[4];
     int32_t along0 = c.along0, across0 = c.across0;
     int n;
     rgb565 *row = at(t, c.x0, c.y0);
-    wood_begin(&k, pair, b, &c);
+    wood_begin(&k, b, &c);
     /* (row moves on while a row follows: never past the buffer) */
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += k.sy, across0 -= k.sx, row += n >= 0 ? t->stride : 0) {
         wood_parts r = wood_row_parts(&k, b);
@@ -186,7 +183,7 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
         if (r.lo < 0 || r.hi > k.w || (uint32_t)along > k.len || (uint32_t)ra > k.len)
             if (!wood_trim(&k, b, row, &r, along, ra, across0)) continue;
         cc = wood_line_run(row + r.lo, row + r.ls, across0 + r.lo * k.sy, k.sy, k.rout, k.line_l, k.edge_l);
-        wood_stripes(pair, row + r.ls, row + r.rs,
+        wood_stripes(row + r.ls, row + r.rs,
                      (uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << (31 - GRAIN_BIT), k.dg);
         wood_line_run(row + r.rs, row + r.hi + 1, across0 + r.rs * k.sy, k.sy, k.rout, k.line_r, k.edge_r);
     }
