@@ -4,14 +4,15 @@
 #include "test.h"
 #include "../firmware/game.h"
 #include "../host/units.h"
+#include "../firmware/render/draw.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-/* A display of its own: the flushed rectangles land in `frame`, checked
+/* A display of its own: the flushed rectangles land in `shown`, checked
  * against the display and the band, and counted. */
 static display disp;
-static rgb565 *frame, *band;
+static rgb565 *shown, *band;
 static long flushed;
 
 static void flush(int x, int y, int w, int h)
@@ -22,7 +23,7 @@ static void flush(int x, int y, int w, int h)
               disp.width, disp.height, disp.band_lines);
     if (x < 0 || y < 0 || w < 1 || x + w > disp.width || y + h > disp.height) return;
     for (row = 0; row < h; row++)
-        memcpy(frame + (size_t)(y + row) * (size_t)disp.width + (size_t)x, band + (size_t)row * (size_t)w,
+        memcpy(shown + (size_t)(y + row) * (size_t)disp.width + (size_t)x, band + (size_t)row * (size_t)w,
                (size_t)w * sizeof *band);
     flushed += (long)w * h;
 }
@@ -37,7 +38,7 @@ static int open_display(rgb565 *fb, int w, int h, int lines)
     free(band);
     band = malloc((size_t)w * (size_t)lines * sizeof *band);
     disp.band = band;
-    frame = fb;
+    shown = fb;
     CHECK(band != NULL);
     return band != NULL;
 }
@@ -261,7 +262,7 @@ static double coil_cover(int w, int h, double *dark)
     game_draw(&cg, &d);
     links = cg.world.body[0].nlinks;
     cg.world.body[0].nlinks = 0;
-    frame = without;
+    shown = without;
     game_redraw(&cg);
     game_draw(&cg, &d);
     cg.world.body[0].nlinks = (uint8_t)links;
@@ -314,6 +315,103 @@ static void springs_stay_apart_on_small_displays(void)
     }
 }
 
+/* draw_bar, its rows between the ends and past them, the steep ones'
+ * near the centre line, against the bar's geometry a pixel at a time
+ * (bar_pixel): sticks of every direction, width and colour, ends hidden
+ * or round, drawn into a whole clip and into a band. */
+#define STICK_W 80
+#define STICK_H 72
+static rgb565 stick_a[STICK_W * STICK_H], stick_b[STICK_W * STICK_H];
+static frame sticks;
+
+static void stick_paint(rgb565 *p)
+{
+    int i;
+    for (i = 0; i < STICK_W * STICK_H; i++) p[i] = (rgb565)((uint32_t)i * 2654435761u >> 16);
+}
+
+static void stick_by_pixel(const target *t, const bar *b, const shape *sh)
+{
+    int x, y;
+    for (y = maxi(sh->y0, t->y0); y <= mini(sh->y1, t->y1 - 1); y++)
+        for (x = maxi(sh->x0, t->x0); x <= mini(sh->x1, t->x1 - 1); x++) {
+            int32_t px = x * SUB + SUB_HALF - b->ax, py = y * SUB + SUB_HALF - b->ay;
+            bar_pixel(b, at(t, x, y), px * b->ux + py * b->uy - b->cut, px * b->uy - py * b->ux);
+        }
+}
+
+/* 0 when draw_bar paints rows y0..y1 - 1 as the geometry does; else 1,
+ * the first pixel that differs told. */
+static int stick_differs(const shape *sh, int y0, int y1, int n)
+{
+    target t = { 0, STICK_W, 0, 0, 0, 0, STICK_W, 0 };
+    int i;
+    t.y0 = y0;
+    t.y1 = y1;
+    stick_paint(stick_a);
+    stick_paint(stick_b);
+    t.buf = stick_a;
+    draw_bar(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
+    t.buf = stick_b;
+    stick_by_pixel(&t, &sh->s.b, sh);
+    for (i = 0; i < STICK_W * STICK_H; i++)
+        if (stick_a[i] != stick_b[i]) {
+            TEST_FAIL("stick %d, rows %d..%d: pixel %d,%d is %04x, its geometry %04x", n, y0, y1 - 1, i % STICK_W,
+                      i / STICK_W, stick_a[i], stick_b[i]);
+            return 1;
+        }
+    return 0;
+}
+
+static uint32_t stick_seed = 12345;
+static uint32_t stick_next(void)
+{
+    stick_seed = stick_seed * 1664525u + 1013904223u;
+    return stick_seed >> 8;
+}
+
+static void sticks_agree_with_their_geometry(void)
+{
+    int n, drawn = 0, steep_ones = 0, level = 0, wooden = 0, hidden_ends = 0, bad = 0;
+    for (n = 0; n < 3000 && bad < 3; n++) {
+        spt a, b;
+        int32_t hw, cover2 = 0;
+        int hide_a, hide_b, row0;
+        const shape *sh = &sticks.shapes[0];
+        rgb565 colour;
+        a.x = (int32_t)(stick_next() % (STICK_W * SUB));
+        a.y = (int32_t)(stick_next() % (STICK_H * SUB));
+        b.x = (int32_t)(stick_next() % (STICK_W * SUB));
+        b.y = (int32_t)(stick_next() % (STICK_H * SUB));
+        /* a quarter nearly level: draw_bar's rows over the whole box */
+        if (stick_next() % 4 == 0) b.y = a.y + (b.x - a.x) / 20;
+        hw = SUB / 2 + (int32_t)(stick_next() % (8 * SUB));
+        hide_a = stick_next() % 3 == 0;
+        hide_b = stick_next() % 3 == 0;
+        if (hide_a || hide_b) {
+            int32_t r = hw * 4 / 3 + (int32_t)(stick_next() % (4 * SUB));
+            cover2 = disc_cover2(r, rim_lin(r));
+        }
+        colour = stick_next() % 4 == 0 ? RGB(200, 40, 40) : 0;
+        sticks.nshapes = 0;
+        sticks.cut_hw = -1;
+        frame_add_bar(&sticks, a, b, hw, colour, hide_a, hide_b, cover2);
+        if (sticks.nshapes != 1) continue;
+        drawn++;
+        steep_ones += sh->s.b.halfw >= 0;
+        level += sh->s.b.halfw < 0;
+        wooden += !colour;
+        hidden_ends += hide_a || hide_b;
+        row0 = 1 + (int)(stick_next() % 9);
+        bad += stick_differs(sh, 0, STICK_H, n);
+        bad += stick_differs(sh, row0, row0 + 8, n);
+    }
+    CHECK_MSG(bad > 0 || (drawn > 2000 && steep_ones > 1000 && level > 500 && wooden > 1000 && hidden_ends > 500),
+              "%d sticks: %d steep, %d level, %d wooden, %d with a hidden end", drawn, steep_ones, level, wooden,
+              hidden_ends);
+}
+
 TEST_SUITE(render, TEST(springs_stay_apart_on_small_displays), TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
            TEST(draws_far_apart_still_match), TEST(a_scene_at_rest_flushes_nothing),
-           TEST(what_redraws_everything), TEST(kept_balls_show_no_cover));
+           TEST(what_redraws_everything), TEST(kept_balls_show_no_cover),
+           TEST(sticks_agree_with_their_geometry));

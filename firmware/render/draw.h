@@ -155,6 +155,10 @@ static inline Q16_INLINE int steep(const shape *sh, int32_t ux, int32_t uy)
 void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nlines, render_memory *m,
                  int knots);
 
+/* A stick from a to b as the frame's next shape, as add_body adds one: an
+ * end cut where hide_a, hide_b (its ball painting opaquely to cover2). */
+void frame_add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b, int32_t cover2);
+
 /* ----------------------------------------------- balls.c: balls, sprites -- */
 
 /* Whether a ball of radius r (SUB) with rim_lin lin paints the pixels at
@@ -205,7 +209,9 @@ static inline Q16_INLINE void bar_style(bar *b, int32_t hw, rgb565 colour, const
 /* One pixel of a bar past an end, along and across from its start. */
 void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
 /* One pixel of a bar by its geometry alone, along and across at it: what
- * draw_bar's rows and draw_wood's runs come to, a pixel at a time. */
+ * draw_bar's rows come to, a pixel at a time. (draw_wood's runs place the
+ * side lines and the stripes by offsets from the centre line and step
+ * the grain, and colour the edge by its side: near it, not the same.) */
 void bar_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
 /* A bar into the clip, within its box bx0..bx1, by0..by1: any bar, and
  * draw_wood for a steep wooden one (wout >= 0). */

@@ -52,7 +52,8 @@ static int32_t bar_cover(int32_t cover2, int32_t across)
  * part drawn then runs along from a + cut, over len less both cuts:
  * draw_bar takes cut off along, and the rest goes on as before. cover2:
  * how far the hiding balls paint opaquely, the less of the two. */
-static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b, int32_t cover2)
+static inline Q16_INLINE void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b,
+                                      int32_t cover2)
 {
     shape *sh = &f->shapes[f->nshapes];
     bar *br = &sh->s.b;
@@ -103,6 +104,11 @@ static void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_
         }
     }
     f->nshapes++;
+}
+
+void frame_add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a, int hide_b, int32_t cover2)
+{
+    add_bar(f, a, b, hw, colour, hide_a, hide_b, cover2);
 }
 
 /* A spring from a to b, its coil amp across (SUB) and of wire hw. */
