@@ -3,9 +3,10 @@
 # finding not suppressed in place, with its reason, fails.
 # Usage: tests/lint.sh (make test runs it through tests/run.sh)
 #
-# Four checks, each printed as ok or FAIL, then "N passed, N failed":
-# cppcheck clean, clang-tidy clean, and each tool reporting a fault planted
-# in a scratch file (a check that cannot fail would pass in silence).
+# Six checks, each printed as ok or FAIL, then "N passed, N failed":
+# cppcheck clean, clang-tidy clean, no function in firmware/ over
+# FUNCTION_LINES lines, and each of the three reporting a fault planted in a
+# scratch file (a check that cannot fail would pass in silence).
 #
 # The sources: every .c under the top-level folders that hold any (today
 # firmware, hal, host, tests), found afresh each run; build/, where the
@@ -106,6 +107,26 @@ else
         ok "clang-tidy sees a planted garbage return value"
     else bad "clang-tidy missed a planted garbage return value"; fi
 fi
+
+# ---- function size: a function's body runs from a "{" alone at the start
+# of a line to the next "}" at the start of a line (the layout every file
+# here has). A longer function is split into named steps.
+FUNCTION_LINES=80
+long_functions() {
+    awk -v limit=$FUNCTION_LINES '
+        /^\{/ { start = FNR; name = prev }
+        /^\}/ && start { n = FNR - start - 1
+                         if (n > limit) printf "%s:%d: %s: %d lines\n", FILENAME, start, name, n
+                         start = 0 }
+        /^[A-Za-z_].*\(/ { prev = $0 }' "$@"
+}
+mapfile -t core < <(find firmware -name '*.c' | sort)
+long_functions "${core[@]}" > "$tmp/long"
+if [ ! -s "$tmp/long" ]; then ok "no function in firmware/ over $FUNCTION_LINES lines (${#core[@]} files)"
+else cat "$tmp/long"; bad "functions in firmware/ over $FUNCTION_LINES lines: $(wc -l < "$tmp/long")"; fi
+{ printf 'int planted_long(int x)\n{\n'; for _ in $(seq 81); do printf '    x += 1;\n'; done; printf '    return x;\n}\n'; } > "$tmp/long.c"
+if long_functions "$tmp/long.c" | grep -q 'planted_long'; then ok "the size rule sees a planted 82-line function"
+else bad "the size rule missed a planted 82-line function"; fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
