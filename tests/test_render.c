@@ -209,7 +209,7 @@ static void kept_balls_show_no_cover(void)
     for (i = 0; i < 3; i++) {
         int w = size[i][0], h = size[i][1], bad = 0;
         size_t n = (size_t)w * (size_t)h, k;
-        rgb565 *fb = malloc(n * sizeof *fb);
+        rgb565 *fb = calloc(n, sizeof *fb);
         uint32_t f;
         CHECK(fb != NULL);
         if (!fb || !open_display(fb, w, h, 8)) {
