@@ -58,8 +58,9 @@
 #endif
 
 /* The methods against a wall's shock that the lab weighs against the
- * plain passes (world.h sim_solver, which says what each does; README,
- * "Speed against accuracy", has their figures). All are off in the
+ * plain passes (world.h sim_solver, which says what each does;
+ * docs/speed-and-accuracy.md, "Methods against the wall's shock", has
+ * their figures). All are off in the
  * firmware: the one that keeps Woody's bones within 0.5 units costs the
  * M0 more than its budget. */
 /* Order of the passes: every pass forwards, or every other one backwards. */
@@ -105,8 +106,8 @@
 #define SIM_SHOCK SHOCK_NONE
 #endif
 /* Over-relaxation of the sticks: each correction times this (0: none; at
- * most 3/2, link.h). With it the passes converge in fewer passes (README,
- * "Methods against the wall's shock"); not while a pointer holds a ball,
+ * most 3/2, link.h). With it the passes converge in fewer passes
+ * (docs/speed-and-accuracy.md, "Methods against the wall's shock"); not while a pointer holds a ball,
  * nor in a chain's or a wheel's first pass (world/internal.h over_of). */
 #ifndef SIM_OVER
 #define SIM_OVER SC_RATIO(13, 10)
@@ -114,7 +115,8 @@
 /* Woody's impacts taken as a rigid body's first (world/rigid.c rigid_impact):
  * from a rigid motion this many units a frame into a wall, at scale 1; 0:
  * none. A quarter unit is where the lab finds his bones within 0.5 units
- * with the usual passes (README, "Methods against the wall's shock"). */
+ * with the usual passes (docs/speed-and-accuracy.md, "Methods against
+ * the wall's shock"). */
 #ifndef SIM_RIGID
 #define SIM_RIGID SC_RATIO(1, 4)
 #endif

@@ -507,7 +507,7 @@ run --sound-crc
 if [ "$rc" = 2 ] && grep -q -- "--sound-crc need --headless" "$tmp/err"; then ok "sound_crc_needs_headless"
 else fail "sound_crc_needs_headless" "status $rc, '$(one_line)'"; fi
 
-# ---- output paths: nothing at them clobbered (README, "Robustness") ----
+# ---- output paths: nothing at them clobbered (docs/robustness.md, "Output paths and signals") ----
 # Only paths made here: a FIFO, links (to /dev/null, /dev/stdout, a file);
 # /dev itself is never named as an output, so an old build that renamed
 # over its outputs could not harm it.

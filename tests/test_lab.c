@@ -251,8 +251,8 @@ static void the_methods_path_without_a_method_is_the_plain_passes(void)
     free(b);
 }
 
-/* What the lab found before the rigid impact (README, "Methods against
- * the wall's shock"): on the passes as the firmware had them (12, plain,
+/* What the lab found before the rigid impact (docs/speed-and-accuracy.md,
+ * "Methods against the wall's shock"): on the passes as the firmware had them (12, plain,
  * the early stop at 1/64 unit, no rigid impact), the shock pass, 6 passes
  * over-relaxed by 1.4 and up to 26 more while a pass still moves an end by
  * 0.1 unit keep Woody's bones within 0.5 units under the script in every

@@ -10,7 +10,7 @@ void pl022_init(void);
 /* Sends n bytes as commands (data = 0) or display data (data = 1); the
  * data/command line changes only once the previous bytes are out. */
 void pl022_send(int data, const uint8_t *p, size_t n);
-/* Bytes sent since reset, for the numbers in the README. */
+/* Bytes sent since reset, for the SPI figures in docs/board.md. */
 extern uint32_t pl022_bytes;
 
 #endif

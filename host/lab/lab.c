@@ -613,7 +613,7 @@ static void choose(const candidate *c, int n)
                mean_ns(&best->ce), mean_of(best->ce.solves));
         if (best->method != METHOD_firmware)
             printf("  the firmware keeps its own solver with %d passes (config.h): on the boards this one costs\n"
-                   "  more than the M0's budget (README, \"Speed against accuracy\")\n", SIM_ITERATIONS);
+                   "  more than the M0's budget (docs/speed-and-accuracy.md)\n", SIM_ITERATIONS);
         else if (best->spec.iterations != SIM_ITERATIONS)
             printf("  the firmware has %d passes (config.h): the stress test's bones need them\n", SIM_ITERATIONS);
         for (s = 0; s < SCENE_COUNT; s++)
