@@ -169,7 +169,7 @@ TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smo
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
 	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
-	FREE_OBJ="$(FREE_OBJ)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS)
+	FREE_OBJ="$(FREE_OBJ)" FW_SRC="$(FW_SRC)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS)
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
 # toy, the unit tests, the command line and the golden values.

@@ -32,13 +32,13 @@ static inline Q16_INLINE int link_fast(scalar vx, scalar vy, link_inv inv, scala
     uy = q16_split_mul_u(vy, inv);
     if (ux < 0) ux = -ux;
     if (uy < 0) uy = -uy;
-    if (ux >= 2 << 20 || uy >= 2 << 20) return 0;
+    if (ux >= INT32_C(2) << 20 || uy >= INT32_C(2) << 20) return 0;
     ux = (ux + 32) >> 6; /* Q14, below 2^15 */
     uy = (uy + 32) >> 6;
-    e = (int32_t)((uint32_t)ux * (uint32_t)ux + (uint32_t)uy * (uint32_t)uy - (1u << 28)); /* Q28 */
+    e = (int32_t)((uint32_t)ux * (uint32_t)ux + (uint32_t)uy * (uint32_t)uy - (UINT32_C(1) << 28)); /* Q28 */
     /* |e| < 1/2, short of it by enough that e in Q15 stays below 2^14 and
      * its product with r < 3/2 fits (the stress test found e = 1/2 overflowing). */
-    if (e >= (1 << 27) - (1 << 11) || e <= -((1 << 27) - (1 << 11))) return 0;
+    if (e >= (INT32_C(1) << 27) - (1 << 11) || e <= -((INT32_C(1) << 27) - (1 << 11))) return 0;
     k = q16_shift_round(q16_shift_round(e, 13) * r, 17); /* r e / 4, Q16 */
     /* |v| < 1.23 d < 630 units and |k| < 3/16: v in Q8 times k fits. */
     *kx = q16_shift_round(q16_shift_round(vx, 8) * k, 8);

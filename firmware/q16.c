@@ -5,7 +5,7 @@
 uint32_t q16_isqrt32(uint32_t v)
 {
     /* Digit-by-digit method, two bits of v per step: exact floor. */
-    uint32_t root = 0, bit = 1u << 30;
+    uint32_t root = 0, bit = UINT32_C(1) << 30;
     while (bit > v) bit >>= 2;
     while (bit) {
         if (v >= root + bit) {
@@ -162,20 +162,20 @@ int32_t q16_atan2(q16 y, q16 x)
     int32_t vx, vy, t, a = 0;
     int i;
     if (m == 0) return 0;
-    while (m >= (1u << 29)) { m >>= 1; down++; }
+    while (m >= (UINT32_C(1) << 29)) { m >>= 1; down++; }
     if (m < (1u << 13)) { m <<= 16; up += 16; }
-    if (m < (1u << 21)) { m <<= 8; up += 8; }
-    if (m < (1u << 25)) { m <<= 4; up += 4; }
-    if (m < (1u << 27)) { m <<= 2; up += 2; }
-    if (m < (1u << 28)) up += 1;
+    if (m < (UINT32_C(1) << 21)) { m <<= 8; up += 8; }
+    if (m < (UINT32_C(1) << 25)) { m <<= 4; up += 4; }
+    if (m < (UINT32_C(1) << 27)) { m <<= 2; up += 2; }
+    if (m < (UINT32_C(1) << 28)) up += 1;
     /* Shifted down by flooring, so that a tiny negative coordinate stays
      * negative (-1 is still -1) and the angle keeps its side of the axis. */
     vx = down ? asr32(x, down) : (int32_t)((uint32_t)x << up);
     vy = down ? asr32(y, down) : (int32_t)((uint32_t)y << up);
     if (vx < 0) {
         t = vx;
-        if (vy >= 0) { vx = vy; vy = -t; a = 16384 * 256; }   /* turn by -90 deg */
-        else { vx = -vy; vy = t; a = -16384 * 256; }          /* turn by +90 deg */
+        if (vy >= 0) { vx = vy; vy = -t; a = INT32_C(16384) * 256; }   /* turn by -90 deg */
+        else { vx = -vy; vy = t; a = -INT32_C(16384) * 256; }          /* turn by +90 deg */
     }
     for (i = 0; i < CORDIC_STEPS; i++) {
         int32_t dx = asr32(vy, (unsigned)i), dy = asr32(vx, (unsigned)i);

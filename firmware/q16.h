@@ -176,7 +176,7 @@ static inline Q16_INLINE q16 q16_div_frac(q16 a, q16 b)
 {
     uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a, d = b < 0 ? 0u - (uint32_t)b : (uint32_t)b, q, r;
     int i;
-    if (d == 0 || d >= (1u << 22) || m > d || (a < 0) != (b < 0)) return q16_div(a, b);
+    if (d == 0 || d >= (UINT32_C(1) << 22) || m > d || (a < 0) != (b < 0)) return q16_div(a, b);
     q = m == d;
     r = m - (q ? d : 0u);
     for (i = 0; i < 16; i++) { /* r < d < 2^22: 2 r fits */
@@ -256,11 +256,11 @@ static inline q16 q16_turn_to_rad(int32_t a)
      * products: 105414358 = 1608 * 2^16 + 32470, |a| * 32470 + 2^23 < 2^31,
      * and the whole part a * 1608 * 2^16 floors away exactly. */
     if (a <= 32768 && a >= -32768) {
-        int32_t lo = a * 32470 + (1 << 23), t;
+        int32_t lo = a * 32470 + (INT32_C(1) << 23), t;
         t = a * 1608 + (lo >= 0 ? lo >> 16 : ~(~lo >> 16));
         return t >= 0 ? t >> 8 : ~(~t >> 8);
     }
-    return q16_sat(q16_asr64((int64_t)a * 105414358 + (1 << 23), 24));
+    return q16_sat(q16_asr64((int64_t)a * 105414358 + (INT32_C(1) << 23), 24));
 }
 
 #endif

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run.sh: runs every test program make test built and totals their
 # "N passed, N failed" lines into the last line.
-# Usage (from make test): FREE_OBJ="OBJECT..." tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY "FLOAT_IMAGE..." PORT...
+# Usage (from make test): FREE_OBJ="OBJECT..." FW_SRC="SOURCE..." tests/run.sh DEMO_FRAMES DEMO_CRC_EVERY "FLOAT_IMAGE..." PORT...
 set -u
 cd "$(dirname "$0")/.."
 # shellcheck source=tests/tally.sh
@@ -16,6 +16,8 @@ run tests/golden.sh build/test/ballspring   # tests/golden.txt
 # glob would also take objects of sources since moved.
 # shellcheck disable=SC2086
 run tests/symbols.sh ${FREE_OBJ:?the firmware objects, as make test sets it}
+# shellcheck disable=SC2086
+run tests/avr_core.sh ${FW_SRC:?the firmware sources, as make test sets it}   # 16-bit int
 run tests/stress.sh 1000 300 1000   # sequences (q16, float/double), frames; make stress runs more
 run tests/fuzz.sh 5 build/test/fuzz   # libFuzzer, 5 s a harness; make fuzz runs longer
 run tests/web_test.sh build/web/index.html build/test/ballspring   # headless Chromium (make web-test)

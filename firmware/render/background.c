@@ -56,6 +56,6 @@ void background_begin(frame *f, render_memory *m, int knots)
     f->sky0 = f->oy;
     f->sky_span = (int32_t)(((int64_t)(WORLD_H - GROUND_MEAN) * SUB * f->s) >> 16);
     f->ground_span = maxi(0, f->oy + (int32_t)(((int64_t)WORLD_H * SUB * f->s) >> 16) - f->ground0);
-    f->sky_inv = (1u << 24) / (uint32_t)(f->sky_span + 1);
-    f->ground_inv = (1u << 24) / (uint32_t)(f->ground_span + 1);
+    f->sky_inv = (UINT32_C(1) << 24) / (uint32_t)(f->sky_span + 1);
+    f->ground_inv = (UINT32_C(1) << 24) / (uint32_t)(f->ground_span + 1);
 }

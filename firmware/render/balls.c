@@ -63,7 +63,7 @@ int32_t disc_cover2(int32_t r, int32_t lin)
     int32_t c0, n, d2;
     if (r < 0 || r >= RADIUS_MAX) return -1;
     c0 = rim_c0(r);
-    n = (r - SUB - c0 + 1) * (1 << TANGENT_SHIFT) - 1;
+    n = (r - SUB - c0 + 1) * (INT32_C(1) << TANGENT_SHIFT) - 1;
     d2 = mini(c0 * c0 + (n >= 0 ? n / lin : -((lin - 1 - n) / lin)), (r + SUB_HALF) * (r + SUB_HALF) - 1);
     if (r - 2 * SUB >= 0) d2 = maxi(d2, (r - 2 * SUB) * (r - 2 * SUB));
     while (d2 >= 0 && !disc_opaque(r, lin, d2)) d2--;
@@ -91,12 +91,12 @@ void add_disc(frame *f, spt c, int32_t r, int mat)
  * has passed: t / 4 >= j where j^2 <= 16 u (j from 1 to 63, t < 256),
  * 5 t / 256 >= k where ceil(256 k / 5)^2 <= 256 u (k from 1 to 4). Being
  * constant they sit in flash, not in each frame on the stack. */
-#define LEVEL_GE(u, j) ((j) * (j) <= 16 * (u))
+#define LEVEL_GE(u, j) ((j) * (j) <= INT32_C(16) * (u))
 #define LEVEL8(u, j) (LEVEL_GE(u, j) + LEVEL_GE(u, (j) + 1) + LEVEL_GE(u, (j) + 2) + LEVEL_GE(u, (j) + 3) + \
                       LEVEL_GE(u, (j) + 4) + LEVEL_GE(u, (j) + 5) + LEVEL_GE(u, (j) + 6) + LEVEL_GE(u, (j) + 7))
 #define LEVEL(u) (LEVEL8(u, 1) + LEVEL8(u, 9) + LEVEL8(u, 17) + LEVEL8(u, 25) + LEVEL8(u, 33) + LEVEL8(u, 41) + \
                   LEVEL8(u, 49) + LEVEL8(u, 57) - LEVEL_GE(u, 64))
-#define RING_GE(u, k) ((256 * (k) + 4) / 5 * ((256 * (k) + 4) / 5) <= 256 * (u))
+#define RING_GE(u, k) ((INT32_C(256) * (k) + 4) / 5 * ((INT32_C(256) * (k) + 4) / 5) <= INT32_C(256) * (u))
 /* 64 on the darker rings: an index into wood[] */
 #define RING(u) (((RING_GE(u, 1) + RING_GE(u, 2) + RING_GE(u, 3) + RING_GE(u, 4)) & 1) * 64)
 #define REP4(m, i) m(i), m((i) + 1), m((i) + 2), m((i) + 3)

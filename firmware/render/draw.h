@@ -17,7 +17,7 @@
 #define UNIT 4096
 /* A shape wider or taller than this (SUB, 8192 pixels) is not drawn: the
  * world fits a 4096-pixel display, and the 32-bit ranges below rely on it. */
-#define EXTENT_MAX (1 << 17)
+#define EXTENT_MAX (INT32_C(1) << 17)
 /* Radii and half widths (SUB) above 256 pixels are not drawn either. */
 #define RADIUS_MAX 4096
 
@@ -31,7 +31,7 @@
  * tangent of the root at c0, d = c0 + (d2 - c0^2) / (2 c0): lin is
  * 2^TANGENT_SHIFT / (2 c0). */
 #define TANGENT_SHIFT 24
-static inline Q16_INLINE int32_t tangent_lin(int32_t c0) { return (1 << (TANGENT_SHIFT - 1)) / c0; }
+static inline Q16_INLINE int32_t tangent_lin(int32_t c0) { return (INT32_C(1) << (TANGENT_SHIFT - 1)) / c0; }
 static inline Q16_INLINE int32_t tangent_dist(int32_t c0, int32_t c0sq, int32_t lin, int32_t d2)
 {
     return c0 + asr((d2 - c0sq) * lin, TANGENT_SHIFT);

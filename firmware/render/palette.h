@@ -9,9 +9,9 @@
  * drawn, RGB for constants (in tables). */
 static inline rgb565 rgb(int r, int g, int b)
 {
-    return (rgb565)(((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3));
+    return (rgb565)((((unsigned)r >> 3) << 11) | (((unsigned)g >> 2) << 5) | ((unsigned)b >> 3));
 }
-#define RGB(r, g, b) ((rgb565)((((r) >> 3) << 11) | (((g) >> 2) << 5) | ((b) >> 3)))
+#define RGB(r, g, b) ((rgb565)((((unsigned)(r) >> 3) << 11) | (((unsigned)(g) >> 2) << 5) | ((unsigned)(b) >> 3)))
 
 /* ---- balls */
 
@@ -24,8 +24,8 @@ static inline rgb565 rgb(int r, int g, int b)
  * 256ths of the ball's (from the middle of its range, 4 i + 2): steel
  * lighter towards the highlight, bluish; wood in two shades, for the end
  * grain's rings. */
-#define SHADE_V(i) (250 - (4 * (i) + 2) * 190 / 256)
-#define SHADE_K(i) (256 - (4 * (i) + 2) * 110 / 256)
+#define SHADE_V(i) (250 - (INT32_C(4) * (i) + 2) * 190 / 256)
+#define SHADE_K(i) (256 - (INT32_C(4) * (i) + 2) * 110 / 256)
 #define STEEL_SHADE(i) RGB(SHADE_V(i), SHADE_V(i), SHADE_V(i) + 12 > 255 ? 255 : SHADE_V(i) + 12)
 #define WOOD_SHADE(i) RGB(222 * SHADE_K(i) / 256, 160 * SHADE_K(i) / 256, 92 * SHADE_K(i) / 256)
 #define WOOD_RING_SHADE(i) RGB(204 * SHADE_K(i) / 256, 142 * SHADE_K(i) / 256, 83 * SHADE_K(i) / 256)

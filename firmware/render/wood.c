@@ -8,7 +8,7 @@
  * and its margins) to either side of the clip's edge. In 1/1024 SUB, as
  * draw_wood steps the centre line, that is 2^31 and the offset under
  * 2^28 either way, with py slope under 2^30: within 32 bits unsigned. */
-#define BIAS (1 << 21)
+#define BIAS (INT32_C(1) << 21)
 
 /* n pixels from p of a row past an end of a bar, along and across at p:
  * what its round end covers of them. */

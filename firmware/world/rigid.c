@@ -65,7 +65,8 @@ static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_
     }
     if (inertia == 0) return; /* every ball on one spot: nothing to fit */
     /* spin * 256 in 32 bits when it fits, as it does but in a spin */
-    om = spin < (1 << 23) && spin > -(1 << 23) ? spin * 256 / inertia : (int32_t)((int64_t)spin * 256 / inertia);
+    om = spin < (INT32_C(1) << 23) && spin > -(INT32_C(1) << 23) ? spin * 256 / inertia
+                                                              : (int32_t)((int64_t)spin * 256 / inertia);
     om = om > 65536 ? 65536 : om < -65536 ? -65536 : om; /* a turn a frame at most */
     v0x = vx;
     v0y = vy;
@@ -77,7 +78,8 @@ static Q16_NOINLINE void rigid_impact(sim_world *w, const sim_body *body, rigid_
         for (k = 0; m != 0; k++, m >>= 1) {
             const rigid_ball *q = &f->b[k];
             for (axis = 0; axis < 2; axis++) {
-                int32_t size = (axis ? WORLD_H : WORLD_W) * 256, r = q->r, e, arm, depth, den, part, shift, turn;
+                int32_t size = (int32_t)(axis ? WORLD_H : WORLD_W) * 256, r = q->r;
+                int32_t e, arm, depth, den, part, shift, turn;
                 if (!(f->near[axis] >> k & 1u)) continue;
                 /* where the rigid motion takes the ball, and its arm across the axis */
                 e = axis ? q->sy + vy + q16_shift_round(om * q->mx, 8) : q->sx + vx - q16_shift_round(om * q->my, 8);
@@ -139,8 +141,8 @@ Q16_NOINLINE void collide_rigid(sim_world *w, sim_body *body, const step_rates *
         int32_t mx = q16_shift_round(sc_to_q16(sc_sub_in(p[i].pos.x, p[i].old.x)), 8);
         int32_t my = q16_shift_round(sc_to_q16(sc_sub_in(p[i].pos.y, p[i].old.y)), 8);
         int32_t r = (int32_t)((uint32_t)sc_to_q16(p[i].radius) >> 8), gx = x - r, gy = y - r;
-        if (WORLD_W * 256 - r - x < gx) gx = WORLD_W * 256 - r - x;
-        if (WORLD_H * 256 - r - y < gy) gy = WORLD_H * 256 - r - y;
+        if ((int32_t)WORLD_W * 256 - r - x < gx) gx = (int32_t)WORLD_W * 256 - r - x;
+        if ((int32_t)WORLD_H * 256 - r - y < gy) gy = (int32_t)WORLD_H * 256 - r - y;
         q->sx = x;
         q->sy = y;
         q->mx = mx;
