@@ -60,11 +60,11 @@ CORE_OBJ = build/host/core-q16.o build/host/core-float.o build/host/core-double.
 CORE_TEST_OBJ = build/test/core-q16.o build/test/core-float.o build/test/core-double.o
 LAB_SRC  = host/lab/svg.c host/lab/lab_charts.c
 STAB_SRC = host/lab/stability_kernels.c
-# The unit suites: each tests/test_*.c that defines a TEST_SUITE, listed for
+# The unit suites: each tests/unit/test_*.c that defines a TEST_SUITE, listed for
 # test_main.c in build/test/suites.h; a new suite is a new file and no more.
-SUITE_SRC = $(shell grep -l '^TEST_SUITE' tests/test_*.c)
-TEST_SRC = tests/test_main.c tests/test_run.c tests/test_files.c $(SUITE_SRC)
-SMOKE_SRC = tests/test_smoke.c tests/test_run.c tests/test_physics.c host/hal_host.c host/png.c host/outfile.c
+SUITE_SRC = $(shell grep -l '^TEST_SUITE' tests/unit/test_*.c)
+TEST_SRC = tests/unit/test_main.c tests/unit/test_run.c tests/unit/test_files.c $(SUITE_SRC)
+SMOKE_SRC = tests/unit/test_smoke.c tests/unit/test_run.c tests/unit/test_physics.c host/hal_host.c host/png.c host/outfile.c
 # The lab's physics in three scalars, combined objects (rules under "lab").
 LAB_OBJ = build/lab/lab-q16.o build/lab/lab-float.o build/lab/lab-double.o
 LAB_TEST_OBJ = build/test/lab-q16.o build/test/lab-float.o build/test/lab-double.o
@@ -146,7 +146,7 @@ build/test/suites.h: FORCE
 	@mkdir -p $(@D)
 	@sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) | cmp -s - $@ || \
 	    sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) > $@
-build/obj/san/tests/test_main.o: build/test/suites.h
+build/obj/san/tests/unit/test_main.o: build/test/suites.h
 build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
 	$(call link,$(CC),$(SAN)) -lm
 build/test/smoke_float: $(call obj,san-float,$(FW_SRC) $(SMOKE_SRC))
@@ -156,12 +156,12 @@ build/test/smoke_double: $(call obj,san-double,$(FW_SRC) $(SMOKE_SRC))
 build/test/smoke_exact: $(call obj,san-exact,$(FW_SRC) $(SMOKE_SRC))
 	$(call link,$(CC),$(SAN)) -lm
 # Seeded random button sequences through game_step, every frame checked
-# against the core's invariants (tests/stress.c), in each scalar.
-build/test/stress: $(call obj,san,tests/stress.c $(FW_SRC))
+# against the core's invariants (tests/stress/stress.c), in each scalar.
+build/test/stress: $(call obj,san,tests/stress/stress.c $(FW_SRC))
 	$(call link,$(CC),$(SAN)) -lm
-build/test/stress_float: $(call obj,san-float,tests/stress.c $(FW_SRC))
+build/test/stress_float: $(call obj,san-float,tests/stress/stress.c $(FW_SRC))
 	$(call link,$(CC),$(SAN)) -lm
-build/test/stress_double: $(call obj,san-double,tests/stress.c $(FW_SRC))
+build/test/stress_double: $(call obj,san-double,tests/stress/stress.c $(FW_SRC))
 	$(call link,$(CC),$(SAN)) -lm
 FREE_OBJ = $(call obj,free,$(FW_SRC))
 
@@ -275,40 +275,40 @@ FLOAT_DEMO_ELF = $(foreach p,$(FLOAT_IMAGES),build/cross/$(p)/demo.elf)
 BENCH_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/bench.elf) \
             $(foreach p,$(FLOAT_PORTS),build/cross/$(p)-float/bench.elf)
 cross: $(CROSS_ELF)
-	@tests/sizes.sh $(CROSS_PORTS)
+	@tests/boards/sizes.sh $(CROSS_PORTS)
 
 # Instructions per physics frame and per drawn frame on every core, and for
 # the float build on M0 (soft float) and M4F (FPU): a table and a CSV.
 bench-target: $(BENCH_ELF)
-	tests/bench_target.sh build/bench/target.csv $(CROSS_PORTS) $(foreach p,$(FLOAT_PORTS),$(p)-float)
+	tests/boards/bench_target.sh build/bench/target.csv $(CROSS_PORTS) $(foreach p,$(FLOAT_PORTS),$(p)-float)
 
 # The demo on every board against the host, bit for bit; then the budgets
 # and the no-float checks (the stack peaks come from the QEMU runs).
 # The float images run the same demo against the host's --scalar float.
 qemu-test: $(CROSS_ELF) $(FLOAT_DEMO_ELF) build/test/ballspring
-	tests/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS) $(FLOAT_IMAGES)
-	tests/cross_checks.sh $(CROSS_PORTS)
-	@tests/sizes.sh $(CROSS_PORTS) $(FLOAT_IMAGES)
+	tests/boards/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS) $(FLOAT_IMAGES)
+	tests/boards/cross_checks.sh $(CROSS_PORTS)
+	@tests/boards/sizes.sh $(CROSS_PORTS) $(FLOAT_IMAGES)
 
 # ---------------------------------------------------------------- fuzz ----
 # libFuzzer harnesses (clang): the script parser, the command-line parser,
 # the core fed arbitrary button streams, and the terminal's input decoder
-# (tests/fuzz_*.c). make test runs
+# (tests/fuzz/fuzz_*.c). make test runs
 # each for a few seconds (tests/run.sh); make fuzz for FUZZ_SECONDS each, in
-# build/fuzz/corpus-NAME, seeded from tests/corpus/NAME and tests/crashes/
+# build/fuzz/corpus-NAME, seeded from tests/fuzz/corpus/NAME and tests/fuzz/crashes/
 # and kept between runs, so tests/ is never written.
 FUZZ_SECONDS ?= 60
 FUZZ_BINS = build/fuzz/script build/fuzz/cli build/fuzz/core build/fuzz/term
-build/fuzz/script: $(call obj,fuzz,tests/fuzz_script.c host/script.c)
+build/fuzz/script: $(call obj,fuzz,tests/fuzz/fuzz_script.c host/script.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
-build/fuzz/cli: $(call obj,fuzz,tests/fuzz_cli.c host/cli.c host/script.c)
+build/fuzz/cli: $(call obj,fuzz,tests/fuzz/fuzz_cli.c host/cli.c host/script.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
-build/fuzz/core: $(call obj,fuzz,tests/fuzz_core.c $(FW_SRC))
+build/fuzz/core: $(call obj,fuzz,tests/fuzz/fuzz_core.c $(FW_SRC))
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
-build/fuzz/term: $(call obj,fuzz,tests/fuzz_term.c host/term.c)
+build/fuzz/term: $(call obj,fuzz,tests/fuzz/fuzz_term.c host/term.c)
 	$(call link,$(FUZZ_CC),$(FUZZ_FLAGS))
 fuzz: $(FUZZ_BINS)
-	tests/fuzz.sh $(FUZZ_SECONDS) build/fuzz
+	tests/fuzz/fuzz.sh $(FUZZ_SECONDS) build/fuzz
 
 # ----------------------------------------------------------------- lab ----
 # The physics in three scalars in one program: host/lab/lab_variant.c and
@@ -368,7 +368,7 @@ stability: $(STABILITY)
 STRESS_SEQUENCES ?= 5000
 STRESS_FRAMES ?= 2000
 stress: build/test/stress build/test/stress_float build/test/stress_double
-	tests/stress.sh $(STRESS_SEQUENCES) $(STRESS_SEQUENCES) $(STRESS_FRAMES)
+	tests/stress/stress.sh $(STRESS_SEQUENCES) $(STRESS_SEQUENCES) $(STRESS_FRAMES)
 
 # The browser port: make web, make web-test (hal/web/web.mk).
 include hal/web/web.mk
@@ -378,10 +378,10 @@ include hal/stellaris/board.mk
 # ------------------------------------------------------------ figures ----
 # The figures in README.md and docs/*.md that change with the code (sizes,
 # the page's bytes, instructions per frame) sit in marked blocks that
-# tests/docs_figures.sh writes from the build; make test checks them
+# tests/static/docs_figures.sh writes from the build; make test checks them
 # against the build exactly. The stack peaks come from make qemu-test.
 FIGURE_DEPS = $(BENCH_ELF) build/cross/stellaris/bench.elf $(WEB_PAGE)
 docs-figures: qemu-test $(FIGURE_DEPS)
-	tests/docs_figures.sh --measure --update
+	tests/static/docs_figures.sh --measure --update
 
 -include $(shell find build -name '*.d' 2>/dev/null)

@@ -16,7 +16,7 @@
 /* Gauss-Seidel passes over the sticks per frame, at most (the passes stop
  * early once converged: SIM_CONVERGED): the fewest that keep every bone
  * within 5% of its length in the stress test's storms and within 0.5% once
- * settled, in every scalar (tests/stress.c replays the sequences that
+ * settled, in every scalar (tests/stress/stress.c replays the sequences that
  * decide it; the figures for each count are in the chapter on speed
  * against accuracy). */
 #ifndef SIM_ITERATIONS
@@ -207,7 +207,7 @@
 #define AI_RETRY_MAX 36
 
 /* Ragdoll AI. Angles in turn units (65536 a turn), speeds in units per frame
- * at scale 1 (scaled like everything else). Tuned until tests/test_ragdoll.c
+ * at scale 1 (scaled like everything else). Tuned until tests/unit/test_ragdoll.c
  * holds: standing near the middle by frame 1260 for 9 of 10 seeds at each
  * scale. */
 #define AI_UPRIGHT 2560           /* "about vertical": within 14 degrees */

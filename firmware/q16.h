@@ -235,19 +235,19 @@ q16 q16_hypot(q16 dx, q16 dy);
 /* Angles are binary: 65536 units per full turn, so they wrap for free.
  * Quarter-wave table of 257 entries in Q14.18 with linear interpolation;
  * the error, measured against double over every angle, is under 1 LSB
- * (0.91 measured: tests/test_q16.c). */
+ * (0.91 measured: tests/unit/test_q16.c). */
 #define Q16_TURN 65536u
 q16 q16_sin(uint32_t angle);
 q16 q16_cos(uint32_t angle);
 /* Angle of (x, y) from the x axis in turn units, -32768..32768, monotonic
  * around the circle (CORDIC, 20 steps summed in 1/256 units: within 0.56
  * units of the exact value, 0.5 of it the final rounding, 0.02 the last
- * step's reach, 0.04 the table's rounding; tests/test_q16.c). All in 32-bit
+ * step's reach, 0.04 the table's rounding; tests/unit/test_q16.c). All in 32-bit
  * arithmetic, which a Cortex-M0 does in single instructions. */
 int32_t q16_atan2(q16 y, q16 x);
 /* Turn units to radians: 2 pi / 65536 per unit, so a * 2 pi in Q16.16, with
  * 2 pi held in Q8.24 (105414358). Domain: |a| up to 2 turns (131072 units),
- * where it is within 0.51 LSB (tests/test_q16.c). The constant is 0.93
+ * where it is within 0.51 LSB (tests/unit/test_q16.c). The constant is 0.93
  * above 2 pi * 2^24, which adds 0.0036 LSB a turn: past about 2.9 turns
  * the bound fails. Its callers pass at most half a turn (ragdoll.c). */
 static inline q16 q16_turn_to_rad(int32_t a)

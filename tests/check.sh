@@ -9,5 +9,5 @@ cd "$(dirname "$0")/.."
 run build/test/unit
 run tests/cli.sh build/test/ballspring build/lab/lab
 run tests/golden.sh build/test/ballspring
-run tests/docs_check.sh   # links and anchors in README.md and docs/, README's length
+run tests/static/docs_check.sh   # links and anchors in README.md and docs/, README's length
 total

@@ -20,7 +20,7 @@ update=0
 q16=$1
 golden=tests/golden.txt
 scenes="chain2 chain3 chain4 wheel4 wheel5 wheel6 ragdoll"
-# The demo as the boards run it (tests/qemu_test.sh): 320 x 240, a CRC
+# The demo as the boards run it (tests/boards/qemu_test.sh): 320 x 240, a CRC
 # every 180 frames.
 demo_frames=1800 demo_every=180
 # A scene's run: three impulses, the last one 600 frames before the end.

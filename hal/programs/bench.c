@@ -2,7 +2,7 @@
  * physics frame (step and AI) in each scene, mean and slowest, of a whole
  * 320 x 240 frame, and of drawing only what changed each frame with the
  * pixels that flushes, in timer ticks, with the calibration and the
- * empty-measurement overhead that tests/bench_target.sh turns into
+ * empty-measurement overhead that tests/boards/bench_target.sh turns into
  * instructions. */
 #include "../board.h"
 #include "../hal.h"

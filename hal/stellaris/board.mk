@@ -15,7 +15,7 @@ stellaris_PROGRAMS = hal/stellaris
 # IMAGE rule, as every board's.
 $(eval $(call IMAGE,stellaris,stellaris,))
 STELLARIS_ELF = build/cross/stellaris/toy.elf
-STELLARIS_QEMU = $(shell . tests/qemu_for.sh && qemu_for stellaris) -serial none -semihosting-config enable=on,target=native
+STELLARIS_QEMU = $(shell . tests/boards/qemu_for.sh && qemu_for stellaris) -serial none -semihosting-config enable=on,target=native
 OLED_PPM = build/test/oled_ppm
 
 # Its size: flash (text, rodata, data), static RAM (data, bss: the band,
@@ -26,7 +26,7 @@ stellaris-size: $(STELLARIS_ELF)
 	    $$1 == ".bss" { b += $$2 } END { printf "stellaris: flash %d, static RAM %d bytes (%s)\n", t + d, d + b, "$<" }'
 
 # The screen-dump converter the test and the picture use (host code).
-$(OLED_PPM): $(call obj,san,tests/oled_ppm.c host/png.c host/outfile.c)
+$(OLED_PPM): $(call obj,san,tests/boards/oled_ppm.c host/png.c host/outfile.c)
 	$(call link,$(CC),$(SAN))
 
 # make cross and make test build these too (make test's recipe reads the
@@ -40,10 +40,10 @@ play-board: $(STELLARIS_ELF)
 	hal/stellaris/play.sh $(STELLARIS_ELF)
 
 board-test: $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
-	tests/board_test.sh $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
+	tests/boards/board_test.sh $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
 
 board-bench: build/cross/stellaris/bench.elf
 	$(STELLARIS_QEMU) -icount shift=0 -display none -monitor none -kernel $<
 
 board-picture: $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
-	BOARD_PICTURE=docs/board-oled.png tests/board_test.sh $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)
+	BOARD_PICTURE=docs/board-oled.png tests/boards/board_test.sh $(STELLARIS_ELF) build/test/ballspring $(OLED_PPM)

@@ -3,7 +3,7 @@
 # has one (gtk or sdl, with X or Wayland), else VNC on 127.0.0.1.
 # Usage: hal/stellaris/play.sh TOY.elf
 set -u
-# shellcheck source=tests/qemu_for.sh
+# shellcheck source=tests/boards/qemu_for.sh
 . "$(dirname "$0")/../../tests/qemu_for.sh"
 elf=${1:?usage: hal/stellaris/play.sh TOY.elf}
 backends=$(qemu-system-arm -display help 2>/dev/null)

@@ -48,11 +48,11 @@ $(WEB_PAGE): hal/web/index.html build/web/core.wasm hal/web/hal.js hal/web/compa
 	hal/web/page.sh hal/web/index.html build/web/core.wasm hal/web/hal.js hal/web/compare.js tests/demo.script $@
 
 web-test: $(WEB_PAGE) $(BIN)
-	tests/web_test.sh $(WEB_PAGE) $(BIN)
+	tests/web/web_test.sh $(WEB_PAGE) $(BIN)
 
 web-bench: $(WEB_PAGE) $(BIN)
-	tests/web_test.sh --bench $(WEB_PAGE) $(BIN)
+	tests/web/web_test.sh --bench $(WEB_PAGE) $(BIN)
 
 web-shot: $(WEB_PAGE)
-	tests/web_test.sh --shot $(WEB_PAGE) docs/web.png
-	tests/web_test.sh --shot $(WEB_PAGE) docs/compare.png '?compare&scene=ragdoll'
+	tests/web/web_test.sh --shot $(WEB_PAGE) docs/web.png
+	tests/web/web_test.sh --shot $(WEB_PAGE) docs/compare.png '?compare&scene=ragdoll'

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# cross_checks.sh: the cross-built Q16.16 images stay within the micro:bit's
+# budgets and contain no floating point: no soft-float helper, no FPU
+# instruction. Run after qemu_test.sh, which measures the stack peaks; a
+# missing image or stack peak is a failure that names it.
+# Usage: tests/boards/cross_checks.sh PORT...
+set -u
+passed=0 failed=0
+ok() { echo "ok   $1"; passed=$((passed + 1)); }
+bad() { echo "FAIL $1"; failed=$((failed + 1)); }
+
+# Soft-float helpers: the ARM EABI's __aeabi_f*/__aeabi_d* and GCC's
+# __addsf3, __muldf3, __floatsisf, __fixdfsi, __extendsfdf2 and kin.
+SOFTFLOAT='^(__aeabi_[fd][a-z0-9]*|__[a-z]+[sdt]f[0-9]?|__[a-z]+[sdt]f[sdt]?i[0-9]?)$'
+# FPU instructions in a Thumb disassembly (VFP mnemonics start with v).
+FPU_OP=$'\t''v(add|sub|mul|div|mov|ldr|str|ldm|stm|push|pop|cvt|cmp|sqrt|neg|abs|fma|fms|nm|mla|mls|mrs|msr)'
+
+floaty() { # elf -> the offending symbols or instructions, if any; fails
+    # when a tool fails, so that an unreadable image never reads as clean
+    local syms dis objdump_
+    case $1 in *riscv*) objdump_=riscv64-unknown-elf-objdump ;; *) objdump_=arm-none-eabi-objdump ;; esac
+    syms=$(nm "$1") && dis=$($objdump_ -d "$1") || return 1
+    printf '%s\n' "$syms" | awk '{print $NF}' | grep -E "$SOFTFLOAT" | head -3
+    printf '%s\n' "$dis" | grep -E "$FPU_OP" | head -3
+    # rv32imac has no F or D extension; any f-register op is a mistake
+    [ "$objdump_" = riscv64-unknown-elf-objdump ] && printf '%s\n' "$dis" | grep -E $'\t''f(add|sub|mul|div|l[wd]|s[wd]|mv|cvt)\.' | head -3
+    return 0
+}
+
+[ $# -gt 0 ] || { echo "usage: tests/boards/cross_checks.sh PORT..." >&2; exit 2; }
+for port in "$@"; do
+    elf=build/cross/$port/demo.elf
+    if [ ! -f "$elf" ]; then bad "$port: no image $elf (make cross)"; continue; fi
+    if ! found=$(floaty "$elf"); then bad "$port: cannot read $elf"; continue; fi
+    if [ -z "$found" ]; then ok "$port: no floating point in the Q16.16 image"
+    else bad "$port: floating point in the Q16.16 image: $(echo $found)"; fi
+done
+
+# The check must be able to fail: a float function, built for M0 and M4F.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+printf 'float f(float a, int b) { return a * (float)b + 1.5f; }\nvoid _start(void) {}\n' > "$tmp/f.c"
+arm-none-eabi-gcc -mcpu=cortex-m0 -mthumb -O2 -nostdlib -o "$tmp/m0.elf" "$tmp/f.c" -lgcc
+arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -nostdlib -o "$tmp/m4.elf" "$tmp/f.c"
+[ -n "$(floaty "$tmp/m0.elf")" ] && ok "the check sees soft float on M0" || bad "the check missed soft float on M0"
+[ -n "$(floaty "$tmp/m4.elf")" ] && ok "the check sees FPU instructions on M4F" || bad "the check missed FPU instructions on M4F"
+
+# The micro:bit: 16 KB of RAM for everything (static data, the body pool, the
+# display band, the measured stack peak) and, here, 64 KB of flash.
+# Checked whenever the M0 is among the ports: a missing image or stack
+# measurement is a failure, not a skip.
+elf=build/cross/cortex-m0/demo.elf
+case " $* " in *" cortex-m0 "*)
+    stack=$(cat build/cross/cortex-m0/stack 2>/dev/null)
+    if [ ! -f "$elf" ]; then
+        bad "cortex-m0: no image $elf for the budgets"
+    elif [ -z "$stack" ]; then
+        bad "cortex-m0: no stack peak in build/cross/cortex-m0/stack (tests/boards/qemu_test.sh measures it)"
+    else
+        read -r flash ram < <(size -A -d "$elf" | awk '
+            $1 == ".text" || $1 == ".ARM.exidx" { f += $2 } $1 == ".data" { f += $2; r += $2 }
+            $1 == ".bss" { r += $2 } END { print f + 0, r + 0 }')
+        [ "$flash" -le 65536 ] && ok "cortex-m0 flash $flash <= 65536" || bad "cortex-m0 flash $flash > 65536"
+        [ $((ram + stack)) -le 16384 ] && ok "cortex-m0 RAM $ram + stack $stack <= 16384" ||
+            bad "cortex-m0 RAM $ram + stack $stack > 16384"
+    fi
+esac
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

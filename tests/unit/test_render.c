@@ -1,0 +1,417 @@
+/* test_render.c: drawing only what changed. Every frame drawn as changed
+ * areas over the previous one must be the picture a whole redraw gives, at
+ * any display size and band height; a scene at rest flushes nothing. */
+#include "test.h"
+#include "../../firmware/game.h"
+#include "../../host/units.h"
+#include "../../firmware/render/draw.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* A display of its own: the flushed rectangles land in `shown`, checked
+ * against the display and the band, and counted. */
+static display disp;
+static rgb565 *shown, *band;
+static long flushed;
+
+static void flush(int x, int y, int w, int h)
+{
+    int row;
+    CHECK_MSG(x >= 0 && y >= 0 && w >= 1 && h >= 1 && w * h <= disp.width * disp.band_lines && x + w <= disp.width &&
+              y + h <= disp.height, "flush of %dx%d at %d,%d on %dx%d in bands of %d", w, h, x, y,
+              disp.width, disp.height, disp.band_lines);
+    if (x < 0 || y < 0 || w < 1 || x + w > disp.width || y + h > disp.height) return;
+    for (row = 0; row < h; row++)
+        memcpy(shown + (size_t)(y + row) * (size_t)disp.width + (size_t)x, band + (size_t)row * (size_t)w,
+               (size_t)w * sizeof *band);
+    flushed += (long)w * h;
+}
+
+/* Points the display at fb (w x h) with a band of `lines` rows. */
+static int open_display(rgb565 *fb, int w, int h, int lines)
+{
+    disp.width = w;
+    disp.height = h;
+    disp.band_lines = lines;
+    disp.flush = flush;
+    free(band);
+    band = malloc((size_t)w * (size_t)lines * sizeof *band);
+    disp.band = band;
+    shown = fb;
+    CHECK(band != NULL);
+    return band != NULL;
+}
+
+/* The buttons of frame f of the test runs: impulses, the help coming and
+ * going, restarts, the next scene, and the scale down and up again, so that
+ * every scene is walked through with everything that redraws. */
+static uint32_t buttons_at(uint32_t f)
+{
+    uint32_t b = 0;
+    if (f % 37 == 5) b |= BTN_IMPULSE;
+    if (f % 71 == 20 || f % 71 == 45) b |= BTN_HELP;
+    if (f % 83 == 60) b |= BTN_NEXT;
+    if (f % 211 == 100) b |= BTN_RESTART;
+    if (f % 173 == 130) b |= BTN_SCALE_DOWN;
+    if (f % 173 == 160) b |= BTN_SCALE_UP;
+    return b;
+}
+
+/* Runs `frames` frames of the test script from `scene` on a w x h display
+ * with bands of `lines`, drawing every `every`-th frame as changes over the
+ * last one drawn and comparing it with the same frame drawn whole. Returns
+ * the frames that differed. */
+static int changed_matches_full(scene_id scene, int w, int h, int lines, uint32_t frames, uint32_t every)
+{
+    static game g, whole;
+    size_t n = (size_t)w * (size_t)h;
+    rgb565 *changed = malloc(n * sizeof *changed), *full = malloc(n * sizeof *full);
+    uint32_t f;
+    int bad = 0;
+    CHECK(changed != NULL && full != NULL);
+    if (!changed || !full) goto out;
+    game_init(&g, 3, scene);
+    for (f = 1; f <= frames; f++) {
+        game_step(&g, buttons_at(f));
+        if (f % every != 0) continue;
+        if (!open_display(changed, w, h, lines)) goto out;
+        game_draw(&g, &disp);
+        /* The same state drawn whole, from a copy, so g keeps its memory. */
+        memcpy(&whole, &g, sizeof g);
+        game_redraw(&whole);
+        if (!open_display(full, w, h, lines)) goto out;
+        game_draw(&whole, &disp);
+        if (memcmp(changed, full, n * sizeof *full) != 0) {
+            size_t i = 0;
+            while (changed[i] == full[i]) i++;
+            if (bad++ < 3)
+                TEST_FAIL("%dx%d, bands of %d, frame %u (scene %d): pixel %d,%d is %04x drawn as changes, "
+                          "%04x drawn whole", w, h, lines, (unsigned)f, g.scene, (int)(i % (size_t)w),
+                          (int)(i / (size_t)w), changed[i], full[i]);
+        }
+    }
+out:
+    free(changed);
+    free(full);
+    free(band);
+    band = NULL;
+    return bad;
+}
+
+static void every_frame_drawn_as_changes_is_the_whole_frame(void)
+{
+    /* 600 frames walk through all seven scenes (next every 83 frames). */
+    static const struct { int w, h, lines; } d[] = {
+        { 320, 240, 16 }, { 320, 240, 1 }, { 320, 240, 240 }, { 97, 61, 7 }, { 1, 1, 1 }, { 3, 200, 7 },
+        { 641, 17, 16 },
+    };
+    int i;
+    for (i = 0; i < (int)(sizeof d / sizeof d[0]); i++)
+        CHECK_EQ(changed_matches_full(SCENE_chain2, d[i].w, d[i].h, d[i].lines, 600, 1), 0);
+}
+
+static void a_large_display_too(void)
+{
+    /* 4096 x 3072, the largest --size: Woody knocked about, the help shown
+     * and hidden (frames 5, 20 and 45 of the script), drawn every 5th frame. */
+    CHECK_EQ(changed_matches_full(SCENE_ragdoll, 4096, 3072, 16, 50, 5), 0);
+}
+
+static void draws_far_apart_still_match(void)
+{
+    /* The host draws only the frames it is asked for: the changes since a
+     * draw many frames ago. */
+    CHECK_EQ(changed_matches_full(SCENE_chain2, 320, 240, 8, 900, 97), 0);
+}
+
+static void a_scene_at_rest_flushes_nothing(void)
+{
+    static game g;
+    rgb565 *fb = malloc(160 * 120 * sizeof *fb);
+    int f;
+    CHECK(fb != NULL);
+    if (!fb || !open_display(fb, 160, 120, 8)) {
+        free(fb);
+        return;
+    }
+    game_init(&g, 1, SCENE_wheel5);
+    flushed = 0;
+    game_draw(&g, &disp);
+    CHECK_EQ(flushed, 160 * 120); /* the first frame: everything */
+    for (f = 0; f < 900; f++) game_step(&g, 0);
+    game_draw(&g, &disp);
+    flushed = 0;
+    game_step(&g, 0);
+    game_draw(&g, &disp);
+    CHECK_MSG(flushed == 0, "Wheel5 at rest after 15 s flushed %ld pixels", flushed);
+    CHECK_EQ(g.drawn.nareas, 0);
+    /* A knock redraws where the bodies were and went, not the whole frame. */
+    game_step(&g, BTN_IMPULSE);
+    flushed = 0;
+    game_draw(&g, &disp);
+    CHECK(flushed > 0 && flushed < 160 * 120);
+    free(fb);
+    free(band);
+    band = NULL;
+}
+
+static void what_redraws_everything(void)
+{
+    static const uint32_t press[] = { BTN_NEXT, BTN_RESTART, BTN_SCALE_DOWN, BTN_SCALE_UP };
+    static game g;
+    rgb565 *fb = malloc(64 * 48 * sizeof *fb);
+    int i;
+    CHECK(fb != NULL);
+    if (!fb || !open_display(fb, 64, 48, 8)) {
+        free(fb);
+        return;
+    }
+    game_init(&g, 1, SCENE_chain3);
+    game_step(&g, BTN_SCALE_DOWN); /* so that scale up does something */
+    game_step(&g, 0);
+    for (i = 0; i < 4; i++) {
+        game_draw(&g, &disp);
+        game_step(&g, press[i]);
+        flushed = 0;
+        game_draw(&g, &disp);
+        CHECK_MSG(flushed == 64 * 48, "after button %#x: %ld pixels flushed", (unsigned)press[i], flushed);
+        game_step(&g, 0);
+    }
+    /* A display of another size. */
+    game_draw(&g, &disp);
+    free(band);
+    band = NULL;
+    if (!open_display(fb, 48, 64, 8)) {
+        free(fb);
+        return;
+    }
+    flushed = 0;
+    game_draw(&g, &disp);
+    CHECK_EQ(flushed, 48 * 64);
+    free(fb);
+    free(band);
+    band = NULL;
+}
+
+/* The balls kept as sprites hold their edge pixels' cover (0..32) where
+ * the others hold colours: none may reach the picture as a colour. Those
+ * values are blacks with at most a little blue, darker than anything the
+ * renderer draws (its darkest, the outlines and the thickest coil, have
+ * red and green): so no frame may hold one, at sizes where the sprites
+ * take Woody's balls and head (320 x 240), his eyes too (640 x 480), and
+ * the chains' balls of either material. */
+static void kept_balls_show_no_cover(void)
+{
+    static const int size[][2] = { { 320, 240 }, { 640, 480 }, { 200, 150 } };
+    static game g;
+    int i;
+    for (i = 0; i < 3; i++) {
+        int w = size[i][0], h = size[i][1], bad = 0;
+        size_t n = (size_t)w * (size_t)h, k;
+        rgb565 *fb = calloc(n, sizeof *fb);
+        uint32_t f;
+        CHECK(fb != NULL);
+        if (!fb || !open_display(fb, w, h, 8)) {
+            free(fb);
+            return;
+        }
+        game_init(&g, 5, SCENE_chain2);
+        for (f = 1; f <= 600 && !bad; f++) {
+            game_step(&g, buttons_at(f));
+            game_draw(&g, &disp);
+            for (k = 0; k < n && fb[k] > 0x001F; k++) {}
+            if (k < n) {
+                bad = 1;
+                TEST_FAIL("%dx%d, frame %u (scene %d): pixel %d,%d is %04x", w, h, (unsigned)f, g.scene,
+                          (int)(k % (size_t)w), (int)(k / (size_t)w), fb[k]);
+            }
+        }
+        CHECK_EQ(bad, 0);
+        free(fb);
+        free(band);
+        band = NULL;
+    }
+}
+
+static double luma(rgb565 c)
+{
+    return 0.299 * (c >> 11) * 255.0 / 31 + 0.587 * ((c >> 5) & 63) * 255.0 / 63 + 0.114 * (c & 31) * 255.0 / 31;
+}
+
+/* How much of the band around Chain2's spring its coil covers, on a w x h
+ * display: the frame against the same frame with the spring's link left
+ * out. Returns the share of the band's pixels the wire changes, and in
+ * *dark the mean darkening of the band (0 to 1 of full brightness). */
+static double coil_cover(int w, int h, double *dark)
+{
+    static game cg;
+    rgb565 *with = calloc((size_t)w * (size_t)h, sizeof *with), *without = calloc((size_t)w * (size_t)h, sizeof *without);
+    display d;
+    int x, y, n = 0, changed = 0, links;
+    double sum = 0;
+    *dark = 0;
+    game_init(&cg, 1, SCENE_chain2);
+    game_step(&cg, 0);
+    if (!with || !without || !open_display(with, w, h, 8)) {
+        free(with);
+        free(without);
+        return -1;
+    }
+    d = disp;
+    game_draw(&cg, &d);
+    links = cg.world.body[0].nlinks;
+    cg.world.body[0].nlinks = 0;
+    shown = without;
+    game_redraw(&cg);
+    game_draw(&cg, &d);
+    cg.world.body[0].nlinks = (uint8_t)links;
+    /* The band the coil's turns swing across: within 0.8 of a ball's
+     * radius of the line between the two balls, away from the balls. */
+    {
+        double ax = units(cg.world.pt[0].pos.x), ay = units(cg.world.pt[0].pos.y);
+        double bx = units(cg.world.pt[1].pos.x), by = units(cg.world.pt[1].pos.y);
+        double r = units(cg.world.pt[0].radius), ex = bx - ax, ey = by - ay, ll = ex * ex + ey * ey;
+        for (y = 0; y < h; y++)
+            for (x = 0; x < w; x++) {
+                vec2 wp = render_world_at(&d, x, y);
+                double px = units(wp.x) - ax, py = units(wp.y) - ay, t = (px * ex + py * ey) / ll;
+                double dx = px - t * ex, dy = py - t * ey, qx = px - ex, qy = py - ey;
+                rgb565 p = with[y * w + x], q = without[y * w + x];
+                if (t < 0 || t > 1 || dx * dx + dy * dy > 0.64 * r * r || px * px + py * py < 1.44 * r * r ||
+                    qx * qx + qy * qy < 1.44 * r * r)
+                    continue;
+                n++;
+                changed += p != q;
+                sum += (luma(q) - luma(p)) / 255.0;
+            }
+    }
+    free(with);
+    free(without);
+    *dark = n ? sum / n : 0;
+    return n ? (double)changed / n : -1;
+}
+
+/* A coil on a small display (a terminal's picture, a board's panel) is a
+ * thinner, lighter wire, so that it darkens the band its turns swing
+ * across no more than half as much again as at 640 x 480 (the wire drawn
+ * at 1.25 pixels made a blot there: 0.36 at 320 x 240 up to 0.59 at
+ * 128 x 64, against 0.19), and from 200 x 150 up leaves part of the band
+ * untouched between its turns. */
+static void springs_stay_apart_on_small_displays(void)
+{
+    static const int size[][2] = { { 640, 480 }, { 320, 240 }, { 200, 150 }, { 160, 120 }, { 128, 64 } };
+    double full_dark = 0;
+    int i;
+    for (i = 0; i < 5; i++) {
+        double dark, cover = coil_cover(size[i][0], size[i][1], &dark);
+        printf("    %dx%d: the coil changes %.0f%% of its band, darkens it by %.2f\n", size[i][0], size[i][1],
+               100 * cover, dark);
+        CHECK_MSG(cover > 0.05, "%dx%d: no coil (%.2f)", size[i][0], size[i][1], cover);
+        if (i == 0) full_dark = dark;
+        else CHECK_MSG(dark <= 1.5 * full_dark, "%dx%d: darkens by %.2f, at 640x480 %.2f", size[i][0], size[i][1],
+                       dark, full_dark);
+        if (size[i][0] >= 200) CHECK_MSG(cover < 0.9, "%dx%d: covers %.2f", size[i][0], size[i][1], cover);
+    }
+}
+
+/* draw_bar, its rows between the ends and past them, the steep ones'
+ * near the centre line, against the bar's geometry a pixel at a time
+ * (bar_pixel): sticks of every direction, width and colour, ends hidden
+ * or round, drawn into a whole clip and into a band. */
+#define STICK_W 80
+#define STICK_H 72
+static rgb565 stick_a[STICK_W * STICK_H], stick_b[STICK_W * STICK_H];
+static frame sticks;
+
+static void stick_paint(rgb565 *p)
+{
+    int i;
+    for (i = 0; i < STICK_W * STICK_H; i++) p[i] = (rgb565)((uint32_t)i * 2654435761u >> 16);
+}
+
+static void stick_by_pixel(const target *t, const bar *b, const shape *sh)
+{
+    int x, y;
+    for (y = maxi(sh->y0, t->y0); y <= mini(sh->y1, t->y1 - 1); y++)
+        for (x = maxi(sh->x0, t->x0); x <= mini(sh->x1, t->x1 - 1); x++) {
+            int32_t px = x * SUB + SUB_HALF - b->ax, py = y * SUB + SUB_HALF - b->ay;
+            bar_pixel(b, at(t, x, y), px * b->ux + py * b->uy - b->cut, px * b->uy - py * b->ux);
+        }
+}
+
+/* 0 when draw_bar paints rows y0..y1 - 1 as the geometry does; else 1,
+ * the first pixel that differs told. */
+static int stick_differs(const shape *sh, int y0, int y1, int n)
+{
+    target t = { 0, STICK_W, 0, 0, 0, 0, STICK_W, 0 };
+    int i;
+    t.y0 = y0;
+    t.y1 = y1;
+    stick_paint(stick_a);
+    stick_paint(stick_b);
+    t.buf = stick_a;
+    draw_bar(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
+    t.buf = stick_b;
+    stick_by_pixel(&t, &sh->s.b, sh);
+    for (i = 0; i < STICK_W * STICK_H; i++)
+        if (stick_a[i] != stick_b[i]) {
+            TEST_FAIL("stick %d, rows %d..%d: pixel %d,%d is %04x, its geometry %04x", n, y0, y1 - 1, i % STICK_W,
+                      i / STICK_W, stick_a[i], stick_b[i]);
+            return 1;
+        }
+    return 0;
+}
+
+static uint32_t stick_seed = 12345;
+static uint32_t stick_next(void)
+{
+    stick_seed = stick_seed * 1664525u + 1013904223u;
+    return stick_seed >> 8;
+}
+
+static void sticks_agree_with_their_geometry(void)
+{
+    int n, drawn = 0, steep_ones = 0, level = 0, wooden = 0, hidden_ends = 0, bad = 0;
+    for (n = 0; n < 3000 && bad < 3; n++) {
+        spt a, b;
+        int32_t hw, cover2 = 0;
+        int hide_a, hide_b, row0;
+        const shape *sh = &sticks.shapes[0];
+        rgb565 colour;
+        a.x = (int32_t)(stick_next() % (STICK_W * SUB));
+        a.y = (int32_t)(stick_next() % (STICK_H * SUB));
+        b.x = (int32_t)(stick_next() % (STICK_W * SUB));
+        b.y = (int32_t)(stick_next() % (STICK_H * SUB));
+        /* a quarter nearly level: draw_bar's rows over the whole box */
+        if (stick_next() % 4 == 0) b.y = a.y + (b.x - a.x) / 20;
+        hw = SUB / 2 + (int32_t)(stick_next() % (8 * SUB));
+        hide_a = stick_next() % 3 == 0;
+        hide_b = stick_next() % 3 == 0;
+        if (hide_a || hide_b) {
+            int32_t r = hw * 4 / 3 + (int32_t)(stick_next() % (4 * SUB));
+            cover2 = disc_cover2(r, rim_lin(r));
+        }
+        colour = stick_next() % 4 == 0 ? RGB(200, 40, 40) : 0;
+        sticks.nshapes = 0;
+        sticks.cut_hw = -1;
+        frame_add_bar(&sticks, a, b, hw, colour, hide_a, hide_b, cover2);
+        if (sticks.nshapes != 1) continue;
+        drawn++;
+        steep_ones += sh->s.b.halfw >= 0;
+        level += sh->s.b.halfw < 0;
+        wooden += !colour;
+        hidden_ends += hide_a || hide_b;
+        row0 = 1 + (int)(stick_next() % 9);
+        bad += stick_differs(sh, 0, STICK_H, n);
+        bad += stick_differs(sh, row0, row0 + 8, n);
+    }
+    CHECK_MSG(bad > 0 || (drawn > 2000 && steep_ones > 1000 && level > 500 && wooden > 1000 && hidden_ends > 500),
+              "%d sticks: %d steep, %d level, %d wooden, %d with a hidden end", drawn, steep_ones, level, wooden,
+              hidden_ends);
+}
+
+TEST_SUITE(render, TEST(springs_stay_apart_on_small_displays), TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
+           TEST(draws_far_apart_still_match), TEST(a_scene_at_rest_flushes_nothing),
+           TEST(what_redraws_everything), TEST(kept_balls_show_no_cover),
+           TEST(sticks_agree_with_their_geometry));
