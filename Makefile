@@ -43,7 +43,7 @@ RENDER_SRC = $(addprefix firmware/render/,render.c shapes.c balls.c bars.c wood.
 # The world's stages (firmware/world/); the lab's methods are built only
 # into the lab (LAB_METHODS_SRC, with WORLD_LAB_METHODS: LABOBJ below).
 WORLD_SRC = firmware/world/build.c firmware/world/step.c firmware/world/walls.c \
-            firmware/world/passes.c firmware/world/rigid.c firmware/world/push.c
+            firmware/world/passes.c firmware/world/rigid.c firmware/world/push.c firmware/world/settings.c
 LAB_METHODS_SRC = firmware/world/lab_methods.c
 FW_SRC   = firmware/q16.c $(WORLD_SRC) firmware/scene.c firmware/ragdoll.c \
            firmware/game.c $(RENDER_SRC) firmware/font.c firmware/crc32.c firmware/sound.c

@@ -10,9 +10,11 @@
 #define WORLD_H 768
 
 /* Gravity, units per frame per frame at scale 1 (docs/toy.md: y -= 0.2). */
-#define SIM_GRAVITY SC(0, 2000)
+#define SIM_GRAVITY_E4 2000 /* in ten-thousandths, as the settings give it */
+#define SIM_GRAVITY SC(0, SIM_GRAVITY_E4)
 /* Verlet "friction": the fraction of last frame's motion kept (docs/toy.md: 0.99). */
-#define SIM_DAMPING SC(0, 9900)
+#define SIM_DAMPING_E4 9900
+#define SIM_DAMPING SC(0, SIM_DAMPING_E4)
 /* Gauss-Seidel passes over the sticks per frame, at most (the passes stop
  * early once converged: SIM_CONVERGED): the fewest that keep every bone
  * within 5% of its length in the stress test's storms and within 0.5% once
@@ -22,6 +24,14 @@
 #ifndef SIM_ITERATIONS
 #define SIM_ITERATIONS 10
 #endif
+
+/* The settings' defaults (io.h SETTING_TABLE: what a platform may change
+ * as the toy runs), in the table's units: the firmware's solver. */
+#define SETTING_DEFAULT_PASSES SIM_ITERATIONS
+#define SETTING_DEFAULT_SUBSTEPS 1
+#define SETTING_DEFAULT_GRAVITY SIM_GRAVITY_E4
+#define SETTING_DEFAULT_DAMPING SIM_DAMPING_E4
+#define SETTING_DEFAULT_SPRINGS SPRING_RESTITUTION_E4
 
 /* The passes stop early once one moves no end of a stick by more than this,
  * units per axis: the sticks have converged, and the passes left would
@@ -155,7 +165,8 @@
  * soft enough to squash visibly on impact, stiff enough to spring back
  * within a second. */
 #define STICK_RESTITUTION SC_INT(1)
-#define SPRING_RESTITUTION SC(0, 3062)
+#define SPRING_RESTITUTION_E4 3062
+#define SPRING_RESTITUTION SC(0, SPRING_RESTITUTION_E4)
 /* The ragdoll's stance springs: stiffer, so it can stand on them (0.15 in
  * each of the original model's 12 passes, 1 - 0.85^12 = 0.858 a frame). */
 #define STANCE_RESTITUTION SC(0, 8578)

@@ -8,6 +8,7 @@
 static void launch(game *g)
 {
     scene_build(&g->world, (scene_id)g->scene, scene_scale(g->scale_level));
+    world_apply_springs(&g->world, &g->settings);
     ragdoll_ai_reset(&g->ai);
     render_forget(&g->drawn);
 }
@@ -27,7 +28,26 @@ void game_init(game *g, uint32_t seed, scene_id first)
     g->pointer_at = v2(0, 0);
     sound_init(&g->voice);
     render_init(&g->drawn);
+    world_settings_default(&g->settings);
     launch(g);
+}
+
+int game_set(game *g, int which, int32_t value)
+{
+    if (world_settings_set(&g->settings, which, value) < 0) return -1;
+    world_apply_springs(&g->world, &g->settings);
+    return 0;
+}
+
+int32_t game_setting(const game *g, int which)
+{
+    return which >= 0 && which < SETTING_COUNT ? g->settings.value[which] : 0;
+}
+
+void game_defaults(game *g)
+{
+    world_settings_default(&g->settings);
+    world_apply_springs(&g->world, &g->settings);
 }
 
 static void impulse(game *g)
@@ -122,7 +142,7 @@ game_events game_step(game *g, uint32_t buttons)
     if (pressed & BTN_IMPULSE) impulse(g);
     grab(g);
 
-    world_step(w, SIM_ITERATIONS);
+    world_solve(w, &g->settings.solver);
     scene_repair(w, (scene_id)g->scene);
 
     for (b = 0; b < w->nbodies; b++) {

@@ -27,6 +27,7 @@ typedef struct {
     vec2 pointer_at;        /* where, in world units */
     render_memory drawn;    /* the last frame drawn, to draw only changes */
     sound_voice voice;      /* the sound playing */
+    sim_settings settings;  /* the solver's, as the platform set them */
 } game;
 
 typedef struct {
@@ -38,6 +39,14 @@ typedef struct {
  * keys, drawn over the picture. */
 void game_init(game *g, uint32_t seed, scene_id first);
 game_events game_step(game *g, uint32_t buttons);
+
+/* Setting `which` (io.h SETTING_TABLE) to `value`, in the table's unit,
+ * from the next step on: 0, or -1 if the core does not take it (the
+ * setting then stays as it was). game_init starts with the firmware's
+ * (config.h), and so does game_defaults. */
+int game_set(game *g, int which, int32_t value);
+int32_t game_setting(const game *g, int which);
+void game_defaults(game *g);
 
 /* The pointer for the next game_step: pressed (or not) at pixel p of d,
  * mapped to the world as the drawing maps it; NULL: no pointer. A press
@@ -75,7 +84,9 @@ void game_sound(game *g, int16_t *samples);
  * scale and widest ball), what each step recomputes before it is read
  * (body hits, the solve count, where the held ball is held), and what
  * the last drawing and the sound remember (they change pictures and
- * samples, never the run). */
+ * samples, never the run). The solver's settings are left out too, so
+ * that a run at the defaults hashes as it always has: other settings show
+ * in the positions from the next step on. */
 uint32_t game_hash(const game *g);
 
 #endif

@@ -69,6 +69,24 @@ enum { BUTTON_TABLE(BUTTON_INDEX) BUTTON_COUNT };
 enum { BUTTON_TABLE(BUTTON_BIT) };
 #undef BUTTON_BIT
 
+/* The solver's settings a platform may change while the toy runs (the
+ * page's controls, the terminal's keys), one table for every place that
+ * names them: the word the page and the help use, the decimals of its unit
+ * (0: a count; 4: ten-thousandths, as config.h writes SC(0, 2000) for
+ * 0.2), what the core takes, lo to hi in that unit (anything else it
+ * refuses), and a key's step. The defaults are the firmware's, config.h.
+ * X(NAME, word, decimals, lo, hi, step). */
+#define SETTING_TABLE(X)                                                       \
+    X(PASSES, "passes", 0, 1, 32, 1)                                          \
+    X(SUBSTEPS, "substeps", 0, 1, 8, 1)                                       \
+    X(GRAVITY, "gravity", 4, 0, 10000, 500)                                   \
+    X(DAMPING, "damping", 4, 9000, 10000, 50)                                 \
+    X(SPRINGS, "springs", 4, 100, 10000, 500)
+
+#define SETTING_INDEX(name, word, decimals, lo, hi, step) SETTING_##name,
+enum { SETTING_TABLE(SETTING_INDEX) SETTING_COUNT };
+#undef SETTING_INDEX
+
 /* The original's six sounds, in rising priority (a frame reports its
  * loudest), with the names the host shows. X(NAME, label). */
 #define SOUND_TABLE(X)                                                         \

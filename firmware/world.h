@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include "link.h"
 #include "pool.h"
+#include "io.h"
 
 typedef enum { BODY_SPRINGS, BODY_STICKS, BODY_RAGDOLL } body_kind;
 
@@ -114,6 +115,26 @@ void world_solve(sim_world *w, const sim_solver *s);
 sim_solver world_solver(int iterations);
 /* world_solve with world_solver(iterations). */
 void world_step(sim_world *w, int iterations);
+
+/* The settings a platform may change as the toy runs (io.h SETTING_TABLE,
+ * config.h their defaults): each as given, in the table's unit, and what
+ * the world makes of them: the solver every frame takes, and the
+ * restitution of the spring bodies' springs (Woody's muscles keep theirs:
+ * he stands on them). */
+typedef struct {
+    int32_t value[SETTING_COUNT];
+    sim_solver solver;
+    scalar springs;
+} sim_settings;
+
+/* The firmware's settings, config.h's constants. */
+void world_settings_default(sim_settings *s);
+/* Setting `which` to `value`: 0, or -1 if the core does not take it (out
+ * of the table's range, or no such setting), s then unchanged. */
+int world_settings_set(sim_settings *s, int which, int32_t value);
+/* The spring bodies' springs to the settings' restitution (after a
+ * build, and when the setting changes). */
+void world_apply_springs(sim_world *w, const sim_settings *s);
 
 /* Grabs `point` and holds it at `at` (it goes there each step, inside the
  * window, as a point of infinite mass: the links it pulls move their other
