@@ -147,7 +147,8 @@ build/test/suites.h: FORCE
 	@sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) | cmp -s - $@ || \
 	    sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) > $@
 build/obj/san/tests/test_main.o: build/test/suites.h
-build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
+build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ) \
+                 $(CORE_TEST_OBJ)
 	$(call link,$(CC),$(SAN)) -lm
 build/test/smoke_float: $(call obj,san-float,$(FW_SRC) $(SMOKE_SRC))
 	$(call link,$(CC),$(SAN)) -lm

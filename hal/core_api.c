@@ -30,7 +30,6 @@ static double units_of(scalar s)
 #endif
 }
 
-static void init(uint32_t seed, int scene) { game_init(&g, seed, (scene_id)scene); }
 
 static core_events step(uint32_t buttons)
 {
@@ -101,7 +100,29 @@ static double stick_error(void)
 
 static const char *label(int scene) { return scene_label((scene_id)scene); }
 
+static void init(uint32_t seed, int scene) { game_init(&g, seed, (scene_id)scene); }
+static int32_t setting(int which) { return game_setting(&g, which); }
+static int set(int which, int32_t value) { return game_set(&g, which, value); }
+static void defaults(void) { game_defaults(&g); }
+
+static int32_t setting_default(int which)
+{
+    sim_settings d;
+    world_settings_default(&d);
+    return which >= 0 && which < SETTING_COUNT ? d.value[which] : 0;
+}
+
+static core_setting_info setting_info(int which)
+{
+#define SETTING_INFO(name, word, decimals, lo, hi, step) { word, decimals, lo, hi, step },
+    static const core_setting_info info[SETTING_COUNT] = { SETTING_TABLE(SETTING_INFO) };
+#undef SETTING_INFO
+    core_setting_info none = { 0, 0, 0, 0, 0 };
+    return which >= 0 && which < SETTING_COUNT ? info[which] : none;
+}
+
 const core_api CORE_API = {
     SCALAR_NAME, init, step, point, point_world, release, draw, redraw, help_style, help_lines,
-    sound, hash, state, ball, stick_error, label, scene_scale_label,
+    sound, hash, state, ball, stick_error, label, scene_scale_label, setting, setting_default, set, defaults, setting_info,
 };
+

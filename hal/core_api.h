@@ -15,6 +15,17 @@
 #define CORE_HELP_CHARS 32
 /* The scales, config.h's SCALE_LEVELS (checked there too). */
 #define CORE_SCALE_LEVELS 3
+/* The solver's settings (io.h SETTING_TABLE). */
+#define CORE_SETTINGS SETTING_COUNT
+
+/* What the settings' table (io.h) says of one: its word, the decimals of
+ * its unit, the range the core takes and a key's step; word NULL for no
+ * such setting. */
+typedef struct {
+    const char *word;
+    int decimals;
+    int32_t lo, hi, step;
+} core_setting_info;
 
 typedef struct {
     uint8_t quit, screenshot;
@@ -62,7 +73,18 @@ typedef struct {
     double (*stick_error)(void);
     const char *(*scene_label)(int scene);
     const char *(*scale_label)(int level);
+    /* The solver's settings (io.h SETTING_TABLE, in its units): one's
+     * value, its default (config.h), setting it (0, or -1 refused: out of
+     * the table's range, nothing changed), and all back to the defaults.
+     * They hold across restarts and scenes; init starts at the defaults. */
+    int32_t (*setting)(int which);
+    int32_t (*setting_default)(int which);
+    int (*set)(int which, int32_t value);
+    void (*defaults)(void);
+    core_setting_info (*setting_info)(int which);
 } core_api;
+
+
 
 extern const core_api core_api_q16, core_api_float, core_api_double;
 

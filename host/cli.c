@@ -59,6 +59,75 @@ static int frames(cli_frames *l, const char *name, int i, const char *v, char *e
     }
 }
 
+int cli_setting_parse(const char *s, int decimals, int32_t *value)
+{
+    int32_t whole = 0, frac = 0;
+    int digits = 0, d;
+    const char *p = s;
+    if (*p < '0' || *p > '9') return -1;
+    for (; *p >= '0' && *p <= '9'; p++) {
+        whole = whole * 10 + (*p - '0');
+        if (whole > 100000) return -1;
+    }
+    if (*p == '.' && decimals > 0) {
+        for (p++; *p >= '0' && *p <= '9'; p++) {
+            if (++digits > decimals) return -1;
+            frac = frac * 10 + (*p - '0');
+        }
+        if (digits == 0) return -1;
+    }
+    if (*p) return -1;
+    for (d = 0; d < decimals; d++) whole *= 10;
+    for (; digits < decimals; digits++) frac *= 10;
+    *value = whole + frac;
+    return 0;
+}
+
+void cli_setting_format(char *buf, size_t len, int32_t value, int decimals)
+{
+    char digits[8];
+    int32_t unit = 1, frac, whole;
+    int d, n;
+    for (d = 0; d < decimals && d < 6; d++) unit *= 10;
+    whole = value / unit;
+    frac = value % unit;
+    /* The fraction's digits, the zeros at its end left off. */
+    for (n = 0; n < d; n++) {
+        unit /= 10;
+        digits[n] = (char)('0' + frac / unit % 10);
+    }
+    while (n > 0 && digits[n - 1] == '0') n--;
+    digits[n] = '\0';
+    snprintf(buf, len, "%ld%s%s", (long)whole, n ? "." : "", digits);
+}
+
+#define SETTING_WORD(name, word, decimals, lo, hi, step) word,
+static const char *const setting_words[SETTING_COUNT] = { SETTING_TABLE(SETTING_WORD) };
+#undef SETTING_WORD
+#define SETTING_WORD(name, word, decimals, lo, hi, step) " " word
+#define SETTING_WORDS SETTING_TABLE(SETTING_WORD) /* " passes substeps ...", for messages */
+#define SETTING_DECIMALS(name, word, decimals, lo, hi, step) decimals,
+static const int setting_decimals[SETTING_COUNT] = { SETTING_TABLE(SETTING_DECIMALS) };
+#undef SETTING_DECIMALS
+
+/* --set NAME=VALUE (argument i) into o; the core checks the range. */
+static int set_option(cli_options *o, int i, const char *v, char *err, size_t errlen)
+{
+    const char *eq = strchr(v, '=');
+    int k;
+    for (k = 0; k < SETTING_COUNT; k++)
+        if (eq && strlen(setting_words[k]) == (size_t)(eq - v) && strncmp(v, setting_words[k], (size_t)(eq - v)) == 0)
+            break;
+    if (k == SETTING_COUNT)
+        return fail(err, errlen, "argument %d: --set '%s' is not NAME=VALUE with NAME one of%s", i, v,
+                    SETTING_WORDS);
+    if (cli_setting_parse(eq + 1, setting_decimals[k], &o->set[k]) < 0)
+        return fail(err, errlen, "argument %d: --set %s: '%s' is not a number%s", i, setting_words[k], eq + 1,
+                    setting_decimals[k] ? " (up to 4 decimals)" : " of whole passes or steps");
+    o->set_mask |= 1u << k;
+    return 0;
+}
+
 #define SCENE_NAME(id, label, shape, n) #id,
 static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_NAME) };
 #undef SCENE_NAME
@@ -92,6 +161,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->version = 0;
     o->script.n = 0;
     o->script.next = 0;
+    o->set_mask = 0;
 
     for (i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -102,7 +172,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                     strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--crc-at") == 0 ||
                     strcmp(a, "--out") == 0 || strcmp(a, "--redraw") == 0 ||
                     strcmp(a, "--size") == 0 || strcmp(a, "--sound-out") == 0 ||
-                    strcmp(a, "--keys") == 0 || strcmp(a, "--scalar") == 0;
+                    strcmp(a, "--keys") == 0 || strcmp(a, "--scalar") == 0 || strcmp(a, "--set") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             o->help = 1;
             return 0;
@@ -179,6 +249,8 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
             if (k == 3)
                 return fail(err, errlen, "argument %d: --scalar '%s' is not q16, float or double", i, v);
             o->scalar = k;
+        } else if (strcmp(a, "--set") == 0) {
+            if (set_option(o, i, v, err, errlen) < 0) return -1;
         } else if (strcmp(a, "--sound-out") == 0) {
             o->sound_out = v;
         } else if (strcmp(a, "--redraw") == 0) {
@@ -261,12 +333,14 @@ void cli_usage(FILE *f)
             "                       gamepad (the Stellaris board's) or words (script words)\n"
             "  --scalar KIND        the core's arithmetic: q16 (Q16.16, default, as the\n"
             "                       boards run it), float or double\n"
+            "  --set NAME=VALUE     a solver setting from the first frame, as the live keys\n"
+            "                       set it (repeatable):%s\n"
             "  --redraw full|changed  draw every frame whole, or what changed (default)\n"
             "  --quiet              no summary line on stderr after a headless run\n"
             "  --help, --version    print this, or the version, and exit\n"
             "\n"
             "Bad arguments exit 2. The keys, live:\n",
-            SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS);
+            SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS, SETTING_WORDS);
     for (i = 0; i < BUTTON_COUNT; i++) fprintf(f, "  %-13s%s\n", keys[i], does[i]);
     fprintf(f, "  %-13s%s\n", "mouse", "grab a ball, throw it");
     fprintf(f, "  %-13s%s\n", "s", "pause, go on");

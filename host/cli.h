@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include "script.h"
+#include "../firmware/io.h"
 
 #define CLI_MAX_FRAMES 256
 #define CLI_MAX_SIZE 4096
@@ -38,6 +39,8 @@ typedef struct {
     const char *sound_out;    /* --sound-out: WAV path or NULL */
     int sound_crc;            /* --sound-crc: print the samples' CRC-32 */
     int help, version;        /* --help, --version: print, exit 0 */
+    int32_t set[SETTING_COUNT]; /* --set NAME=VALUE: the solver's settings, */
+    uint32_t set_mask;        /* those given (bit per setting) */
     script script;
 } cli_options;
 
@@ -47,6 +50,12 @@ enum { CLI_Q16, CLI_FLOAT, CLI_DOUBLE };
 /* Fills o from argv. Returns 0, or -1 with a one-line message in err.
  * --help and --version end the parse where they stand (the rest unread). */
 int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen);
+
+/* A setting's value (io.h SETTING_TABLE) as text, in its unit: "12",
+ * "0.25" (up to its decimals), and back; parse gives 0, or -1 for text
+ * that is not such a number (the range is the core's to check). */
+int cli_setting_parse(const char *s, int decimals, int32_t *value);
+void cli_setting_format(char *buf, size_t len, int32_t value, int decimals);
 
 /* The usage text: every option with its range and default. */
 void cli_usage(FILE *f);

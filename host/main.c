@@ -424,6 +424,30 @@ static int check_outputs(void)
     return 0;
 }
 
+/* "passes 33 refused: the core takes 1 to 32", for setting `which`. */
+static void refusal(char *buf, size_t len, int which, int32_t value)
+{
+    core_setting_info info = core->setting_info(which);
+    char v[24], lo[24], hi[24];
+    cli_setting_format(v, sizeof v, value, info.decimals);
+    cli_setting_format(lo, sizeof lo, info.lo, info.decimals);
+    cli_setting_format(hi, sizeof hi, info.hi, info.decimals);
+    snprintf(buf, len, "%s %s refused: the core takes %s to %s", info.word, v, lo, hi);
+}
+
+/* --set's settings to the core, which refuses what it does not take. */
+static int apply_set_options(void)
+{
+    int k;
+    for (k = 0; k < CORE_SETTINGS; k++) {
+        char why[120];
+        if (!(opt.set_mask & (1u << k)) || core->set(k, opt.set[k]) == 0) continue;
+        refusal(why, sizeof why, k, opt.set[k]);
+        return die("--set %s", why);
+    }
+    return 0;
+}
+
 /* Standard output flushed and closed: a failure there (a full disk, a
  * closed descriptor) is the run's failure. Returns rc, or 2. */
 static int close_stdout(int rc)
@@ -464,6 +488,7 @@ int main(int argc, char **argv)
     host_set_gray4(opt.gray4);
     core = host_core(opt.scalar);
     core->init(opt.seed, opt.scene);
+    if ((rc = apply_set_options()) != 0) return rc;
     core->help_style((keys_id)opt.keys, 1);
     return close_stdout(opt.headless ? headless() : live());
 }

@@ -465,6 +465,29 @@ then ok "scalar_three_cores_q16_default"
 else fail "scalar_three_cores_q16_default" "hashes$sc_all, default $(cat "$tmp/out")"; fi
 expect_error "error_scalar" "argument 2: --scalar 'fixed' is not q16, float or double" --scalar fixed
 
+# ---- --set ----
+
+# A setting changes the motion in every scalar; its default given back is
+# the run without it; the core refuses what it does not take.
+for sc in q16 float double; do
+    run --headless --frames 300 --scene wheel5 --script 60:impulse --hash --quiet --scalar $sc
+    plain=$(cat "$tmp/out")
+    run --headless --frames 300 --scene wheel5 --script 60:impulse --hash --quiet --scalar $sc --set gravity=0.3
+    other=$(cat "$tmp/out") orc=$rc
+    run --headless --frames 300 --scene wheel5 --script 60:impulse --hash --quiet --scalar $sc \
+        --set gravity=0.2 --set damping=0.99 --set springs=0.3062 --set passes=10 --set substeps=1
+    if [ "$orc" = 0 ] && [ "$rc" = 0 ] && [ -n "$plain" ] && [ "$other" != "$plain" ] && [ "$(cat "$tmp/out")" = "$plain" ]
+    then ok "set_${sc}_changes_and_defaults_return"
+    else fail "set_${sc}_changes_and_defaults_return" "plain $plain, gravity 0.3 $other, defaults $(cat "$tmp/out")"; fi
+done
+expect_error "error_set_range" "--set passes 33 refused: the core takes 1 to 32" --headless --frames 5 --set passes=33
+expect_error "error_set_range_decimal" "--set damping 0.8 refused: the core takes 0.9 to 1" --headless --frames 5 \
+    --set damping=0.8
+expect_error "error_set_name" "argument 2: --set 'speed=1' is not NAME=VALUE with NAME one of passes substeps" \
+    --set speed=1
+expect_error "error_set_number" "argument 2: --set gravity: '0.00001' is not a number (up to 4 decimals)" \
+    --set gravity=0.00001
+
 # ---- --sound-out, --sound-crc ----
 
 # le32 FILE OFFSET: the little-endian 32-bit word there.
