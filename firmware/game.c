@@ -186,6 +186,26 @@ static void append(char *line, int *n, const char *s)
     line[*n] = '\0';
 }
 
+/* The keys of button b the help names on this kind of platform (the key
+ * map, io.h), one space between two, into line. */
+static void button_keys(char *line, keys_id keys, int b)
+{
+    static const key_row keyboard[KEY_ROWS] = { KEY_TABLE(KEY_ROW) };
+#define PAD_NAME(name, key, shown) [BUTTON_INDEX_##name] = shown,
+    static const char *const pad[BUTTON_COUNT] = { PAD_TABLE(PAD_NAME) };
+#undef PAD_NAME
+    int i, len = 0;
+    if (keys == KEYS_GAMEPAD) {
+        if (pad[b]) append(line, &len, pad[b]);
+        return;
+    }
+    for (i = 0; i < KEY_ROWS; i++) {
+        if (keyboard[i].kind != KEY_BUTTON || keyboard[i].index != b || !keyboard[i].shown[0]) continue;
+        if (len) append(line, &len, " ");
+        append(line, &len, keyboard[i].shown);
+    }
+}
+
 int game_help_lines(const game *g, char lines[GAME_HELP_LINES][GAME_HELP_CHARS])
 {
 #define BUTTON_DOES(name, word, does) does,
@@ -194,18 +214,18 @@ int game_help_lines(const game *g, char lines[GAME_HELP_LINES][GAME_HELP_CHARS])
 #define BUTTON_WORD(name, word, does) word,
     static const char *const words[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_WORD) };
 #undef BUTTON_WORD
-#define KEY_NAMES(name, keyboard, gamepad) [BUTTON_INDEX_##name] = { keyboard, gamepad },
-    static const char *const keys[BUTTON_COUNT][2] = { KEY_TABLE(KEY_NAMES) };
-#undef KEY_NAMES
     /* Quitting comes last in the help, as it does in a menu. */
     static const uint8_t order[BUTTON_COUNT] = {
         BUTTON_INDEX_HELP, BUTTON_INDEX_RESTART, BUTTON_INDEX_NEXT, BUTTON_INDEX_IMPULSE,
         BUTTON_INDEX_SCREENSHOT, BUTTON_INDEX_SCALE_UP, BUTTON_INDEX_SCALE_DOWN, BUTTON_INDEX_QUIT,
     };
-    const char *key[BUTTON_COUNT];
+    char key[BUTTON_COUNT][GAME_HELP_CHARS];
     int i, n = 1, col = 0;
     for (i = 0; i < BUTTON_COUNT; i++) {
-        key[i] = g->keys == KEYS_WORDS ? words[i] : keys[i][g->keys == KEYS_GAMEPAD];
+        int len = 0;
+        key[i][0] = '\0';
+        if (g->keys == KEYS_WORDS) append(key[i], &len, words[i]);
+        else button_keys(key[i], (keys_id)g->keys, i);
         if (length(key[i]) > col) col = length(key[i]);
     }
     i = 0;

@@ -60,7 +60,7 @@ void game_point_world(game *g, vec2 at, int down);
  * game_redraw). */
 void game_draw(game *g, const display *d);
 /* The help: a title, then a line a button this platform has a key for,
- * the key and what it does (KEY_TABLE's column `keys`). With overlay 0
+ * the key and what it does (the key map, io.h: KEY_TABLE or PAD_TABLE). With overlay 0
  * game_draw never draws it, and the platform shows game_help_lines as it
  * likes (the terminal as text). */
 #define GAME_HELP_LINES (1 + BUTTON_COUNT)

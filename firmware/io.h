@@ -44,21 +44,49 @@ typedef struct {
     X(SCALE_UP, "scale_up", "bigger")                                         \
     X(SCALE_DOWN, "scale_down", "smaller")
 
-/* The keys that press each button, as the help names them, on each kind of
- * platform: a keyboard (the terminal, host/term.c, and the browser,
- * hal/web/hal.js) and a five-key gamepad (the Stellaris board,
- * hal/stellaris/toy.c); "" where it has none. Short, so that a line of
- * the help fits 128 pixels. K(NAME, keyboard, gamepad). */
+/* What a key may do beside pressing a button: the platform's loop
+ * (pause, a single step) and the settings back to the defaults, which the
+ * core never sees as buttons. X(NAME, does), as the help says it. */
+#define LOOP_TABLE(X)                                                          \
+    X(PAUSE, "pause, go on") X(STEP, "one step") X(DEFAULTS, "settings to defaults")
+
+/* The key map: every key of a keyboard (the terminal, host/term.c, and
+ * the browser, hal/web: both expand this table, the page through the
+ * module's exports), a row a key: what it does, a button (BUTTON, NAME of
+ * BUTTON_TABLE), the loop (LOOP, NAME of LOOP_TABLE) or a setting a step
+ * down or up (LESS or MORE, NAME of SETTING_TABLE); the key's name as the
+ * browser's KeyboardEvent.key has it; and as the help shows it, short so
+ * that a line of the help fits 128 pixels ("" for one the help leaves
+ * out: a capital that does what its small letter does). The help names a
+ * thing's keys in the order of their rows. K(kind, NAME, key, shown). */
 #define KEY_TABLE(K)                                                           \
-    K(HELP, "h ? F1", "select 1s")                                            \
-    K(RESTART, "r Backspace", "left")                                         \
-    K(NEXT, "n Enter", "right")                                               \
-    K(IMPULSE, "Space", "select")                                             \
-    K(SCREENSHOT, "p", "")                                                    \
-    K(QUIT, "q Esc", "")                                                      \
-    K(SCALE_UP, "Up", "up")                                                   \
-    K(SCALE_DOWN, "Down", "down")
-/* Which column of KEY_TABLE the help shows; KEYS_WORDS: the script words. */
+    K(BUTTON, HELP, "h", "h") K(BUTTON, HELP, "H", "") K(BUTTON, HELP, "?", "?")  \
+    K(BUTTON, HELP, "F1", "F1")                                               \
+    K(BUTTON, RESTART, "r", "r") K(BUTTON, RESTART, "R", "")                  \
+    K(BUTTON, RESTART, "Backspace", "Backspace")                              \
+    K(BUTTON, NEXT, "n", "n") K(BUTTON, NEXT, "N", "") K(BUTTON, NEXT, "Enter", "Enter") \
+    K(BUTTON, IMPULSE, " ", "Space")                                          \
+    K(BUTTON, SCREENSHOT, "p", "p") K(BUTTON, SCREENSHOT, "P", "")            \
+    K(BUTTON, QUIT, "q", "q") K(BUTTON, QUIT, "Q", "") K(BUTTON, QUIT, "Escape", "Esc") \
+    K(BUTTON, SCALE_UP, "ArrowUp", "Up") K(BUTTON, SCALE_DOWN, "ArrowDown", "Down") \
+    K(LOOP, PAUSE, "s", "s") K(LOOP, PAUSE, "S", "") K(LOOP, STEP, ".", ".")  \
+    K(LESS, PASSES, "i", "i") K(MORE, PASSES, "I", "I")                       \
+    K(LESS, SUBSTEPS, "u", "u") K(MORE, SUBSTEPS, "U", "U")                   \
+    K(LESS, GRAVITY, "g", "g") K(MORE, GRAVITY, "G", "G")                     \
+    K(LESS, DAMPING, "d", "d") K(MORE, DAMPING, "D", "D")                     \
+    K(LESS, SPRINGS, "k", "k") K(MORE, SPRINGS, "K", "K")                     \
+    K(LOOP, DEFAULTS, "0", "0")
+
+/* The five-key gamepad's (the Stellaris board, hal/stellaris/toy.c): the
+ * button, the key (SELECT_HOLD: select held for a second) and the help's
+ * name of it. P(NAME, key, shown). */
+#define PAD_TABLE(P)                                                           \
+    P(HELP, SELECT_HOLD, "select 1s") P(RESTART, LEFT, "left")                \
+    P(NEXT, RIGHT, "right") P(IMPULSE, SELECT, "select")                      \
+    P(SCALE_UP, UP, "up") P(SCALE_DOWN, DOWN, "down")
+
+/* Which keys the help names: the keyboard's, the gamepad's, or instead the
+ * script words (KEYS_WORDS). */
 typedef enum { KEYS_KEYBOARD, KEYS_GAMEPAD, KEYS_WORDS } keys_id;
 
 #define BUTTON_INDEX(name, word, does) BUTTON_INDEX_##name,
@@ -86,6 +114,26 @@ enum { BUTTON_TABLE(BUTTON_BIT) };
 #define SETTING_INDEX(name, word, decimals, lo, hi, step) SETTING_##name,
 enum { SETTING_TABLE(SETTING_INDEX) SETTING_COUNT };
 #undef SETTING_INDEX
+
+#define LOOP_INDEX(name, does) LOOP_##name,
+enum { LOOP_TABLE(LOOP_INDEX) LOOP_COUNT };
+#undef LOOP_INDEX
+
+/* A row of KEY_TABLE, as the platforms expand it:
+ *     static const key_row keys[] = { KEY_TABLE(KEY_ROW) };
+ * index is the button's, the loop action's or the setting's. */
+typedef enum { KEY_BUTTON, KEY_LOOP, KEY_LESS, KEY_MORE } key_kind;
+typedef struct {
+    uint8_t kind, index;
+    const char *key, *shown;
+} key_row;
+#define KEY_INDEX_BUTTON(name) BUTTON_INDEX_##name
+#define KEY_INDEX_LOOP(name) LOOP_##name
+#define KEY_INDEX_LESS(name) SETTING_##name
+#define KEY_INDEX_MORE(name) SETTING_##name
+#define KEY_ROW(kind, name, key, shown) { KEY_##kind, KEY_INDEX_##kind(name), key, shown },
+#define KEY_ROW_COUNT(kind, name, key, shown) +1
+#define KEY_ROWS (0 KEY_TABLE(KEY_ROW_COUNT))
 
 /* The original's six sounds, in rising priority (a frame reports its
  * loudest), with the names the host shows. X(NAME, label). */

@@ -303,9 +303,10 @@ void cli_usage(FILE *f)
 #define BUTTON_DOES(name, word, does) does,
     static const char *const does[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_DOES) };
 #undef BUTTON_DOES
-#define KEY_NAME(name, keyboard, gamepad) [BUTTON_INDEX_##name] = (keyboard),
-    static const char *const keys[BUTTON_COUNT] = { KEY_TABLE(KEY_NAME) };
-#undef KEY_NAME
+#define LOOP_DOES(name, does) does,
+    static const char *const loop_does[LOOP_COUNT] = { LOOP_TABLE(LOOP_DOES) };
+#undef LOOP_DOES
+    char keys[64], less[32], more[32];
     int i;
     fprintf(f,
             "usage: ballspring [OPTION...]        the toy, live in the terminal (q quits)\n"
@@ -341,8 +342,34 @@ void cli_usage(FILE *f)
             "\n"
             "Bad arguments exit 2. The keys, live:\n",
             SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS, SETTING_WORDS);
-    for (i = 0; i < BUTTON_COUNT; i++) fprintf(f, "  %-13s%s\n", keys[i], does[i]);
+    for (i = 0; i < BUTTON_COUNT; i++) {
+        cli_keys_of(keys, sizeof keys, KEY_BUTTON, i);
+        fprintf(f, "  %-13s%s\n", keys, does[i]);
+    }
     fprintf(f, "  %-13s%s\n", "mouse", "grab a ball, throw it");
-    fprintf(f, "  %-13s%s\n", "s", "pause, go on");
-    fprintf(f, "  %-13s%s\n", ".", "one step (while paused)");
+    for (i = 0; i < LOOP_COUNT; i++) {
+        cli_keys_of(keys, sizeof keys, KEY_LOOP, i);
+        fprintf(f, "  %-13s%s\n", keys, loop_does[i]);
+    }
+    for (i = 0; i < SETTING_COUNT; i++) {
+        cli_keys_of(less, sizeof less, KEY_LESS, i);
+        cli_keys_of(more, sizeof more, KEY_MORE, i);
+        snprintf(keys, sizeof keys, "%s %s", less, more);
+        fprintf(f, "  %-13s%s less, more\n", keys, setting_words[i]);
+    }
+}
+
+void cli_keys_of(char *buf, size_t len, int kind, int index)
+{
+    static const key_row rows[KEY_ROWS] = { KEY_TABLE(KEY_ROW) };
+    size_t n = 0;
+    int i;
+    buf[0] = '\0';
+    for (i = 0; i < KEY_ROWS; i++) {
+        int w;
+        if (rows[i].kind != kind || rows[i].index != index || !rows[i].shown[0]) continue;
+        w = snprintf(buf + n, len - n, "%s%s", n ? " " : "", rows[i].shown);
+        if (w < 0 || (size_t)w >= len - n) return;
+        n += (size_t)w;
+    }
 }

@@ -57,6 +57,11 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen);
 int cli_setting_parse(const char *s, int decimals, int32_t *value);
 void cli_setting_format(char *buf, size_t len, int32_t value, int decimals);
 
+/* The keys the help names for a thing (the key map, io.h KEY_TABLE: kind
+ * key_kind, index the button's, loop action's or setting's), one space
+ * between two: "h ? F1". */
+void cli_keys_of(char *buf, size_t len, int kind, int index);
+
 /* The usage text: every option with its range and default. */
 void cli_usage(FILE *f);
 

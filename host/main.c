@@ -256,6 +256,91 @@ static double seconds(void)
     return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
 }
 
+/* "passes 33 refused: the core takes 1 to 32", for setting `which`. */
+static void refusal(char *buf, size_t len, int which, int32_t value)
+{
+    core_setting_info info = core->setting_info(which);
+    char v[24], lo[24], hi[24];
+    cli_setting_format(v, sizeof v, value, info.decimals);
+    cli_setting_format(lo, sizeof lo, info.lo, info.decimals);
+    cli_setting_format(hi, sizeof hi, info.hi, info.decimals);
+    snprintf(buf, len, "%s %s refused: the core takes %s to %s", info.word, v, lo, hi);
+}
+
+/* --set's settings to the core, which refuses what it does not take. */
+static int apply_set_options(void)
+{
+    int k;
+    for (k = 0; k < CORE_SETTINGS; k++) {
+        char why[120];
+        if (!(opt.set_mask & (1u << k)) || core->set(k, opt.set[k]) == 0) continue;
+        refusal(why, sizeof why, k, opt.set[k]);
+        return die("--set %s", why);
+    }
+    return 0;
+}
+
+/* The settings' keys of a read (the key map, io.h): each step up or down
+ * asked of the core, which refuses what it does not take; the note says
+ * what came of the last. */
+static void settings_keys(const term_input *in, char *note, size_t len, int *shown)
+{
+    int k;
+    if (in->defaults) {
+        core->defaults();
+        snprintf(note, len, "settings: the firmware's  ");
+        *shown = 180;
+    }
+    for (k = 0; k < CORE_SETTINGS; k++) {
+        core_setting_info info = core->setting_info(k);
+        int32_t v = core->setting(k) + in->setting[k] * info.step;
+        char now[24], def[24];
+        if (!in->setting[k]) continue;
+        *shown = 180;
+        if (core->set(k, v) < 0) {
+            refusal(note, len - 2, k, v);
+            strcat(note, "  ");
+            continue;
+        }
+        cli_setting_format(now, sizeof now, v, info.decimals);
+        cli_setting_format(def, sizeof def, core->setting_default(k), info.decimals);
+        snprintf(note, len, "%s %s (default %s)  ", info.word, now, def);
+    }
+}
+
+/* The live help: the core's lines, then the pointer's, the loop's and
+ * the settings' (with each one's value, * where it is not the default),
+ * their words in the column the core's use. Returns the count. */
+static int live_help(char lines[][CORE_HELP_CHARS])
+{
+#define LOOP_DOES(name, does) does,
+    static const char *const loop_does[LOOP_COUNT] = { LOOP_TABLE(LOOP_DOES) };
+#undef LOOP_DOES
+    int i, col = 0, n = core->help_lines(lines);
+    while (lines[1][col] && !(lines[1][col] == ' ' && lines[1][col + 1] == ' ')) col++;
+    while (lines[1][col] == ' ') col++;
+    snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, "mouse", "grab, throw");
+    for (i = 0; i < LOOP_COUNT; i++) {
+        char keys[CORE_HELP_CHARS];
+        cli_keys_of(keys, sizeof keys, KEY_LOOP, i);
+        snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, keys, loop_does[i]);
+    }
+    for (i = 0; i < CORE_SETTINGS; i++) {
+        core_setting_info info = core->setting_info(i);
+        char less[12], more[12], keys[28], v[24], line[96];
+        cli_keys_of(less, sizeof less, KEY_LESS, i);
+        cli_keys_of(more, sizeof more, KEY_MORE, i);
+        cli_setting_format(v, sizeof v, core->setting(i), info.decimals);
+        snprintf(keys, sizeof keys, "%s %s", less, more);
+        snprintf(line, sizeof line, "%-*s%s -/+ %s%s", col, keys, info.word, v,
+                 core->setting(i) == core->setting_default(i) ? "" : "*");
+        memcpy(lines[n], line, CORE_HELP_CHARS - 1);
+        lines[n++][CORE_HELP_CHARS - 1] = '\0';
+    }
+    return n;
+}
+
+#define LIVE_HELP_LINES (CORE_HELP_LINES + 1 + LOOP_COUNT + CORE_SETTINGS)
 static int live(void)
 {
 #define SOUND_LABEL(name, label) label,
@@ -321,16 +406,11 @@ static int live(void)
             snprintf(note, sizeof note, "scale %s is the smallest already  ", core->scale_label(CORE_SCALE_LEVELS - 1));
             note_shown = 180;
         }
+        settings_keys(&in, note, sizeof note, &note_shown);
         if (now.help) {
-            char lines[CORE_HELP_LINES + 3][CORE_HELP_CHARS];
-            const char *text[CORE_HELP_LINES + 3];
-            int i, col = 0, n = core->help_lines(lines);
-            /* The pointer's line, its words in the column the others use. */
-            while (lines[1][col] && !(lines[1][col] == ' ' && lines[1][col + 1] == ' ')) col++;
-            while (lines[1][col] == ' ') col++;
-            snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, "mouse", "grab, throw");
-            snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, "s", "pause, go on");
-            snprintf(lines[n++], CORE_HELP_CHARS, "%-*s%s", col, ".", "one step");
+            char lines[LIVE_HELP_LINES][CORE_HELP_CHARS];
+            const char *text[LIVE_HELP_LINES];
+            int i, n = live_help(lines);
             for (i = 0; i < n; i++) text[i] = lines[i];
             term_set_text(text, n);
         } else {
@@ -420,30 +500,6 @@ static int check_outputs(void)
                 b[12] >= '0' && b[12] <= '9' && b[13] >= '0' && b[13] <= '9')
                 return die("%s %s is where a screenshot may be saved: give it another name", what[i], id[i].path);
         }
-    }
-    return 0;
-}
-
-/* "passes 33 refused: the core takes 1 to 32", for setting `which`. */
-static void refusal(char *buf, size_t len, int which, int32_t value)
-{
-    core_setting_info info = core->setting_info(which);
-    char v[24], lo[24], hi[24];
-    cli_setting_format(v, sizeof v, value, info.decimals);
-    cli_setting_format(lo, sizeof lo, info.lo, info.decimals);
-    cli_setting_format(hi, sizeof hi, info.hi, info.decimals);
-    snprintf(buf, len, "%s %s refused: the core takes %s to %s", info.word, v, lo, hi);
-}
-
-/* --set's settings to the core, which refuses what it does not take. */
-static int apply_set_options(void)
-{
-    int k;
-    for (k = 0; k < CORE_SETTINGS; k++) {
-        char why[120];
-        if (!(opt.set_mask & (1u << k)) || core->set(k, opt.set[k]) == 0) continue;
-        refusal(why, sizeof why, k, opt.set[k]);
-        return die("--set %s", why);
     }
     return 0;
 }

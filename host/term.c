@@ -71,7 +71,7 @@ static int g_truecolor = 1;                 /* 24-bit colour, else xterm's 256 *
 static int g_ox, g_oy;                      /* the picture's top-left cell */
 /* The text over the picture (term_set_text), whether it changed since it
  * was drawn, and the box it was last drawn in (cells: x, y, w, h). */
-#define TEXT_LINES 16
+#define TEXT_LINES 24
 #define TEXT_CHARS 80
 static char g_text[TEXT_LINES][TEXT_CHARS];
 static int g_ntext, g_text_dirty;
@@ -360,62 +360,71 @@ static void map_mouse(const unsigned char *params, int np, unsigned char fin, te
     }
 }
 
-static uint32_t map_csi(const unsigned char *params, int np, unsigned char fin)
+/* A key by its name in the key map (io.h KEY_TABLE, whose names are the
+ * browser's): its button, or the loop's or a setting's action, into in. */
+static void press(term_input *in, const char *name)
+{
+    static const key_row rows[KEY_ROWS] = { KEY_TABLE(KEY_ROW) };
+    int i;
+    if (!name) return;
+    for (i = 0; i < KEY_ROWS && strcmp(rows[i].key, name) != 0; i++) {}
+    if (i == KEY_ROWS) return;
+    switch ((key_kind)rows[i].kind) {
+    case KEY_BUTTON: in->buttons |= 1u << rows[i].index; break;
+    case KEY_LOOP:
+        if (rows[i].index == LOOP_PAUSE) in->pause++;
+        else if (rows[i].index == LOOP_STEP) in->step++;
+        else in->defaults++;
+        break;
+    case KEY_LESS: in->setting[rows[i].index]--; break;
+    case KEY_MORE: in->setting[rows[i].index]++; break;
+    }
+}
+
+/* The name of the key a CSI sequence reports, or NULL. */
+static const char *map_csi(const unsigned char *params, int np, unsigned char fin)
 {
     int p1 = csi_first_param(params, np);
 
     /* Modifier variants (ESC [ 1 ; 2 A for Shift-Up, ...) map like the plain key. */
     switch (fin) {
     case 'A':
-        return BTN_SCALE_UP;
+        return "ArrowUp";
     case 'B':
-        return BTN_SCALE_DOWN;
+        return "ArrowDown";
     case '~':
-        return p1 == 11 ? BTN_HELP : 0;
+        return p1 == 11 ? "F1" : NULL;
     case 'P':
         /* xterm reports modified F1 as ESC [ 1 ; m P. */
-        return (p1 == 1 || p1 < 0) ? BTN_HELP : 0;
+        return (p1 == 1 || p1 < 0) ? "F1" : NULL;
     default:
-        return 0;
+        return NULL;
     }
 }
 
-static uint32_t map_byte(unsigned char c)
+/* The name of the key a byte is (a printable character is its own), or
+ * NULL. */
+static const char *map_byte(unsigned char c)
 {
-    switch (c) {
-    case 'h': case 'H': case '?':
-        return BTN_HELP;
-    case 0x7f: case 0x08: case 'r': case 'R':
-        return BTN_RESTART;
-    case '\r': case '\n': case 'n': case 'N':
-        return BTN_NEXT;
-    case ' ':
-        return BTN_IMPULSE;
-    case 'p': case 'P':
-        return BTN_SCREENSHOT;
-    case 'q': case 'Q':
-        return BTN_QUIT;
-    default:
-        return 0;
-    }
+    static char one[2];
+    if (c == 0x7f || c == 0x08) return "Backspace";
+    if (c == '\r' || c == '\n') return "Enter";
+    if (c < 0x20 || c > 0x7e) return NULL;
+    one[0] = (char)c;
+    one[1] = '\0';
+    return one;
 }
 
 /* Decodes the escape sequence at b[0] (b[0] == ESC, n >= 2, b[1] is '[' or
  * 'O'). Returns the bytes consumed, or 0 if the sequence is cut off. */
 static int decode_escape(const unsigned char *b, int n, term_input *in)
 {
-    uint32_t *btn = &in->buttons;
     int j = 2, pend;
     if (b[1] == 'O') {
         /* SS3: F1 and the arrows in application-cursor mode. */
         if (n < 3)
             return 0;
-        if (b[2] == 'P')
-            *btn |= BTN_HELP;
-        else if (b[2] == 'A')
-            *btn |= BTN_SCALE_UP;
-        else if (b[2] == 'B')
-            *btn |= BTN_SCALE_DOWN;
+        press(in, b[2] == 'P' ? "F1" : b[2] == 'A' ? "ArrowUp" : b[2] == 'B' ? "ArrowDown" : NULL);
         return 3;
     }
     /* CSI. The Linux console sends F1..F5 as ESC [ [ A..E, which a plain CSI
@@ -424,7 +433,7 @@ static int decode_escape(const unsigned char *b, int n, term_input *in)
         if (n < 4)
             return 0;
         if (b[3] == 'A')
-            *btn |= BTN_HELP;
+            press(in, "F1");
         return 4;
     }
     while (j < n && b[j] >= 0x30 && b[j] <= 0x3f)   /* parameter bytes */
@@ -439,7 +448,7 @@ static int decode_escape(const unsigned char *b, int n, term_input *in)
     if (pend > 2 && b[2] == '<' && (b[j] == 'M' || b[j] == 'm') && j == pend)
         map_mouse(b + 2, pend - 2, b[j], in);
     else
-        *btn |= map_csi(b + 2, pend - 2, b[j]);
+        press(in, map_csi(b + 2, pend - 2, b[j]));
     return j + 1;
 }
 
@@ -448,11 +457,12 @@ static int decode_escape(const unsigned char *b, int n, term_input *in)
  * at the next read, so that the quickest click still reaches a frame. */
 term_input term_parse(const unsigned char *bytes, int count)
 {
-    term_input in = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    term_input in;
     int i = 0, n;
     static term_input pending;   /* a release held back for the next read */
     unsigned char b[CARRY_MAX + 4096];
 
+    memset(&in, 0, sizeof in);
     /* What the last call left cut off comes first. */
     n = g_carry_len;
     memcpy(b, g_carry, (size_t)n);
@@ -463,21 +473,20 @@ term_input term_parse(const unsigned char *bytes, int count)
     n += count;
 
     if (pending.mouse) {
-        in = pending;
-        in.buttons = 0;
-        in.pause = in.step = 0;
+        in.mouse = 1;
+        in.col = pending.col;
+        in.row = pending.row;
+        in.down = pending.down;
         pending.mouse = 0;
     }
     while (i < n) {
         if (b[i] != 0x1b) {
-            in.buttons |= map_byte(b[i]);
-            in.pause += b[i] == 's' || b[i] == 'S';
-            in.step += b[i] == '.';
+            press(&in, map_byte(b[i]));
             i++;
         } else if (i + 1 >= n || (b[i + 1] != '[' && b[i + 1] != 'O')) {
             /* A lone Esc, or Esc before an ordinary key (Alt+key): the byte
              * after it is then decoded on its own. */
-            in.buttons |= BTN_QUIT;
+            press(&in, "Escape");
             i++;
         } else {
             term_input was = in;
@@ -509,11 +518,13 @@ term_input term_read_input(void)
 {
     unsigned char buf[4096];
     int n, got = 0;
-    term_input none = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    term_input none;
 
     /* Without raw mode read() would block until a whole line is typed. */
-    if (!g_active)
+    if (!g_active) {
+        memset(&none, 0, sizeof none);
         return none;
+    }
 
     n = 0;
     while (n < (int)sizeof buf) {

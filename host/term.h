@@ -5,7 +5,7 @@
 
 #include <stdint.h>
 
-/* Keys map to the logical buttons of firmware/io.h (BTN_*). */
+/* Keys map to what the key map of firmware/io.h says (BTN_* and the rest). */
 #include "../firmware/io.h"
 
 /* Enters raw mode (no echo, non-canonical, non-blocking reads), the alternate
@@ -24,9 +24,11 @@ void term_close(void);
 /* Current terminal size in character cells; falls back to 80x24. */
 void term_size(int *cols, int *rows);
 
-/* What the terminal was given since the last read: the logical buttons
- * pressed, and the mouse's last report (the left button: pressed, dragged or
- * released), in 0-based character cells. */
+/* What the terminal was given since the last read, by the key map (io.h
+ * KEY_TABLE): the logical buttons pressed, the loop's keys and the
+ * settings' (each setting's steps up less its steps down), and the
+ * mouse's last report (the left button: pressed, dragged or released), in
+ * 0-based character cells. */
 typedef struct {
     uint32_t buttons;
     int mouse;           /* a mouse report came */
@@ -34,6 +36,8 @@ typedef struct {
     int down;            /* the left button is held */
     int released;        /* (while decoding: a release came) */
     int pause, step;     /* the loop's own keys, s and '.': times pressed */
+    int defaults;        /* the settings back to the defaults: times pressed */
+    int setting[SETTING_COUNT]; /* steps up less steps down, each setting */
 } term_input;
 
 /* Reads all pending input without blocking (nothing if the terminal is not
@@ -53,7 +57,7 @@ term_input term_parse(const unsigned char *b, int n);
 void term_draw(const rgb565 *image, int w, int h, const char *status);
 /* Text shown in a box centred over the picture from the next term_draw on
  * (the help), until called again; n = 0 takes it away. Lines are copied
- * (up to 16 of 79 characters). */
+ * (up to 24 of 79 characters). */
 void term_set_text(const char *const *lines, int n);
 /* The cell (0-based) where the last term_draw put the picture's top-left,
  * to map a mouse cell to a picture pixel. */
