@@ -223,6 +223,11 @@ function goodRuns() {
           args: ['--scene', 'chain4', '--seed', '0', '--frames', '540', '--crc-at', everyFrames(540, 180).join(',')] },
         { name: 'quit ends the run where the host ends it', query: '?frames=300&script=150:quit&crc-at=100,150,200',
           args: ['--frames', '300', '--script', '150:quit', '--crc-at', '100,150,200'] },
+        { name: 'Wheel5 with other settings, as the host\'s --set',
+          query: '?scene=wheel5&frames=400&script=60:impulse&set=' +
+                 encodeURIComponent('gravity=0.3,passes=3,substeps=2,damping=0.995,springs=0.8'),
+          args: ['--scene', 'wheel5', '--frames', '400', '--crc-at', '1,180,360', '--script', '60:impulse',
+                 '--set', 'gravity=0.3', '--set', 'passes=3', '--set', 'substeps=2', '--set', 'damping=0.995', '--set', 'springs=0.8'] },
     ];
 }
 
@@ -233,6 +238,7 @@ const BAD = [
     ['script', '10:jump'], ['script', '20:next,10:next'], ['script', '0:help'], ['script', '5-help'],
     ['script', '10:help,'], ['script', '100000001:help'], ['size', '0x10'], ['size', '640x'],
     ['crc-at', '5,3'], ['crc-at', '1,x'],
+    ['set', 'passes=33'], ['set', 'damping=0.8'], ['set', 'speed=1'], ['set', 'gravity=0.00001'], ['set', 'passes=1.5'],
 ];
 
 async function selfTests(page, bin) {
@@ -294,6 +300,10 @@ function compareRuns() {
           args: ['--scene', 'ragdoll', '--frames', '700', '--script', '100:drag 500 300,101:drag 600 600,200:release,500:impulse'] },
         { name: 'quit part way', query: '?compare&frames=400&script=250:quit',
           args: ['--frames', '400', '--script', '250:quit'] },
+        { name: 'Woody with 20 passes and springs 0.5', query: '?compare&scene=ragdoll&frames=500&script=200:impulse' +
+              '&set=' + encodeURIComponent('passes=20,springs=0.5'),
+          args: ['--scene', 'ragdoll', '--frames', '500', '--script', '200:impulse', '--set', 'passes=20', '--set',
+                 'springs=0.5'] },
     ];
 }
 
@@ -350,6 +360,7 @@ async function compareLiveTests(page) {
     const going = await page.until(`+document.getElementById('screen').dataset.frame > ${f2 + 10}`, 5000);
     check(f0 === f1 && /PAUSED/.test(st) && stepped && f2 === f1 + 1 && going,
           `compare live: s pauses (frame ${f0} stays ${f1}), . steps one frame (${f2}), s goes on`, st);
+    await settingsTests(page, 3);
 }
 
 const KEY = {
@@ -357,6 +368,8 @@ const KEY = {
     ArrowDown: { key: 'ArrowDown', code: 'ArrowDown', windowsVirtualKeyCode: 40 },
     s: { key: 's', code: 'KeyS', text: 's', windowsVirtualKeyCode: 83 },
     '.': { key: '.', code: 'Period', text: '.', windowsVirtualKeyCode: 190 },
+    I: { key: 'I', code: 'KeyI', text: 'I', windowsVirtualKeyCode: 73, modifiers: 8 },
+    0: { key: '0', code: 'Digit0', text: '0', windowsVirtualKeyCode: 48 },
 };
 async function press(page, name) {
     await page.send('Input.dispatchKeyEvent', { type: 'keyDown', ...KEY[name] });
@@ -435,6 +448,46 @@ async function liveTests(page) {
     const portrait = await page.eval(CANVAS_PROBE);
     check(resized && portrait.height === 700 - portrait.pad && portrait.crc === portrait.core,
           `live: resized to a 500x700 window, the canvas follows and shows the core's frame`, JSON.stringify(portrait));
+    await settingsTests(page, 1);
+}
+
+// The settings' controls: a field takes a value the core takes and
+// refuses one it does not, with the message shown and the field put back;
+// the keys step a setting; the defaults come back marked; every core gets
+// each change (cores: how many the page runs).
+const SETTINGS_PROBE = `(() => ({ note: document.getElementById('settings-note').textContent,
+    refused: document.getElementById('settings-note').classList.contains('refused'),
+    passes: document.getElementById('setting-passes').value,
+    gravity: document.getElementById('setting-gravity').value,
+    changed: document.querySelectorAll('#settings input.changed').length,
+    cores: window.toySettings() }))()`;
+async function settingsTests(page, cores) {
+    const where = cores === 3 ? 'compare live' : 'live';
+    const field = (name, value) => page.eval(`(() => { const f = document.getElementById('setting-${name}');
+        f.value = '${value}'; f.dispatchEvent(new Event('change')); })()`);
+    const s0 = await page.eval(SETTINGS_PROBE);
+    check(s0.passes === '10' && s0.gravity === '0.2' && s0.changed === 0 && s0.cores.length === cores,
+          `${where}: the settings' fields show the firmware's defaults`, JSON.stringify(s0));
+    await field('gravity', '0.35');
+    const s1 = await page.eval(SETTINGS_PROBE);
+    check(s1.gravity === '0.35' && !s1.refused && s1.changed === 1 && s1.cores.every((c) => c[2] === 3500),
+          `${where}: gravity 0.35 typed in its field reaches every core, marked as not the default ("${s1.note}")`,
+          JSON.stringify(s1));
+    await field('passes', '40');
+    const s2 = await page.eval(SETTINGS_PROBE);
+    check(s2.refused && s2.note === 'passes 40 refused: the core takes 1 to 32' && s2.passes === '10' &&
+          s2.cores.every((c) => c[0] === 10),
+          `${where}: passes 40 is refused with the core's range shown, the field put back ("${s2.note}")`,
+          JSON.stringify(s2));
+    await press(page, 'I');
+    await press(page, 'I');
+    const s3 = await page.eval(SETTINGS_PROBE);
+    check(s3.passes === '12' && s3.cores.every((c) => c[0] === 12), `${where}: the key I steps passes up (12)`,
+          JSON.stringify(s3));
+    await press(page, '0');
+    const s4 = await page.eval(SETTINGS_PROBE);
+    check(s4.passes === '10' && s4.gravity === '0.2' && s4.changed === 0 && s4.cores.every((c) => c[0] === 10 && c[2] === 2000),
+          `${where}: the key 0 puts the defaults back in every core ("${s4.note}")`, JSON.stringify(s4));
 }
 
 // ---- the benchmark (make web-bench): no assertions, the best of five -------

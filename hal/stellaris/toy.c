@@ -1,9 +1,9 @@
 /* toy.c: the toy on the Stellaris LM3S6965 board: the five keys play it,
  * the OLED shows it at 60 Hz, and every press is logged for the host.
  *
- * Keys: right = next, left = restart, up / down = scale up / down, select
- * = impulse, and select held for a second (60 frames) = help as well. A
- * board does not quit or save screenshots.
+ * Keys: as the key map's gamepad has them (firmware/io.h PAD_TABLE: the
+ * arrows, select, and select held for a second, 60 frames, for the help as
+ * well). A board does not quit or save screenshots.
  *
  * Each press is written over semihosting as "button F NAME", with NAME as
  * in the host's scripts and F the number of the frame whose game_step
@@ -108,22 +108,25 @@ static void pacing_start(void)
  * filter: the keys are sampled once a frame, 16.7 ms apart, longer than a
  * contact bounces (a few ms), so a bounce can delay a press by a frame but
  * not make two. */
+/* The key map's gamepad (firmware/io.h PAD_TABLE) names the keys; select
+ * held for HELP_HOLD_FRAMES is a key of its own, down for the one frame it
+ * gets there (one press). */
+#define KEY_SELECT_HOLD (KEY_ALL + 1u)
+
 static uint32_t keys_to_buttons(uint32_t raw)
 {
     static uint32_t seen_up, select_held;
     uint32_t keys, b = 0;
     seen_up |= ~raw & KEY_ALL;
     keys = raw & seen_up;
-    if (keys & KEY_UP) b |= BTN_SCALE_UP;
-    if (keys & KEY_DOWN) b |= BTN_SCALE_DOWN;
-    if (keys & KEY_LEFT) b |= BTN_RESTART;
-    if (keys & KEY_RIGHT) b |= BTN_NEXT;
     if (keys & KEY_SELECT) {
-        b |= BTN_IMPULSE;
-        if (++select_held == HELP_HOLD_FRAMES) b |= BTN_HELP; /* one frame: one press */
+        if (++select_held == HELP_HOLD_FRAMES) keys |= KEY_SELECT_HOLD;
     } else {
         select_held = 0;
     }
+#define PAD_BUTTON(name, key, shown) if (keys & KEY_##key) b |= BTN_##name;
+    PAD_TABLE(PAD_BUTTON)
+#undef PAD_BUTTON
     return b;
 }
 

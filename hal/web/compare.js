@@ -49,6 +49,7 @@ const Compare = (function () {
         for (let k = 0; k < 3; k++) {
             core.use(k);
             core.init(run.seed, run.scene);
+            for (const [i, x] of run.set) core.set(i, x);
         }
         for (let f = 1; f <= run.frames; f++) {
             let held = 0, pointer = null, quit = false;

@@ -48,6 +48,32 @@
         return t;
     }
 
+    // ---- the settings (firmware/io.h SETTING_TABLE, through the module) ----
+    // Each with its word, the decimals of its unit, the range the core
+    // takes and a key's step; values are integers in that unit.
+    function settingsTable() {
+        return Array.from({ length: core.setting_count() }, (_, i) => ({
+            i, name: cString(core.setting_name(i)), decimals: core.setting_decimals(i),
+            lo: core.setting_lo(i), hi: core.setting_hi(i), step: core.setting_step(i),
+        }));
+    }
+
+    // A value as the host reads one (host/cli.c cli_setting_parse): digits,
+    // and up to the unit's decimals after a point; null for anything else.
+    function settingValue(text, decimals) {
+        const m = /^([0-9]+)(?:\.([0-9]+))?$/.exec(text);
+        if (!m || +m[1] > 100000 || (m[2] !== undefined && m[2].length > decimals)) return null;
+        return +m[1] * 10 ** decimals + (m[2] ? +m[2].padEnd(decimals, '0') : 0);
+    }
+    function settingText(v, decimals) {
+        const unit = 10 ** decimals, whole = Math.floor(v / unit), frac = v % unit;
+        return frac ? `${whole}.${String(frac).padStart(decimals, '0').replace(/0+$/, '')}` : String(whole);
+    }
+    const notNumber = (s, text) => `${s.name}: '${text}' is not a number` +
+        (s.decimals ? ` (up to ${s.decimals} decimals)` : ' of whole passes or steps');
+    const refusal = (s, v) => `${s.name} ${settingText(v, s.decimals)} refused: the core takes ` +
+        `${settingText(s.lo, s.decimals)} to ${settingText(s.hi, s.decimals)}`;
+
     // ---- parameters, with the host's checks and messages ------------------
     // Each message is the host's (host/cli.c, host/script.c) less its
     // "argument N: " and the dashes of the option's name, so the test can
@@ -205,8 +231,9 @@
 
     // The query string as a run: scene, seed, and for a self-test frames,
     // script, crc-at, size (or demo). Throws ParamError on the first bad one.
-    function parseRun(query, buttons, scenes) {
-        const run = { scene: 0, seed: 1, frames: 0, events: [], crcs: null, width: 640, height: 480, test: false };
+    function parseRun(query, buttons, scenes, settings) {
+        const run = { scene: 0, seed: 1, frames: 0, events: [], crcs: null, width: 640, height: 480, test: false,
+                      set: [] };
         let demo = false, script = false;
         const seen = new Set();
         for (const [key, v] of new URLSearchParams(query)) {
@@ -234,6 +261,19 @@
             } else if (key === 'script') {
                 run.events = parseInline(v, buttons);
                 script = true;
+            } else if (key === 'set') {
+                // NAME=VALUE[,NAME=VALUE...], as the host's --set each:
+                // the core refuses what it does not take.
+                for (const item of v.split(',')) {
+                    const eq = item.indexOf('='), st = settings.find((x) => eq > 0 && x.name === item.slice(0, eq));
+                    if (!st)
+                        throw new ParamError(`set '${item}' is not NAME=VALUE with NAME one of ` +
+                                             settings.map((x) => x.name).join(' '));
+                    const x = settingValue(item.slice(eq + 1), st.decimals);
+                    if (x === null) throw new ParamError(`set ${notNumber(st, item.slice(eq + 1))}`);
+                    if (core.set(st.i, x) !== 0) throw new ParamError(`set ${refusal(st, x)}`);
+                    run.set.push([st.i, x]);
+                }
             } else if (key === 'crc-at') {
                 run.crcs = parseFrames(v, 'crc-at');
             } else if (key === 'size') {
@@ -244,7 +284,7 @@
                 run.width = w;
                 run.height = h;
             } else {
-                throw new ParamError(`unknown parameter '${key}' (expected demo scene seed frames script crc-at size)`);
+                throw new ParamError(`unknown parameter '${key}' (expected demo scene seed frames script crc-at size set)`);
             }
         }
         if (demo) {
@@ -284,6 +324,7 @@
             out.push(`crc ${frame} ${hex(c)}`);
         };
         core.init(run.seed, run.scene);
+        for (const [i, x] of run.set) core.set(i, x);
         crc(0);
         // The clock is coarse (100 us or so) beside a step: the whole loop
         // is timed, and the drawing taken out of it.
@@ -313,20 +354,22 @@
     }
 
     // ---- live ---------------------------------------------------------------
-    // The terminal's keys (host/term.c), by KeyboardEvent.key.
-    const KEYS = {
-        F1: 'help', h: 'help', H: 'help', '?': 'help',
-        Backspace: 'restart', r: 'restart', R: 'restart',
-        Enter: 'next', n: 'next', N: 'next',
-        ' ': 'impulse',
-        p: 'screenshot', P: 'screenshot',
-        Escape: 'quit', q: 'quit', Q: 'quit',
-        ArrowUp: 'scale_up', ArrowDown: 'scale_down',
-    };
-
-    // The page's own keys, beside the core's buttons: the loop's pause and
-    // single step (the core needs neither).
-    const PAGE_KEYS = { s: 'pause', S: 'pause', '.': 'step' };
+    // The key map (firmware/io.h KEY_TABLE, through the module), by
+    // KeyboardEvent.key, whose names the table uses: what each does (a
+    // button, the loop's pause and step, the settings' defaults, a setting
+    // down or up) and the help's name of it.
+    const KEY_BUTTON = 0, KEY_LOOP = 1, KEY_LESS = 2, KEY_MORE = 3;
+    const LOOP_PAUSE = 0, LOOP_STEP = 1, LOOP_DEFAULTS = 2;
+    function keyMap() {
+        const keys = new Map();
+        for (let i = 0; i < core.key_count(); i++)
+            keys.set(cString(core.key_name(i)), { kind: core.key_kind(i), index: core.key_index(i),
+                                                  shown: cString(core.key_shown(i)) });
+        return keys;
+    }
+    // The keys the help names for a thing, "h ? F1".
+    const shownKeys = (keys, kind, index) => [...keys.values()]
+        .filter((k) => k.kind === kind && k.index === index && k.shown).map((k) => k.shown).join(' ');
 
     // In compare mode every input goes to the three cores, Q16.16 last so
     // that it stays the one the other exports speak to; fn(k)'s value for it.
@@ -338,6 +381,78 @@
             v = fn(k);
         }
         return v;
+    }
+
+    // The settings' controls (#settings): a field a setting, its default
+    // marked beside it, the keys that step it, and a button back to the
+    // defaults; every change goes to all the cores at once, and what the
+    // core refuses is said in #settings-note, the field put back.
+    function settingsPanel(settings, keys) {
+        const rows = $('settings-rows'), note = $('settings-note'), fields = [];
+        const say = (text, bad) => {
+            note.textContent = text;
+            note.classList.toggle('refused', !!bad);
+        };
+        const show = () => {
+            for (const st of settings) {
+                const f = fields[st.i], v = core.setting(st.i), d = core.setting_default(st.i);
+                f.input.value = settingText(v, st.decimals);
+                f.input.classList.toggle('changed', v !== d);
+                f.mark.textContent = v === d ? 'default' : `default ${settingText(d, st.decimals)}`;
+            }
+        };
+        // Setting st to v (an integer in its unit) in every core.
+        const set = (st, v) => {
+            if (onAll(() => core.set(st.i, v)) !== 0) say(refusal(st, v), true);
+            else say(`${st.name} ${settingText(v, st.decimals)} (default ` +
+                     `${settingText(core.setting_default(st.i), st.decimals)})`);
+            show();
+        };
+        for (const st of settings) {
+            const label = document.createElement('label'), input = document.createElement('input');
+            const mark = document.createElement('span'), hint = document.createElement('b');
+            input.id = `setting-${st.name}`;
+            input.size = 6;
+            input.inputMode = 'decimal';
+            hint.textContent = `${shownKeys(keys, KEY_LESS, st.i)} ${shownKeys(keys, KEY_MORE, st.i)}`;
+            label.append(`${st.name} `, input, ' ', mark, ' ', hint);
+            rows.append(label);
+            fields[st.i] = { input, mark };
+            input.addEventListener('change', () => {
+                const v = settingValue(input.value.trim(), st.decimals);
+                if (v === null) {
+                    say(notNumber(st, input.value), true);
+                    show();
+                } else {
+                    set(st, v);
+                }
+            });
+        }
+        const defaults = () => {
+            onAll(() => core.defaults());
+            say("settings: the firmware's");
+            show();
+        };
+        $('settings-defaults').textContent = `defaults (${shownKeys(keys, KEY_LOOP, LOOP_DEFAULTS)})`;
+        $('settings-defaults').addEventListener('click', defaults);
+        show();
+        // A key's step down (-1) or up (+1) of setting i; the defaults.
+        return { step: (i, by) => set(settings[i], core.setting(i) + by * settings[i].step), defaults };
+    }
+
+    // The legend under the canvas: each button's and the loop's first key
+    // in the help, and what it does.
+    function legend(keys) {
+        const el = $('keys-legend'), first = (kind, i) => shownKeys(keys, kind, i).split(' ')[0];
+        const put = (key, does) => {
+            const b = document.createElement('b');
+            b.textContent = key;
+            el.append(b, ` ${does} `);
+        };
+        for (let i = 0; i < core.button_count(); i++)
+            if (first(KEY_BUTTON, i)) put(first(KEY_BUTTON, i), cString(core.button_does(i)));
+        put('mouse', 'grab, throw');
+        for (const i of [LOOP_PAUSE, LOOP_STEP]) put(first(KEY_LOOP, i), cString(core.loop_does(i)));
     }
 
     function live(run, buttons) {
@@ -357,27 +472,37 @@
         let draws = 0, drawSum = 0, steps = 0, stepSum = 0;
 
         cores = cmp ? 3 : 1;
-        onAll(() => core.init(run.seed, run.scene));
+        onAll(() => {
+            core.init(run.seed, run.scene);
+            for (const [i, x] of run.set) core.set(i, x);
+        });
+        const keys = keyMap(), panel = settingsPanel(run.settings, keys);
+        legend(keys);
 
         const press = (bit) => { held |= bit; pressed |= bit; };
         const release = (bit) => { held &= ~bit; };
         addEventListener('keydown', (e) => {
-            const name = KEYS[e.key], own = PAGE_KEYS[e.key];
-            if ((!name && !own) || e.ctrlKey || e.metaKey || e.altKey) return;
-            if (own) {
-                e.preventDefault();
-                if (own === 'pause' && !e.repeat) paused = !paused;
-                if (own === 'step') {
-                    paused = true;
-                    stepOnce = true;
-                }
-                schedule();
+            const k = keys.get(e.key);
+            // Typing in a setting's field is not a key of the toy's.
+            if (!k || e.ctrlKey || e.metaKey || e.altKey || e.target instanceof HTMLInputElement) return;
+            e.preventDefault();
+            if (k.kind === KEY_BUTTON) {
+                if (!e.repeat) press(1 << k.index);
                 return;
             }
-            e.preventDefault();
-            if (!e.repeat) press(buttons.get(name));
+            if (k.kind === KEY_LESS || k.kind === KEY_MORE) panel.step(k.index, k.kind === KEY_MORE ? 1 : -1);
+            else if (k.index === LOOP_DEFAULTS) panel.defaults();
+            else if (k.index === LOOP_PAUSE && !e.repeat) paused = !paused;
+            else if (k.index === LOOP_STEP) {
+                paused = true;
+                stepOnce = true;
+            }
+            schedule();
         });
-        addEventListener('keyup', (e) => { if (KEYS[e.key]) release(buttons.get(KEYS[e.key])); });
+        addEventListener('keyup', (e) => {
+            const k = keys.get(e.key);
+            if (k && k.kind === KEY_BUTTON) release(1 << k.index);
+        });
         addEventListener('blur', () => { held = 0; });
         for (const b of document.querySelectorAll('#pad button')) {
             const bit = buttons.get(b.dataset.button);
@@ -466,6 +591,12 @@
 
         // For a test: the ball held and where ball i is, in world units.
         window.toyPointer = (i) => ({ held: core.held(), x: core.ball_x(i) / 65536, y: core.ball_y(i) / 65536 });
+        // For a test: each core's settings, [[value of setting 0, ...], ...].
+        window.toySettings = () => {
+            const all = [];
+            onAll((k) => { all[k] = run.settings.map((st) => core.setting(st.i)); });
+            return all;
+        };
         // For a test: the CRC-32 of the whole frame the canvas should show.
         window.toyWholeCrc = () => hex(core.whole_crc(canvas.width, canvas.height));
         function draw() {
@@ -559,6 +690,7 @@
         }
         const buttons = table(core.button_count(), core.button_name, core.button_bit);
         const scenes = table(core.scene_count(), core.scene_name, (i) => i);
+        const settings = settingsTable();
         let run, compare = false;
         try {
             // ?compare is the compare page's; the rest is the run's, as ever.
@@ -567,7 +699,7 @@
                 throw new ParamError('compare takes no value and comes once (?compare&scene=...)');
             compare = given.length === 1;
             q.delete('compare');
-            run = parseRun(compare ? (q.toString() ? `?${q}` : '') : location.search, buttons, scenes);
+            run = parseRun(compare ? (q.toString() ? `?${q}` : '') : location.search, buttons, scenes, settings);
         } catch (e) {
             if (!(e instanceof ParamError)) throw e;   // shown by main's caller
             document.body.classList.add('test');
@@ -576,6 +708,7 @@
             return;
         }
         run.compare = compare;
+        run.settings = settings;
         if (!run.test) {
             if (compare) document.body.classList.add('compare');
             live(run, buttons);

@@ -70,6 +70,40 @@ static const char *const scene_names[SCENE_COUNT] = { SCENE_TABLE(SCENE_NAME) };
 static const char *const sound_labels[SOUND_COUNT] = { SOUND_TABLE(SOUND_LABEL) };
 #undef SOUND_LABEL
 
+/* The key map (firmware/io.h KEY_TABLE), whose key names are the
+ * browser's own KeyboardEvent.key: a row's key, what it does (kind
+ * key_kind, index the button's, loop action's or setting's) and the
+ * help's name of it; the loop actions' words. */
+static const key_row keys[KEY_ROWS] = { KEY_TABLE(KEY_ROW) };
+#define LOOP_DOES(name, does) does,
+static const char *const loop_does[LOOP_COUNT] = { LOOP_TABLE(LOOP_DOES) };
+#undef LOOP_DOES
+#define BUTTON_DOES(name, word, does) does,
+static const char *const button_does[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_DOES) };
+#undef BUTTON_DOES
+static int row(int i) { return i < 0 || i >= KEY_ROWS ? 0 : i; }
+EXPORT(key_count) int web_key_count(void) { return KEY_ROWS; }
+EXPORT(key_name) const char *web_key_name(int i) { return keys[row(i)].key; }
+EXPORT(key_shown) const char *web_key_shown(int i) { return keys[row(i)].shown; }
+EXPORT(key_kind) int web_key_kind(int i) { return keys[row(i)].kind; }
+EXPORT(key_index) int web_key_index(int i) { return keys[row(i)].index; }
+EXPORT(loop_does) const char *web_loop_does(int i) { return loop_does[i < 0 || i >= LOOP_COUNT ? 0 : i]; }
+EXPORT(button_does) const char *web_button_does(int i) { return button_does[i < 0 || i >= BUTTON_COUNT ? 0 : i]; }
+
+/* The solver's settings (io.h SETTING_TABLE, in its units) of the core in
+ * use: the table's word, decimals and range, the value, the default;
+ * set returns 0, or -1 when the core refuses the value (nothing changed). */
+EXPORT(setting_count) int web_setting_count(void) { return CORE_SETTINGS; }
+EXPORT(setting_name) const char *web_setting_name(int i) { return core->setting_info(i).word; }
+EXPORT(setting_decimals) int web_setting_decimals(int i) { return core->setting_info(i).decimals; }
+EXPORT(setting_lo) int32_t web_setting_lo(int i) { return core->setting_info(i).lo; }
+EXPORT(setting_hi) int32_t web_setting_hi(int i) { return core->setting_info(i).hi; }
+EXPORT(setting_step) int32_t web_setting_step(int i) { return core->setting_info(i).step; }
+EXPORT(setting) int32_t web_setting(int i) { return core->setting(i); }
+EXPORT(setting_default) int32_t web_setting_default(int i) { return core->setting_default(i); }
+EXPORT(set) int web_set(int i, int32_t value) { return core->set(i, value); }
+EXPORT(defaults) void web_defaults(void) { core->defaults(); }
+
 EXPORT(button_count) int web_button_count(void) { return BUTTON_COUNT; }
 EXPORT(button_name) const char *web_button_name(int i) { return button_words[i]; }
 EXPORT(button_bit) uint32_t web_button_bit(int i) { return 1u << i; }
