@@ -114,11 +114,12 @@ static const int setting_decimals[SETTING_COUNT] = { SETTING_TABLE(SETTING_DECIM
 static int set_option(cli_options *o, int i, const char *v, char *err, size_t errlen)
 {
     const char *eq = strchr(v, '=');
-    int k;
-    for (k = 0; k < SETTING_COUNT; k++)
-        if (eq && strlen(setting_words[k]) == (size_t)(eq - v) && strncmp(v, setting_words[k], (size_t)(eq - v)) == 0)
-            break;
-    if (k == SETTING_COUNT)
+    int k = SETTING_COUNT;
+    if (eq)
+        for (k = 0; k < SETTING_COUNT; k++)
+            if (strlen(setting_words[k]) == (size_t)(eq - v) && strncmp(v, setting_words[k], (size_t)(eq - v)) == 0)
+                break;
+    if (!eq || k == SETTING_COUNT)
         return fail(err, errlen, "argument %d: --set '%s' is not NAME=VALUE with NAME one of%s", i, v,
                     SETTING_WORDS);
     if (cli_setting_parse(eq + 1, setting_decimals[k], &o->set[k]) < 0)

@@ -4,13 +4,16 @@
 # first). Rejects what the host's parser would reject.
 # Usage: awk -f script2c.awk firmware/io.h tests/demo.script
 FNR == NR {
-    # X(NAME, "word", "help") lines of BUTTON_TABLE
-    if (match($0, /X\([A-Z_]+, "[a-z_]+"/)) {
+    # X(NAME, "word", "help") lines of BUTTON_TABLE, from its #define to
+    # the first line that does not go on (the other tables are not buttons)
+    if ($0 ~ /^#define BUTTON_TABLE\(X\)/) table = 1
+    if (table && match($0, /X\([A-Z_]+, "[a-z_]+"/)) {
         entry = substr($0, RSTART + 2, RLENGTH - 2)
         split(entry, part, /, /)
         gsub(/"/, "", part[2])
         known[part[2]] = part[1]
     }
+    if ($0 !~ /\\$/) table = 0
     next
 }
 FNR == 1 { n = 0; last = 0 }
