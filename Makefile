@@ -260,7 +260,10 @@ build/cross/$(1)/%.o: %.S build/cross/$(1)/flags
 build/cross/$(1)/hal/programs/demo.o: build/cross/demo_script.h
 build/cross/$(1)/%.elf: build/cross/$(1)/$(or $($(2)_PROGRAMS),hal/programs)/%.o $$($(1)_OBJ) hal/$(2)/link.ld
 	$$($(2)_CC) $$($(2)_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=$$(basename $$@).map \
-	    -T hal/$(2)/link.ld -o $$@ $$< $$($(1)_OBJ) -lgcc
+	    -T hal/$(2)/link.ld -o $$@ $$(filter %.o,$$^) -lgcc
+# Every board's bench is the one benchmark (hal/programs/bench.h) with the
+# board's display, and a port's own lines where it has a program of its own.
+build/cross/$(1)/bench.elf: build/cross/$(1)/hal/programs/bench_game.o
 endef
 $(foreach p,$(CROSS_PORTS),$(eval $(call IMAGE,$(p),$(p),)))
 # The float build of the same physics, for the benchmark and the demo

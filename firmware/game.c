@@ -190,7 +190,19 @@ static void append(char *line, int *n, const char *s)
  * map, io.h), one space between two, into line. */
 static void button_keys(char *line, keys_id keys, int b)
 {
-    static const key_row keyboard[KEY_ROWS] = { KEY_TABLE(KEY_ROW) };
+    /* The keyboard's rows for buttons alone, each as the help names it:
+     * the help has no line for the loop's keys or the settings'. */
+#define HELP_ROW(kind, name, key, shown) HELP_ROW_##kind(name, shown)
+#define HELP_ROW_BUTTON(name, shown) { BUTTON_INDEX_##name, shown },
+#define HELP_ROW_LOOP(name, shown)
+#define HELP_ROW_LESS(name, shown)
+#define HELP_ROW_MORE(name, shown)
+    static const struct { uint8_t button; const char *shown; } keyboard[] = { KEY_TABLE(HELP_ROW) };
+#undef HELP_ROW
+#undef HELP_ROW_BUTTON
+#undef HELP_ROW_LOOP
+#undef HELP_ROW_LESS
+#undef HELP_ROW_MORE
 #define PAD_NAME(name, key, shown) [BUTTON_INDEX_##name] = shown,
     static const char *const pad[BUTTON_COUNT] = { PAD_TABLE(PAD_NAME) };
 #undef PAD_NAME
@@ -199,8 +211,8 @@ static void button_keys(char *line, keys_id keys, int b)
         if (pad[b]) append(line, &len, pad[b]);
         return;
     }
-    for (i = 0; i < KEY_ROWS; i++) {
-        if (keyboard[i].kind != KEY_BUTTON || keyboard[i].index != b || !keyboard[i].shown[0]) continue;
+    for (i = 0; i < (int)(sizeof keyboard / sizeof keyboard[0]); i++) {
+        if (keyboard[i].button != b || !keyboard[i].shown[0]) continue;
         if (len) append(line, &len, " ");
         append(line, &len, keyboard[i].shown);
     }

@@ -48,7 +48,7 @@ typedef struct {
  * (pause, a single step) and the settings back to the defaults, which the
  * core never sees as buttons. X(NAME, does), as the help says it. */
 #define LOOP_TABLE(X)                                                          \
-    X(PAUSE, "pause, go on") X(STEP, "one step") X(DEFAULTS, "settings to defaults")
+    X(PAUSE, "pause, go on") X(STEP, "one step") X(DEFAULTS, "default settings")
 
 /* The key map: every key of a keyboard (the terminal, host/term.c, and
  * the browser, hal/web: both expand this table, the page through the

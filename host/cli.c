@@ -88,6 +88,11 @@ void cli_setting_format(char *buf, size_t len, int32_t value, int decimals)
     char digits[8];
     int32_t unit = 1, frac, whole;
     int d, n;
+    if (value < 0 && len > 1) {
+        buf[0] = '-';
+        cli_setting_format(buf + 1, len - 1, value == INT32_MIN ? INT32_MAX : -value, decimals);
+        return;
+    }
     for (d = 0; d < decimals && d < 6; d++) unit *= 10;
     whole = value / unit;
     frac = value % unit;

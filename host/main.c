@@ -309,8 +309,8 @@ static void settings_keys(const term_input *in, char *note, size_t len, int *sho
 }
 
 /* The live help: the core's lines, then the pointer's, the loop's and
- * the settings' (with each one's value, * where it is not the default),
- * their words in the column the core's use. Returns the count. */
+ * the settings' (the keys down and up, the value, * where it is not the
+ * default), their words in the column the core's use. Returns the count. */
 static int live_help(char lines[][CORE_HELP_CHARS])
 {
 #define LOOP_DOES(name, does) does,
@@ -332,7 +332,7 @@ static int live_help(char lines[][CORE_HELP_CHARS])
         cli_keys_of(more, sizeof more, KEY_MORE, i);
         cli_setting_format(v, sizeof v, core->setting(i), info.decimals);
         snprintf(keys, sizeof keys, "%s %s", less, more);
-        snprintf(line, sizeof line, "%-*s%s -/+ %s%s", col, keys, info.word, v,
+        snprintf(line, sizeof line, "%-*s%s %s%s", col, keys, info.word, v,
                  core->setting(i) == core->setting_default(i) ? "" : "*");
         memcpy(lines[n], line, CORE_HELP_CHARS - 1);
         lines[n++][CORE_HELP_CHARS - 1] = '\0';

@@ -1,22 +1,25 @@
-/* bench.c: the Stellaris board's costs under QEMU's -icount: instructions
- * per physics frame and per drawn frame (128 x 64, grey conversion and SPI
- * included), SPI bytes per frame, and the stack peak. */
+/* bench.c: the Stellaris board's benchmark under QEMU's -icount: the one
+ * every board runs (hal/programs/bench.h), drawn on the OLED, and then the
+ * board's own costs: instructions per physics frame and per drawn frame
+ * (128 x 64, grey conversion and SPI included), SPI bytes per frame, and
+ * the stack peak. */
 #include "display.h"
 #include "ssd0323.h"
 #include "pl022.h"
 #include "../board.h"
+#include "../programs/bench.h"
 #include "../../firmware/game.h"
 
-#define CALIB_SPIN 1000000u
-
 static game g;
-static uint32_t per_tick_x1000; /* instructions per timer tick, times 1000 */
 
 static uint32_t since(uint32_t t0) { return (board_ticks() - t0) & board_tick_mask; }
 
-static uint32_t instructions(uint64_t ticks, uint32_t frames)
+/* The OLED's flush, counting what it is handed for bench_game. */
+static void (*oled_flush)(int x, int y, int w, int h);
+static void counted_flush(int x, int y, int w, int h)
 {
-    return (uint32_t)(ticks * per_tick_x1000 / 1000u / frames);
+    bench_flushed += (uint32_t)w * (uint32_t)h;
+    oled_flush(x, y, w, h);
 }
 
 /* Runs frames first..last of the game as it stands, with an impulse at
@@ -38,9 +41,9 @@ static void measure(const char *what, display *d, uint32_t frames, uint32_t hit)
     }
     board_write(what);
     board_write(": step ");
-    board_put_dec(instructions(step, frames));
+    board_put_dec(bench_instructions(step, frames));
     board_write(" draw ");
-    board_put_dec(instructions(draw, frames));
+    board_put_dec(bench_instructions(draw, frames));
     board_write(" spi-bytes ");
     board_put_dec((pl022_bytes - bytes0) / frames);
     board_write(" most ");
@@ -50,14 +53,13 @@ static void measure(const char *what, display *d, uint32_t frames, uint32_t hit)
 
 int main(void)
 {
-    display d = display_info();
-    uint32_t t0, ticks;
+    display d = display_info(), counted = d;
+    uint32_t t0;
     ssd0323_init();
-    board_timer_start();
-    t0 = board_ticks();
-    board_spin(CALIB_SPIN);
-    ticks = since(t0);
-    per_tick_x1000 = (uint32_t)(2000ull * CALIB_SPIN / ticks);
+    oled_flush = d.flush;
+    counted.flush = counted_flush;
+    display_invalidate();
+    bench_game(&counted);
 
     /* Chain2 from the start, then at rest (it is still by frame 600). */
     game_init(&g, 1, SCENE_chain2);
@@ -76,7 +78,7 @@ int main(void)
             draw += since(t0);
         }
         board_write("whole screen: draw ");
-        board_put_dec(instructions(draw, 60));
+        board_put_dec(bench_instructions(draw, 60));
         board_write(" spi-bytes ");
         board_put_dec((pl022_bytes - b0) / 60);
         board_write("\n");

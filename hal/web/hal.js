@@ -66,6 +66,7 @@
         return +m[1] * 10 ** decimals + (m[2] ? +m[2].padEnd(decimals, '0') : 0);
     }
     function settingText(v, decimals) {
+        if (v < 0) return `-${settingText(-v, decimals)}`;
         const unit = 10 ** decimals, whole = Math.floor(v / unit), frac = v % unit;
         return frac ? `${whole}.${String(frac).padStart(decimals, '0').replace(/0+$/, '')}` : String(whole);
     }
