@@ -65,18 +65,21 @@ static void ops(void)
      * the springs' pass), and one stick pass, the step with one pass less
      * the step with none, over the stick count. */
     {
-        static sim_world w0, w1;
+        /* One copy of the world, taken afresh for each step: the M0's
+         * 16 KB hold the stack's peak above the benchmark's state only
+         * with room for no second. */
+        static sim_world w;
         const sim_body *body = &g.world.body[0];
         game_init(&g, 1, SCENE_ragdoll);
         for (i = 0; i < 120; i++) game_step(&g, 0);
-        w0 = g.world;
-        w1 = g.world;
+        w = g.world;
         t0 = board_ticks();
-        world_step(&w0, 0);
+        world_step(&w, 0);
         total = since(t0);
         line("op", "step0", total, 1);
+        w = g.world;
         t0 = board_ticks();
-        world_step(&w1, 1);
+        world_step(&w, 1);
         line("op", "stick", since(t0) - total, (uint32_t)(body->nlinks - body->nsprings));
     }
 }
