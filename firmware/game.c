@@ -203,7 +203,7 @@ static void button_keys(char *line, keys_id keys, int b)
 #undef HELP_ROW_LOOP
 #undef HELP_ROW_LESS
 #undef HELP_ROW_MORE
-#define PAD_NAME(name, key, shown) [BUTTON_INDEX_##name] = shown,
+#define PAD_NAME(name, key, shown) [BUTTON_INDEX_##name] = (shown),
     static const char *const pad[BUTTON_COUNT] = { PAD_TABLE(PAD_NAME) };
 #undef PAD_NAME
     int i, len = 0;

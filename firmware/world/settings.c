@@ -10,7 +10,7 @@ static const int32_t highs[SETTING_COUNT] = { SETTING_TABLE(SETTING_HI) };
 #undef SETTING_LO
 #undef SETTING_HI
 #define SETTING_IN_RANGE(name, word, decimals, lo, hi, step)                                     \
-    _Static_assert(SETTING_DEFAULT_##name >= lo && SETTING_DEFAULT_##name <= hi, "the default of " word);
+    _Static_assert(SETTING_DEFAULT_##name >= (lo) && SETTING_DEFAULT_##name <= (hi), "the default of " word);
 SETTING_TABLE(SETTING_IN_RANGE)
 #undef SETTING_IN_RANGE
 
