@@ -384,7 +384,7 @@ include hal/stellaris/board.mk
 # the page's bytes, instructions per frame) sit in marked blocks that
 # tests/docs_figures.sh writes from the build; make test checks them
 # against the build exactly. The stack peaks come from make qemu-test.
-FIGURE_DEPS = $(BENCH_ELF) build/cross/stellaris/bench.elf $(WEB_PAGE)
+FIGURE_DEPS = $(BENCH_ELF) build/cross/stellaris/bench.elf $(STELLARIS_ELF) $(WEB_PAGE)
 docs-figures: qemu-test $(FIGURE_DEPS)
 	tests/docs_figures.sh --measure --update
 
