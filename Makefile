@@ -43,7 +43,7 @@ RENDER_SRC = $(addprefix firmware/render/,render.c shapes.c balls.c bars.c wood.
 # The world's stages (firmware/world/); the lab's methods are built only
 # into the lab (LAB_METHODS_SRC, with WORLD_LAB_METHODS: LABOBJ below).
 WORLD_SRC = firmware/world/build.c firmware/world/step.c firmware/world/walls.c \
-            firmware/world/passes.c firmware/world/rigid.c firmware/world/push.c
+            firmware/world/passes.c firmware/world/rigid.c firmware/world/push.c firmware/world/settings.c
 LAB_METHODS_SRC = firmware/world/lab_methods.c
 FW_SRC   = firmware/q16.c $(WORLD_SRC) firmware/scene.c firmware/ragdoll.c \
            firmware/game.c $(RENDER_SRC) firmware/font.c firmware/crc32.c firmware/sound.c
@@ -147,7 +147,8 @@ build/test/suites.h: FORCE
 	@sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) | cmp -s - $@ || \
 	    sed -n 's/^TEST_SUITE(\([a-z0-9_]*\).*/SUITE(\1)/p' $(SUITE_SRC) > $@
 build/obj/san/tests/unit/test_main.o: build/test/suites.h
-build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ)
+build/test/unit: $(call obj,san,$(FW_SRC) $(HOST_SRC) host/term.c $(LAB_SRC) $(STAB_SRC) $(TEST_SRC)) $(LAB_TEST_OBJ) \
+                 $(CORE_TEST_OBJ)
 	$(call link,$(CC),$(SAN)) -lm
 build/test/smoke_float: $(call obj,san-float,$(FW_SRC) $(SMOKE_SRC))
 	$(call link,$(CC),$(SAN)) -lm
@@ -212,7 +213,7 @@ clean:
 # port shares (semihosting, C library stand-ins), and the port's startup
 # code and linker script. No C library: -nostdlib, libgcc for what the core
 # lacks (division on M0, 64-bit division everywhere). The machine each
-# port runs on under QEMU is in tests/qemu_for.sh.
+# port runs on under QEMU is in tests/boards/qemu_for.sh.
 CROSS_PORTS = cortex-m0 cortex-m3 cortex-m4 riscv32
 DEMO_FRAMES = 1800
 DEMO_CRC_EVERY = 180
@@ -259,7 +260,10 @@ build/cross/$(1)/%.o: %.S build/cross/$(1)/flags
 build/cross/$(1)/hal/programs/demo.o: build/cross/demo_script.h
 build/cross/$(1)/%.elf: build/cross/$(1)/$(or $($(2)_PROGRAMS),hal/programs)/%.o $$($(1)_OBJ) hal/$(2)/link.ld
 	$$($(2)_CC) $$($(2)_ARCH) -nostdlib -Wl,--gc-sections -Wl,-Map=$$(basename $$@).map \
-	    -T hal/$(2)/link.ld -o $$@ $$< $$($(1)_OBJ) -lgcc
+	    -T hal/$(2)/link.ld -o $$@ $$(filter %.o,$$^) -lgcc
+# Every board's bench is the one benchmark (hal/programs/bench.h) with the
+# board's display, and a port's own lines where it has a program of its own.
+build/cross/$(1)/bench.elf: build/cross/$(1)/hal/programs/bench_game.o
 endef
 $(foreach p,$(CROSS_PORTS),$(eval $(call IMAGE,$(p),$(p),)))
 # The float build of the same physics, for the benchmark and the demo
@@ -325,7 +329,7 @@ endef
 $(eval $(call LABOBJ,build/lab/lab-q16.o,lab,q16))
 $(eval $(call LABOBJ,build/lab/lab-float.o,lab-float,float))
 $(eval $(call LABOBJ,build/lab/lab-double.o,lab-double,double))
-# The same, sanitized, for tests/test_lab.c.
+# The same, sanitized, for tests/unit/test_lab.c.
 $(eval $(call LABOBJ,build/test/lab-q16.o,san-lab,q16))
 $(eval $(call LABOBJ,build/test/lab-float.o,san-lab-float,float))
 $(eval $(call LABOBJ,build/test/lab-double.o,san-lab-double,double))
@@ -380,7 +384,7 @@ include hal/stellaris/board.mk
 # the page's bytes, instructions per frame) sit in marked blocks that
 # tests/static/docs_figures.sh writes from the build; make test checks them
 # against the build exactly. The stack peaks come from make qemu-test.
-FIGURE_DEPS = $(BENCH_ELF) build/cross/stellaris/bench.elf $(WEB_PAGE)
+FIGURE_DEPS = $(BENCH_ELF) build/cross/stellaris/bench.elf $(STELLARIS_ELF) $(WEB_PAGE)
 docs-figures: qemu-test $(FIGURE_DEPS)
 	tests/static/docs_figures.sh --measure --update
 

@@ -8,6 +8,7 @@
 static void launch(game *g)
 {
     scene_build(&g->world, (scene_id)g->scene, scene_scale(g->scale_level));
+    world_apply_springs(&g->world, &g->settings);
     ragdoll_ai_reset(&g->ai);
     render_forget(&g->drawn);
 }
@@ -27,7 +28,26 @@ void game_init(game *g, uint32_t seed, scene_id first)
     g->pointer_at = v2(0, 0);
     sound_init(&g->voice);
     render_init(&g->drawn);
+    world_settings_default(&g->settings);
     launch(g);
+}
+
+int game_set(game *g, int which, int32_t value)
+{
+    if (world_settings_set(&g->settings, which, value) < 0) return -1;
+    world_apply_springs(&g->world, &g->settings);
+    return 0;
+}
+
+int32_t game_setting(const game *g, int which)
+{
+    return which >= 0 && which < SETTING_COUNT ? g->settings.value[which] : 0;
+}
+
+void game_defaults(game *g)
+{
+    world_settings_default(&g->settings);
+    world_apply_springs(&g->world, &g->settings);
 }
 
 static void impulse(game *g)
@@ -122,7 +142,7 @@ game_events game_step(game *g, uint32_t buttons)
     if (pressed & BTN_IMPULSE) impulse(g);
     grab(g);
 
-    world_step(w, SIM_ITERATIONS);
+    world_solve(w, &g->settings.solver);
     scene_repair(w, (scene_id)g->scene);
 
     for (b = 0; b < w->nbodies; b++) {
@@ -166,6 +186,38 @@ static void append(char *line, int *n, const char *s)
     line[*n] = '\0';
 }
 
+/* The keys of button b the help names on this kind of platform (the key
+ * map, io.h), one space between two, into line. */
+static void button_keys(char *line, keys_id keys, int b)
+{
+    /* The keyboard's rows for buttons alone, each as the help names it:
+     * the help has no line for the loop's keys or the settings'. */
+#define HELP_ROW(kind, name, key, shown) HELP_ROW_##kind(name, shown)
+#define HELP_ROW_BUTTON(name, shown) { BUTTON_INDEX_##name, shown },
+#define HELP_ROW_LOOP(name, shown)
+#define HELP_ROW_LESS(name, shown)
+#define HELP_ROW_MORE(name, shown)
+    static const struct { uint8_t button; const char *shown; } keyboard[] = { KEY_TABLE(HELP_ROW) };
+#undef HELP_ROW
+#undef HELP_ROW_BUTTON
+#undef HELP_ROW_LOOP
+#undef HELP_ROW_LESS
+#undef HELP_ROW_MORE
+#define PAD_NAME(name, key, shown) [BUTTON_INDEX_##name] = (shown),
+    static const char *const pad[BUTTON_COUNT] = { PAD_TABLE(PAD_NAME) };
+#undef PAD_NAME
+    int i, len = 0;
+    if (keys == KEYS_GAMEPAD) {
+        if (pad[b]) append(line, &len, pad[b]);
+        return;
+    }
+    for (i = 0; i < (int)(sizeof keyboard / sizeof keyboard[0]); i++) {
+        if (keyboard[i].button != b || !keyboard[i].shown[0]) continue;
+        if (len) append(line, &len, " ");
+        append(line, &len, keyboard[i].shown);
+    }
+}
+
 int game_help_lines(const game *g, char lines[GAME_HELP_LINES][GAME_HELP_CHARS])
 {
 #define BUTTON_DOES(name, word, does) does,
@@ -174,18 +226,18 @@ int game_help_lines(const game *g, char lines[GAME_HELP_LINES][GAME_HELP_CHARS])
 #define BUTTON_WORD(name, word, does) word,
     static const char *const words[BUTTON_COUNT] = { BUTTON_TABLE(BUTTON_WORD) };
 #undef BUTTON_WORD
-#define KEY_NAMES(name, keyboard, gamepad) [BUTTON_INDEX_##name] = { keyboard, gamepad },
-    static const char *const keys[BUTTON_COUNT][2] = { KEY_TABLE(KEY_NAMES) };
-#undef KEY_NAMES
     /* Quitting comes last in the help, as it does in a menu. */
     static const uint8_t order[BUTTON_COUNT] = {
         BUTTON_INDEX_HELP, BUTTON_INDEX_RESTART, BUTTON_INDEX_NEXT, BUTTON_INDEX_IMPULSE,
         BUTTON_INDEX_SCREENSHOT, BUTTON_INDEX_SCALE_UP, BUTTON_INDEX_SCALE_DOWN, BUTTON_INDEX_QUIT,
     };
-    const char *key[BUTTON_COUNT];
+    char key[BUTTON_COUNT][GAME_HELP_CHARS];
     int i, n = 1, col = 0;
     for (i = 0; i < BUTTON_COUNT; i++) {
-        key[i] = g->keys == KEYS_WORDS ? words[i] : keys[i][g->keys == KEYS_GAMEPAD];
+        int len = 0;
+        key[i][0] = '\0';
+        if (g->keys == KEYS_WORDS) append(key[i], &len, words[i]);
+        else button_keys(key[i], (keys_id)g->keys, i);
         if (length(key[i]) > col) col = length(key[i]);
     }
     i = 0;

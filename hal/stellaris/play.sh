@@ -4,7 +4,7 @@
 # Usage: hal/stellaris/play.sh TOY.elf
 set -u
 # shellcheck source=tests/boards/qemu_for.sh
-. "$(dirname "$0")/../../tests/qemu_for.sh"
+. "$(dirname "$0")/../../tests/boards/qemu_for.sh"
 elf=${1:?usage: hal/stellaris/play.sh TOY.elf}
 backends=$(qemu-system-arm -display help 2>/dev/null)
 display=

@@ -33,7 +33,7 @@ build/web/names-%.h: $(WEB_Q16_OBJ)
 $(call obj,wasm-float,$(CORE_SRC)): build/web/names-float.h
 $(call obj,wasm-double,$(CORE_SRC)): build/web/names-double.h
 WEB_PAGE = build/web/index.html
-# What make test needs built for tests/web_test.sh.
+# What make test needs built for tests/web/web_test.sh.
 WEB_TEST_DEPS = $(WEB_PAGE)
 
 .PHONY: web web-test web-bench web-shot

@@ -1,6 +1,6 @@
 /* stability_kernels.c: the mass-spring chain under three integrators and a
  * chain of sticks under two relaxations, in Q16.16 (firmware/q16.h) and in
- * float, for make stability (host/stability.c) and tests/test_stability.c. */
+ * float, for make stability (host/stability.c) and tests/unit/test_stability.c. */
 #include "stability_kernels.h"
 
 #include <math.h>
