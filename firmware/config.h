@@ -129,6 +129,25 @@
 #define SIM_MAX_SPEED SC_INT(24)
 #endif
 
+/* The pointer's hand (world.h sim_hand): the held ball's motion changes by
+ * at most SIM_HAND_ACCEL units a frame per frame per axis (scaled), so that
+ * a fast pointer does not pull the body faster than the passes can carry
+ * it, and the held body takes at most SIM_HAND_PASSES passes over its
+ * sticks (a body hanging from a hand never converges early: each pass costs
+ * the M0 its budget). 5/4 and 8 keep every stick within 5% in the lab's
+ * hand runs (lab hand: 4.4%, the rigid hand of before 40%) and the held
+ * frame within the M0's budget; the other hands' figures are there too
+ * (docs/speed-and-accuracy.md, "Grab and throw"). */
+#ifndef SIM_HAND
+#define SIM_HAND HAND_LIMITED
+#endif
+#ifndef SIM_HAND_ACCEL
+#define SIM_HAND_ACCEL SC_RATIO(5, 4)
+#endif
+#ifndef SIM_HAND_PASSES
+#define SIM_HAND_PASSES 8
+#endif
+
 /* Impacts slower than this (units per frame, scale 1) do not bounce: a
  * ball resting on the floor sinks by one frame's gravity, 0.2, each frame,
  * and must stay resting. Twice that leaves real bounces alone. */

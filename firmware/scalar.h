@@ -42,6 +42,7 @@ static inline Q16_INLINE scalar sc_div_frac(scalar a, scalar b) { return q16_div
 static inline scalar sc_muldiv(scalar a, scalar b, scalar c) { return q16_muldiv(a, b, c); }
 static inline Q16_INLINE scalar sc_half(scalar a) { return a / 2; }
 static inline scalar sc_hypot(scalar dx, scalar dy) { return q16_hypot(dx, dy); }
+static inline scalar sc_sqrt(scalar a) { return q16_sqrt(a); }
 
 /* Sums of world coordinates and link corrections, which stay far inside
  * Q16.16's range (the window is 2^26 LSB across): no saturation needed,
@@ -95,6 +96,7 @@ static inline Q16_INLINE scalar sc_half(scalar a) { return a * (scalar)0.5; }
 /* Built in, so it compiles to the FPU instruction with -fno-math-errno and
  * the firmware still references no libm symbol on the host. */
 static inline scalar sc_hypot(scalar dx, scalar dy) { return SC_SQRT(dx * dx + dy * dy); }
+static inline scalar sc_sqrt(scalar a) { return SC_SQRT(a); }
 static inline scalar sc_add_in(scalar a, scalar b) { return a + b; }
 static inline scalar sc_sub_in(scalar a, scalar b) { return a - b; }
 static inline int sc_between(scalar x, scalar lo, scalar hi) { return x >= lo && x <= hi; }

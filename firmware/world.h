@@ -31,6 +31,22 @@ typedef struct {
     scalar hit;           /* fastest edge impact in the last step, units/frame */
 } sim_body;
 
+/* How the pointer's hand moves the ball it holds (world_grab). */
+typedef enum {
+    HAND_RIGID,   /* of infinite mass, at the speed cap straight for the pointer */
+    HAND_LIMITED, /* of infinite mass, its motion changing by at most `accel` a
+                   * frame, braking in time to stop at the pointer */
+    HAND_SOFT     /* the same motion given to a ball that keeps its mass: the
+                   * passes move it like any other */
+} hand_kind;
+
+typedef struct {
+    uint8_t kind;         /* hand_kind */
+    scalar accel;         /* units per frame per frame per axis at scale 1 */
+    uint8_t passes;       /* the held body's stick passes at most; 0: the
+                           * solver's iterations */
+} sim_hand;
+
 typedef struct sim_world {
     sim_point pt[POOL_POINTS];
     sim_link ln[POOL_LINKS];
@@ -41,6 +57,7 @@ typedef struct sim_world {
     scalar widest;        /* the largest ball's radius (world_add_point) */
     uint8_t grabbed;      /* the point a pointer holds, or WORLD_NONE */
     vec2 grab_at;         /* where it holds it */
+    sim_hand hand;        /* how it follows (config.h SIM_HAND) */
 } sim_world;
 
 #define WORLD_NONE 255u
@@ -115,9 +132,10 @@ sim_solver world_solver(int iterations);
 /* world_solve with world_solver(iterations). */
 void world_step(sim_world *w, int iterations);
 
-/* Grabs `point` and holds it at `at` (it goes there each step, inside the
- * window, as a point of infinite mass: the links it pulls move their other
- * ends only), until world_release; its motion then carries on. */
+/* Grabs `point` and holds it at `at` (it goes there inside the window, as
+ * w->hand says: with the firmware's hand as a point of infinite mass whose
+ * motion changes by a bounded step a frame, so that the relaxation can carry
+ * the body along), until world_release; its motion then carries on. */
 void world_grab(sim_world *w, int point, vec2 at);
 void world_release(sim_world *w);
 

@@ -100,6 +100,7 @@ static void a_chain_held_by_one_end_hangs_straight_down(void)
 static void a_throw_keeps_the_pointers_motion(void)
 {
     double vx, vy;
+    int k;
     game_init(&g, 1, SCENE_chain2);
     run(120);
     press_on(2);
@@ -115,12 +116,17 @@ static void a_throw_keeps_the_pointers_motion(void)
     /* A throw faster than the speed cap is capped like any motion: the
      * step moves the ball by the cap at most (a copy stepped without the
      * stick passes, which then correct its position as any other's), and
-     * it keeps that much of the throw. */
+     * it keeps that much of the throw. The hand speeds the ball up by
+     * SIM_HAND_ACCEL a frame, so the pointer jumps 940 units ahead and the
+     * ball, at the cap well before it gets there, is let go on the way (the
+     * hand brakes as it nears the pointer). */
     game_init(&g, 1, SCENE_chain2);
     run(120);
     press_on(2);
-    drag_to(300, 300, 30);
-    drag_to(900, 300, 2);
+    drag_to(60, 300, 30);
+    run(60);
+    game_point_world(&g, v2(SC_INT(1000), SC_INT(300)), 1);
+    for (k = 0; k < 100 && units(pt(2)->pos.x) < 650; k++) game_step(&g, 0);
     release();
     {
         sim_world free_flight = g.world;
@@ -214,11 +220,12 @@ static void woody_lifted_by_the_head_and_dropped_gets_up(void)
             CHECK_EQ(g.world.grabbed, RD_HEAD);
             top = WORLD_H - units(pt(RD_HEAD)->radius);
             drag_to(300, top, 60); /* up to the top, off to one side */
-            /* held 2 s: he hangs, and does not fling himself out of the hand */
+            /* held 2 s after the half second the hand may take to get
+             * there: he hangs, and does not fling himself out of the hand */
             lifted = 1;
-            for (f = 0; f < 120; f++) {
+            for (f = 0; f < 30 + 120; f++) {
                 game_step(&g, 0);
-                lifted &= units(pt(RD_HEAD)->pos.y) >= top - 1e-3;
+                if (f >= 30) lifted &= units(pt(RD_HEAD)->pos.y) >= top - 1e-3;
             }
             CHECK_MSG(lifted, "scale level %d seed %u: the head left the hand", level, (unsigned)seed);
             CHECK(units(pt(RD_LFOOT)->pos.y) > 100 * scale); /* dangling */
@@ -233,11 +240,110 @@ static void woody_lifted_by_the_head_and_dropped_gets_up(void)
                         level, (unsigned)seed);
         }
         fprintf(stderr, "    scale level %d: %d of 10 seeds up in the middle\n", level, ok);
-        CHECK_MSG(ok >= 9, "scale level %d: %d of 10 seeds stood up in the middle after the drop", level, ok);
+        CHECK_MSG(ok == 10, "scale level %d: %d of 10 seeds stood up in the middle after the drop", level, ok);
     }
+}
+
+/* The hand catches up with a pointer that stops: within half a second of
+ * the pointer's jump 150 units away, whatever it holds (Woody by the head,
+ * a hand or a foot, a chain's ball, a wheel's), the ball is on the pointer
+ * within 1e-3 units, and stays there. */
+static void the_held_ball_reaches_a_still_pointer_within_half_a_second(void)
+{
+    static const struct { int scene, point; } held[] = {
+        { SCENE_ragdoll, RD_HEAD }, { SCENE_ragdoll, RD_LHAND }, { SCENE_ragdoll, RD_RFOOT },
+        { SCENE_chain4, 4 }, { SCENE_wheel6, 7 },
+    };
+    int k, f;
+    for (k = 0; k < (int)(sizeof held / sizeof held[0]); k++) {
+        double x, y, worst = 0;
+        int reached = -1;
+        game_init(&g, 1, (scene_id)held[k].scene);
+        run(120);
+        press_on(held[k].point);
+        CHECK_EQ(g.world.grabbed, held[k].point);
+        x = units(pt(held[k].point)->pos.x);
+        y = units(pt(held[k].point)->pos.y) + 150;
+        game_point_world(&g, v2(from_units(x), from_units(y)), 1);
+        for (f = 1; f <= 90; f++) {
+            double d;
+            game_step(&g, 0);
+            d = hypot(units(pt(held[k].point)->pos.x) - x, units(pt(held[k].point)->pos.y) - y);
+            if (reached < 0 && d <= 1e-3) reached = f;
+            if (reached >= 0) worst = fmax(worst, d);
+        }
+        CHECK_MSG(reached >= 0 && reached <= 30, "scene %d point %d: on the pointer after %d frames",
+                  held[k].scene, held[k].point, reached);
+        CHECK_MSG(worst <= 1e-3, "scene %d point %d: %.4f units off the pointer once there", held[k].scene,
+                  held[k].point, worst);
+    }
+}
+
+/* The worst stick of the scene's stick body (all of Woody's sticks) off its
+ * length, relative. */
+static double worst_stick(void)
+{
+    const sim_world *w = &g.world;
+    double worst = 0;
+    int i;
+    for (i = 0; i < w->nlinks; i++) {
+        const sim_link *l = &w->ln[i];
+        double dx, dy;
+        if (l->kind != LINK_STICK) continue;
+        dx = units(w->pt[l->a].pos.x) - units(w->pt[l->b].pos.x);
+        dy = units(w->pt[l->a].pos.y) - units(w->pt[l->b].pos.y);
+        worst = fmax(worst, fabs(sqrt(dx * dx + dy * dy) - units(l->rest)) / units(l->rest));
+    }
+    return worst;
+}
+
+/* Bones hold in a hand: Woody yanked across the window and back by his
+ * head, a hand and a foot, and whirled round faster than the speed cap by
+ * the head; a chain's and a wheel's ball the same: in every frame held and
+ * the second after the release, every stick within 5% of its length, and
+ * within 0.5% once settled 5 s after, at every scale. */
+static void sticks_hold_while_dragged_at_any_speed(void)
+{
+    static const struct { int scene, point; } held[] = {
+        { SCENE_ragdoll, RD_HEAD }, { SCENE_ragdoll, RD_LHAND }, { SCENE_ragdoll, RD_LFOOT },
+        { SCENE_chain3, 3 }, { SCENE_wheel5, 6 },
+    };
+    int k, f, level, whirl;
+    for (level = 0; level < SCALE_LEVELS; level++)
+        for (k = 0; k < (int)(sizeof held / sizeof held[0]); k++)
+            for (whirl = 0; whirl < 2; whirl++) {
+                double held_worst = 0, settled = 0;
+                int i;
+                game_init(&g, 1, (scene_id)held[k].scene);
+                for (i = 0; i < level; i++) game_step(&g, BTN_SCALE_DOWN);
+                run(120);
+                press_on(held[k].point);
+                CHECK_EQ(g.world.grabbed, held[k].point);
+                for (f = 0; f < 160; f++) {
+                    /* across in a frame and back; or round a circle of 200
+                     * units at 31 units a frame */
+                    double a = 6.283185307179586 * f / 40;
+                    double x = whirl ? 512 + 200 * cos(a) : f < 80 ? 950 : 80, y = whirl ? 420 + 200 * sin(a) : 700;
+                    game_point_world(&g, v2(from_units(x), from_units(y)), 1);
+                    game_step(&g, 0);
+                    held_worst = fmax(held_worst, worst_stick());
+                }
+                release();
+                for (f = 0; f < 360; f++) {
+                    run(1);
+                    if (f < 60) held_worst = fmax(held_worst, worst_stick());
+                    if (f >= 300) settled = fmax(settled, worst_stick());
+                }
+                CHECK_MSG(held_worst <= 0.05 && settled <= 0.005,
+                          "scale level %d, scene %d point %d %s: sticks %.2f%% off in the hand, %.3f%% settled",
+                          level, held[k].scene, held[k].point, whirl ? "whirled" : "yanked", 100 * held_worst,
+                          100 * settled);
+            }
 }
 
 TEST_SUITE(grab, TEST(a_press_grabs_the_nearest_ball_within_reach), TEST(a_chain_held_by_one_end_hangs_straight_down),
            TEST(a_throw_keeps_the_pointers_motion), TEST(the_window_holds_a_grabbed_ball),
            TEST(scale_and_scene_changes_drop_the_grab), TEST(the_hash_covers_the_pointer),
-           TEST(woody_lifted_by_the_head_and_dropped_gets_up));
+           TEST(woody_lifted_by_the_head_and_dropped_gets_up),
+           TEST(the_held_ball_reaches_a_still_pointer_within_half_a_second),
+           TEST(sticks_hold_while_dragged_at_any_speed));

@@ -12,6 +12,9 @@ void world_clear(sim_world *w, scalar scale)
     w->widest = 0;
     w->grabbed = WORLD_NONE;
     w->grab_at = v2(0, 0);
+    w->hand.kind = SIM_HAND;
+    w->hand.accel = SIM_HAND_ACCEL;
+    w->hand.passes = SIM_HAND_PASSES;
 }
 
 void world_grab(sim_world *w, int point, vec2 at)

@@ -29,6 +29,7 @@ typedef struct {
     scalar still_ragdoll; /* the same for Woody */
     scalar settle;    /* motion per step held still */
     scalar rigid;     /* rigid_impact's threshold, units per step; 0: none */
+    scalar hand;      /* the hand's largest change of motion, units per step per step, scaled */
     int steps;        /* steps a frame */
     int methods;      /* any of the lab's methods is asked for */
 } step_rates;
@@ -37,6 +38,13 @@ typedef struct {
 static inline int body_grabbed(const sim_world *w, const sim_body *body)
 {
     return w->grabbed >= body->first_point && w->grabbed < body->first_point + body->npoints;
+}
+
+/* Whether the passes hold one of the body's points still: a hand of
+ * infinite mass holds it (a soft one leaves the passes alone). */
+static inline int body_held(const sim_world *w, const sim_body *body)
+{
+    return w->hand.kind != HAND_SOFT && body_grabbed(w, body);
 }
 
 /* ---- the window (walls.c) */
@@ -124,9 +132,11 @@ static inline Q16_INLINE void link_update(sim_point *p0, sim_point *p1, const in
  * than `still` in a coordinate. */
 int pass_free(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in, scalar still,
               scalar over);
-/* The same while the pointer holds point `grabbed`. */
+/* The same while the pointer holds point `grabbed` still; over as for
+ * pass_free, the held end's links too (the free end then takes over times
+ * the whole correction, which still converges for over below 2). */
 int pass_grabbed(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in, scalar still,
-                 int grabbed);
+                 int grabbed, scalar over);
 /* Every body's passes, the plain ones the firmware's solver takes. */
 void relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r);
 
@@ -150,7 +160,7 @@ static inline const sim_link *relax_springs(sim_world *w, const sim_solver *s, c
 {
     const sim_link *first = &w->ln[body->first_link], *sticks = first + body->nsprings;
     if (s->springs == SPRINGS_EACH_PASS) sticks = first;
-    else if (body_grabbed(w, body)) pass_grabbed(w, first, sticks, fast, in, 0, w->grabbed);
+    else if (body_held(w, body)) pass_grabbed(w, first, sticks, fast, in, 0, w->grabbed, 0);
     else pass_free(w, first, sticks, fast, in, 0, 0);
     w->solves = (uint16_t)(w->solves + (sticks - first));
     return sticks;

@@ -241,13 +241,13 @@ void lab_relax(sim_world *w, const sim_solver *s, const step_rates *r, const inn
     how.heavy = s->wall_mass > 1 ? how.contact : 0;
     how.in = in;
     how.fast = s->solve == LINK_FAST;
-    how.grabbed = w->grabbed == WORLD_NONE ? -1 : w->grabbed;
+    how.grabbed = w->grabbed == WORLD_NONE || w->hand.kind == HAND_SOFT ? -1 : w->grabbed;
     how.project = s->walls == WALLS_EACH_PASS;
     for (b = 0; b < w->nbodies; b++) {
         const sim_body *body = &w->body[b];
         const sim_link *sticks = relax_springs(w, s, body, in, how.fast);
         uint32_t mine = POINT_MASK(body->first_point + body->npoints) & ~POINT_MASK(body->first_point);
-        int grabbed = body_grabbed(w, body);
+        int grabbed = body_held(w, body);
         lab_body_passes(w, s, r, body, sticks, body->first_link + body->nlinks - (int)(sticks - w->ln), &how,
                         grabbed || (how.heavy & mine) != 0 || how.project, (how.contact & mine) != 0);
     }

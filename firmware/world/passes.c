@@ -75,15 +75,16 @@ int pass_free(sim_world *w, const sim_link *l, const sim_link *end, int fast, co
 }
 
 Q16_NOINLINE int pass_grabbed(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in,
-                              scalar still, int grabbed)
+                              scalar still, int grabbed, scalar over)
 {
-    return run_pass(w, l, end, fast, in, still, grabbed, 0);
+    return run_pass(w, l, end, fast, in, still, grabbed, over);
 }
 
 /* Bodies share no links, so relaxing them one after another is the same
  * Gauss-Seidel sweep as interleaving their passes. Each body's springs
- * once, then up to s->iterations passes over its sticks, until one moves
- * no end by more than the body's `still`. */
+ * once, then up to s->iterations passes over its sticks (the held body's
+ * up to w->hand.passes, if fewer), until one moves no end by more than the
+ * body's `still`. */
 void relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     inner_box in = inner_of(w);
@@ -91,12 +92,15 @@ void relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r)
     for (b = 0; b < w->nbodies; b++) {
         const sim_body *body = &w->body[b];
         const sim_link *sticks = relax_springs(w, s, body, &in, fast), *end = &w->ln[body->first_link + body->nlinks];
-        int grabbed = body_grabbed(w, body);
+        int held = body_held(w, body), passes = s->iterations;
         scalar still = body->kind == BODY_RAGDOLL ? r->still_ragdoll : r->still;
-        for (it = 0; it < s->iterations; it++) {
+        if (held && w->hand.passes > 0 && w->hand.passes < passes) passes = w->hand.passes;
+        for (it = 0; it < passes; it++) {
+            /* the rigid hand's passes as they were, plain */
+            scalar over = held && w->hand.kind == HAND_RIGID ? 0 : over_of(s, body, it);
             w->solves = (uint16_t)(w->solves + (end - sticks));
-            if (!(grabbed ? pass_grabbed(w, sticks, end, fast, &in, still, w->grabbed)
-                          : pass_free(w, sticks, end, fast, &in, still, over_of(s, body, it))))
+            if (!(held ? pass_grabbed(w, sticks, end, fast, &in, still, w->grabbed, over)
+                       : pass_free(w, sticks, end, fast, &in, still, over)))
                 break;
         }
     }

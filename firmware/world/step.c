@@ -24,6 +24,7 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
     r.still_ragdoll = s->still_ragdoll;
     r.settle = s->settle;
     r.rigid = sc_mul(s->rigid, w->scale);
+    r.hand = sc_mul(w->hand.accel, w->scale);
     r.steps = n;
 #if WORLD_LAB_METHODS
     r.methods = s->sweep != SWEEP_FORWARD || s->walls != WALLS_EACH_LINK || s->extra || s->shock != SHOCK_NONE ||
@@ -40,21 +41,58 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
         r.still_ragdoll = sc_div(r.still_ragdoll, ns);
         r.settle = sc_div(r.settle, ns);
         r.rigid = sc_div(r.rigid, ns);
+        r.hand = sc_div(r.hand, sc_mul(ns, ns));
         r.damping = sc_sub(SC_INT(1), sc_div(sc_sub(SC_INT(1), r.damping), ns));
     }
     return r;
 }
 
+/* The hand's motion of the held ball along one axis this step: from u,
+ * the motion it has, towards the pointer d away, changing by at most a and
+ * never faster than vmax. Within reach it steps onto the pointer exactly;
+ * else it heads for the fastest motion v from which steps slowing by a stop
+ * within d, v (v + a) / 2a = d (d taken at most 600 units, so that 2 a d
+ * stays in Q16.16's range for a up to 24). */
+static scalar hand_axis(scalar u, scalar d, scalar a, scalar vmax)
+{
+    int away = d < 0;
+    scalar v, half = sc_half(a);
+    if (away) {
+        d = sc_neg(d);
+        u = sc_neg(u);
+    }
+    if (d <= a && sc_between(sc_sub(d, u), sc_neg(a), a)) v = d;
+    else {
+        v = sc_sub(sc_sqrt(sc_add(sc_mul(sc_add(a, a), sc_min(d, SC_INT(600))), sc_mul(half, half))), half);
+        v = sc_clamp(sc_clamp(v, sc_sub(u, a), sc_add(u, a)), sc_neg(vmax), vmax);
+    }
+    return away ? sc_neg(v) : v;
+}
+
+/* Where the hand takes the held ball p this step, inside the window: the
+ * rigid hand straight for the pointer at the speed cap, the others by
+ * hand_axis from u, the motion the ball would have of itself. */
+static vec2 hand_to(const sim_world *w, const sim_point *p, vec2 u, const step_rates *r)
+{
+    vec2 to = clamp_to_window(p, w->grab_at), d = v2_sub(to, p->old);
+    scalar vmax = r->vmax, least = sc_neg(vmax);
+    if (w->hand.kind == HAND_RIGID) d = v2(sc_clamp(d.x, least, vmax), sc_clamp(d.y, least, vmax));
+    else d = v2(hand_axis(u.x, d.x, r->hand, vmax), hand_axis(u.y, d.y, r->hand, vmax));
+    return clamp_to_window(p, v2_add(p->old, d));
+}
+
 /* Verlet with friction (the original): s' = s + 0.99 (s - s_old) + a, the
  * motion capped per axis. The damping product rounds towards zero so that
- * motion dies out exactly. A grabbed point then goes where it is held,
- * inside the window, as fast as the speed cap lets any point go (a pointer
- * can jump across the window in a frame; what the ball pulls could not
- * follow). pos - old is then its motion, which a release keeps. */
+ * motion dies out exactly. The grabbed point then goes where the hand takes
+ * it (hand_to): a pointer can jump across the window in a frame, and what
+ * the ball pulls could not follow. pos - old is then its motion, which a
+ * release keeps. */
 static void move(sim_world *w, const step_rates *r)
 {
     scalar vmax = r->vmax, least = sc_neg(vmax);
+    vec2 held = v2(0, 0);
     int i;
+    if (w->grabbed != WORLD_NONE) held = v2_sub(w->pt[w->grabbed].pos, w->pt[w->grabbed].old);
     for (i = 0; i < w->npoints; i++) {
         sim_point *p = &w->pt[i];
         vec2 d = v2_sub(p->pos, p->old);
@@ -65,9 +103,10 @@ static void move(sim_world *w, const step_rates *r)
     }
     if (w->grabbed != WORLD_NONE) {
         sim_point *p = &w->pt[w->grabbed];
-        vec2 to = clamp_to_window(p, w->grab_at);
-        p->pos = v2(sc_add(p->old.x, sc_clamp(sc_sub(to.x, p->old.x), least, vmax)),
-                    sc_add(p->old.y, sc_clamp(sc_sub(to.y, p->old.y), least, vmax)));
+        /* A hand of infinite mass carries the motion it gave; a soft one
+         * starts from what damping and gravity leave of it. */
+        if (w->hand.kind == HAND_SOFT) held = v2_sub(p->pos, p->old);
+        p->pos = hand_to(w, p, v2(sc_clamp(held.x, least, vmax), sc_clamp(held.y, least, vmax)), r);
     }
 }
 

@@ -143,7 +143,10 @@ int main(void)
         uint32_t f, peak = 0, t;
         game_init(&g, 1, SCENE_ragdoll);
         for (f = 0; f < 120; f++) game_step(&g, 0);
+        /* The press takes the head in a step of its own: a press lands
+         * where the pointer is at that step. */
         game_point_world(&g, g.world.pt[RD_HEAD].pos, 1);
+        game_step(&g, 0);
         for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
             /* 300 units up and 200 to either side, a swing every 4 s */
             int32_t side = (int32_t)(f % 240) - 120;

@@ -4,6 +4,8 @@
  *   lab accuracy          deviation, constraints, energy, creep, free fall,
  *                         the iteration, solve and substep sweep, springs,
  *                         and the default they choose: build/accuracy/ (CSV)
+ *   lab hand              the pointer's hands side by side: build/accuracy/hand.csv
+ *                         (lab accuracy runs it too, its rows also in sweep.csv)
  *   lab charts            the SVG charts in docs/ from those CSVs (lab_charts.c)
  * Tables go to stdout; a CSV is written beside its name and renamed when
  * complete, so no half-written file is left. */
@@ -625,6 +627,8 @@ static void choose(const candidate *c, int n)
     csv_close(&out);
 }
 
+static void hand_sweep(csv *sweep_csv);
+
 static void sweep(void)
 {
     static const int substeps[] = { 1, 2, 3, 4, 6, 12 };
@@ -694,8 +698,84 @@ static void sweep(void)
                    variants[v]->name, ce.err[SCENE_ragdoll], worst_err(&ce), ce.solves[SCENE_ragdoll], mean_ns(&ce));
         }
     }
+    hand_sweep(&c);
     csv_close(&c);
     choose(q, nq);
+}
+
+/* ---- the hand --------------------------------------------------------- */
+
+/* The pointer's hands (world.h sim_hand) side by side: each in every hand
+ * run (lab.h LAB_HAND_*) at every scale in the three scalars, with the
+ * firmware's solver. A row each in hand.csv; with a sweep's csv, a row each
+ * there too (scene "held", the hand's accel in the scene's name). */
+static const struct { const char *name; int kind; double accel; int passes; } hands[] = {
+    { "rigid", HAND_RIGID, 0, 0 },
+    { "limited", HAND_LIMITED, 1, 0 }, { "limited", HAND_LIMITED, 2, 0 }, { "limited", HAND_LIMITED, 4, 0 },
+    { "limited", HAND_LIMITED, 8, 0 },
+    { "limited", HAND_LIMITED, 1, 8 }, { "limited", HAND_LIMITED, 1, 7 }, { "limited", HAND_LIMITED, 1, 6 },
+    { "limited", HAND_LIMITED, 1.25, 8 }, { "limited", HAND_LIMITED, 1.25, 7 }, { "limited", HAND_LIMITED, 1.5, 8 },
+    { "limited", HAND_LIMITED, 2, 8 }, { "limited", HAND_LIMITED, 2, 6 },
+    { "soft", HAND_SOFT, 1, 0 }, { "soft", HAND_SOFT, 2, 0 }, { "soft", HAND_SOFT, 4, 0 }, { "soft", HAND_SOFT, 8, 0 },
+};
+#define HANDS ((int)(sizeof hands / sizeof hands[0]))
+static const char *const hand_scripts[LAB_HAND_SCRIPTS] = { "corner", "whirl", "whirl-hand", "whirl-foot",
+                                                            "yank-head", "yank-hand", "yank-foot", "chain",
+                                                            "wheel" };
+
+static void hand_sweep(csv *sweep_csv)
+{
+    csv c;
+    int h, v, k, level;
+    csv_open(&c, ACC_DIR, "hand.csv",
+             "hand,kind,accel,passes,scalar,script,scale_level,held_rel,held_units,settled_rel,solves,solves_max,reach,"
+             "offset,ns_per_frame");
+    printf("\nThe pointer's hand: worst stick held (and 1 s after), settled after, solves a held frame,\n"
+           "frames to reach a still pointer, distance left from it (worst over runs, scales, scalars)\n");
+    printf("%-8s %5s %6s %9s %9s %8s %8s %6s %8s %8s\n", "hand", "accel", "passes", "held %", "settled %", "solves", "most",
+           "reach", "offset", "ns");
+    for (h = 0; h < HANDS; h++) {
+        double worst = 0, settled = 0, solves = 0, most = 0, offset = 0, ns_all = 0, units_worst[3] = { 0, 0, 0 };
+        double ns_scalar[3] = { 0, 0, 0 }, solves_q16 = 0;
+        int reach = 0, runs = 0;
+        for (v = 0; v < 3; v++)
+            for (level = 0; level < SCALE_LEVELS; level++)
+                for (k = 0; k < LAB_HAND_SCRIPTS; k++) {
+                    lab_spec spec = spec_default(SCENE_ragdoll);
+                    lab_hand out;
+                    double t0 = now_ns(), ns;
+                    spec.scale_level = level;
+                    spec.impulse_every = 0;
+                    spec.hand_kind = hands[h].kind;
+                    spec.hand_accel = hands[h].accel;
+                    spec.hand_passes = hands[h].passes;
+                    variants[v]->hand(&spec, k, &out);
+                    ns = (now_ns() - t0) / (out.held_frames + 520);
+                    fprintf(c.f, "%s,%d,%g,%d,%s,%s,%d,%.6g,%.6g,%.6g,%.2f,%.0f,%d,%.6g,%.1f\n", hands[h].name,
+                            hands[h].kind, hands[h].accel, hands[h].passes, variants[v]->name, hand_scripts[k], level, out.held_rel,
+                            out.held_units, out.settled_rel, out.solves, out.solves_max, out.reach, out.offset, ns);
+                    worst = fmax(worst, out.held_rel);
+                    units_worst[v] = fmax(units_worst[v], out.held_units);
+                    settled = fmax(settled, out.settled_rel);
+                    most = fmax(most, out.solves_max);
+                    offset = fmax(offset, out.offset);
+                    if (reach >= 0) reach = out.reach < 0 ? -1 : (out.reach > reach ? out.reach : reach);
+                    if (v == Q16) solves_q16 += out.solves / (SCALE_LEVELS * LAB_HAND_SCRIPTS);
+                    solves += out.solves;
+                    ns_scalar[v] += ns / (SCALE_LEVELS * LAB_HAND_SCRIPTS);
+                    ns_all += ns;
+                    runs++;
+                }
+        printf("%-8s %5g %6d %9.3f %9.3f %8.1f %8.0f %6d %8.3f %8.0f\n", hands[h].name, hands[h].accel,
+               hands[h].passes ? hands[h].passes : SIM_ITERATIONS, 100 * worst,
+               100 * settled, solves_q16, most, reach, offset, ns_all / runs);
+        if (sweep_csv)
+            for (v = 0; v < 3; v++)
+                fprintf(sweep_csv->f, "%s,%s,%d,1,%.6g,held a=%g,%.6g,%.1f,%.2f,hand_%s\n", variants[v]->name,
+                        SIM_LINK_SOLVE == LINK_FAST ? "fast" : "exact", SIM_ITERATIONS, SIM_CONVERGED / 65536.0,
+                        hands[h].accel, units_worst[v], ns_scalar[v], solves / runs, hands[h].name);
+    }
+    csv_close(&c);
 }
 
 /* The original's springs inside every pass with r = 0.03, the same with the
@@ -749,7 +829,8 @@ int main(int argc, char **argv)
         return bench(r);
     }
     if (argc == 2 && strcmp(argv[1], "accuracy") == 0) return accuracy();
+    if (argc == 2 && strcmp(argv[1], "hand") == 0) return hand_sweep(NULL), 0;
     if (argc == 2 && strcmp(argv[1], "charts") == 0) return lab_charts(ACC_DIR, "build/bench", "docs");
-    die("usage: lab bench [REPEATS] | lab accuracy | lab charts");
+    die("usage: lab bench [REPEATS] | lab accuracy | lab hand | lab charts");
     return 2;
 }

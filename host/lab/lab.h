@@ -35,7 +35,34 @@ typedef struct {
     int shock;            /* SHOCK_NONE, SHOCK_FIRST, SHOCK_LAST or SHOCK_ORDER */
     double over;          /* over-relaxation factor; 1: none; 0: the firmware's (SIM_OVER) */
     int no_rigid;         /* 1: without Woody's rigid impact (SIM_RIGID) */
+    /* The pointer's hand in the hand runs (world.h sim_hand). */
+    int hand_kind;        /* HAND_RIGID, HAND_LIMITED or HAND_SOFT */
+    double hand_accel;    /* units per frame per frame at scale 1 */
+    int hand_passes;      /* the held body's passes at most; 0: iterations */
 } lab_spec;
+
+/* The hand runs (lab hand): a body left to rest for 2 s, one of its balls
+ * taken by the pointer and moved as each names, let go, and 400 frames
+ * after. Woody's head dragged to the top left corner; Woody whirled round
+ * three times in 2 s (31 units a frame, above the speed cap) by the head, a
+ * hand or a foot; his head, a hand or a foot yanked across the window and
+ * back; a stick chain's end yanked so; a stick wheel whirled by its rim. */
+enum { LAB_HAND_CORNER, LAB_HAND_WHIRL, LAB_HAND_WHIRL_HAND, LAB_HAND_WHIRL_FOOT, LAB_HAND_YANK_HEAD, LAB_HAND_YANK_HAND, LAB_HAND_YANK_FOOT,
+       LAB_HAND_CHAIN, LAB_HAND_WHEEL, LAB_HAND_SCRIPTS };
+
+typedef struct {
+    double held_rel;      /* largest |length - rest| / rest of a stick while
+                           * held and in the 60 frames after the release */
+    double held_units;    /* the same in units */
+    double settled_rel;   /* the largest from 300 frames after the release */
+    double solves;        /* link solves a held frame, mean */
+    double solves_max;    /* and the most */
+    int held_frames;
+    int reach;            /* frames from the pointer's last stop until the
+                           * ball is within 1 unit of it; -1: never */
+    double offset;        /* the ball's distance from the still pointer at
+                           * the last held frame, units */
+} lab_hand;
 
 /* What a run records, per frame 0..frames (each array frames + 1 long, or
  * NULL when not wanted); xy holds npoints (x, y) pairs per frame. */
@@ -103,6 +130,8 @@ typedef struct {
      * toy's solver; stick_err (frames + 1 long, or NULL) gets the largest
      * stick error of each frame, 0 the start. */
     void (*degenerate)(int kind, int frames, double *stick_err, lab_probe *out);
+    /* Hand run `script` (LAB_HAND_*) with spec's solver, scale and hand. */
+    void (*hand)(const lab_spec *spec, int script, lab_hand *out);
 } lab_api;
 
 extern const lab_api lab_api_q16, lab_api_float, lab_api_double;

@@ -420,4 +420,99 @@ static void degenerate(int kind, int frames, double *stick_err, lab_probe *out)
     probe_run(&s, frames, 0, 0, stick_err, out);
 }
 
-const lab_api LAB_API = { SCALAR_NAME, run, bench, spin, creep, free_fall, spring_sag, range_probe, degenerate };
+/* ---- the hand runs ---- */
+
+#define HAND_REST 120   /* frames at rest before the grab */
+#define HAND_AFTER 400  /* frames after the release */
+#define HAND_SETTLED 300
+
+/* Where script puts the pointer in held frame f (from 0), from where the
+ * ball was, (x0, y0); the held frames and the frame of the pointer's last
+ * stop. */
+static void hand_pointer(int script, int f, double x0, double y0, double *x, double *y, int *frames, int *stop)
+{
+    int whirl = script == LAB_HAND_WHIRL || script == LAB_HAND_WHIRL_HAND || script == LAB_HAND_WHIRL_FOOT ||
+                script == LAB_HAND_WHEEL;
+    if (script == LAB_HAND_CORNER) {
+        double k = f < 20 ? (f + 1) / 20.0 : 1;
+        *x = x0 + (50 - x0) * k;
+        *y = y0 + (718 - y0) * k;
+        *frames = 120;
+        *stop = 19;
+    } else if (whirl) {
+        /* out to the circle's right in 20 frames, three turns of 40, still */
+        double a = f < 20 ? 0 : TWO_PI * (f < 140 ? f - 19 : 120) / 40.0, k = f < 20 ? (f + 1) / 20.0 : 1;
+        *x = x0 + (512 + 200 * cos(a) - x0) * k;
+        *y = y0 + (420 + 200 * sin(a) - y0) * k;
+        *frames = 200;
+        *stop = 139;
+    } else {
+        /* across the window in one frame, held, and back */
+        *x = f < 80 ? 900 : 120;
+        *y = 700;
+        *frames = 160;
+        *stop = 80;
+    }
+}
+
+static void hand(const lab_spec *sp, int script, lab_hand *out)
+{
+    static const int scene[LAB_HAND_SCRIPTS] = { SCENE_ragdoll, SCENE_ragdoll, SCENE_ragdoll, SCENE_ragdoll,
+                                                  SCENE_ragdoll, SCENE_ragdoll, SCENE_ragdoll, SCENE_chain4,
+                                                  SCENE_wheel6 };
+    /* Chain4's stick chain starts at point 4, Wheel6's stick wheel at 7. */
+    static const int ball[LAB_HAND_SCRIPTS] = { RD_HEAD, RD_HEAD, RD_LHAND, RD_LFOOT, RD_HEAD, RD_LHAND, RD_LFOOT, 4,
+                                                 7 };
+    lab_spec spec = *sp;
+    lab_trace t = { NULL, NULL, NULL, NULL, NULL, NULL };
+    sim_solver s;
+    rng_state rng;
+    double stick[2], x0, y0, x = 0, y = 0, r;
+    int f, frames = 1, stop = 0, end;
+    spec.scene = scene[script];
+    s = solver_of(&spec);
+    setup(&spec, &rng);
+    world.hand.kind = (uint8_t)spec.hand_kind;
+    world.hand.accel = from_units(spec.hand_accel);
+    world.hand.passes = (uint8_t)spec.hand_passes;
+    memset(out, 0, sizeof *out);
+    out->reach = -1;
+    for (f = 0; f < HAND_REST; f++) frame(&spec, &s, &rng, 1);
+    x0 = units(world.pt[ball[script]].pos.x);
+    y0 = units(world.pt[ball[script]].pos.y);
+    r = units(world.pt[ball[script]].radius);
+    t.stick_max = &stick[0];
+    t.stick_rel = &stick[1];
+    for (f = 0; f < frames; f++) {
+        double bx, by, tx, ty, d;
+        hand_pointer(script, f, x0, y0, &x, &y, &frames, &stop);
+        world_grab(&world, ball[script], v2(from_units(x), from_units(y)));
+        frame(&spec, &s, &rng, 1);
+        record(&t, 0);
+        out->held_rel = fmax(out->held_rel, stick[1]);
+        out->held_units = fmax(out->held_units, stick[0]);
+        out->solves += world.solves;
+        out->solves_max = fmax(out->solves_max, world.solves);
+        bx = units(world.pt[ball[script]].pos.x);
+        by = units(world.pt[ball[script]].pos.y);
+        tx = fmin(fmax(x, r), WORLD_W - r);
+        ty = fmin(fmax(y, r), WORLD_H - r);
+        d = hypot(bx - tx, by - ty);
+        if (f < stop || d > 1) out->reach = -1;
+        else if (out->reach < 0) out->reach = f - stop;
+        out->offset = d;
+    }
+    out->held_frames = frames;
+    out->solves /= frames;
+    world_release(&world);
+    end = HAND_AFTER;
+    for (f = 1; f <= end; f++) {
+        frame(&spec, &s, &rng, 1);
+        record(&t, 0);
+        if (f <= 60) out->held_rel = fmax(out->held_rel, stick[1]);
+        if (f <= 60) out->held_units = fmax(out->held_units, stick[0]);
+        if (f >= HAND_SETTLED) out->settled_rel = fmax(out->settled_rel, stick[1]);
+    }
+}
+
+const lab_api LAB_API = { SCALAR_NAME, run, bench, spin, creep, free_fall, spring_sag, range_probe, degenerate, hand };
