@@ -45,6 +45,8 @@ typedef struct {
     scalar accel;         /* units per frame per frame per axis at scale 1 */
     uint8_t passes;       /* the held body's stick passes at most; 0: the
                            * solver's iterations */
+    vec2 motion;          /* a hand of infinite mass: its motion in the last
+                           * step, which pushes on the ball do not change */
 } sim_hand;
 
 typedef struct sim_world {
@@ -157,7 +159,8 @@ void world_push_rigid(sim_world *w, int b, vec2 v, scalar spin);
  * body's point count) as a rigid body would take it: the centre speeds up
  * by dv, and the body spins by (r x n dv) / I, r the point's arm from the
  * centre and I the sum of the squared arms. Each axis of dv is capped at
- * the speed cap (SIM_MAX_SPEED, scaled). */
+ * the speed cap (SIM_MAX_SPEED, scaled). A body held by a hand of infinite
+ * mass only spins, about the held ball, arms and I from there. */
 void world_hit(sim_world *w, int b, int point, vec2 dv);
 
 #endif

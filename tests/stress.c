@@ -26,9 +26,12 @@
  *           and flings as well)
  *   storm   in every frame of an impulse storm (the regimes storm_regime
  *           names), every bone within STORM_TOLERANCE, unless the pointer
- *           was down in that frame or the HAND_FRAMES before (a hand drags
- *           a ball at the speed cap as if of infinite mass: the figures
- *           with it are printed, not held to a limit)
+ *           was down in that frame or the HAND_FRAMES before (those are the
+ *           hand's to check)
+ *   hand    in every frame with the pointer down, and the HAND_FRAMES
+ *           after, every stick of every body within HAND_TOLERANCE; and
+ *           once settled (as for stick and bone) after the pointer has been
+ *           down in the sequence, within HAND_SETTLED
  * Overflow, division by zero and stray memory accesses are the sanitizers'
  * to find; they abort, and the SIGABRT handler names the sequence and frame. */
 #include "../firmware/game.h"
@@ -93,10 +96,12 @@ static const struct {
 #define BONE_TOLERANCE 0.005    /* a settled ragdoll's bones: half a percent */
 #define STORM_TOLERANCE 0.05   /* 5%: a ragdoll bone in any frame of an impulse storm */
 #define HAND_FRAMES 60          /* frames after a release that still count as the hand's */
+#define HAND_TOLERANCE 0.05     /* 5%: any stick in the hand's frames */
+#define HAND_SETTLED 0.005      /* half a percent: any stick settled after a hand */
 #define LINES_PER_KIND 3        /* violation lines printed per sequence and kind */
 
-enum { K_WINDOW, K_FINITE, K_POOL, K_STICK, K_BONE, K_STORM, KINDS };
-static const char *const kind_name[KINDS] = { "window", "finite", "pool", "stick", "bone", "storm" };
+enum { K_WINDOW, K_FINITE, K_POOL, K_STICK, K_BONE, K_STORM, K_HAND, KINDS };
+static const char *const kind_name[KINDS] = { "window", "finite", "pool", "stick", "bone", "storm", "hand" };
 
 #define SCENE_SIZE(id, label, shape, n) \
     { SCENE_POINTS_OF(shape, n), SCENE_LINKS_OF(shape, n), SCENE_BODIES_OF(shape, n) },
@@ -312,6 +317,12 @@ static long long twisted_frames[2];        /* frames with the torso twisted: any
 static double worst_any[SCENE_COUNT];               /* largest stick strain at any frame */
 static int cur_regime, cur_hand;                    /* the frame's regime; the pointer down in it or
                                                      * in the HAND_FRAMES before */
+static int had_hand;                                /* the pointer has been down in this sequence */
+static int hand_walled;                             /* a ball at a wall since the pointer went down */
+static long long hand_frames[2];                    /* the hand's frames: free of walls, walled */
+static double worst_hand[3];                        /* largest stick strain in the hand's frames;
+                                                     * settled after a hand; in the hand's frames
+                                                     * with a ball at a wall */
 static double worst_bone_regime[REGIMES + 1][2];    /* largest bone strain at any frame by regime
                                                      * (REGIMES: the start), without and with the hand */
 
@@ -386,6 +397,18 @@ static int check_pool(const sim_world *w)
     return ok;
 }
 
+static int at_wall(const sim_world *w, int b)
+{
+    const sim_body *body = &w->body[b];
+    int i;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++) {
+        const sim_point *p = &w->pt[i];
+        double r = units(p->radius) + 0.5, x = units(p->pos.x), y = units(p->pos.y);
+        if (x <= r || y <= r || x >= WORLD_W - r || y >= WORLD_H - r) return 1;
+    }
+    return 0;
+}
+
 static void check_frame(int quiet)
 {
     const sim_world *w = &g.world;
@@ -431,7 +454,22 @@ static void check_frame(int quiet)
             if (bone && !cur_hand && storm_regime(cur_regime) && !(strain <= STORM_TOLERANCE))
                 violation(K_STORM, "link %d (points %d-%d) length %.6f, rest %.6f, strain %.5f > %.2f in a storm "
                           "(%s)", i, l->a, l->b, len, units(l->rest), strain, STORM_TOLERANCE, regime_name[cur_regime]);
+            if (cur_hand && hand_walled) {
+                if (strain > worst_hand[2]) worst_hand[2] = strain;
+            } else if (cur_hand) {
+                if (strain > worst_hand[0]) worst_hand[0] = strain;
+                if (!(strain <= HAND_TOLERANCE))
+                    violation(K_HAND, "link %d (points %d-%d) length %.6f, rest %.6f, strain %.5f > %.2f in the "
+                              "hand's frames (%s)%s", i, l->a, l->b, len, units(l->rest), strain, HAND_TOLERANCE,
+                              g.world.grabbed == WORLD_NONE ? "let go" : "held", "");
+            }
             if (quiet < SETTLE_FRAMES) continue;
+            if (had_hand) {
+                if (strain > worst_hand[1]) worst_hand[1] = strain;
+                if (!(strain <= HAND_SETTLED))
+                    violation(K_HAND, "link %d (points %d-%d) length %.6f, rest %.6f, strain %.5f > %.3f, %d frames "
+                              "quiet after a hand", i, l->a, l->b, len, units(l->rest), strain, HAND_SETTLED, quiet);
+            }
             if (strain > worst_settled[g.scene]) worst_settled[g.scene] = strain;
             if (bone && strain > worst_bone_pose[pose]) worst_bone_pose[pose] = strain;
             if (!(strain <= (bone ? BONE_TOLERANCE : STICK_TOLERANCE)))
@@ -474,7 +512,7 @@ static void run_sequence(uint64_t seed, int frames, const char *note, int with_h
     stream st;
     hand h;
     uint32_t game_seed;
-    int scene, level, f, quiet = 0, setup = 0, since_hand = HAND_FRAMES + 1;
+    int scene, level, f, i, quiet = 0, setup = 0, since_hand = HAND_FRAMES + 1;
     memset(&st, 0, sizeof st);
     memset(&h, 0, sizeof h);
     st.rng = seed;
@@ -486,6 +524,7 @@ static void run_sequence(uint64_t seed, int frames, const char *note, int with_h
     cur_note = note;
     cur_frame = 0;
     seq_failed = 0;
+    had_hand = 0;
     memset(printed, 0, sizeof printed);
     game_init(&g, game_seed, (scene_id)scene);
     check_frame(0);
@@ -504,8 +543,17 @@ static void run_sequence(uint64_t seed, int frames, const char *note, int with_h
          * the hand only where it was there to find them. */
         if (!note || with_hand) next_pointer(&h);
         game_step(&g, b);
+        if (g.pointer_down && since_hand > HAND_FRAMES) hand_walled = 0;
         since_hand = g.pointer_down ? 0 : since_hand + 1;
+        had_hand |= g.pointer_down;
+        if (g.world.grabbed != WORLD_NONE)
+            for (i = 0; i < g.world.nbodies; i++) {
+                const sim_body *body = &g.world.body[i];
+                if (g.world.grabbed >= body->first_point && g.world.grabbed < body->first_point + body->npoints)
+                    hand_walled |= at_wall(&g.world, i);
+            }
         cur_hand = since_hand <= HAND_FRAMES;
+        if (cur_hand) hand_frames[hand_walled]++;
         /* Quiet: no button held and nothing held by the pointer. */
         quiet = b || g.pointer_down ? 0 : quiet + 1;
         check_frame(quiet);
@@ -572,6 +620,9 @@ int main(int argc, char **argv)
     for (i = 0; i <= REGIMES; i++)
         printf(" %s %.4f / %.4f%s", i < REGIMES ? regime_name[i] : "start", worst_bone_regime[i][0], worst_bone_regime[i][1],
                i < REGIMES ? "," : "");
+    printf("\n  sticks in the hand's frames, worst %.4f in %lld (in %lld more with a held body's ball at a wall "
+           "since the press, not held to a limit: %.4f); settled after a hand, worst %.5f", worst_hand[0],
+           hand_frames[0], hand_frames[1], worst_hand[2], worst_hand[1]);
     printf("\n  ragdoll torso twisted: %lld frames (%lld settled)", twisted_frames[0], twisted_frames[1]);
     printf("\n  violations:");
     for (i = 0; i < KINDS; i++) {

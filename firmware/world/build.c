@@ -15,10 +15,13 @@ void world_clear(sim_world *w, scalar scale)
     w->hand.kind = SIM_HAND;
     w->hand.accel = SIM_HAND_ACCEL;
     w->hand.passes = SIM_HAND_PASSES;
+    w->hand.motion = v2(0, 0);
 }
 
 void world_grab(sim_world *w, int point, vec2 at)
 {
+    /* The hand takes the ball as it moves. */
+    if (w->grabbed != point) w->hand.motion = v2_sub(w->pt[point].pos, w->pt[point].old);
     w->grabbed = (uint8_t)point;
     w->grab_at = at;
 }

@@ -78,7 +78,9 @@ void world_push_rigid(sim_world *w, int b, vec2 v, scalar spin)
 void world_hit(sim_world *w, int b, int point, vec2 dv)
 {
     const sim_body *body = &w->body[b];
-    vec2 c = world_centre(w, b), r;
+    /* A body in a hand of infinite mass turns about the ball it holds. */
+    int held = body_held(w, body);
+    vec2 c = held ? w->pt[w->grabbed].pos : world_centre(w, b), r;
     scalar inertia = 0, torque, vmax = sc_mul_small(SIM_MAX_SPEED, w->scale);
     int i;
     /* No blow is faster than the speed cap makes any motion (and so none
@@ -97,5 +99,5 @@ void world_hit(sim_world *w, int b, int point, vec2 dv)
     r = v2(sc_mul_small(r.x, PER_ARM_UNIT), sc_mul_small(r.y, PER_ARM_UNIT));
     /* r x (n dv), in arm units; the spin is that over I, over one more arm unit */
     torque = sc_mul(sc_sub(sc_mul_small(dv.y, r.x), sc_mul_small(dv.x, r.y)), SC_INT(body->npoints));
-    push_about(w, body, c, dv, inertia > 0 ? sc_mul_small(sc_div(torque, inertia), PER_ARM_UNIT) : 0);
+    push_about(w, body, c, held ? v2(0, 0) : dv, inertia > 0 ? sc_mul_small(sc_div(torque, inertia), PER_ARM_UNIT) : 0);
 }

@@ -90,9 +90,7 @@ static vec2 hand_to(const sim_world *w, const sim_point *p, vec2 u, const step_r
 static void move(sim_world *w, const step_rates *r)
 {
     scalar vmax = r->vmax, least = sc_neg(vmax);
-    vec2 held = v2(0, 0);
     int i;
-    if (w->grabbed != WORLD_NONE) held = v2_sub(w->pt[w->grabbed].pos, w->pt[w->grabbed].old);
     for (i = 0; i < w->npoints; i++) {
         sim_point *p = &w->pt[i];
         vec2 d = v2_sub(p->pos, p->old);
@@ -104,9 +102,10 @@ static void move(sim_world *w, const step_rates *r)
     if (w->grabbed != WORLD_NONE) {
         sim_point *p = &w->pt[w->grabbed];
         /* A hand of infinite mass carries the motion it gave; a soft one
-         * starts from what damping and gravity leave of it. */
-        if (w->hand.kind == HAND_SOFT) held = v2_sub(p->pos, p->old);
-        p->pos = hand_to(w, p, v2(sc_clamp(held.x, least, vmax), sc_clamp(held.y, least, vmax)), r);
+         * starts from what damping, gravity and the passes left the ball. */
+        vec2 u = w->hand.kind == HAND_SOFT ? v2_sub(p->pos, p->old) : w->hand.motion;
+        p->pos = hand_to(w, p, v2(sc_clamp(u.x, least, vmax), sc_clamp(u.y, least, vmax)), r);
+        w->hand.motion = v2_sub(p->pos, p->old);
     }
 }
 
