@@ -723,13 +723,20 @@ static const char *const hand_scripts[LAB_HAND_SCRIPTS] = { "corner", "whirl", "
                                                             "yank-head", "yank-hand", "yank-foot", "chain",
                                                             "wheel" };
 
+/* Whether hands[h] is the firmware's (config.h). */
+static int firmware_hand(int h)
+{
+    return hands[h].kind == SIM_HAND && hands[h].accel == SIM_HAND_ACCEL / 65536.0 &&
+           (hands[h].passes ? hands[h].passes : SIM_ITERATIONS) == (SIM_HAND_PASSES ? SIM_HAND_PASSES : SIM_ITERATIONS);
+}
+
 static void hand_sweep(csv *sweep_csv)
 {
     csv c;
     int h, v, k, level;
     csv_open(&c, ACC_DIR, "hand.csv",
              "hand,kind,accel,passes,scalar,script,scale_level,held_rel,held_units,settled_rel,solves,solves_max,reach,"
-             "offset,ns_per_frame");
+             "offset,ns_per_frame,firmware");
     printf("\nThe pointer's hand: worst stick held (and 1 s after), settled after, solves a held frame,\n"
            "frames to reach a still pointer, distance left from it (worst over runs, scales, scalars)\n");
     printf("%-8s %5s %6s %9s %9s %8s %8s %6s %8s %8s\n", "hand", "accel", "passes", "held %", "settled %", "solves", "most",
@@ -751,9 +758,10 @@ static void hand_sweep(csv *sweep_csv)
                     spec.hand_passes = hands[h].passes;
                     variants[v]->hand(&spec, k, &out);
                     ns = (now_ns() - t0) / (out.held_frames + 520);
-                    fprintf(c.f, "%s,%d,%g,%d,%s,%s,%d,%.6g,%.6g,%.6g,%.2f,%.0f,%d,%.6g,%.1f\n", hands[h].name,
+                    fprintf(c.f, "%s,%d,%g,%d,%s,%s,%d,%.6g,%.6g,%.6g,%.2f,%.0f,%d,%.6g,%.1f,%d\n", hands[h].name,
                             hands[h].kind, hands[h].accel, hands[h].passes, variants[v]->name, hand_scripts[k], level, out.held_rel,
-                            out.held_units, out.settled_rel, out.solves, out.solves_max, out.reach, out.offset, ns);
+                            out.held_units, out.settled_rel, out.solves, out.solves_max, out.reach, out.offset, ns,
+                            firmware_hand(h));
                     worst = fmax(worst, out.held_rel);
                     units_worst[v] = fmax(units_worst[v], out.held_units);
                     settled = fmax(settled, out.settled_rel);

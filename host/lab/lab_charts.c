@@ -387,14 +387,65 @@ static int chart_methods(const csv_table *t, const char *out)
         for (k = 0; k < me.n; k++) snprintf(set.label[k], 64, "%s", me.name[k]);
         for (i = 0; i < n; i++) {
             const config *g = &cfg[i];
-            /* The passes alone for comparison: with the early stop, one substep. */
+            /* The passes alone for comparison: with the early stop, one substep.
+             * The hands have their chart (chart_hand). */
             if (g->method == 0 && !(g->still > 0 && g->substeps == 1)) continue;
+            if (strncmp(me.name[g->method], "hand_", 5) == 0) continue;
             set_add(&set, g->method, g->ns_sum / g->n, g->worst, 0);
         }
         rc = set_write(&set, out, "cost-error-methods.svg", &ch);
     }
     set_free(&set);
     free(cfg);
+    return rc;
+}
+
+/* ---- the hands ---- */
+
+/* The pointer's hands of lab hand (hand.csv): a point each, the link
+ * solves of a held frame (Q16.16's mean over the runs: the M0's cost)
+ * against the worst stick while held (any run, scale or scalar), a series
+ * per kind; the firmware's outlined. */
+#define MAX_HANDS 64
+static int chart_hand(const csv_table *t, const char *out)
+{
+    static const char *const cols[] = { "hand", "accel", "passes", "scalar", "held_rel", "solves", "firmware" };
+    svg_chart ch = { "The pointer's hands: worst stick while held against cost",
+                     "link solves a held frame (mean over the hand runs, Q16.16)",
+                     "worst stick while held and 1 s after (% of its length)", 0, 1, 820, 520,
+                     "outlined: the firmware's (config.h)", 1, "5% is the toy's limit" };
+    names kinds = { { NULL }, 0 };
+    series_set set = { .xy = NULL };
+    struct { int kind, ours; double accel, passes, solves, worst; int n; } h[MAX_HANDS];
+    int c[7], r, i, k, nh = 0, rc;
+    if (!t->text) return 0; /* no hand runs yet */
+    if (csv_cols(t, cols, 7, c) < 0) return -1;
+    for (r = 1; r < t->nrows; r++) {
+        double accel, passes, rel, solves, ours;
+        int kind;
+        if (csv_name(t, r, c[0], &kinds, &kind) || csv_num(t, r, c[1], &accel) || csv_num(t, r, c[2], &passes) ||
+            csv_num(t, r, c[4], &rel) || csv_num(t, r, c[5], &solves) || csv_num(t, r, c[6], &ours))
+            return -1;
+        for (i = 0; i < nh && !(h[i].kind == kind && h[i].accel == accel && h[i].passes == passes); i++) {}
+        if (i == nh) {
+            if (nh == MAX_HANDS) return csv_fail(t, r, "too many hands for one chart");
+            h[nh].kind = kind, h[nh].accel = accel, h[nh].passes = passes, h[nh].ours = ours != 0;
+            h[nh].solves = 0, h[nh].worst = 0, h[nh].n = 0;
+            nh++;
+        }
+        h[i].worst = fmax(h[i].worst, 100 * rel);
+        if (strcmp(csv_str(t, r, c[3]), "q16") == 0) h[i].solves += solves, h[i].n++;
+    }
+    rc = set_init(&set, t, kinds.n, nh, SVG_POINTS);
+    if (rc == 0) {
+        for (k = 0; k < kinds.n; k++) {
+            snprintf(set.label[k], 64, "%s", kinds.name[k]);
+            set.s[k].mark = set.mark + (size_t)k * (size_t)nh;
+        }
+        for (i = 0; i < nh; i++) set_add(&set, h[i].kind, h[i].n ? h[i].solves / h[i].n : 0, h[i].worst, h[i].ours);
+        rc = set_write(&set, out, "cost-error-hand.svg", &ch);
+    }
+    set_free(&set);
     return rc;
 }
 
@@ -530,7 +581,7 @@ static int chart_springs(const csv_table *t, const char *out)
 
 /* ---- all of them ---- */
 
-enum { SWEEP, DEVIATION, SPRINGS, TARGET, CONSTRAINTS, NFILES };
+enum { SWEEP, DEVIATION, SPRINGS, TARGET, CONSTRAINTS, HAND, NFILES };
 
 int lab_charts(const char *acc_dir, const char *bench_dir, const char *out_dir)
 {
@@ -540,7 +591,8 @@ int lab_charts(const char *acc_dir, const char *bench_dir, const char *out_dir)
     rc = csv_read(&t[SWEEP], acc_dir, "sweep.csv", 0) ||
          csv_read(&t[DEVIATION], acc_dir, "deviation.csv", 0) ||
          csv_read(&t[SPRINGS], acc_dir, "springs.csv", 0) ||
-         csv_read(&t[TARGET], bench_dir, "target.csv", 1) < 0;
+         csv_read(&t[TARGET], bench_dir, "target.csv", 1) < 0 ||
+         csv_read(&t[HAND], acc_dir, "hand.csv", 1) < 0;
     /* constraints.csv is read only for the target chart. */
     if (!rc && t[TARGET].text) rc = csv_read(&t[CONSTRAINTS], acc_dir, "constraints.csv", 0) != 0;
     /* Twice: first checking every file (out NULL, nothing written), so bad
@@ -550,7 +602,7 @@ int lab_charts(const char *acc_dir, const char *bench_dir, const char *out_dir)
         rc = chart_host(&t[SWEEP], out) || chart_target(&t[TARGET], &t[CONSTRAINTS], out) ||
              chart_deviation(&t[DEVIATION], out) || chart_sweep_lines(&t[SWEEP], out, 0) ||
              chart_sweep_lines(&t[SWEEP], out, 1) || chart_springs(&t[SPRINGS], out) ||
-             chart_methods(&t[SWEEP], out);
+             chart_methods(&t[SWEEP], out) || chart_hand(&t[HAND], out);
     }
     for (k = 0; k < NFILES; k++) csv_free(&t[k]);
     return rc ? 2 : 0;
