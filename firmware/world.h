@@ -32,6 +32,24 @@ typedef struct {
     scalar hit;           /* fastest edge impact in the last step, units/frame */
 } sim_body;
 
+/* How the pointer's hand moves the ball it holds (world_grab). */
+typedef enum {
+    HAND_RIGID,   /* of infinite mass, at the speed cap straight for the pointer */
+    HAND_LIMITED, /* of infinite mass, its motion changing by at most `accel` a
+                   * frame, braking in time to stop at the pointer */
+    HAND_SOFT     /* the same motion given to a ball that keeps its mass: the
+                   * passes move it like any other */
+} hand_kind;
+
+typedef struct {
+    uint8_t kind;         /* hand_kind */
+    scalar accel;         /* units per frame per frame per axis at scale 1 */
+    uint8_t passes;       /* the held body's stick passes at most; 0: the
+                           * solver's iterations */
+    vec2 motion;          /* a hand of infinite mass: its motion in the last
+                           * step, which pushes on the ball do not change */
+} sim_hand;
+
 typedef struct sim_world {
     sim_point pt[POOL_POINTS];
     sim_link ln[POOL_LINKS];
@@ -42,6 +60,7 @@ typedef struct sim_world {
     scalar widest;        /* the largest ball's radius (world_add_point) */
     uint8_t grabbed;      /* the point a pointer holds, or WORLD_NONE */
     vec2 grab_at;         /* where it holds it */
+    sim_hand hand;        /* how it follows (config.h SIM_HAND) */
 } sim_world;
 
 #define WORLD_NONE 255u
@@ -136,9 +155,10 @@ int world_settings_set(sim_settings *s, int which, int32_t value);
  * build, and when the setting changes). */
 void world_apply_springs(sim_world *w, const sim_settings *s);
 
-/* Grabs `point` and holds it at `at` (it goes there each step, inside the
- * window, as a point of infinite mass: the links it pulls move their other
- * ends only), until world_release; its motion then carries on. */
+/* Grabs `point` and holds it at `at` (it goes there inside the window, as
+ * w->hand says: with the firmware's hand as a point of infinite mass whose
+ * motion changes by a bounded step a frame, so that the relaxation can carry
+ * the body along), until world_release; its motion then carries on. */
 void world_grab(sim_world *w, int point, vec2 at);
 void world_release(sim_world *w);
 
@@ -160,7 +180,8 @@ void world_push_rigid(sim_world *w, int b, vec2 v, scalar spin);
  * body's point count) as a rigid body would take it: the centre speeds up
  * by dv, and the body spins by (r x n dv) / I, r the point's arm from the
  * centre and I the sum of the squared arms. Each axis of dv is capped at
- * the speed cap (SIM_MAX_SPEED, scaled). */
+ * the speed cap (SIM_MAX_SPEED, scaled). A body held by a hand of infinite
+ * mass only spins, about the held ball, arms and I from there. */
 void world_hit(sim_world *w, int b, int point, vec2 dv);
 
 #endif
