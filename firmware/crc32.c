@@ -27,11 +27,14 @@ uint32_t crc32_add_pixels(uint32_t crc, const uint16_t *px, size_t n)
 
 uint32_t crc32_add_area(uint32_t crc, int x, int y, int w, int h, const uint16_t *px)
 {
-    uint16_t head[4];
-    head[0] = (uint16_t)x;
-    head[1] = (uint16_t)y;
-    head[2] = (uint16_t)w;
-    head[3] = (uint16_t)h;
-    crc = crc32_add_pixels(crc, head, 4);
-    return crc32_add_pixels(crc, px, (size_t)w * (size_t)h);
+    int row;
+    for (row = 0; row < h; row++) {
+        uint16_t head[3];
+        head[0] = (uint16_t)x;
+        head[1] = (uint16_t)(y + row);
+        head[2] = (uint16_t)w;
+        crc = crc32_add_pixels(crc, head, 3);
+        crc = crc32_add_pixels(crc, px + (size_t)row * (size_t)w, (size_t)w);
+    }
+    return crc;
 }

@@ -11,16 +11,24 @@ typedef uint16_t rgb565;
 /* The display as the core draws on it: its size, a caller-owned band buffer
  * of band_lines full-width rows (so no platform needs a whole frame in
  * RAM), and the flush that takes a drawn rectangle: w x h pixels at (x, y),
- * row after row, w to a row, at the start of the band (w * h <= width *
+ * row after row, w to a row, at px, the start of a band (w * h <= width *
  * band_lines: a rectangle narrower than the display comes in more rows
  * at a time). A panel with its own frame memory gets only the pixels that
- * changed. The
- * core is handed this and calls nothing by name, so its objects link
- * against no platform symbol at all. */
+ * changed.
+ *
+ * band2, when not 0, is a second band of the same size, and flush may then
+ * return before the band's pixels are sent (a DMA transfer reads them):
+ * the core draws the next rectangle into the other band meanwhile, and
+ * before it draws into a band again it asks band_busy whether a transfer
+ * still reads it, and waits while one does. Without band_busy every band
+ * is free once flush returns. The rectangles come in the same order
+ * whatever the bands. The core is handed this and calls nothing by name,
+ * so its objects link against no platform symbol at all. */
 typedef struct {
     int width, height, band_lines;
-    rgb565 *band;
-    void (*flush)(int x, int y, int w, int h);
+    rgb565 *band, *band2;
+    void (*flush)(int x, int y, int w, int h, const rgb565 *px);
+    int (*band_busy)(const rgb565 *px);
 } display;
 
 /* A pointer (a mouse, a touch screen) as a platform reports it each frame:

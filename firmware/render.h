@@ -9,8 +9,16 @@
 /* A rectangle of display pixels. */
 typedef struct { int16_t x, y, w, h; } render_area;
 
-/* At most: the old and new places of every body, and the help overlay. */
-#define RENDER_AREAS (2 * POOL_BODIES + 1)
+/* A frame's shapes at most: the largest scene's (pool.h); a world with
+ * more draws the first so many. */
+#define RENDER_SHAPES POOL_SHAPES
+
+/* What a frame flushes: where each shape that moved was and is, the boxes
+ * joined into at most RENDER_AREAS areas, two of them wherever the join
+ * adds at most RENDER_AREA_COST pixels (what an area of its own costs, in
+ * the drawing's set-up and the panel's window command, in pixels' worth). */
+#define RENDER_AREAS 24
+#define RENDER_AREA_COST 0
 
 /* The ground's edge is kept at most at this many knots across. */
 #define RENDER_KNOTS 130
@@ -38,7 +46,8 @@ typedef struct {
     int32_t knot_lo, knot_hi;       /* its highest and lowest point */
     uint8_t npoints, nbodies, help; /* of the world, and the overlay shown */
     int32_t sx[POOL_POINTS], sy[POOL_POINTS], sr[POOL_POINTS]; /* each ball on screen */
-    render_area box[POOL_BODIES];   /* the pixels each body covered */
+    render_area box[RENDER_SHAPES]; /* the pixels each shape covered */
+    uint8_t nshapes;
     render_area overlay;            /* and the overlay */
     render_area area[RENDER_AREAS]; /* what the last draw flushed, in order */
     uint8_t nareas;

@@ -28,6 +28,12 @@
 #define SHAPE_POINTS_RAGDOLL(n) (n)             /* Woody's 14 points */
 #define SHAPE_LINKS_RAGDOLL(n) 32               /* 17 sticks, 15 stance springs */
 #define SHAPE_BODIES_RAGDOLL(n) 1
+/* And the shapes it draws: a ball a point and a piece a link, but Woody
+ * draws his 17 sticks (not his springs) and two eyes. */
+#define SHAPE_DRAWN_CHAIN(n) (SHAPE_POINTS_CHAIN(n) + SHAPE_LINKS_CHAIN(n))
+#define SHAPE_DRAWN_WHEEL(n) (SHAPE_POINTS_WHEEL(n) + SHAPE_LINKS_WHEEL(n))
+#define SHAPE_DRAWN_RAGDOLL(n) (SHAPE_POINTS_RAGDOLL(n) + 17 + 2)
+#define SCENE_DRAWN_OF(shape, n) SHAPE_DRAWN_##shape(n)
 #define SCENE_POINTS_OF(shape, n) SHAPE_POINTS_##shape(n)
 #define SCENE_LINKS_OF(shape, n) SHAPE_LINKS_##shape(n)
 #define SCENE_BODIES_OF(shape, n) SHAPE_BODIES_##shape(n)

@@ -14,8 +14,8 @@
 #include <time.h>
 
 static rgb565 *frame, *band;
-/* 8 lines, as the boards have: the frame's CRC covers each flush, so the
- * host's --crc-at and the boards fold the same rectangles. */
+/* The frame's CRC covers each flush row by row, so the host's --crc-at and
+ * the boards fold the same rectangles whatever their bands' rows. */
 static int fw, fh, band_lines = 8;
 static uint32_t flushed_crc, flushed_pixels;
 static int paced;
@@ -55,13 +55,13 @@ int host_band_lines(int lines)
 const rgb565 *host_frame(void) { return frame; }
 int host_frame_width(void) { return fw; }
 
-static void flush(int x, int y, int w, int h)
+static void flush(int x, int y, int w, int h, const rgb565 *px)
 {
     int row;
     for (row = 0; row < h; row++)
-        memcpy(frame + (size_t)(y + row) * (size_t)fw + (size_t)x, band + (size_t)row * (size_t)w,
-               (size_t)w * sizeof *band);
-    flushed_crc = crc32_add_area(flushed_crc, x, y, w, h, band);
+        memcpy(frame + (size_t)(y + row) * (size_t)fw + (size_t)x, px + (size_t)row * (size_t)w,
+               (size_t)w * sizeof *px);
+    flushed_crc = crc32_add_area(flushed_crc, x, y, w, h, px);
     flushed_pixels += (uint32_t)w * (uint32_t)h;
 }
 
@@ -75,7 +75,7 @@ uint32_t host_flushed_pixels(void) { return flushed_pixels; }
 
 display hal_display(void)
 {
-    display d = { fw, fh, band_lines, band, flush };
+    display d = { fw, fh, band_lines, band, 0, flush, 0 };
     return d;
 }
 

@@ -288,7 +288,7 @@ static int live(void)
              * pointer is at the cell's upper half, on the picture last drawn
              * where it was drawn. */
             int ox, oy;
-            display d = { pic_w, pic_h, 0, NULL, NULL };
+            display d = { pic_w, pic_h, 0, NULL, NULL, NULL, NULL };
             pointer p;
             term_origin(&ox, &oy);
             p.x = in.col - ox;

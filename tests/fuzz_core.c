@@ -76,8 +76,9 @@ static void step(uint32_t buttons)
 static display disp;
 static long flushed;
 
-static void flush(int x, int y, int w, int h)
+static void flush(int x, int y, int w, int h, const rgb565 *px)
 {
+    CHECK(px == disp.band, "a flush from %p, not the one band", (const void *)px);
     CHECK(x >= 0 && y >= 0 && w >= 1 && h >= 1 && w * h <= disp.width * disp.band_lines && x + w <= disp.width &&
           y + h <= disp.height, "flush of %dx%d at %d,%d on a %dx%d display in bands of %d", w, h, x, y,
           disp.width, disp.height, disp.band_lines);

@@ -1095,7 +1095,7 @@ static void draw_black(int w, int h)
     CHECK(host_display_size(w, h) >= 0);
     d = hal_display();
     memset(d.band, 0, (size_t)w * (size_t)d.band_lines * sizeof *d.band);
-    for (y = 0; y < h; y += d.band_lines) d.flush(0, y, w, h - y < d.band_lines ? h - y : d.band_lines);
+    for (y = 0; y < h; y += d.band_lines) d.flush(0, y, w, h - y < d.band_lines ? h - y : d.band_lines, d.band);
 }
 
 static void live_screenshot_result_in_status_line(void)

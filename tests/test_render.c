@@ -10,12 +10,17 @@
 #include <string.h>
 
 /* A display of its own: the flushed rectangles land in `shown`, checked
- * against the display and the band, and counted. */
+ * against the display and the band, and counted. With two bands the flush
+ * is a transfer still to be made, as a DMA's would be: the rectangle is
+ * copied only when the core asks for its band back (or the frame is
+ * over), so that a band drawn into before then shows in the picture. */
 static display disp;
 static rgb565 *shown, *band;
 static long flushed;
+static struct { int x, y, w, h; const rgb565 *px; } sending[2];
+static int nsending;
 
-static void flush(int x, int y, int w, int h)
+static void show(int x, int y, int w, int h, const rgb565 *px)
 {
     int row;
     CHECK_MSG(x >= 0 && y >= 0 && w >= 1 && h >= 1 && w * h <= disp.width * disp.band_lines && x + w <= disp.width &&
@@ -23,21 +28,71 @@ static void flush(int x, int y, int w, int h)
               disp.width, disp.height, disp.band_lines);
     if (x < 0 || y < 0 || w < 1 || x + w > disp.width || y + h > disp.height) return;
     for (row = 0; row < h; row++)
-        memcpy(shown + (size_t)(y + row) * (size_t)disp.width + (size_t)x, band + (size_t)row * (size_t)w,
-               (size_t)w * sizeof *band);
+        memcpy(shown + (size_t)(y + row) * (size_t)disp.width + (size_t)x, px + (size_t)row * (size_t)w,
+               (size_t)w * sizeof *px);
     flushed += (long)w * h;
 }
 
-/* Points the display at fb (w x h) with a band of `lines` rows. */
+static void send_first(void)
+{
+    show(sending[0].x, sending[0].y, sending[0].w, sending[0].h, sending[0].px);
+    sending[0] = sending[1];
+    nsending--;
+}
+
+static void flush(int x, int y, int w, int h, const rgb565 *px)
+{
+    CHECK(px == disp.band || (disp.band2 && px == disp.band2));
+    if (!disp.band2) {
+        show(x, y, w, h, px);
+        return;
+    }
+    /* the band flushed was asked for first, so only the other one can
+     * still be going */
+    CHECK_MSG(nsending < 2, "a third transfer while two were going");
+    if (nsending == 2) send_first();
+    sending[nsending].x = x;
+    sending[nsending].y = y;
+    sending[nsending].w = w;
+    sending[nsending].h = h;
+    sending[nsending].px = px;
+    nsending++;
+}
+
+/* The transfers go in order: a band is free once its own has gone. */
+static int band_busy(const rgb565 *px)
+{
+    int i;
+    for (i = 0; i < nsending; i++)
+        if (sending[i].px == px) {
+            send_first();
+            return 1;
+        }
+    return 0;
+}
+
+/* The frame's transfers, done. */
+static void draw(game *g)
+{
+    game_draw(g, &disp);
+    while (nsending > 0) send_first();
+}
+
+/* Points the display at fb (w x h) with a band of `lines` rows, or with
+ * two such bands (lines < 0) sent as transfers. */
 static int open_display(rgb565 *fb, int w, int h, int lines)
 {
+    int two = lines < 0;
+    if (two) lines = -lines;
     disp.width = w;
     disp.height = h;
     disp.band_lines = lines;
     disp.flush = flush;
+    disp.band_busy = two ? band_busy : 0;
     free(band);
-    band = malloc((size_t)w * (size_t)lines * sizeof *band);
+    band = malloc((size_t)w * (size_t)lines * sizeof *band * (two ? 2 : 1));
     disp.band = band;
+    disp.band2 = two && band ? band + (size_t)w * (size_t)lines : 0;
     shown = fb;
     CHECK(band != NULL);
     return band != NULL;
@@ -76,12 +131,12 @@ static int changed_matches_full(scene_id scene, int w, int h, int lines, uint32_
         game_step(&g, buttons_at(f));
         if (f % every != 0) continue;
         if (!open_display(changed, w, h, lines)) goto out;
-        game_draw(&g, &disp);
+        draw(&g);
         /* The same state drawn whole, from a copy, so g keeps its memory. */
         memcpy(&whole, &g, sizeof g);
         game_redraw(&whole);
         if (!open_display(full, w, h, lines)) goto out;
-        game_draw(&whole, &disp);
+        draw(&whole);
         if (memcmp(changed, full, n * sizeof *full) != 0) {
             size_t i = 0;
             while (changed[i] == full[i]) i++;
@@ -104,7 +159,7 @@ static void every_frame_drawn_as_changes_is_the_whole_frame(void)
     /* 600 frames walk through all seven scenes (next every 83 frames). */
     static const struct { int w, h, lines; } d[] = {
         { 320, 240, 16 }, { 320, 240, 1 }, { 320, 240, 240 }, { 97, 61, 7 }, { 1, 1, 1 }, { 3, 200, 7 },
-        { 641, 17, 16 },
+        { 641, 17, 16 }, { 320, 240, -1 }, { 97, 61, -3 }, { 1, 1, -1 },
     };
     int i;
     for (i = 0; i < (int)(sizeof d / sizeof d[0]); i++)
@@ -137,19 +192,19 @@ static void a_scene_at_rest_flushes_nothing(void)
     }
     game_init(&g, 1, SCENE_wheel5);
     flushed = 0;
-    game_draw(&g, &disp);
+    draw(&g);
     CHECK_EQ(flushed, 160 * 120); /* the first frame: everything */
     for (f = 0; f < 900; f++) game_step(&g, 0);
-    game_draw(&g, &disp);
+    draw(&g);
     flushed = 0;
     game_step(&g, 0);
-    game_draw(&g, &disp);
+    draw(&g);
     CHECK_MSG(flushed == 0, "Wheel5 at rest after 15 s flushed %ld pixels", flushed);
     CHECK_EQ(g.drawn.nareas, 0);
     /* A knock redraws where the bodies were and went, not the whole frame. */
     game_step(&g, BTN_IMPULSE);
     flushed = 0;
-    game_draw(&g, &disp);
+    draw(&g);
     CHECK(flushed > 0 && flushed < 160 * 120);
     free(fb);
     free(band);
@@ -171,15 +226,15 @@ static void what_redraws_everything(void)
     game_step(&g, BTN_SCALE_DOWN); /* so that scale up does something */
     game_step(&g, 0);
     for (i = 0; i < 4; i++) {
-        game_draw(&g, &disp);
+        draw(&g);
         game_step(&g, press[i]);
         flushed = 0;
-        game_draw(&g, &disp);
+        draw(&g);
         CHECK_MSG(flushed == 64 * 48, "after button %#x: %ld pixels flushed", (unsigned)press[i], flushed);
         game_step(&g, 0);
     }
     /* A display of another size. */
-    game_draw(&g, &disp);
+    draw(&g);
     free(band);
     band = NULL;
     if (!open_display(fb, 48, 64, 8)) {
@@ -187,7 +242,7 @@ static void what_redraws_everything(void)
         return;
     }
     flushed = 0;
-    game_draw(&g, &disp);
+    draw(&g);
     CHECK_EQ(flushed, 48 * 64);
     free(fb);
     free(band);
@@ -219,7 +274,7 @@ static void kept_balls_show_no_cover(void)
         game_init(&g, 5, SCENE_chain2);
         for (f = 1; f <= 600 && !bad; f++) {
             game_step(&g, buttons_at(f));
-            game_draw(&g, &disp);
+            draw(&g);
             for (k = 0; k < n && fb[k] > 0x001F; k++) {}
             if (k < n) {
                 bad = 1;

@@ -158,7 +158,7 @@ class Page {
 
 // In the page: the canvas read back, its RGBA narrowed to RGB565 and
 // folded with the CRC-32 the core uses (firmware/crc32.c) as a whole frame
-// flushes it (bands of 8 rows, each its place and then its pixels), beside
+// flushes it (row by row, each its place and then its pixels), beside
 // the CRC of the core drawing the whole frame now, and its colours.
 const CANVAS_PROBE = `(() => {
     const c = document.getElementById('screen');
@@ -167,10 +167,9 @@ const CANVAS_PROBE = `(() => {
     let crc = 0xffffffff;
     const add = (b) => { crc ^= b; for (let k = 0; k < 8; k++) crc = (crc >>> 1) ^ (0xedb88320 & -(crc & 1)); };
     const word = (v) => { add(v & 255); add(v >> 8 & 255); };
-    for (let y = 0; y < c.height; y += 8) {
-        const h = Math.min(8, c.height - y);
-        word(0); word(y); word(c.width); word(h);
-        for (let i = y * c.width * 4; i < (y + h) * c.width * 4; i += 4) {
+    for (let y = 0; y < c.height; y++) {
+        word(0); word(y); word(c.width);
+        for (let i = y * c.width * 4; i < (y + 1) * c.width * 4; i += 4) {
             const p = ((d[i] >> 3) << 11) | ((d[i + 1] >> 2) << 5) | (d[i + 2] >> 3);
             if (colours.size < 1000) colours.add(p);
             word(p);

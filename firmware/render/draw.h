@@ -94,12 +94,15 @@ typedef struct {
 
 typedef struct {
     uint8_t kind;
+    uint8_t pa, pb;           /* the world's points it is drawn from (both the same for a ball) */
     int32_t x0, y0, x1, y1;   /* the pixels it may touch, inclusive */
     union { disc d; bar b; coil c; } s;
 } shape;
-enum { SHAPE_DISC, SHAPE_BAR, SHAPE_COIL };
+/* SHAPE_NONE: a link or ball too big to draw, which keeps its place in
+ * the frame's shapes with a box that touches nothing. */
+enum { SHAPE_DISC, SHAPE_BAR, SHAPE_COIL, SHAPE_NONE };
 
-#define SHAPES_MAX (POOL_LINKS + POOL_POINTS + 2 * POOL_BODIES)
+#define SHAPES_MAX RENDER_SHAPES
 /* The ground's edge is kept at knots 2^shift SUB apart (at least 8
  * pixels: its slow waves are straight to a tenth of a pixel over that),
  * from x = 0, in the render_memory: they depend on the display's size

@@ -78,6 +78,13 @@ vec2 render_world_at(const display *d, int px, int py)
     return v2(sc_from_q16(q16_sat(x)), sc_from_q16(q16_sat(y)));
 }
 
+/* The area from (x0, y0) up to (x1, y1), empty if x1 <= x0 or y1 <= y0. */
+static render_area clip_area_of(int32_t x0, int32_t y0, int32_t x1, int32_t y1)
+{
+    render_area a = { (int16_t)x0, (int16_t)y0, (int16_t)(x1 > x0 ? x1 - x0 : 0), (int16_t)(y1 > y0 ? y1 - y0 : 0) };
+    return a;
+}
+
 /* Area a within the display (empty if it misses it). */
 static render_area clip_area(const display *d, int32_t x0, int32_t y0, int32_t x1, int32_t y1)
 {
@@ -93,25 +100,7 @@ static render_area clip_area(const display *d, int32_t x0, int32_t y0, int32_t x
     return a;
 }
 
-/* The pixels body b's shapes may touch (each shape's box is inclusive). */
-static render_area body_box(const frame *f, const display *d, int b)
-{
-    int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
-    int i;
-    if (f->body_shapes[b] == f->body_shapes[b + 1]) return clip_area(d, 0, 0, 0, 0);
-    for (i = f->body_shapes[b]; i < f->body_shapes[b + 1]; i++) {
-        x0 = mini(x0, f->shapes[i].x0);
-        y0 = mini(y0, f->shapes[i].y0);
-        x1 = maxi(x1, f->shapes[i].x1);
-        y1 = maxi(y1, f->shapes[i].y1);
-    }
-    return clip_area(d, x0, y0, x1 + 1, y1 + 1);
-}
-
-static int touch(render_area a, render_area b)
-{
-    return a.x <= b.x + b.w && b.x <= a.x + a.w && a.y <= b.y + b.h && b.y <= a.y + a.h;
-}
+static int32_t pixels_of(render_area a) { return (int32_t)a.w * a.h; }
 
 static render_area join(render_area a, render_area b)
 {
@@ -121,95 +110,165 @@ static render_area join(render_area a, render_area b)
     return j;
 }
 
-/* Adds area a to the list, merged with every area it overlaps or touches,
- * as often as the merges make new overlaps; an empty area adds nothing. */
-static void invalidate(render_memory *m, render_area a)
+static render_area meet(render_area a, render_area b)
 {
-    int i;
-    if (a.w <= 0 || a.h <= 0) return;
-    for (i = 0; i < m->nareas;) {
-        if (touch(m->area[i], a)) {
-            a = join(m->area[i], a);
-            m->area[i] = m->area[--m->nareas];
-            i = 0;
-        } else {
-            i++;
-        }
-    }
-    m->area[m->nareas++] = a;
+    return clip_area_of(maxi(a.x, b.x), maxi(a.y, b.y), mini(a.x + a.w, b.x + b.w), mini(a.y + a.h, b.y + b.h));
 }
 
-/* Draws area a of the frame into the band, as many rows of its own width
- * at a time as the band holds, and flushes each. */
-static void draw_area(const frame *f, const display *d, render_area a)
+/* How many pixels joining a and b adds to the pixels they cover. */
+static int32_t join_cost(render_area a, render_area b)
+{
+    return pixels_of(join(a, b)) - pixels_of(a) - pixels_of(b) + pixels_of(meet(a, b));
+}
+
+/* The pieces of a outside b (which overlaps it), at most four, onto the
+ * pending stack: the rows above b and below, and beside it left and right. */
+static int cut_out(render_area *pend, int np, render_area a, render_area b)
+{
+    int y0 = maxi(a.y, b.y), y1 = mini(a.y + a.h, b.y + b.h);
+    pend[np++] = clip_area_of(a.x, a.y, a.x + a.w, y0);
+    pend[np++] = clip_area_of(a.x, y1, a.x + a.w, a.y + a.h);
+    pend[np++] = clip_area_of(a.x, y0, b.x, y1);
+    pend[np++] = clip_area_of(b.x + b.w, y0, a.x + a.w, y1);
+    return np;
+}
+
+/* The pieces still to be added at most, and the cuts made at most for one
+ * area added, after which what overlaps is joined: a join leaves one area
+ * less in the list, so the adding ends. */
+#define PENDING 12
+#define CUTS 48
+
+/* Adds area a to the list of n (at most cap): joined with the area whose
+ * join adds the fewest pixels, as long as that is at most RENDER_AREA_COST
+ * or the list is full, else less what other areas already cover, so that
+ * no pixel is flushed twice; an empty area adds nothing. */
+static void add_area(render_area *list, uint8_t *n, int cap, render_area a)
+{
+    render_area pend[PENDING];
+    int np = 0, cuts = 0;
+    pend[np++] = a;
+    while (np > 0) {
+        int i, best = -1, over = -1;
+        int32_t cost = INT32_MAX;
+        a = pend[--np];
+        if (a.w <= 0 || a.h <= 0) continue;
+        for (i = 0; i < *n; i++) {
+            int32_t c = join_cost(list[i], a);
+            if (c < cost) {
+                cost = c;
+                best = i;
+            }
+            if (over < 0 && pixels_of(meet(list[i], a)) > 0) over = i;
+        }
+        if (best >= 0 && (cost <= RENDER_AREA_COST || *n == cap || (over >= 0 && (np + 4 > PENDING || cuts++ >= CUTS)))) {
+            pend[np++] = join(list[best], a);
+            list[best] = list[--*n];
+        } else if (over >= 0) {
+            np = cut_out(pend, np, a, list[over]);
+        } else {
+            list[(*n)++] = a;
+        }
+    }
+}
+
+/* The pixels shape sh may touch (its box is inclusive). */
+static render_area shape_area(const display *d, const shape *sh)
+{
+    return clip_area(d, sh->x0, sh->y0, sh->x1 + 1, sh->y1 + 1);
+}
+
+/* Where each shape that moved (one of its points did, or it is new or
+ * gone) was and is now. A shape none of whose points moved is the same
+ * shape as the last frame's at its index, and so are its pixels, unless
+ * one that moved covers them. */
+static void add_moved(const frame *f, const display *d, const uint8_t *moved, render_memory *m)
+{
+    int i, n = maxi(f->nshapes, m->nshapes);
+    for (i = 0; i < n; i++) {
+        const shape *sh = &f->shapes[i];
+        if (i < f->nshapes && i < m->nshapes && !moved[sh->pa] && !moved[sh->pb]) continue;
+        if (i < m->nshapes) add_area(m->area, &m->nareas, RENDER_AREAS, m->box[i]);
+        if (i < f->nshapes) add_area(m->area, &m->nareas, RENDER_AREAS, shape_area(d, sh));
+    }
+}
+
+/* The band to draw into next, the other one of two, once no transfer
+ * reads it any more. */
+static rgb565 *next_band(const display *d, const rgb565 *last)
+{
+    rgb565 *b = d->band2 && last == d->band ? d->band2 : d->band;
+    if (d->band_busy)
+        while (d->band_busy(b)) {}
+    return b;
+}
+
+/* Draws area a of the frame into the bands, as many rows of its own width
+ * at a time as a band holds, and flushes each; last: the band flushed
+ * last, returned for the next area. */
+static rgb565 *draw_area(const frame *f, const display *d, render_area a, rgb565 *last)
 {
     target t;
     int fit_rows = d->band_lines * d->width / a.w;
-    t.buf = d->band;
     t.stride = a.w;
     t.bx = a.x;
     t.x0 = a.x;
     t.x1 = a.x + a.w;
     for (t.y0 = a.y; t.y0 < a.y + a.h; t.y0 += fit_rows) {
         int rows = mini(fit_rows, a.y + a.h - t.y0);
+        t.buf = last = next_band(d, last);
         t.by = t.y0;
         t.y1 = t.y0 + rows;
         draw_clip(f, &t);
-        d->flush(a.x, t.y0, a.w, rows);
+        d->flush(a.x, t.y0, a.w, rows, t.buf);
     }
+    return last;
 }
 
 void render_frame(const sim_world *w, const display *d, const char *const *lines, int nlines, render_memory *m)
 {
     frame f;
-    render_area now[POOL_BODIES], overlay;
-    int b, i, moved[POOL_BODIES], any = 0;
+    render_area overlay;
+    uint8_t moved[POOL_POINTS];
+    rgb565 *band = 0;
+    int i, any = 0;
     int full = m->width != d->width || m->height != d->height || m->npoints != w->npoints ||
                m->nbodies != w->nbodies;
     fit(&f, d->width, d->height);
-    /* Which bodies moved on screen since the last frame drawn. */
-    for (b = 0; b < w->nbodies; b++) {
-        const sim_body *body = &w->body[b];
-        moved[b] = full;
-        for (i = body->first_point; i < body->first_point + body->npoints; i++) {
-            spt s = to_screen(&f, w->pt[i].pos);
-            int32_t r = to_px_len(&f, w->pt[i].radius);
-            moved[b] |= s.x != m->sx[i] || s.y != m->sy[i] || r != m->sr[i];
-            m->sx[i] = s.x;
-            m->sy[i] = s.y;
-            m->sr[i] = r;
-        }
-        any |= moved[b];
+    /* Which balls moved on screen since the last frame drawn. */
+    for (i = 0; i < w->npoints; i++) {
+        spt s = to_screen(&f, w->pt[i].pos);
+        int32_t r = to_px_len(&f, w->pt[i].radius);
+        moved[i] = s.x != m->sx[i] || s.y != m->sy[i] || r != m->sr[i];
+        any |= moved[i];
+        m->sx[i] = s.x;
+        m->sy[i] = s.y;
+        m->sr[i] = r;
     }
     m->nareas = 0;
     m->pixels = 0;
     /* A scene at rest costs this much and no more. */
     if (!full && !any && m->help == (nlines > 0)) return;
     frame_begin(&f, w, lines, nlines, m, full);
-    for (b = 0; b < w->nbodies; b++) now[b] = body_box(&f, d, b);
     overlay = nlines > 0 ? clip_area(d, f.bx0, f.by0, f.bx0 + f.bw, f.by0 + f.bh) : clip_area(d, 0, 0, 0, 0);
     if (full) {
-        invalidate(m, clip_area(d, 0, 0, d->width, d->height));
+        add_area(m->area, &m->nareas, RENDER_AREAS, clip_area(d, 0, 0, d->width, d->height));
     } else {
-        /* Each body that moved, where it was and where it is; the overlay
-         * where it came or went. */
-        for (b = 0; b < w->nbodies; b++) {
-            if (!moved[b]) continue;
-            invalidate(m, m->box[b]);
-            invalidate(m, now[b]);
-        }
-        if (m->help != (nlines > 0)) invalidate(m, nlines > 0 ? overlay : m->overlay);
+        /* The overlay too where it came or went. */
+        add_moved(&f, d, moved, m);
+        if (m->help != (nlines > 0)) add_area(m->area, &m->nareas, RENDER_AREAS, nlines > 0 ? overlay : m->overlay);
     }
     for (i = 0; i < m->nareas; i++) {
-        draw_area(&f, d, m->area[i]);
-        m->pixels += (uint32_t)m->area[i].w * (uint32_t)m->area[i].h;
+        band = draw_area(&f, d, m->area[i], band);
+        m->pixels += (uint32_t)pixels_of(m->area[i]);
     }
     /* What this frame showed, for the next. */
     m->width = (int16_t)d->width;
     m->height = (int16_t)d->height;
     m->npoints = w->npoints;
     m->nbodies = w->nbodies;
-    for (b = 0; b < w->nbodies; b++) m->box[b] = now[b];
+    m->nshapes = (uint8_t)f.nshapes;
+    for (i = 0; i < f.nshapes; i++) m->box[i] = shape_area(d, &f.shapes[i]);
     m->help = nlines > 0;
     m->overlay = overlay;
 }

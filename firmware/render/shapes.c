@@ -146,6 +146,23 @@ static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
     f->nshapes++;
 }
 
+/* Each link drawn and each ball has its place in the frame's shapes, drawn
+ * or not, so that a shape keeps its index from frame to frame while the
+ * world keeps its links; pa, pb: the points it is drawn from, by which
+ * render.c tells whether it moved. */
+static void place(frame *f, int at, int pa, int pb)
+{
+    shape *sh = &f->shapes[at];
+    if (f->nshapes == at) {
+        sh->kind = SHAPE_NONE;
+        sh->x0 = sh->y0 = INT32_MAX;
+        sh->x1 = sh->y1 = INT32_MIN;
+        f->nshapes++;
+    }
+    sh->pa = (uint8_t)pa;
+    sh->pb = (uint8_t)pb;
+}
+
 /* The body's balls on screen come from m, where render_frame put them. */
 static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b, const render_memory *m)
 {
@@ -165,6 +182,8 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         const sim_link *l = &w->ln[i];
         spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
         int32_t rr = r[l->a - b->first_point];
+        int at = f->nshapes;
+        if (at >= SHAPES_MAX) return; /* a world larger than the scenes' */
         if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, f->coil_hw);
         else if (l->kind == LINK_STICK) {
             int ia = l->a - b->first_point, ib = l->b - b->first_point;
@@ -175,18 +194,28 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
             int32_t cover2 = hide_a ? cover2_of(f, r[ia], lin[ia]) : 0;
             if (hide_b) cover2 = hide_a ? mini(cover2, cover2_of(f, r[ib], lin[ib])) : cover2_of(f, r[ib], lin[ib]);
             add_bar(f, pa, pb, rr * 3 / 4, 0, hide_a, hide_b, cover2);
+        } else {
+            continue; /* the ragdoll's stance springs are muscles: not drawn */
         }
-        /* the ragdoll's stance springs are muscles: not drawn */
+        place(f, at, l->a, l->b);
     }
-    for (i = 0; i < b->npoints; i++) add_disc(f, s[i], r[i], b->kind == BODY_SPRINGS ? MAT_STEEL : MAT_WOOD);
-    if (b->kind == BODY_RAGDOLL && b->npoints > RD_HEAD) {
+    for (i = 0; i < b->npoints; i++) {
+        int at = f->nshapes;
+        if (at >= SHAPES_MAX) return;
+        add_disc(f, s[i], r[i], b->kind == BODY_SPRINGS ? MAT_STEEL : MAT_WOOD);
+        place(f, at, b->first_point + i, b->first_point + i);
+    }
+    if (b->kind == BODY_RAGDOLL && b->npoints > RD_HEAD && f->nshapes + 2 <= SHAPES_MAX) {
         /* two eyes on the head, looking the way the neck leans, on the
          * head as it is drawn */
         spt h = sprite_kept(r[RD_HEAD]) ? sprite_at(s[RD_HEAD]) : s[RD_HEAD];
         int32_t e = r[RD_HEAD] / 3;
         spt le = { h.x - e, h.y - e / 2 }, re = { h.x + e, h.y - e / 2 };
+        int at = f->nshapes;
         add_disc(f, le, e / 2, MAT_STEEL);
+        place(f, at, b->first_point + RD_HEAD, b->first_point + RD_HEAD);
         add_disc(f, re, e / 2, MAT_STEEL);
+        place(f, at + 1, b->first_point + RD_HEAD, b->first_point + RD_HEAD);
     }
 }
 

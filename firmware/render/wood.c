@@ -180,11 +180,20 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += k.sy, across0 -= k.sx, row += n >= 0 ? t->stride : 0) {
         wood_parts r = wood_row_parts(&k, b);
         int32_t along = along0 + r.lo * k.sx, ra = along + (r.hi - r.lo) * k.sx, cc;
-        if (r.lo < 0 || r.hi > k.w || (uint32_t)along > k.len || (uint32_t)ra > k.len)
+        int ls = r.ls;
+        if (r.lo < 0 || r.hi > k.w || (uint32_t)along > k.len || (uint32_t)ra > k.len) {
+            /* the grain is stepped from the stripes' first pixel between
+             * the ends, as the row's geometry places it: where the clip
+             * cuts the row in, the same pixel as where it does not */
+            int32_t a = along0 + ls * k.sx;
+            for (; ls <= r.hi && (uint32_t)a > k.len; ls++) a += k.sx;
             if (!wood_trim(&k, b, row, &r, along, ra, across0)) continue;
-        cc = wood_line_run(row + r.lo, row + r.ls, across0 + r.lo * k.sy, k.sy, k.rout, k.line_l, k.edge_l);
+        }
+        wood_line_run(row + r.lo, row + r.ls, across0 + r.lo * k.sy, k.sy, k.rout, k.line_l, k.edge_l);
+        cc = across0 + ls * k.sy;
         wood_stripes(row + r.ls, row + r.rs,
-                     (uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << (31 - GRAIN_BIT), k.dg);
+                     ((uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << (31 - GRAIN_BIT)) +
+                         (uint32_t)(r.ls - ls) * k.dg, k.dg);
         wood_line_run(row + r.rs, row + r.hi + 1, across0 + r.rs * k.sy, k.sy, k.rout, k.line_r, k.edge_r);
     }
 }

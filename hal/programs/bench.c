@@ -11,24 +11,25 @@
 
 #define DISPLAY_W 320
 #define DISPLAY_H 240
-#define BAND_LINES 8
+#define BAND_LINES 1
 #define BENCH_FRAMES 600     /* per scene, with an impulse every 120 */
 #define BENCH_DRAWS 3
 
 static game g;
-static rgb565 band[DISPLAY_W * BAND_LINES];
+static rgb565 bands[2][DISPLAY_W * BAND_LINES];
 
 static uint32_t flushed; /* pixels, as a panel would be sent them */
-static void flush(int x, int y, int w, int h)
+static void flush(int x, int y, int w, int h, const rgb565 *px)
 {
     (void)x;
     (void)y;
+    (void)px;
     flushed += (uint32_t)w * (uint32_t)h;
 }
 
 display hal_display(void)
 {
-    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, band, flush };
+    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, bands[0], bands[1], flush, 0 };
     return d;
 }
 

@@ -12,22 +12,55 @@
 #endif
 #define DISPLAY_W 320
 #define DISPLAY_H 240
-#define BAND_LINES 8
+/* Two bands of a row each: one drawn while the other is sent. */
+#define BAND_LINES 1
 
 static game g;
-static rgb565 band[DISPLAY_W * BAND_LINES];
+static rgb565 bands[2][DISPLAY_W * BAND_LINES];
 static uint32_t frame_crc;
 /* A frame's sound, as a board would hand it to its PWM or DAC. */
 static int16_t samples[SOUND_FRAME];
 
-static void flush(int x, int y, int w, int h)
+/* The flush as a DMA transfer would take it: the rectangle is only noted
+ * (at most one a band), and sent, here folded into the frame's CRC, when
+ * the core asks for its band back, or at the end of the frame; so a band
+ * the core drew into while its transfer was pending would show in the CRC. */
+static struct { int x, y, w, h; const rgb565 *px; } sending[2];
+static int nsending;
+
+static void send_first(void)
 {
-    frame_crc = crc32_add_area(frame_crc, x, y, w, h, band);
+    frame_crc = crc32_add_area(frame_crc, sending[0].x, sending[0].y, sending[0].w, sending[0].h, sending[0].px);
+    sending[0] = sending[1];
+    nsending--;
+}
+
+static void flush(int x, int y, int w, int h, const rgb565 *px)
+{
+    if (nsending == 2) send_first(); /* the core never has three going */
+    sending[nsending].x = x;
+    sending[nsending].y = y;
+    sending[nsending].w = w;
+    sending[nsending].h = h;
+    sending[nsending].px = px;
+    nsending++;
+}
+
+/* The transfers go in order: the band's is done when every one before it is. */
+static int band_busy(const rgb565 *px)
+{
+    int i;
+    for (i = 0; i < nsending; i++)
+        if (sending[i].px == px) {
+            send_first();
+            return 1;
+        }
+    return 0;
 }
 
 display hal_display(void)
 {
-    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, band, flush };
+    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, bands[0], bands[1], flush, band_busy };
     return d;
 }
 
@@ -53,6 +86,7 @@ int main(void)
             d = hal_display();
             frame_crc = crc32_begin();
             game_draw(&g, &d);
+            while (nsending > 0) send_first();
             board_write("crc ");
             board_put_dec(f);
             board_write(" ");

@@ -58,9 +58,10 @@ static void flush_rows(const rgb565 *band_rows, int x, int y, int w, int h)
 
 /* A rectangle narrower than the panel comes in more rows than the band's
  * lines: they are packed and sent that many at a time. */
-static void flush(int x, int y, int w, int h)
+static void flush(int x, int y, int w, int h, const rgb565 *px)
 {
     int r;
+    (void)px; /* the one band */
     for (r = 0; r < h; r += DISPLAY_BAND_LINES)
         flush_rows(&band[r * w], x, y + r, w, h - r < DISPLAY_BAND_LINES ? h - r : DISPLAY_BAND_LINES);
     /* The whole panel went out (the first frame draws it all, in order). */
@@ -69,6 +70,6 @@ static void flush(int x, int y, int w, int h)
 
 display display_info(void)
 {
-    display d = { SSD0323_W, SSD0323_H, DISPLAY_BAND_LINES, band, flush };
+    display d = { SSD0323_W, SSD0323_H, DISPLAY_BAND_LINES, band, 0, flush, 0 };
     return d;
 }

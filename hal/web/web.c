@@ -12,8 +12,7 @@
 #define IMPORT(name) __attribute__((import_module("env"), import_name(#name)))
 
 /* The widest canvas the page may ask for (it clamps to this), and the band:
- * 8 rows of 4096 pixels, as the boards and the host have (the frame CRC
- * covers each flush), 64 KB, plus the same band as RGBA for the canvas. */
+ * 8 rows of 4096 pixels, 64 KB, plus the same band as RGBA for the canvas. */
 #define WEB_MAX_SIDE 4096
 #define WEB_BAND_LINES 8
 
@@ -36,10 +35,10 @@ IMPORT(rect) void js_rect(int x, int y, int w, int h);
  * the host do (hal/programs/demo.c, host --crc-at), so any frame drawn can be
  * checked. Live, it is also widened to 8-bit RGBA, alpha opaque, bytes in
  * canvas order: the canvas keeps the rest of the picture. */
-static void flush(int x, int y, int w, int h)
+static void flush(int x, int y, int w, int h, const rgb565 *px)
 {
     int i, n = w * h;
-    frame_crc = crc32_add_area(frame_crc, x, y, w, h, band);
+    frame_crc = crc32_add_area(frame_crc, x, y, w, h, px);
     if (!to_canvas) return;
     for (i = 0; i < n; i++) {
         uint32_t p = band[i], r = p >> 11, gr = (p >> 5) & 63u, b = p & 31u;
@@ -53,7 +52,7 @@ static void flush(int x, int y, int w, int h)
 
 display hal_display(void)
 {
-    display d = { width, height, WEB_BAND_LINES, band, flush };
+    display d = { width, height, WEB_BAND_LINES, band, 0, flush, 0 };
     return d;
 }
 /* The rest of hal.h is the page's: it owns time and pictures. */
@@ -118,7 +117,7 @@ static int clamp_side(int v) { return v < 1 ? 1 : v > WEB_MAX_SIDE ? WEB_MAX_SID
  * or let go where it is. */
 EXPORT(point) void web_point(int x, int y, int down, int w, int h)
 {
-    display d = { w, h, 0, 0, 0 };
+    display d = { w, h, 0, 0, 0, 0, 0 };
     pointer p = { x, y, (uint8_t)(down != 0) };
     core->point(&d, &p);
 }
