@@ -17,8 +17,8 @@ typedef struct { int16_t x, y, w, h; } render_area;
  * joined into at most RENDER_AREAS areas, two of them wherever the join
  * adds at most RENDER_AREA_COST pixels (what an area of its own costs, in
  * the drawing's set-up and the panel's window command, in pixels' worth). */
-#define RENDER_AREAS 24
-#define RENDER_AREA_COST 0
+#define RENDER_AREAS 16
+#define RENDER_AREA_COST 64
 
 /* The ground's edge is kept at most at this many knots across. */
 #define RENDER_KNOTS 130

@@ -11,7 +11,7 @@
 
 #define DISPLAY_W 320
 #define DISPLAY_H 240
-#define BAND_LINES 1
+#define BAND_LINES 2
 #define BENCH_FRAMES 600     /* per scene, with an impulse every 120 */
 #define BENCH_DRAWS 3
 

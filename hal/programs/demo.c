@@ -12,8 +12,8 @@
 #endif
 #define DISPLAY_W 320
 #define DISPLAY_H 240
-/* Two bands of a row each: one drawn while the other is sent. */
-#define BAND_LINES 1
+/* Two bands of two rows each: one drawn while the other is sent. */
+#define BAND_LINES 2
 
 static game g;
 static rgb565 bands[2][DISPLAY_W * BAND_LINES];
