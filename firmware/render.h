@@ -15,10 +15,11 @@ typedef struct { int16_t x, y, w, h; } render_area;
 
 /* What a frame flushes: where each shape that moved was and is, the boxes
  * joined into at most RENDER_AREAS areas, two of them wherever the join
- * adds at most RENDER_AREA_COST pixels (what an area of its own costs, in
- * the drawing's set-up and the panel's window command, in pixels' worth). */
+ * adds at most RENDER_AREA_COST pixels (what an area of its own costs in
+ * pixels' worth: every shape it touches set up again in each of its bands,
+ * and the panel's window command), else cut so that none overlap. */
 #define RENDER_AREAS 16
-#define RENDER_AREA_COST 64
+#define RENDER_AREA_COST 512
 
 /* The ground's edge is kept at most at this many knots across. */
 #define RENDER_KNOTS 130

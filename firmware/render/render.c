@@ -110,15 +110,21 @@ static render_area join(render_area a, render_area b)
     return j;
 }
 
-static render_area meet(render_area a, render_area b)
+/* How many pixels joining a and b adds to the pixels they cover; *over:
+ * whether they overlap. */
+static inline Q16_INLINE int32_t join_cost(render_area a, render_area b, int *over)
 {
-    return clip_area_of(maxi(a.x, b.x), maxi(a.y, b.y), mini(a.x + a.w, b.x + b.w), mini(a.y + a.h, b.y + b.h));
+    int32_t ax1 = a.x + a.w, ay1 = a.y + a.h, bx1 = b.x + b.w, by1 = b.y + b.h;
+    int32_t mw = mini(ax1, bx1) - maxi(a.x, b.x), mh = mini(ay1, by1) - maxi(a.y, b.y);
+    int32_t c = (maxi(ax1, bx1) - mini(a.x, b.x)) * (maxi(ay1, by1) - mini(a.y, b.y)) - pixels_of(a) - pixels_of(b);
+    *over = mw > 0 && mh > 0;
+    return *over ? c + mw * mh : c;
 }
 
-/* How many pixels joining a and b adds to the pixels they cover. */
-static int32_t join_cost(render_area a, render_area b)
+/* Whether a lies within b. */
+static inline Q16_INLINE int inside(render_area a, render_area b)
 {
-    return pixels_of(join(a, b)) - pixels_of(a) - pixels_of(b) + pixels_of(meet(a, b));
+    return a.x >= b.x && a.y >= b.y && a.x + a.w <= b.x + b.w && a.y + a.h <= b.y + b.h;
 }
 
 /* The pieces of a outside b (which overlaps it), at most four, onto the
@@ -137,7 +143,7 @@ static int cut_out(render_area *pend, int np, render_area a, render_area b)
  * area added, after which what overlaps is joined: a join leaves one area
  * less in the list, so the adding ends. */
 #define PENDING 12
-#define CUTS 48
+#define CUTS 4
 
 /* Adds area a to the list of n (at most cap): joined with the area whose
  * join adds the fewest pixels, as long as that is at most RENDER_AREA_COST
@@ -154,13 +160,16 @@ static void add_area(render_area *list, uint8_t *n, int cap, render_area a)
         a = pend[--np];
         if (a.w <= 0 || a.h <= 0) continue;
         for (i = 0; i < *n; i++) {
-            int32_t c = join_cost(list[i], a);
+            int o;
+            int32_t c = join_cost(list[i], a, &o);
+            if (o && inside(a, list[i])) break;
             if (c < cost) {
                 cost = c;
                 best = i;
             }
-            if (over < 0 && pixels_of(meet(list[i], a)) > 0) over = i;
+            if (over < 0 && o) over = i;
         }
+        if (i < *n) continue; /* covered already */
         if (best >= 0 && (cost <= RENDER_AREA_COST || *n == cap || (over >= 0 && (np + 4 > PENDING || cuts++ >= CUTS)))) {
             pend[np++] = join(list[best], a);
             list[best] = list[--*n];
@@ -187,9 +196,18 @@ static void add_moved(const frame *f, const display *d, const uint8_t *moved, re
     int i, n = maxi(f->nshapes, m->nshapes);
     for (i = 0; i < n; i++) {
         const shape *sh = &f->shapes[i];
+        render_area was = m->box[i], is = shape_area(d, sh);
+        int over;
         if (i < f->nshapes && i < m->nshapes && !moved[sh->pa] && !moved[sh->pb]) continue;
-        if (i < m->nshapes) add_area(m->area, &m->nareas, RENDER_AREAS, m->box[i]);
-        if (i < f->nshapes) add_area(m->area, &m->nareas, RENDER_AREAS, shape_area(d, sh));
+        if (i >= m->nshapes) was = is;
+        if (i >= f->nshapes) is = was;
+        /* a shape mostly moves by a pixel or none: one area for both */
+        if (join_cost(was, is, &over) <= RENDER_AREA_COST) {
+            add_area(m->area, &m->nareas, RENDER_AREAS, join(was, is));
+        } else {
+            add_area(m->area, &m->nareas, RENDER_AREAS, was);
+            add_area(m->area, &m->nareas, RENDER_AREAS, is);
+        }
     }
 }
 

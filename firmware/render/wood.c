@@ -162,6 +162,23 @@ static inline Q16_INLINE void wood_stripes(rgb565 *p, const rgb565 *end, uint32_
     if (p != end) *p = wood_side[gg >> 31][0];
 }
 
+/* The stripes' first pixel of a row between the ends, as the row's
+ * geometry places it: from ls (along there a) on, the first pixel where
+ * along is within the bar, else past hi. The grain steps from there, so
+ * that where the clip cuts the row in the stripes are the ones drawn where
+ * it does not. */
+static inline Q16_INLINE int grain_start(const wood_walk *k, int ls, int hi, int32_t a)
+{
+    if ((uint32_t)a > k->len) {
+        int skip = (int)(((uint32_t)(a < 0 ? -a : a - (int32_t)k->len) >> 8) * k->per_sx >> 16);
+        skip = mini(skip, hi - ls + 1);
+        ls += skip;
+        a += skip * k->sx;
+        for (; ls <= hi && (uint32_t)a > k->len; ls++) a += k->sx;
+    }
+    return ls;
+}
+
 /* A steep wooden bar (wout >= 0) at least a pixel wide: in each row its
  * parts, the edge with the side line inside it, the stripes, the side
  * line and the edge, lie between x offsets from its centre line worked
@@ -180,17 +197,14 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += k.sy, across0 -= k.sx, row += n >= 0 ? t->stride : 0) {
         wood_parts r = wood_row_parts(&k, b);
         int32_t along = along0 + r.lo * k.sx, ra = along + (r.hi - r.lo) * k.sx, cc;
-        int ls = r.ls;
-        if (r.lo < 0 || r.hi > k.w || (uint32_t)along > k.len || (uint32_t)ra > k.len) {
-            /* the grain is stepped from the stripes' first pixel between
-             * the ends, as the row's geometry places it: where the clip
-             * cuts the row in, the same pixel as where it does not */
-            int32_t a = along0 + ls * k.sx;
-            for (; ls <= r.hi && (uint32_t)a > k.len; ls++) a += k.sx;
+        int ls = -1, cut_in = r.lo < 0;
+        if (cut_in || r.hi > k.w || (uint32_t)along > k.len || (uint32_t)ra > k.len) {
+            if (cut_in) ls = grain_start(&k, r.ls, r.hi, along0 + r.ls * k.sx);
             if (!wood_trim(&k, b, row, &r, along, ra, across0)) continue;
         }
-        wood_line_run(row + r.lo, row + r.ls, across0 + r.lo * k.sy, k.sy, k.rout, k.line_l, k.edge_l);
-        cc = across0 + ls * k.sy;
+        cc = wood_line_run(row + r.lo, row + r.ls, across0 + r.lo * k.sy, k.sy, k.rout, k.line_l, k.edge_l);
+        if (cut_in) cc = across0 + ls * k.sy;
+        else ls = r.ls;
         wood_stripes(row + r.ls, row + r.rs,
                      ((uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << (31 - GRAIN_BIT)) +
                          (uint32_t)(r.ls - ls) * k.dg, k.dg);
