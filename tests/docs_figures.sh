@@ -179,6 +179,27 @@ EOF
                 "| $(value target-k cortex-m3 q16 $s render) | $(value target-k cortex-m3 q16 $s render-changed)" \
                 "| $(value target-k riscv32 q16 $s render-changed) | $(value target cortex-m0 q16 $s pixels-changed) |"
         done ;;
+    budget)
+        # Per scene on the M0 (the mean frame, drawn as changes): the cores
+        # at an instruction a cycle; the SPI at 16 bits a pixel; a frame
+        # with one band is the physics, the drawing and the transfer one
+        # after the other, with two the transfer overlaps the drawing.
+        echo "| scene | physics, M0 | drawing, M0 | pixels flushed | frames/s, 16 MHz M0 | frames/s, 133 MHz M0+ | SPI at 8 MHz | SPI at 32 MHz | 16 MHz, SPI 8 MHz: one band, two | 16 MHz, SPI 32 MHz: one band, two |"
+        echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+        for s in Chain2 Chain3 Chain4 Wheel4 Wheel5 Wheel6 RagDoll; do
+            if ! a=$(target cortex-m0 q16 $s physics) || ! b=$(target cortex-m0 q16 $s render-changed) ||
+                ! p=$(target cortex-m0 q16 $s pixels-changed); then
+                echo "| $s | |"
+                continue
+            fi
+            awk -v s="$s" -v a="$a" -v b="$b" -v p="$p" -v fa="$(n "$a")" -v fp="$(n "$p")" 'BEGIN {
+                spi8 = p * 16 / 8e3; spi32 = p * 16 / 32e3; cpu = (a + b) / 16e3; phys = a / 16e3; draw = b / 16e3
+                one8 = cpu + spi8; two8 = phys + (draw > spi8 ? draw : spi8)
+                one32 = cpu + spi32; two32 = phys + (draw > spi32 ? draw : spi32)
+                k = b >= 1e6 ? sprintf("%.2f M", b / 1e6) : sprintf("%.0f k", b / 1e3)
+                printf "| %s | %s | %s | %s | %.1f | %.0f | %.1f ms | %.1f ms | %.1f ms, %.1f ms | %.1f ms, %.1f ms |\n", \
+                    s, fa, k, fp, 16e6 / (a + b), 133e6 / (a + b), spi8, spi32, one8, two8, one32, two32 }'
+        done ;;
     board-costs)
         echo "| | physics step | drawn frame (render, greys, SPI) | SPI bytes per frame |"
         echo "| --- | --- | --- | --- |"
