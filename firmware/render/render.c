@@ -187,6 +187,21 @@ static render_area shape_area(const display *d, const shape *sh)
     return clip_area(d, sh->x0, sh->y0, sh->x1 + 1, sh->y1 + 1);
 }
 
+/* Adds box to the run of boxes being joined, or, where the join would add
+ * more than RENDER_AREA_COST pixels, the run to the list and starts
+ * another with box: a body's shapes come one after another along it, so
+ * most boxes join the run at the cost of one test. */
+static void add_to_run(render_memory *m, render_area *run, render_area box)
+{
+    int over;
+    if (run->w > 0 && join_cost(*run, box, &over) <= RENDER_AREA_COST) {
+        *run = join(*run, box);
+        return;
+    }
+    add_area(m->area, &m->nareas, RENDER_AREAS, *run);
+    *run = box;
+}
+
 /* Where each shape that moved (one of its points did, or it is new or
  * gone) was and is now. A shape none of whose points moved is the same
  * shape as the last frame's at its index, and so are its pixels, unless
@@ -194,21 +209,17 @@ static render_area shape_area(const display *d, const shape *sh)
 static void add_moved(const frame *f, const display *d, const uint8_t *moved, render_memory *m)
 {
     int i, n = maxi(f->nshapes, m->nshapes);
+    render_area run = { 0, 0, 0, 0 };
     for (i = 0; i < n; i++) {
         const shape *sh = &f->shapes[i];
-        render_area was = m->box[i], is = shape_area(d, sh);
-        int over;
+        render_area was, is;
         if (i < f->nshapes && i < m->nshapes && !moved[sh->pa] && !moved[sh->pb]) continue;
-        if (i >= m->nshapes) was = is;
-        if (i >= f->nshapes) is = was;
-        /* a shape mostly moves by a pixel or none: one area for both */
-        if (join_cost(was, is, &over) <= RENDER_AREA_COST) {
-            add_area(m->area, &m->nareas, RENDER_AREAS, join(was, is));
-        } else {
-            add_area(m->area, &m->nareas, RENDER_AREAS, was);
-            add_area(m->area, &m->nareas, RENDER_AREAS, is);
-        }
+        is = i < f->nshapes ? shape_area(d, sh) : m->box[i];
+        was = i < m->nshapes ? m->box[i] : is;
+        add_to_run(m, &run, was);
+        add_to_run(m, &run, is);
     }
+    add_area(m->area, &m->nareas, RENDER_AREAS, run);
 }
 
 /* The band to draw into next, the other one of two, once no transfer

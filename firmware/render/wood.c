@@ -23,13 +23,14 @@ static Q16_NOINLINE void cap_run(const bar *b, rgb565 *p, int n, int32_t along, 
  * a pixel, the edge's reach (SUB * UNIT), the grain's step a pixel, the
  * side lines' colours (and spread, for the edge's blends), left and right
  * as across grows; the centre line's x (xq) and the offsets of the parts
- * from it (k_*); the clip's last column, w, from its first. */
+ * from it (k_*); the clip's last column, w, from its first; and whether
+ * the clip's left edge cuts into the bar's box. */
 typedef struct {
     int32_t sx, sy, rout;
     uint32_t dg, per_sx, len, edge_l, edge_r;
     rgb565 line_l, line_r;
     uint32_t xq, k_lo, k_ls, k_rs, k_hi;
-    int w;
+    int w, cut;
 } wood_walk;
 
 /* A row's parts as columns from the clip's first: the edge (with the side
@@ -179,6 +180,24 @@ static inline Q16_INLINE int grain_start(const wood_walk *k, int ls, int hi, int
     return ls;
 }
 
+/* A row of draw_wood's that the clip cuts in on the left: the same parts,
+ * the grain stepped from the stripes' first pixel as the row's geometry
+ * places it (r.ls, or the first pixel past it between the ends), not from
+ * the first one the clip leaves. */
+static Q16_NOINLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb565 *row, wood_parts r, int32_t along0,
+                                      int32_t across0)
+{
+    int32_t along = along0 + r.lo * k->sx, ra = along + (r.hi - r.lo) * k->sx;
+    int ls = grain_start(k, r.ls, r.hi, along0 + r.ls * k->sx);
+    if (!wood_trim(k, b, row, &r, along, ra, across0)) return;
+    wood_line_run(row + r.lo, row + r.ls, across0 + r.lo * k->sy, k->sy, k->rout, k->line_l, k->edge_l);
+    wood_stripes(row + r.ls, row + r.rs,
+                 ((uint32_t)(asr(across0 + ls * k->sy + b->hw * UNIT, 8) * b->grain) << (31 - GRAIN_BIT)) +
+                     (uint32_t)(r.ls - ls) * k->dg,
+                 k->dg);
+    wood_line_run(row + r.rs, row + r.hi + 1, across0 + r.rs * k->sy, k->sy, k->rout, k->line_r, k->edge_r);
+}
+
 /* A steep wooden bar (wout >= 0) at least a pixel wide: in each row its
  * parts, the edge with the side line inside it, the stripes, the side
  * line and the edge, lie between x offsets from its centre line worked
@@ -193,21 +212,20 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
     int n;
     rgb565 *row = at(t, c.x0, c.y0);
     wood_begin(&k, b, &c);
+    k.cut = c.x0 > bx0;
     /* (row moves on while a row follows: never past the buffer) */
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += k.sy, across0 -= k.sx, row += n >= 0 ? t->stride : 0) {
         wood_parts r = wood_row_parts(&k, b);
         int32_t along = along0 + r.lo * k.sx, ra = along + (r.hi - r.lo) * k.sx, cc;
-        int ls = -1, cut_in = r.lo < 0;
-        if (cut_in || r.hi > k.w || (uint32_t)along > k.len || (uint32_t)ra > k.len) {
-            if (cut_in) ls = grain_start(&k, r.ls, r.hi, along0 + r.ls * k.sx);
-            if (!wood_trim(&k, b, row, &r, along, ra, across0)) continue;
+        if (r.lo < 0 && k.cut) {
+            wood_row_cut(&k, b, row, r, along0, across0);
+            continue;
         }
+        if (r.hi > k.w || (uint32_t)along > k.len || (uint32_t)ra > k.len)
+            if (!wood_trim(&k, b, row, &r, along, ra, across0)) continue;
         cc = wood_line_run(row + r.lo, row + r.ls, across0 + r.lo * k.sy, k.sy, k.rout, k.line_l, k.edge_l);
-        if (cut_in) cc = across0 + ls * k.sy;
-        else ls = r.ls;
         wood_stripes(row + r.ls, row + r.rs,
-                     ((uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << (31 - GRAIN_BIT)) +
-                         (uint32_t)(r.ls - ls) * k.dg, k.dg);
+                     (uint32_t)(asr(cc + b->hw * UNIT, 8) * b->grain) << (31 - GRAIN_BIT), k.dg);
         wood_line_run(row + r.rs, row + r.hi + 1, across0 + r.rs * k.sy, k.sy, k.rout, k.line_r, k.edge_r);
     }
 }
