@@ -15,11 +15,11 @@ static game g;
 static uint32_t since(uint32_t t0) { return (board_ticks() - t0) & board_tick_mask; }
 
 /* The OLED's flush, counting what it is handed for bench_game. */
-static void (*oled_flush)(int x, int y, int w, int h);
-static void counted_flush(int x, int y, int w, int h)
+static void (*oled_flush)(int x, int y, int w, int h, const rgb565 *px);
+static void counted_flush(int x, int y, int w, int h, const rgb565 *px)
 {
     bench_flushed += (uint32_t)w * (uint32_t)h;
-    oled_flush(x, y, w, h);
+    oled_flush(x, y, w, h, px);
 }
 
 /* Runs frames first..last of the game as it stands, with an impulse at
