@@ -216,7 +216,7 @@ clean:
 CROSS_PORTS = cortex-m0 cortex-m3 cortex-m4 riscv32
 DEMO_FRAMES = 1800
 DEMO_CRC_EVERY = 180
-BOARD_SRC = hal/semihost.c hal/libc/mem.c hal/libc/sqrtf.c
+BOARD_SRC = hal/board.c hal/semihost.c hal/libc/mem.c hal/libc/sqrtf.c
 XFLAGS = -std=c11 -Wall -Wextra -Werror -Wdeclaration-after-statement -Os -g -ffreestanding -nostdlib \
          -ffunction-sections -fdata-sections -fstack-usage -MMD -MP \
          -DDEMO_FRAMES=$(DEMO_FRAMES) -DDEMO_CRC_EVERY=$(DEMO_CRC_EVERY) -Ibuild/cross

@@ -1,6 +1,7 @@
 /* font.c: glyph table for the 5x7 font, ASCII 32..126, one byte per row.
  * Capitals and digits fill all 7 rows; lower case has a 5-row x-height. */
 #include "font.h"
+#include "rom.h"
 
 #define FONT_FIRST 32
 #define FONT_LAST  126
@@ -9,7 +10,7 @@
  * (row >> (FONT_W - 1 - x)) & 1. There is no descender row, so g, j, p, q and
  * y squeeze their bowls into the top of the x-height and use the bottom two
  * rows for the tail; that keeps every glyph inside the same 7-row cell. */
-static const uint8_t font_glyphs[FONT_LAST - FONT_FIRST + 1][FONT_H] = {
+static const CORE_ROM uint8_t font_glyphs[FONT_LAST - FONT_FIRST + 1][FONT_H] = {
     {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00}, /* ' '  */
     {0x04, 0x04, 0x04, 0x04, 0x04, 0x00, 0x04}, /* '!'  */
     {0x0A, 0x0A, 0x0A, 0x00, 0x00, 0x00, 0x00}, /* '"'  */

@@ -1,6 +1,7 @@
 /* q16.c: the heavier Q16.16 operations: integer square roots, the sine table
  * (a quarter wave in Q14.18) and the CORDIC arctangent. Integer-only. */
 #include "q16.h"
+#include "rom.h"
 
 uint32_t q16_isqrt32(uint32_t v)
 {
@@ -73,7 +74,7 @@ const uint32_t q16_recip_count[17] = {
 
 /* sin(i pi / 512) in Q14.18: two bits beyond Q16.16 so that the
  * interpolation rounds once, at the end. */
-static const int32_t sin_quarter[257] = {
+static const CORE_ROM int32_t sin_quarter[257] = {
     0, 1608, 3217, 4825, 6433, 8041, 9649, 11256,
     12863, 14469, 16075, 17680, 19285, 20888, 22491, 24093,
     25695, 27295, 28894, 30492, 32089, 33685, 35280, 36873,
@@ -133,7 +134,7 @@ q16 q16_cos(uint32_t angle) { return q16_sin(angle + Q16_TURN / 4u); }
  * differently on either side of a boundary between two rotation sequences:
  * the result stepped back by 4 units across |x| = |y|. */
 #define CORDIC_STEPS 20
-static const int32_t cordic_atan[CORDIC_STEPS] = {
+static const CORE_ROM int32_t cordic_atan[CORDIC_STEPS] = {
     2097152, 1238021, 654136, 332050, 166669, 83416, 41718, 20860, 10430, 5215,
     2608, 1304, 652, 326, 163, 81, 41, 20, 10, 5
 };

@@ -4,6 +4,7 @@
 #include "world.h"
 #include "ragdoll.h"
 #include "config.h"
+#include "rom.h"
 
 #define SCENE_LABEL(id, label, shape, n) label,
 #define SCENE_FORM(id, label, shape, n) { SHAPE_##shape, n },
@@ -125,7 +126,7 @@ void scene_repair(sim_world *w, scene_id s)
 #define SHOULDER_X (RAGDOLL_COLLAR_W / 2)
 #define HIP_X (RAGDOLL_PELVIS_W / 2)
 #define ELBOW_Y (-RAGDOLL_COLLAR_H - RAGDOLL_ARM_DROP)
-static const int16_t woody_layout[RAGDOLL_POINTS][2] = {
+static const CORE_ROM int16_t woody_layout[RAGDOLL_POINTS][2] = {
     { 0, RAGDOLL_NECK },                                          /* head */
     { 0, 0 },                                                     /* sternum */
     { -SHOULDER_X, -RAGDOLL_COLLAR_H }, { SHOULDER_X, -RAGDOLL_COLLAR_H },
@@ -144,7 +145,7 @@ static const int16_t woody_layout[RAGDOLL_POINTS][2] = {
  * bending only to second order, and he folded up under his own weight.
  * Those along the limbs stay for large bends: without them a hard landing
  * could fold his shins up behind him and leave him kneeling for good. */
-static const uint8_t woody_links[RAGDOLL_LINKS][3] = {
+static const CORE_ROM uint8_t woody_links[RAGDOLL_LINKS][3] = {
     { RD_HEAD, RD_LSHLDR, 0 }, { RD_HEAD, RD_RSHLDR, 0 },
     { RD_LSHLDR, RD_LHAND, 0 }, { RD_RSHLDR, RD_RHAND, 0 },
     { RD_LHIP, RD_LELBOW, 0 }, { RD_RHIP, RD_RELBOW, 0 },

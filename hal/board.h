@@ -9,7 +9,8 @@
  * and RISC-V semihosting specifications define them. */
 long board_semihost(int op, const void *arg);
 
-/* On it (hal/semihost.c): text out, numbers out, and the exit. */
+/* Text out and the exit (hal/semihost.c, or the port's own where it has no
+ * semihosting), numbers out (hal/board.c). */
 void board_write(const char *s);          /* SYS_WRITE0 */
 void board_put_dec(uint32_t v);
 void board_put_hex(uint32_t v);           /* eight lower-case digits */
@@ -27,7 +28,7 @@ void board_spin(uint32_t n);
  * deepest word that lost the paint marks the peak. */
 extern uint32_t board_stack_bottom[], board_stack_top[];
 #define BOARD_STACK_PAINT 0x5AC4C0DEu
-/* Bytes of stack used at the deepest, so far (hal/semihost.c). */
+/* Bytes of stack used at the deepest, so far (hal/board.c). */
 uint32_t board_stack_peak(void);
 
 #endif

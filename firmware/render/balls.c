@@ -1,6 +1,7 @@
 /* balls.c: the balls, steel and wood, shaded with a highlight and an
  * antialiased rim; and the sprites, balls drawn once and copied. */
 #include "draw.h"
+#include "../rom.h"
 
 
 /* v^2, the inner edge of a ring at radius v; -1 (below any squared
@@ -103,11 +104,11 @@ void add_disc(frame *f, spt c, int32_t r, int mat)
 #define REP16(m, i) REP4(m, i), REP4(m, (i) + 4), REP4(m, (i) + 8), REP4(m, (i) + 12)
 #define REP64(m, i) REP16(m, i), REP16(m, (i) + 16), REP16(m, (i) + 32), REP16(m, (i) + 48)
 #define REP256(m) REP64(m, 0), REP64(m, 64), REP64(m, 128), REP64(m, 192)
-static const uint8_t level[256] = { REP256(LEVEL) };
-static const uint8_t ring[256] = { REP256(RING) };
+static const CORE_ROM uint8_t level[256] = { REP256(LEVEL) };
+static const CORE_ROM uint8_t ring[256] = { REP256(RING) };
 /* The colours by t / 4 (palette.h). */
-static const rgb565 steel[64] = { REP64(STEEL_SHADE, 0) };
-static const rgb565 wood[2 * 64] = { REP64(WOOD_SHADE, 0), REP64(WOOD_RING_SHADE, 0) };
+static const CORE_ROM rgb565 steel[64] = { REP64(STEEL_SHADE, 0) };
+static const CORE_ROM rgb565 wood[2 * 64] = { REP64(WOOD_SHADE, 0), REP64(WOOD_RING_SHADE, 0) };
 
 static inline Q16_INLINE rgb565 ball_shade(const disc *d, uint32_t d2, uint32_t h2)
 {

@@ -10,9 +10,15 @@
 #ifndef DEMO_CRC_EVERY
 #define DEMO_CRC_EVERY 180
 #endif
+/* The display: 320 x 240 on the 32-bit boards; a port with less RAM
+ * names a smaller one (and the host is given the same). */
+#ifndef DISPLAY_W
 #define DISPLAY_W 320
 #define DISPLAY_H 240
+#endif
+#ifndef BAND_LINES
 #define BAND_LINES 8
+#endif
 
 static game g;
 static rgb565 band[DISPLAY_W * BAND_LINES];
