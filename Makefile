@@ -269,13 +269,38 @@ $(foreach p,$(FLOAT_PORTS),$(eval $(call IMAGE,$(p)-float,$(p),-DSCALAR=SCALAR_F
 # The images are kept with their objects' .su files (not intermediate).
 .SECONDARY:
 
+# The Arduino Mega 2560 (hal/avr): an 8-bit AVR, where int is 16 bits, with
+# 8 KB of RAM. avr-libc's start-up code, linker script and mem*; the core's
+# big tables kept in flash (CORE_ROM, firmware/rom.h: __flash is GNU C); a
+# 128 x 64 display drawn in bands of AVR_BAND rows, which the host is given
+# too (tests/qemu_test.sh). The stack runs from the end of .bss to the top
+# of RAM (0x21FF; the linker sees data addresses from 0x800000).
+AVR_DISPLAY = 128x64
+AVR_BAND = 2
+AVR_FLAGS = -mmcu=atmega2560 -std=gnu11 -DCORE_ROM=__flash -Wall -Wextra -Werror -Wdeclaration-after-statement \
+            -Os -g -ffunction-sections -fdata-sections -fstack-usage -MMD -MP -Ibuild/cross \
+            -DDEMO_FRAMES=$(DEMO_FRAMES) -DDEMO_CRC_EVERY=$(DEMO_CRC_EVERY) -DBAND_LINES=$(AVR_BAND) \
+            -DDISPLAY_W=$(firstword $(subst x, ,$(AVR_DISPLAY))) -DDISPLAY_H=$(lastword $(subst x, ,$(AVR_DISPLAY)))
+AVR_OBJ = $(patsubst %.c,build/cross/avr/%.o,$(FW_SRC) hal/board.c hal/avr/board.c)
+AVR_ELF = build/cross/avr/demo.elf
+build/cross/avr/flags: FORCE
+	@mkdir -p $(@D)
+	@echo 'avr-gcc $(AVR_FLAGS)' | cmp -s - $@ || echo 'avr-gcc $(AVR_FLAGS)' > $@
+build/cross/avr/%.o: %.c build/cross/avr/flags
+	@mkdir -p $(@D)
+	avr-gcc $(AVR_FLAGS) -c -o $@ $<
+build/cross/avr/hal/programs/demo.o: build/cross/demo_script.h
+build/cross/avr/%.elf: build/cross/avr/hal/programs/%.o $(AVR_OBJ)
+	avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
+	    -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200 -o $@ $^
+
 CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/demo.elf)
 FLOAT_IMAGES = $(foreach p,$(FLOAT_PORTS),$(p)-float)
 FLOAT_DEMO_ELF = $(foreach p,$(FLOAT_IMAGES),build/cross/$(p)/demo.elf)
 BENCH_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/bench.elf) \
             $(foreach p,$(FLOAT_PORTS),build/cross/$(p)-float/bench.elf)
-cross: $(CROSS_ELF)
-	@tests/sizes.sh $(CROSS_PORTS)
+cross: $(CROSS_ELF) $(AVR_ELF)
+	@tests/sizes.sh $(CROSS_PORTS) avr
 
 # Instructions per physics frame and per drawn frame on every core, and for
 # the float build on M0 (soft float) and M4F (FPU): a table and a CSV.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # qemu_test.sh: runs the demo on each emulated board and compares what it
 # prints (frame CRCs, final hash) with the host program's run of the same
-# script at the same 320 x 240 size; also checks each image's budgets. A
+# script at the board's display size and band (qemu_for.sh display_for). A
 # port named PORT-float is the float build on PORT's machine, held against
 # the host's --scalar float: bit for bit in floating point too.
 # Usage: tests/qemu_test.sh HOST_PROGRAM FRAMES CRC_EVERY PORT...
@@ -18,31 +18,59 @@ bad() { echo "FAIL $1"; failed=$((failed + 1)); }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 crc_frames=1$(seq -s '' -f ",%g" "$every" "$every" "$frames")
-for scalar in q16 float; do
-    "$host" --scalar $scalar --headless --frames "$frames" --script-file tests/demo.script --size 320x240 \
-        --crc-at "$crc_frames" --hash --sound-crc --quiet > "$tmp/host-$scalar.out"
-    [ "$(wc -l < "$tmp/host-$scalar.out")" -ge 12 ] || bad "host --scalar $scalar printed $(wc -l < "$tmp/host-$scalar.out") lines"
-done
+# The host's run for a scalar, a display and a band, made once.
+host_run() { # scalar size band -> the file it printed to
+    local out="$tmp/host-$1-$2-$3.out"
+    if [ ! -f "$out" ]; then
+        "$host" --scalar "$1" --headless --frames "$frames" --script-file tests/demo.script --size "$2" --band "$3" \
+            --crc-at "$crc_frames" --hash --sound-crc --quiet > "$out"
+        [ "$(wc -l < "$out")" -ge 12 ] || bad "host --scalar $1 --size $2 --band $3 printed $(wc -l < "$out") lines"
+    fi
+    echo "$out"
+}
+
+# Runs a board's demo into a file. Semihosting prints on QEMU's stderr and
+# exits; the AVR prints on its USART and says "exit N", then sleeps, so it
+# is stopped once that line has come. The timeout is the watchdog.
+run_board() { # port elf out -> QEMU's status, or the AVR's
+    local machine=$1 elf=$2 out=$3 pid status waited=0
+    if [ "$machine" = avr ]; then
+        # shellcheck disable=SC2046
+        $(qemu_for avr) -display none -monitor none -serial stdio -bios "$elf" > "$out" 2>&1 &
+        pid=$!
+        while ! grep -q '^exit ' "$out" && kill -0 "$pid" 2>/dev/null && [ $waited -lt 3000 ]; do
+            sleep 0.1
+            waited=$((waited + 1))
+        done
+        kill "$pid" 2>/dev/null
+        wait "$pid" 2>/dev/null
+        status=$(awk '$1 == "exit" { print $2 }' "$out")
+        grep -v '^exit ' "$out" > "$out.lines"
+        mv "$out.lines" "$out"
+        return "${status:-124}"
+    fi
+    # shellcheck disable=SC2046
+    timeout 300 $(qemu_for "$machine") -display none -monitor none -serial none \
+        -semihosting-config enable=on,target=native -kernel "$elf" > "$out" 2>&1
+}
 
 for port in "$@"; do
     elf=build/cross/$port/demo.elf
     machine=${port%-float} scalar=q16
     [ "$machine" != "$port" ] && scalar=float
-    cp "$tmp/host-$scalar.out" "$tmp/host.out"
-    # Semihosting prints on QEMU's stderr; the timeout is the watchdog.
-    # shellcheck disable=SC2046
-    timeout 300 $(qemu_for "$machine") -display none -monitor none -serial none \
-        -semihosting-config enable=on,target=native -kernel "$elf" > "$tmp/$port.out" 2>&1
+    read -r size band < <(display_for "$machine")
+    cp "$(host_run $scalar "$size" "$band")" "$tmp/host.out"
+    run_board "$machine" "$elf" "$tmp/$port.out"
     rc=$?
-    [ $rc -eq 0 ] || bad "$port: QEMU exited with status $rc"
+    [ $rc -eq 0 ] || bad "$port: the board's run ended with status $rc"
     grep '^stack ' "$tmp/$port.out" | awk '{print $2}' > "build/cross/$port/stack"
     diffs=$(grep -v '^stack ' "$tmp/$port.out" | paste -d' ' "$tmp/host.out" - |
         awk '$1 == "hash" || $1 == "sound" { if ($3 != $1 || $2 != $4) printf "final %s: host %s, board %s %s\n", $1, $2, $3, $4; next }
              { if ($1 != $4 || $2 != $5 || $3 != $6) printf "frame %s: host crc %s, board %s %s %s\n", $2, $3, $4, $5, $6 }')
     if [ -n "$diffs" ] || [ "$(grep -vc '^stack ' "$tmp/$port.out")" -ne "$(wc -l < "$tmp/host.out")" ]; then
-        bad "$port differs from the host's --scalar $scalar: ${diffs:-a different number of lines}"
+        bad "$port differs from the host's --scalar $scalar --size $size --band $band: ${diffs:-a different number of lines}"
     else
-        ok "$port: $(wc -l < "$tmp/host.out") lines identical to the host's --scalar $scalar (hash $(awk '/^hash/ {print $2}' "$tmp/host.out"), sound $(awk '/^sound/ {print $2}' "$tmp/host.out"))"
+        ok "$port: $(wc -l < "$tmp/host.out") lines identical to the host's --scalar $scalar at $size, band $band (hash $(awk '/^hash/ {print $2}' "$tmp/host.out"), sound $(awk '/^sound/ {print $2}' "$tmp/host.out"))"
     fi
 done
 echo "$passed passed, $failed failed"
