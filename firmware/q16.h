@@ -202,7 +202,7 @@ static inline q16 q16_muldiv(q16 a, q16 b, q16 c)
  * floor by complementing, which GCC compiles to one arithmetic shift. */
 static inline Q16_INLINE int32_t q16_shift_round(int32_t x, unsigned n)
 {
-    int32_t y = (int32_t)((uint32_t)x + (1u << (n - 1)));
+    int32_t y = (int32_t)((uint32_t)x + (UINT32_C(1) << (n - 1)));
     return y >= 0 ? y >> n : ~(~y >> n);
 }
 

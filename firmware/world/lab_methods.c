@@ -220,7 +220,7 @@ static Q16_NOINLINE uint32_t at_walls(const sim_world *w, scalar above)
                                                           sc_max(sc_sub(p->pos.y, p->old.y), sc_sub(p->old.y, p->pos.y)));
         if (v >= above && !(sc_between(p->pos.x, rad, sc_sub(SC_INT(WORLD_W), rad)) &&
                             sc_between(p->pos.y, rad, sc_sub(SC_INT(WORLD_H), rad))))
-            mask |= 1u << i;
+            mask |= UINT32_C(1) << i;
     }
     return mask;
 }
