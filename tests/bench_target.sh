@@ -17,10 +17,8 @@ for dir in "$@"; do
     port=${dir%-float}
     scalar=q16
     [ "$port" != "$dir" ] && scalar=float
-    qemu=$(qemu_for "$port") || exit 1
-    # shellcheck disable=SC2086
-    if ! timeout 600 $qemu -icount shift=0 -display none -monitor none -serial none \
-        -semihosting-config enable=on,target=native -kernel "build/cross/$dir/bench.elf" > "$tmp" 2>&1; then
+    qemu_for "$port" > /dev/null || exit 1
+    if ! board_run "$port" "build/cross/$dir/bench.elf" "$tmp" -icount shift=0; then
         echo "bench_target: $dir failed under QEMU:" >&2
         cat "$tmp" >&2
         rm -f "$csv.tmp"

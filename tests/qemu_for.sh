@@ -20,3 +20,32 @@ display_for() {
     *) echo "320x240 8" ;;
     esac
 }
+
+# Runs an image on its port's machine and leaves what it printed in OUT;
+# returns the program's exit status (124: it never said). Semihosting
+# prints on QEMU's stderr and exits QEMU; the AVR prints on its USART,
+# says "exit N" and sleeps, so it is stopped once that line has come (the
+# line is taken out of OUT). EXTRA: more QEMU options (-icount ...). The
+# timeout is the watchdog.
+board_run() { # port elf out [extra...]
+    local port=$1 elf=$2 out=$3 pid status waited=0
+    shift 3
+    if [ "$port" = avr ]; then
+        # shellcheck disable=SC2046
+        $(qemu_for avr) "$@" -display none -monitor none -serial stdio -bios "$elf" > "$out" 2>&1 &
+        pid=$!
+        while ! grep -q '^exit ' "$out" && kill -0 "$pid" 2>/dev/null && [ $waited -lt 6000 ]; do
+            sleep 0.1
+            waited=$((waited + 1))
+        done
+        kill "$pid" 2>/dev/null
+        wait "$pid" 2>/dev/null
+        status=$(awk '$1 == "exit" { print $2 }' "$out")
+        grep -v '^exit \|^qemu-system-avr: terminating' "$out" > "$out.lines"
+        mv "$out.lines" "$out"
+        return "${status:-124}"
+    fi
+    # shellcheck disable=SC2046
+    timeout 600 $(qemu_for "$port") "$@" -display none -monitor none -serial none \
+        -semihosting-config enable=on,target=native -kernel "$elf" > "$out" 2>&1
+}

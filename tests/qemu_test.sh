@@ -29,38 +29,13 @@ host_run() { # scalar size band -> the file it printed to
     echo "$out"
 }
 
-# Runs a board's demo into a file. Semihosting prints on QEMU's stderr and
-# exits; the AVR prints on its USART and says "exit N", then sleeps, so it
-# is stopped once that line has come. The timeout is the watchdog.
-run_board() { # port elf out -> QEMU's status, or the AVR's
-    local machine=$1 elf=$2 out=$3 pid status waited=0
-    if [ "$machine" = avr ]; then
-        # shellcheck disable=SC2046
-        $(qemu_for avr) -display none -monitor none -serial stdio -bios "$elf" > "$out" 2>&1 &
-        pid=$!
-        while ! grep -q '^exit ' "$out" && kill -0 "$pid" 2>/dev/null && [ $waited -lt 3000 ]; do
-            sleep 0.1
-            waited=$((waited + 1))
-        done
-        kill "$pid" 2>/dev/null
-        wait "$pid" 2>/dev/null
-        status=$(awk '$1 == "exit" { print $2 }' "$out")
-        grep -v '^exit ' "$out" > "$out.lines"
-        mv "$out.lines" "$out"
-        return "${status:-124}"
-    fi
-    # shellcheck disable=SC2046
-    timeout 300 $(qemu_for "$machine") -display none -monitor none -serial none \
-        -semihosting-config enable=on,target=native -kernel "$elf" > "$out" 2>&1
-}
-
 for port in "$@"; do
     elf=build/cross/$port/demo.elf
     machine=${port%-float} scalar=q16
     [ "$machine" != "$port" ] && scalar=float
     read -r size band < <(display_for "$machine")
     cp "$(host_run $scalar "$size" "$band")" "$tmp/host.out"
-    run_board "$machine" "$elf" "$tmp/$port.out"
+    board_run "$machine" "$elf" "$tmp/$port.out"
     rc=$?
     [ $rc -eq 0 ] || bad "$port: the board's run ended with status $rc"
     grep '^stack ' "$tmp/$port.out" | awk '{print $2}' > "build/cross/$port/stack"

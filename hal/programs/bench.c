@@ -1,17 +1,23 @@
 /* bench.c: the firmware's benchmark on every QEMU board: the cost of a
  * physics frame (step and AI) in each scene, mean and slowest, of a whole
- * 320 x 240 frame, and of drawing only what changed each frame with the
- * pixels that flushes, in timer ticks, with the calibration and the
- * empty-measurement overhead that tests/bench_target.sh turns into
- * instructions. */
+ * frame (320 x 240, or the port's smaller display), and of drawing only
+ * what changed each frame with the pixels that flushes, in timer ticks,
+ * with the calibration and the empty-measurement overhead that
+ * tests/bench_target.sh turns into instructions. */
 #include "../board.h"
 #include "../hal.h"
 #include "../../firmware/game.h"
 #include "../../firmware/scene.h"
 
+/* The display: 320 x 240 on the 32-bit boards; a port with less RAM
+ * names a smaller one. */
+#ifndef DISPLAY_W
 #define DISPLAY_W 320
 #define DISPLAY_H 240
+#endif
+#ifndef BAND_LINES
 #define BAND_LINES 8
+#endif
 #define BENCH_FRAMES 600     /* per scene, with an impulse every 120 */
 #define BENCH_DRAWS 3
 
