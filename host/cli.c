@@ -82,7 +82,6 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
     o->crcs.n = 0;
     o->width = 640;
     o->height = 480;
-    o->band = 8;
     o->gray4 = 0;
     o->keys = KEYS_KEYBOARD;
     o->scalar = CLI_Q16;
@@ -102,7 +101,7 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                     strcmp(a, "--script-file") == 0 || strcmp(a, "--trace") == 0 ||
                     strcmp(a, "--screenshot-at") == 0 || strcmp(a, "--crc-at") == 0 ||
                     strcmp(a, "--out") == 0 || strcmp(a, "--redraw") == 0 ||
-                    strcmp(a, "--size") == 0 || strcmp(a, "--band") == 0 || strcmp(a, "--sound-out") == 0 ||
+                    strcmp(a, "--size") == 0 || strcmp(a, "--sound-out") == 0 ||
                     strcmp(a, "--keys") == 0 || strcmp(a, "--scalar") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             o->help = 1;
@@ -194,11 +193,6 @@ int cli_parse(cli_options *o, int argc, char **argv, char *err, size_t errlen)
                             i, v, CLI_MAX_SIZE);
             o->width = (int)w;
             o->height = (int)h;
-        } else if (strcmp(a, "--band") == 0) {
-            if (number(v, '\0', 1, CLI_MAX_BAND, &x, NULL) < 0)
-                return fail(err, errlen, "argument %d: --band '%s' is not a number of rows from 1 to %d", i, v,
-                            CLI_MAX_BAND);
-            o->band = (int)x;
         } else if (frames(strcmp(a, "--crc-at") == 0 ? &o->crcs : &o->shots, a, i, v, err, errlen) < 0) {
             return -1;
         }
@@ -248,8 +242,6 @@ void cli_usage(FILE *f)
             "  --scene NAME         the first body:%s (default chain2)\n"
             "  --seed S             the random seed, 0 to %u (default 1)\n"
             "  --size WxH           screenshots and CRCs, each side 1 to %d (default 640x480)\n"
-            "  --band N             rows the drawing's band holds, 1 to %d (default 8): the\n"
-            "                       rectangles flushed, so the CRCs, are a board's with it\n"
             "  --out DIR            where screenshots go (default ., the current directory)\n"
             "  --sound-out FILE     write the sound as a WAV file (16-bit mono, %d Hz)\n"
             "  --headless           no terminal: run frames 1 to N as fast as possible\n"
@@ -274,7 +266,7 @@ void cli_usage(FILE *f)
             "  --help, --version    print this, or the version, and exit\n"
             "\n"
             "Bad arguments exit 2. The keys, live:\n",
-            SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, CLI_MAX_BAND, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS);
+            SCENE_NAMES, UINT32_MAX, CLI_MAX_SIZE, SOUND_RATE, SCRIPT_MAX_FRAME, BUTTON_WORDS);
     for (i = 0; i < BUTTON_COUNT; i++) fprintf(f, "  %-13s%s\n", keys[i], does[i]);
     fprintf(f, "  %-13s%s\n", "mouse", "grab a ball, throw it");
     fprintf(f, "  %-13s%s\n", "s", "pause, go on");

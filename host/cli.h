@@ -10,7 +10,6 @@
 
 #define CLI_MAX_FRAMES 256
 #define CLI_MAX_SIZE 4096
-#define CLI_MAX_BAND 64
 /* What --version prints. */
 #define CLI_VERSION "ballspring 1.1"
 
@@ -31,7 +30,6 @@ typedef struct {
     cli_frames shots;         /* --screenshot-at */
     cli_frames crcs;          /* --crc-at: print the frame's CRC-32 */
     int width, height;
-    int band;                 /* --band: rows a band holds, as a board's buffer */
     int redraw_full;          /* --redraw full: every frame drawn whole */
     int gray4;                /* --gray4: PNGs in a board panel's 16 greys */
     int keys;                 /* keys_id: the keys the help overlay names */

@@ -462,7 +462,6 @@ int main(int argc, char **argv)
     }
     if ((rc = check_outputs()) != 0) return rc;
     host_set_gray4(opt.gray4);
-    host_band_lines(opt.band);
     core = host_core(opt.scalar);
     core->init(opt.seed, opt.scene);
     core->help_style((keys_id)opt.keys, 1);

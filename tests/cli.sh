@@ -254,26 +254,6 @@ if [ "$rfull" = 0 ] && [ "$rc" = 0 ] && [ "$(ls "$tmp/full-shots" | wc -l)" = 9 
 else fail "redraw_full_and_changed_same_pictures" "status $rfull/$rc, differ:${differ:- none}"; fi
 expect_error "error_redraw_value" "--redraw 'some' is not 'full' or 'changed'" --headless --frames 10 --redraw some "${T[@]}"
 
-# The band's rows change the rectangles flushed, so the CRCs, and never the
-# picture: 8 is the default; 2 (a board short of RAM) the same pictures.
-mkdir "$tmp/band8-shots" "$tmp/band2-shots"
-B=(--headless --frames 200 --scene ragdoll --size 128x64 --crc-at 1,60,200 --screenshot-at 1,60,200 --script 30:impulse)
-run "${B[@]}" --out "$tmp/band8-shots"
-cp "$tmp/out" "$tmp/crc-default"
-run "${B[@]}" --out "$tmp/band8-shots" --band 8
-cp "$tmp/out" "$tmp/crc-band8"
-run "${B[@]}" --out "$tmp/band2-shots" --band 2
-differ=
-for p in "$tmp/band8-shots"/*.png; do
-    cmp -s "$p" "$tmp/band2-shots/$(basename "$p")" || differ="$differ $(basename "$p")"
-done
-if [ "$rc" = 0 ] && cmp -s "$tmp/crc-default" "$tmp/crc-band8" && [ "$(wc -l <"$tmp/out")" = 3 ] &&
-    ! cmp -s "$tmp/crc-band8" "$tmp/out" && [ "$(ls "$tmp/band2-shots" | wc -l)" = 3 ] && [ -z "$differ" ]; then
-    ok "band_changes_crcs_not_pictures"
-else fail "band_changes_crcs_not_pictures" "status $rc, differ:${differ:- none}, crcs $(tr '\n' ' ' <"$tmp/out")"; fi
-expect_error "error_band_zero" "--band '0' is not a number of rows from 1 to 64" --headless --frames 10 --band 0 "${T[@]}"
-expect_error "error_band_over" "--band '65'" --headless --frames 10 --band 65 "${T[@]}"
-
 # Disk full: the PNG's name is a symlink (made here) to /dev/full, which is
 # written through, never renamed over (the link stays a link).
 if [ -w /dev/full ]; then

@@ -93,7 +93,6 @@ static void check_options(int argc, char **argv)
                      : o.frames == 0 && !o.hash && !o.trace && !o.shots.n && !o.crcs.n,
           "headless %d with frames %u", o.headless, (unsigned)o.frames);
     CHECK(o.scene >= 0 && o.scene < SCENE_COUNT, "scene %d", o.scene);
-    CHECK(o.band >= 1 && o.band <= CLI_MAX_BAND, "band %d", o.band);
     CHECK(o.width >= 1 && o.width <= CLI_MAX_SIZE && o.height >= 1 && o.height <= CLI_MAX_SIZE,
           "size %dx%d", o.width, o.height);
     check_frames(&o.shots, "--screenshot-at");
