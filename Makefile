@@ -272,8 +272,8 @@ $(foreach p,$(FLOAT_PORTS),$(eval $(call IMAGE,$(p)-float,$(p),-DSCALAR=SCALAR_F
 # The Arduino Mega 2560 (hal/avr): an 8-bit AVR, where int is 16 bits, with
 # 8 KB of RAM. avr-libc's start-up code, linker script and mem*; the core's
 # big tables kept in flash (CORE_ROM, firmware/rom.h: __flash is GNU C); a
-# 128 x 64 display drawn in bands of AVR_BAND rows, which the host is given
-# too (tests/qemu_test.sh). The stack runs from the end of .bss to the top
+# 128 x 64 display drawn in bands of AVR_BAND rows, the host given the same
+# size (tests/qemu_test.sh). The stack runs from the end of .bss to the top
 # of RAM (0x21FF; the linker sees data addresses from 0x800000).
 AVR_DISPLAY = 128x64
 AVR_BAND = 2

@@ -1,8 +1,8 @@
 # qemu_for.sh: the QEMU machine each port runs on, the one table of it;
 # sourced by the scripts that start the boards (and read by
 # hal/stellaris/board.mk). Usage: $(qemu_for PORT)
-# The display each port's demo draws, and the band's rows, as the host is
-# to be given them: $(display_for PORT)
+# The display each port's demo draws, as the host is to be given it:
+# $(display_for PORT)
 qemu_for() {
     case $1 in
     cortex-m0) echo "qemu-system-arm -M microbit" ;;
@@ -16,8 +16,8 @@ qemu_for() {
 }
 display_for() {
     case $1 in
-    avr) echo "128x64 2" ;;   # the Makefile's AVR_DISPLAY and AVR_BAND
-    *) echo "320x240 8" ;;
+    avr) echo "128x64" ;;   # the Makefile's AVR_DISPLAY
+    *) echo "320x240" ;;
     esac
 }
 
