@@ -1,13 +1,19 @@
 /* bench.c: the benchmark on the QEMU boards without a panel (bench.h):
- * drawn on a 320 x 240 display whose flush only counts the pixels, as a
- * panel would be sent them. */
+ * drawn on a display (320 x 240, or the port's smaller one) whose flush
+ * only counts the pixels, as a panel would be sent them. */
 #include "bench.h"
 #include "../board.h"
 #include "../hal.h"
 
+/* The display: 320 x 240 on the 32-bit boards; a port with less RAM
+ * names a smaller one. */
+#ifndef DISPLAY_W
 #define DISPLAY_W 320
 #define DISPLAY_H 240
+#endif
+#ifndef BAND_LINES
 #define BAND_LINES 2
+#endif
 
 static rgb565 bands[2][DISPLAY_W * BAND_LINES];
 

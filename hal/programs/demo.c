@@ -10,10 +10,16 @@
 #ifndef DEMO_CRC_EVERY
 #define DEMO_CRC_EVERY 180
 #endif
+/* The display: 320 x 240 on the 32-bit boards; a port with less RAM
+ * names a smaller one (and the host is given the same). */
+#ifndef DISPLAY_W
 #define DISPLAY_W 320
 #define DISPLAY_H 240
+#endif
 /* Two bands of two rows each: one drawn while the other is sent. */
+#ifndef BAND_LINES
 #define BAND_LINES 2
+#endif
 
 static game g;
 static rgb565 bands[2][DISPLAY_W * BAND_LINES];
