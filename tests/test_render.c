@@ -411,7 +411,80 @@ static void sticks_agree_with_their_geometry(void)
               hidden_ends);
 }
 
+/* draw_coil into bands of rows is the coil drawn whole, never touches a
+ * pixel outside its box, and the box cuts none of it off (drawn again
+ * with a box as large as the clip): springs of every direction, stretch,
+ * amplitude and wire width, into a clip whose first column and row are
+ * not the display's. */
+static int coil_differs(frame *f, const shape *sh, int n)
+{
+    target whole = { stick_a, STICK_W, 3, 5, 3, 5, 3 + STICK_W, 5 + STICK_H };
+    shape big = *sh;
+    int i, y0;
+    stick_paint(stick_a);
+    stick_paint(stick_b);
+    draw_coil(f, &whole, sh);
+    /* in bands of 1 to 9 rows */
+    for (y0 = whole.y0; y0 < whole.y1;) {
+        target band_t = whole;
+        band_t.buf = stick_b;
+        band_t.y0 = y0;
+        band_t.y1 = mini(whole.y1, y0 + 1 + (int)(stick_next() % 9));
+        draw_coil(f, &band_t, sh);
+        y0 = band_t.y1;
+    }
+    for (i = 0; i < STICK_W * STICK_H; i++) {
+        int x = whole.bx + i % STICK_W, y = whole.by + i / STICK_W;
+        int inside = x >= sh->x0 && x <= sh->x1 && y >= sh->y0 && y <= sh->y1;
+        rgb565 plain = (rgb565)((uint32_t)i * 2654435761u >> 16);
+        if (stick_a[i] != stick_b[i] || (!inside && stick_a[i] != plain)) {
+            TEST_FAIL("coil %d: pixel %d,%d is %04x whole, %04x in bands, %04x before (box %d,%d..%d,%d)", n, x, y,
+                      stick_a[i], stick_b[i], plain, sh->x0, sh->y0, sh->x1, sh->y1);
+            return 1;
+        }
+    }
+    big.x0 = whole.x0;
+    big.y0 = whole.y0;
+    big.x1 = whole.x1 - 1;
+    big.y1 = whole.y1 - 1;
+    stick_paint(stick_b);
+    whole.buf = stick_b;
+    draw_coil(f, &whole, &big);
+    for (i = 0; i < STICK_W * STICK_H; i++)
+        if (stick_a[i] != stick_b[i]) {
+            TEST_FAIL("coil %d: its box %d,%d..%d,%d cuts off pixel %d,%d", n, sh->x0, sh->y0, sh->x1, sh->y1,
+                      whole.bx + i % STICK_W, whole.by + i / STICK_W);
+            return 1;
+        }
+    return 0;
+}
+
+static void coils_are_the_same_in_bands_and_within_their_box(void)
+{
+    static frame fr;
+    int n, drawn = 0, bad = 0, touched = 0;
+    for (n = 0; n < 2000 && bad < 3; n++) {
+        spt a, b;
+        int32_t amp = SUB + (int32_t)(stick_next() % (6 * SUB));
+        a.x = 3 * SUB + (int32_t)(stick_next() % (STICK_W * SUB));
+        a.y = 5 * SUB + (int32_t)(stick_next() % (STICK_H * SUB));
+        b.x = a.x + (int32_t)(stick_next() % (60 * SUB)) - 30 * SUB;
+        b.y = a.y + (int32_t)(stick_next() % (60 * SUB)) - 30 * SUB;
+        fr.coil_hw = SUB / 2 + (int32_t)(stick_next() % (SUB * 3 / 4 + 1));
+        fr.coil_colour = RGB(40, 40, 48);
+        fr.nshapes = 0;
+        frame_add_coil(&fr, a, b, amp, fr.coil_hw);
+        if (fr.nshapes != 1) continue;
+        drawn++;
+        bad += coil_differs(&fr, &fr.shapes[0], n);
+        /* whether it drew anything at all */
+        stick_paint(stick_b);
+        touched += memcmp(stick_a, stick_b, sizeof stick_a) != 0;
+    }
+    CHECK_MSG(bad > 0 || (drawn > 1900 && touched > 1500), "%d coils drawn, %d of them seen", drawn, touched);
+}
+
 TEST_SUITE(render, TEST(springs_stay_apart_on_small_displays), TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
            TEST(draws_far_apart_still_match), TEST(a_scene_at_rest_flushes_nothing),
            TEST(what_redraws_everything), TEST(kept_balls_show_no_cover),
-           TEST(sticks_agree_with_their_geometry));
+           TEST(sticks_agree_with_their_geometry), TEST(coils_are_the_same_in_bands_and_within_their_box));

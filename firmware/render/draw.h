@@ -81,15 +81,21 @@ typedef struct {
 } bar;
 
 /* A coil spring from a: 14 straight pieces between 15 joints, the joint k at
- * a + k * step / 256 + off(k) * n, off = 0, 1, -1, 1, ..., -1, 1, 0; the
- * pieces run in four directions (u1: out, u2 across up, u3 across down, u4
- * back to the axis), two lengths. */
+ * a + k step + off(k) n, off = 0, 1, -1, 1, ..., -1, 1, 0 (step whole SUB);
+ * the pieces run in four directions (out, across one way and the other,
+ * back to the axis), each walked along its major axis. */
 #define COILS 7
 typedef struct {
-    int32_t ax, ay, stepx, stepy, nx, ny;
-    int16_t u[4][2];
-    int16_t slope[4], halfw[4]; /* as a bar's, per direction; halfw < 0: none */
-    int32_t len[2];           /* out and back (u1, u4); across (u2, u3) */
+    int32_t slope;            /* minor per major, Q16 (|slope| <= 1) */
+    uint16_t hv;              /* the wire's half width along the minor axis, pixels * 2^14; 0: not drawn */
+    int16_t span, minor;      /* |major| and minor of the piece, SUB */
+    uint8_t ymajor;           /* walked by rows (1) or by columns (0) */
+    int8_t sign;              /* the major coordinate's way along the piece */
+} coil_dir;
+typedef struct {
+    int32_t ax, ay;
+    int16_t stepx, stepy, nx, ny;
+    coil_dir dir[4];
 } coil;
 
 typedef struct {
@@ -137,7 +143,7 @@ static inline Q16_INLINE int clip_box(const target *t, const shape *s)
     return s->x1 >= t->x0 && s->x0 < t->x1 && s->y1 >= t->y0 && s->y0 < t->y1;
 }
 
-/* A bar or coil piece is steep when it runs at most this many columns a
+/* A bar is steep when it runs at most this many columns a
  * row, and drawn then near its centre line row by row, if its box has
  * fewer rows than STEEP_ROWS (for the product in 32 bits). */
 #define STEEP_RATIO 16
@@ -267,10 +273,10 @@ static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain)
 
 /* The springs' wire for the frame's scale: its half width and colour. */
 void coil_wire(frame *f);
-/* Piece k (1 ..  2 COILS) of a coil, from its joint k - 1 to k, as a bar
- * of the frame's wire in sh (its box) and sh->s.b. */
-void coil_piece(const frame *f, const coil *c, int k, shape *sh);
-void draw_coil(const frame *f, const target *t, const coil *c);
+/* A spring from a to b as the frame's next shape, its coil amp across
+ * (SUB) and of wire half width hw. */
+void frame_add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw);
+void draw_coil(const frame *f, const target *t, const shape *sh);
 
 /* ------------------------------------- background.c: the sky and hills -- */
 

@@ -44,7 +44,7 @@ static void draw_clip(const frame *f, const target *t)
         if (sh->kind == SHAPE_DISC) draw_ball(f, t, sh);
         else if (sh->kind == SHAPE_BAR && sh->s.b.wout >= 0) draw_wood(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
         else if (sh->kind == SHAPE_BAR) draw_bar(t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
-        else draw_coil(f, t, &sh->s.c);
+        else draw_coil(f, t, sh);
     }
     if (f->nlines > 0) draw_overlay(f, t);
 }

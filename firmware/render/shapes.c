@@ -111,41 +111,6 @@ void frame_add_bar(frame *f, spt a, spt b, int32_t hw, rgb565 colour, int hide_a
     add_bar(f, a, b, hw, colour, hide_a, hide_b, cover2);
 }
 
-/* A spring from a to b, its coil amp across (SUB) and of wire hw. */
-static void add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
-{
-    shape *sh = &f->shapes[f->nshapes];
-    coil *c = &sh->s.c;
-    spt e = { b.x - a.x, b.y - a.y };
-    uint32_t len;
-    int i;
-    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX || amp < 0 || amp >= RADIUS_MAX) return;
-    len = q16_isqrt64((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
-    if (len == 0) return;
-    sh->kind = SHAPE_COIL;
-    bar_box(sh, a, b, amp + hw, 0);
-    c->ax = a.x;
-    c->ay = a.y;
-    c->stepx = e.x * 256 / (2 * COILS);
-    c->stepy = e.y * 256 / (2 * COILS);
-    c->nx = -e.y * amp / (int32_t)len;
-    c->ny = e.x * amp / (int32_t)len;
-    for (i = 0; i < 4; i++) {
-        static const int8_t across[4] = { 1, 2, -2, -1 };
-        int32_t dx = asr(c->stepx, 8) + across[i] * c->nx, dy = asr(c->stepy, 8) + across[i] * c->ny;
-        int32_t l = (int32_t)q16_isqrt32((uint32_t)(dx * dx + dy * dy));
-        if (l == 0) { c->u[i][0] = UNIT; c->u[i][1] = 0; }
-        else { c->u[i][0] = (int16_t)(dx * UNIT / l); c->u[i][1] = (int16_t)(dy * UNIT / l); }
-        c->len[i == 1 || i == 2] = l * UNIT;
-        c->halfw[i] = -1;
-        if (c->u[i][1] != 0 && steep(sh, c->u[i][0], c->u[i][1])) {
-            c->slope[i] = (int16_t)(c->u[i][0] * 1024 / c->u[i][1]);
-            c->halfw[i] = (int16_t)((hw + SUB_HALF) * UNIT / absi(c->u[i][1]) + 2 + (sh->y1 - sh->y0) / 64);
-        }
-    }
-    f->nshapes++;
-}
-
 /* The body's balls on screen come from m, where render_frame put them. */
 static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *b, const render_memory *m)
 {
@@ -165,7 +130,7 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         const sim_link *l = &w->ln[i];
         spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
         int32_t rr = r[l->a - b->first_point];
-        if (b->kind == BODY_SPRINGS) add_coil(f, pa, pb, rr * 2 / 3, f->coil_hw);
+        if (b->kind == BODY_SPRINGS) frame_add_coil(f, pa, pb, rr * 2 / 3, f->coil_hw);
         else if (l->kind == LINK_STICK) {
             int ia = l->a - b->first_point, ib = l->b - b->first_point;
             /* the reach of the stick's end, and 1/16 pixel for the rounding
