@@ -26,8 +26,6 @@ void coil_wire(frame *f)
  * wire's span across a column or a row, and each end pixel's cover. */
 #define PX_SHIFT 16
 #define PX_ONE (1 << PX_SHIFT)
-/* a cover in pixels * 2^16 to 0..OPAQUE, rounded */
-#define COVER_OF(v) (((v) + (PX_ONE / OPAQUE / 2)) >> (PX_SHIFT - 5))
 
 /* Piece k's direction (1 .. 2 COILS): out from the axis, across it one
  * way and the other in turn, back to it. */
@@ -90,7 +88,10 @@ void frame_add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
     spt e = { b.x - a.x, b.y - a.y }, z;
     uint32_t len;
     int i;
-    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX || amp < 0 || amp >= RADIUS_MAX) return;
+    /* a wire from half a pixel to its full width (its span at least a pixel) */
+    if (absi(e.x) >= EXTENT_MAX || absi(e.y) >= EXTENT_MAX || amp < 0 || amp >= RADIUS_MAX || hw < COIL_HW_MIN ||
+        hw > COIL_HW)
+        return;
     len = q16_isqrt64((uint64_t)((int64_t)e.x * e.x + (int64_t)e.y * e.y));
     if (len == 0) return;
     sh->kind = SHAPE_COIL;
@@ -122,64 +123,75 @@ typedef struct {
     uint32_t so;
 } wire_clip;
 
-static inline Q16_INLINE void wire_px(rgb565 *p, rgb565 colour, uint32_t so, int32_t cover)
-{
-    int a = COVER_OF(cover);
-    if (a >= OPAQUE) *p = colour;
-    else if (a > 0) blend_spread(p, so, a);
-}
+/* A span's pixel by its cover, in 1/32 pixel: 1 .. OPAQUE (all of it:
+ * the colour itself). */
+static inline Q16_INLINE void wire_px(rgb565 *p, uint32_t so, int32_t a) { blend_spread(p, so, (int)a); }
 
-/* n columns (or rows) from col, the span across the first from top (pixels
- * * 2^16 from the buffer's first minor pixel), wide w2, top stepping by
- * slope: each span's end pixels by how much of each it covers, the rest
- * opaque, all within the clip across. */
-static Q16_NOINLINE void spans_inside(const wire_clip *w, rgb565 *col, int n, int32_t top, int32_t slope,
-                                      int32_t w2)
+/* n columns (or rows) from col, each span wholly within the clip across:
+ * the span across the first from top (1/32 pixel from the buffer's
+ * first minor pixel, times 2^11), w32 wide (at least a pixel), top
+ * stepping by slope; each span's first pixel by how much of it the span
+ * covers, the ones after it opaque, the last by its share. */
+static Q16_NOINLINE void spans_inside(const wire_clip *w, rgb565 *col, const rgb565 *end, int32_t top,
+                                      int32_t slope, int32_t w32)
 {
-    rgb565 colour = w->colour;
     uint32_t so = w->so;
     int nstep = w->nstep, mstep = w->mstep;
-    for (; n > 0; n--, col += mstep, top += slope) {
-        rgb565 *p = col + asr(top, PX_SHIFT) * nstep;
-        int32_t first = PX_ONE - (int32_t)((uint32_t)top & (PX_ONE - 1)), rest = w2 - first;
-        if (rest <= 0) {
-            wire_px(p, colour, so, w2);
-            continue;
+    for (; col != end; col += mstep, top += slope) {
+        int32_t t = asr(top, PX_SHIFT - 5), a0 = OPAQUE - (t & (OPAQUE - 1)), rest = w32 - a0;
+        rgb565 *p = col + (t >> 5) * nstep;
+        wire_px(p, so, a0);
+        for (; rest > OPAQUE; rest -= OPAQUE) {
+            p += nstep;
+            *p = w->colour;
         }
-        wire_px(p, colour, so, first);
-        for (p += nstep; rest > PX_ONE; rest -= PX_ONE, p += nstep) *p = colour;
-        wire_px(p, colour, so, rest);
+        if (rest > 0) wire_px(p + nstep, so, rest);
     }
 }
 
-/* The same where a span may reach past the clip across: each pixel
- * tested against it. */
+/* The same where a span may reach past the clip across (lo .. hi, from
+ * the buffer's first): a span wholly within it as above, one wholly
+ * beside it skipped, the others pixel by pixel, each tested against it. */
 static Q16_NOINLINE void spans_clipped(const wire_clip *w, rgb565 *col, int n, int32_t top, int32_t slope,
-                                       int32_t w2)
+                                       int32_t w32)
 {
-    int lo = w->n0 - w->nb, hi = w->n1 - w->nb;
+    int lo = w->n0 - w->nb, hi = w->n1 - w->nb, nstep = w->nstep;
     for (; n > 0; n--, col += w->mstep, top += slope) {
-        int32_t bot = top + w2;
-        int r0 = (int)asr(top, PX_SHIFT), r1 = (int)asr(bot - 1, PX_SHIFT), r;
-        for (r = maxi(r0, lo); r <= mini(r1, hi); r++) {
-            int32_t a = maxi(top, r * PX_ONE), b = mini(bot, (r + 1) * PX_ONE);
-            wire_px(col + r * w->nstep, w->colour, w->so, b - a);
+        int32_t t = asr(top, PX_SHIFT - 5);
+        int r = (int)(t >> 5), r1 = (int)((t + w32 - 1) >> 5);
+        if (r1 < lo || r > hi) continue;
+        if (r >= lo && r1 <= hi) {
+            int32_t a0 = OPAQUE - (t & (OPAQUE - 1)), rest = w32 - a0;
+            rgb565 *p = col + r * nstep;
+            wire_px(p, w->so, a0);
+            for (; rest > OPAQUE; rest -= OPAQUE) {
+                p += nstep;
+                *p = w->colour;
+            }
+            if (rest > 0) wire_px(p + nstep, w->so, rest);
+            continue;
         }
+        for (r = maxi(r, lo); r <= mini(r1, hi); r++)
+            wire_px(col + r * nstep, w->so, mini(t + w32, (r + 1) * OPAQUE) - maxi(t, r * OPAQUE));
     }
 }
 
 /* A piece along d from the joint at major pm, minor pn (SUB): the columns
  * (or rows) whose centres lie from the joint to the next, each end
- * reaching on by e0 and e1 (SUB) where the wire goes on past the joint,
+ * reaching on by e0 and e1 (SUB) where the wire goes on past the joint
+ * (across, the wire reaches at most reach past the line's ends),
  * half open where the next piece takes over; the line through the joint
  * at each centre, the same whatever the clip (the slope's steps a column
  * are whole in the units across). */
 static inline Q16_INLINE void wire_piece(const wire_clip *w, const coil_dir *d, int32_t pm, int32_t pn, int32_t e0,
-                                         int32_t e1)
+                                         int32_t e1, int32_t reach)
 {
     int i0, i1;
-    int32_t hv = (int32_t)d->hv << 2, lo = mini(pn, pn + d->minor), hi = maxi(pn, pn + d->minor), top;
-    int32_t reach = (hv >> (PX_SHIFT - 4)) + maxi(e0, e1) + 1;
+    rgb565 *col;
+    int32_t hv = (int32_t)d->hv << 2, lo = mini(pn, pn + d->minor) - reach, hi = maxi(pn, pn + d->minor) + reach, top;
+    /* nothing of it in the clip across (a band's rows, for a piece along
+     * x), or along */
+    if (hv == 0 || lo >= (w->n1 + 1) * SUB || hi < w->n0 * SUB) return;
     if (d->sign > 0) {
         i0 = (int)asr(pm - e0 - SUB_HALF + SUB - 1, 4);
         i1 = (int)asr(pm + d->span + e1 - SUB_HALF + SUB - 1, 4) - 1;
@@ -189,14 +201,13 @@ static inline Q16_INLINE void wire_piece(const wire_clip *w, const coil_dir *d, 
     }
     i0 = maxi(i0, w->m0);
     i1 = mini(i1, w->m1);
-    /* nothing of it in the clip (along, or across: a band's rows, for a
-     * piece along x) */
-    if (i0 > i1 || hv == 0 || px_of(lo - reach) > w->n1 || px_of(hi + reach) < w->n0) return;
+    if (i0 > i1) return;
     top = (pn - w->nb * SUB) * (PX_ONE / SUB) - hv + asr((i0 * SUB + SUB_HALF - pm) * d->slope, 4);
-    if (px_of(lo - reach) >= w->n0 && px_of(hi + reach) <= w->n1)
-        spans_inside(w, w->buf + (i0 - w->mb) * w->mstep, i1 - i0 + 1, top, d->slope, 2 * hv);
+    col = w->buf + (i0 - w->mb) * w->mstep;
+    if (lo >= w->n0 * SUB && hi < (w->n1 + 1) * SUB)
+        spans_inside(w, col, col + (i1 - i0 + 1) * w->mstep, top, d->slope, hv >> (PX_SHIFT - 6));
     else
-        spans_clipped(w, w->buf + (i0 - w->mb) * w->mstep, i1 - i0 + 1, top, d->slope, 2 * hv);
+        spans_clipped(w, col, i1 - i0 + 1, top, d->slope, hv >> (PX_SHIFT - 6));
 }
 
 /* The clips for pieces along x (columns) and along y (rows). */
@@ -226,26 +237,70 @@ static void wire_clips(wire_clip w[2], const frame *f, const target *t, const sh
     w[1].nb = t->bx;
 }
 
-/* The pieces one by one, each into the clip of its major axis; where the
- * wire goes on past a joint depends on the pair of directions alone. */
+/* The pieces k0 .. k1 of the coil that may reach rows y0 .. y1 - 1 (SUB):
+ * the joint j lies within |n| of a + j step across the rows, and a piece
+ * reaches at most m past its joints; widened by one either way for the
+ * quotients' rounding. A coil with no step down the rows: all of them. */
+static void pieces_in_rows(const coil *c, int32_t y0, int32_t y1, int32_t m, int *k0, int *k1)
+{
+    int32_t sy = c->stepy, ay = c->ay, lo, hi;
+    *k0 = 1;
+    *k1 = 2 * COILS;
+    if (sy == 0) return;
+    m += absi(c->ny);
+    if (sy < 0) {
+        /* the rows upside down, the step down them */
+        int32_t y = y0;
+        y0 = -y1;
+        y1 = -y;
+        ay = -ay;
+        sy = -sy;
+    }
+    /* a + k step + m at least y0, a + (k - 1) step - m below y1 */
+    lo = (y0 - m - ay) / sy - 1;
+    hi = (y1 + m - ay) / sy + 2;
+    *k0 = (int)clampi(lo, 1, 2 * COILS + 1);
+    *k1 = (int)clampi(hi, 0, 2 * COILS);
+}
+
+/* The pieces one by one (those that may reach the clip's rows), each into
+ * the clip of its major axis; where the wire goes on past a joint depends
+ * on the pair of directions alone. */
 Q16_NOINLINE void draw_coil(const frame *f, const target *t, const shape *sh)
 {
+    static const int8_t across[4] = { 1, 2, -2, -1 };
     const coil *c = &sh->s.c;
     const coil_dir *d = c->dir;
     wire_clip w[2];
-    int k;
-    int32_t hw = f->coil_hw, on02 = dir_follows(&d[0], &d[2]) ? 0 : hw, on12 = dir_follows(&d[1], &d[2]) ? 0 : hw;
-    int32_t on13 = dir_follows(&d[1], &d[3]) ? 0 : hw;
-    spt p = { c->ax, c->ay };
+    int k, k0, k1;
+    int32_t hw = f->coil_hw, on[2 * COILS + 1], reach[4], most = 0;
+    spt p, v[4];
     wire_clips(w, f, t, sh);
-    for (k = 1; k <= 2 * COILS; k++) {
+    /* how far each joint's two pieces go on past it */
+    on[0] = 0;
+    on[1] = dir_follows(&d[0], &d[2]) ? 0 : hw;
+    for (k = 2; k < 2 * COILS - 1; k++) on[k] = dir_follows(&d[1], &d[2]) ? 0 : hw;
+    on[2 * COILS - 1] = dir_follows(&d[1], &d[3]) ? 0 : hw;
+    on[2 * COILS] = 0;
+    for (k = 0; k < 4; k++) {
+        v[k].x = c->stepx + across[k] * c->nx;
+        v[k].y = c->stepy + across[k] * c->ny;
+        /* the span across, as far again where it goes on past a joint,
+         * and a SUB for the slope's rounding */
+        reach[k] = ((int32_t)d[k].hv >> (PX_SHIFT - 2 - 4)) + hw + 1;
+        most = maxi(most, reach[k]);
+    }
+    pieces_in_rows(c, w[1].m0 * SUB, (w[1].m1 + 1) * SUB, most + SUB, &k0, &k1);
+    /* the joint k0 - 1 */
+    k = k0 - 1;
+    p.x = c->ax + k * c->stepx + (k == 0 || k == 2 * COILS ? 0 : k & 1 ? 1 : -1) * c->nx;
+    p.y = c->ay + k * c->stepy + (k == 0 || k == 2 * COILS ? 0 : k & 1 ? 1 : -1) * c->ny;
+    for (k = k0; k <= k1; k++) {
         int i = piece_dir(k);
-        int32_t e0 = k == 1 ? 0 : k == 2 ? on02 : k == 2 * COILS ? on13 : on12;
-        int32_t e1 = k == 1 ? on02 : k == 2 * COILS - 1 ? on13 : k == 2 * COILS ? 0 : on12;
-        if (d[i].ymajor) wire_piece(&w[1], &d[i], p.y, p.x, e0, e1);
-        else wire_piece(&w[0], &d[i], p.x, p.y, e0, e1);
+        if (d[i].ymajor) wire_piece(&w[1], &d[i], p.y, p.x, on[k - 1], on[k], reach[i]);
+        else wire_piece(&w[0], &d[i], p.x, p.y, on[k - 1], on[k], reach[i]);
         /* on to the next joint: the piece's own vector */
-        p.x += c->stepx + (i == 0 ? 1 : i == 1 ? 2 : i == 2 ? -2 : -1) * c->nx;
-        p.y += c->stepy + (i == 0 ? 1 : i == 1 ? 2 : i == 2 ? -2 : -1) * c->ny;
+        p.x += v[i].x;
+        p.y += v[i].y;
     }
 }
