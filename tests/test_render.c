@@ -473,7 +473,7 @@ static void coils_are_the_same_in_bands_and_within_their_box(void)
         fr.coil_hw = SUB / 2 + (int32_t)(stick_next() % (SUB * 3 / 4 + 1));
         fr.coil_colour = RGB(40, 40, 48);
         fr.nshapes = 0;
-        frame_add_coil(&fr, a, b, amp, fr.coil_hw);
+        frame_add_coil(&fr, &a, &b, amp, fr.coil_hw);
         if (fr.nshapes != 1) continue;
         drawn++;
         bad += coil_differs(&fr, &fr.shapes[0], n);

@@ -80,12 +80,12 @@ static void coil_box(shape *sh, spt a, spt z, int32_t amp, int32_t hw)
     sh->y1 = px_of(maxi(a.y, z.y) + m);
 }
 
-void frame_add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw)
+void frame_add_coil(frame *f, const spt *pa, const spt *pb, int32_t amp, int32_t hw)
 {
     static const int8_t across[4] = { 1, 2, -2, -1 };
     shape *sh = &f->shapes[f->nshapes];
     coil *c = &sh->s.c;
-    spt e = { b.x - a.x, b.y - a.y }, z;
+    spt a = *pa, e = { pb->x - pa->x, pb->y - pa->y }, z;
     uint32_t len;
     int i;
     /* a wire from half a pixel to its full width (its span at least a pixel) */
@@ -237,6 +237,14 @@ static void wire_clips(wire_clip w[2], const frame *f, const target *t, const sh
     w[1].nb = t->bx;
 }
 
+/* How far the pieces at joint j go on past it, from on: the first two
+ * pieces' joint, the ones between pieces across, the last two's; none at
+ * either end. */
+static inline Q16_INLINE int32_t joint_on(const int32_t on[3], int j)
+{
+    return j == 0 || j == 2 * COILS ? 0 : j == 1 ? on[0] : j == 2 * COILS - 1 ? on[2] : on[1];
+}
+
 /* The pieces k0 .. k1 of the coil that may reach rows y0 .. y1 - 1 (SUB):
  * the joint j lies within |n| of a + j step across the rows, and a piece
  * reaches at most m past its joints; widened by one either way for the
@@ -273,15 +281,13 @@ Q16_NOINLINE void draw_coil(const frame *f, const target *t, const shape *sh)
     const coil_dir *d = c->dir;
     wire_clip w[2];
     int k, k0, k1;
-    int32_t hw = f->coil_hw, on[2 * COILS + 1], reach[4], most = 0;
+    int32_t hw = f->coil_hw, reach[4], most = 0, on_prev, on[3];
     spt p, v[4];
+    /* how far the two pieces at a joint go on past it (joint_on) */
+    on[0] = dir_follows(&d[0], &d[2]) ? 0 : hw;
+    on[1] = dir_follows(&d[1], &d[2]) ? 0 : hw;
+    on[2] = dir_follows(&d[1], &d[3]) ? 0 : hw;
     wire_clips(w, f, t, sh);
-    /* how far each joint's two pieces go on past it */
-    on[0] = 0;
-    on[1] = dir_follows(&d[0], &d[2]) ? 0 : hw;
-    for (k = 2; k < 2 * COILS - 1; k++) on[k] = dir_follows(&d[1], &d[2]) ? 0 : hw;
-    on[2 * COILS - 1] = dir_follows(&d[1], &d[3]) ? 0 : hw;
-    on[2 * COILS] = 0;
     for (k = 0; k < 4; k++) {
         v[k].x = c->stepx + across[k] * c->nx;
         v[k].y = c->stepy + across[k] * c->ny;
@@ -295,10 +301,13 @@ Q16_NOINLINE void draw_coil(const frame *f, const target *t, const shape *sh)
     k = k0 - 1;
     p.x = c->ax + k * c->stepx + (k == 0 || k == 2 * COILS ? 0 : k & 1 ? 1 : -1) * c->nx;
     p.y = c->ay + k * c->stepy + (k == 0 || k == 2 * COILS ? 0 : k & 1 ? 1 : -1) * c->ny;
+    on_prev = joint_on(on, k);
     for (k = k0; k <= k1; k++) {
         int i = piece_dir(k);
-        if (d[i].ymajor) wire_piece(&w[1], &d[i], p.y, p.x, on[k - 1], on[k], reach[i]);
-        else wire_piece(&w[0], &d[i], p.x, p.y, on[k - 1], on[k], reach[i]);
+        int32_t on_next = joint_on(on, k);
+        if (d[i].ymajor) wire_piece(&w[1], &d[i], p.y, p.x, on_prev, on_next, reach[i]);
+        else wire_piece(&w[0], &d[i], p.x, p.y, on_prev, on_next, reach[i]);
+        on_prev = on_next;
         /* on to the next joint: the piece's own vector */
         p.x += v[i].x;
         p.y += v[i].y;

@@ -273,9 +273,9 @@ static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain)
 
 /* The springs' wire for the frame's scale: its half width and colour. */
 void coil_wire(frame *f);
-/* A spring from a to b as the frame's next shape, its coil amp across
+/* A spring from *a to *b as the frame's next shape, its coil amp across
  * (SUB) and of wire half width hw. */
-void frame_add_coil(frame *f, spt a, spt b, int32_t amp, int32_t hw);
+void frame_add_coil(frame *f, const spt *a, const spt *b, int32_t amp, int32_t hw);
 void draw_coil(const frame *f, const target *t, const shape *sh);
 
 /* ------------------------------------- background.c: the sky and hills -- */

@@ -130,7 +130,8 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         const sim_link *l = &w->ln[i];
         spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
         int32_t rr = r[l->a - b->first_point];
-        if (b->kind == BODY_SPRINGS) frame_add_coil(f, pa, pb, rr * 2 / 3, f->coil_hw);
+        if (b->kind == BODY_SPRINGS)
+            frame_add_coil(f, &s[l->a - b->first_point], &s[l->b - b->first_point], rr * 2 / 3, f->coil_hw);
         else if (l->kind == LINK_STICK) {
             int ia = l->a - b->first_point, ib = l->b - b->first_point;
             /* the reach of the stick's end, and 1/16 pixel for the rounding
