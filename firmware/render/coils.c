@@ -31,15 +31,22 @@ void coil_wire(frame *f)
  * way and the other in turn, back to it. */
 static inline Q16_INLINE int piece_dir(int k) { return k == 1 ? 0 : k == 2 * COILS ? 3 : (k & 1 ? 1 : 2); }
 
-/* A piece along d, from a joint at major m and minor n (SUB), walked
- * along the major axis; d's pieces hold d's vector exactly (the joints are
- * whole steps apart). */
+/* sqrt(1 + s^2) in Q14 for s = i / 32, i = 0 .. 32: how much wider than
+ * the wire is its span across a column of a line of slope s. */
+static const uint16_t secant[33] = {
+    16384, 16392, 16416, 16456, 16512, 16583, 16670, 16771, 16888, 17020, 17165,
+    17325, 17498, 17684, 17883, 18095, 18318, 18552, 18798, 19054, 19321, 19597,
+    19882, 20177, 20480, 20791, 21110, 21437, 21771, 22111, 22458, 22811, 23170,
+};
+
+/* A direction's pieces, of vector (dx, dy) (SUB): the axis they are
+ * walked along and which way, their run and rise, the slope, and the
+ * wire's span across (its half width times sqrt(1 + slope^2), from the
+ * table between its steps: within 1/8000 of it). Its pieces hold the
+ * vector exactly: the joints are whole steps apart. */
 static void dir_setup(coil_dir *d, int32_t dx, int32_t dy, int32_t hw)
 {
-    int32_t major = absi(dx) >= absi(dy) ? dx : dy, minor = major == dx ? dy : dx, am = absi(major);
-    uint32_t n2 = (uint32_t)(dx * dx + dy * dy);
-    /* the length in SUB / 4, from the square's root to a quarter of SUB */
-    int32_t len4 = n2 < (1u << 28) ? (int32_t)q16_isqrt32(n2 << 4) : (int32_t)q16_isqrt32(n2) << 2;
+    int32_t major = absi(dx) >= absi(dy) ? dx : dy, minor = major == dx ? dy : dx, am = absi(major), s, i, sec;
     d->ymajor = (uint8_t)(major != dx);
     d->sign = (int8_t)(major < 0 ? -1 : 1);
     d->span = (int16_t)am;
@@ -51,9 +58,11 @@ static void dir_setup(coil_dir *d, int32_t dx, int32_t dy, int32_t hw)
         return;
     }
     d->slope = minor * 65536 / am * d->sign;
-    /* the wire's half width hw across the piece is hw len / |major|
-     * along the minor axis: in pixels * 2^14, hw (SUB) 2^8 (4 len) / |major| */
-    d->hv = (uint16_t)(hw * (int32_t)(((uint32_t)len4 << 8) / (uint32_t)am));
+    s = absi(d->slope);
+    i = s >> 11;
+    sec = i >= 32 ? secant[32] : secant[i] + (((secant[i + 1] - secant[i]) * (s & 2047)) >> 11);
+    /* in pixels * 2^14: hw / 16 pixels times sec / 2^14 */
+    d->hv = (uint16_t)((hw * sec) >> 4);
 }
 
 /* Whether the pieces along a and b, one after the other, share their
