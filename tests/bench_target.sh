@@ -36,6 +36,9 @@ for dir in "$@"; do
                    $1 == "grabpeak" ? "physics-held-peak" : "op"
             printf "%s,%s,%s,%s,%.0f\n", core, scalar, $2, what, n
         }
+        $1 == "slowest" {                           # a frame: its physics and its drawing, two intervals
+            printf "%s,%s,%s,frame-slowest,%.0f\n", core, scalar, $2, ($3 - 2 * empty) * per
+        }
         $1 == "pixels" { printf "%s,%s,%s,pixels-changed,%.0f\n", core, scalar, $2, $3 / $4 }' "$tmp" >> "$csv.tmp"
 done
 mv "$csv.tmp" "$csv"

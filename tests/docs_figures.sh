@@ -172,10 +172,11 @@ the same, only what changed (`render-changed`):RagDoll:render-changed:target-k
 EOF
         ;;
     render)
-        echo "| drawn 320 x 240 frame | whole, M0 | changed, M0 | whole, M3 | changed, M3 | changed, RV32 | pixels flushed (changed) |"
-        echo "| --- | --- | --- | --- | --- | --- | --- |"
+        echo "| drawn 320 x 240 frame | whole, M0 | changed, M0 | slowest frame, M0 | whole, M3 | changed, M3 | changed, RV32 | pixels flushed (changed) |"
+        echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
         for s in Chain2 Chain3 Chain4 Wheel4 Wheel5 Wheel6 RagDoll; do
             echo "| $s | $(value target-k cortex-m0 q16 $s render) | $(value target-k cortex-m0 q16 $s render-changed)" \
+                "| $(value target-k cortex-m0 q16 $s frame-slowest)" \
                 "| $(value target-k cortex-m3 q16 $s render) | $(value target-k cortex-m3 q16 $s render-changed)" \
                 "| $(value target-k riscv32 q16 $s render-changed) | $(value target cortex-m0 q16 $s pixels-changed) |"
         done ;;

@@ -1,7 +1,8 @@
 /* bench.c: the firmware's benchmark on every QEMU board: the cost of a
  * physics frame (step and AI) in each scene, mean and slowest, of a whole
- * 320 x 240 frame, and of drawing only what changed each frame with the
- * pixels that flushes, in timer ticks, with the calibration and the
+ * 320 x 240 frame, of drawing only what changed each frame with the
+ * pixels that flushes, and the slowest frame after the first, its
+ * physics and drawing together, in timer ticks, with the calibration and the
  * empty-measurement overhead that tests/bench_target.sh turns into
  * instructions. */
 #include "../board.h"
@@ -109,7 +110,7 @@ int main(void)
     ops();
     for (s = 0; s < SCENE_COUNT; s++) {
         display d = hal_display();
-        uint32_t f, draw = 0, changed = 0, pixels = 0, peak = 0, t;
+        uint32_t f, draw = 0, changed = 0, pixels = 0, peak = 0, slowest = 0, t, td;
         game_init(&g, 1, (scene_id)s);
         for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
             uint32_t b = f % 120 == 60 ? BTN_IMPULSE : 0;
@@ -122,8 +123,11 @@ int main(void)
             flushed = 0;
             t0 = board_ticks();
             game_draw(&g, &d);
-            changed += since(t0);
+            td = since(t0);
+            changed += td;
             pixels += flushed;
+            /* the first frame draws everything: that is render's */
+            if (f > 1 && t + td > slowest) slowest = t + td;
             /* And now and then the whole frame, after the changes. */
             if (f % (BENCH_FRAMES / BENCH_DRAWS) == 0) {
                 game_redraw(&g);
@@ -137,6 +141,8 @@ int main(void)
         line("draw", scene_label((scene_id)s), draw, BENCH_DRAWS);
         line("changed", scene_label((scene_id)s), changed, BENCH_FRAMES);
         line("pixels", scene_label((scene_id)s), pixels, BENCH_FRAMES);
+        /* two intervals: twice the empty measurement to take off */
+        line("slowest", scene_label((scene_id)s), slowest, 1);
     }
     /* Woody held by the head and swung to and fro by the pointer. */
     {
