@@ -91,7 +91,7 @@ static void scenes(const display *d)
     uint32_t t0, total;
     int s;
     for (s = 0; s < SCENE_COUNT; s++) {
-        uint32_t f, draw = 0, changed = 0, pixels = 0, peak = 0, t;
+        uint32_t f, draw = 0, changed = 0, pixels = 0, peak = 0, slowest = 0, t, td;
         game_init(&g, 1, (scene_id)s);
         for (total = 0, f = 1; f <= BENCH_FRAMES; f++) {
             uint32_t b = f % 120 == 60 ? BTN_IMPULSE : 0;
@@ -103,8 +103,11 @@ static void scenes(const display *d)
             bench_flushed = 0;
             t0 = board_ticks();
             game_draw(&g, d);
-            changed += since(t0);
+            td = since(t0);
+            changed += td;
             pixels += bench_flushed;
+            /* the first frame draws everything: that is render's */
+            if (f > 1 && t + td > slowest) slowest = t + td;
             if (f % (BENCH_FRAMES / BENCH_DRAWS) == 0) {
                 game_redraw(&g);
                 t0 = board_ticks();
@@ -117,6 +120,8 @@ static void scenes(const display *d)
         line("draw", scene_label((scene_id)s), draw, BENCH_DRAWS);
         line("changed", scene_label((scene_id)s), changed, BENCH_FRAMES);
         line("pixels", scene_label((scene_id)s), pixels, BENCH_FRAMES);
+        /* two intervals: twice the empty measurement to take off */
+        line("slowest", scene_label((scene_id)s), slowest, 1);
     }
 }
 
