@@ -132,6 +132,18 @@ $(eval $(call COREOBJ,build/host/core-double.o,double,double))
 $(eval $(call COREOBJ,build/test/core-q16.o,san,q16))
 $(eval $(call COREOBJ,build/test/core-float.o,san-float,float))
 $(eval $(call COREOBJ,build/test/core-double.o,san-double,double))
+# The same without the balls' store (RENDER_SPRITE_STORE=0, as the AVR
+# draws for want of RAM): make test holds its pictures to the golden ones.
+NOSTORE = -DRENDER_SPRITE_STORE=0
+$(eval $(call CONFIG,nostore,$$(CC),$$(OPT) $$(FLOATOPT) $$(NOSTORE)))
+$(eval $(call CONFIG,nostore-float,$$(CC),$$(OPT) $$(FLOATOPT) $$(NOSTORE) -DSCALAR=SCALAR_FLOAT))
+$(eval $(call CONFIG,nostore-double,$$(CC),$$(OPT) $$(FLOATOPT) $$(NOSTORE) -DSCALAR=SCALAR_DOUBLE))
+$(eval $(call COREOBJ,build/nostore/core-q16.o,nostore,q16))
+$(eval $(call COREOBJ,build/nostore/core-float.o,nostore-float,float))
+$(eval $(call COREOBJ,build/nostore/core-double.o,nostore-double,double))
+build/nostore/ballspring: $(call obj,nostore,$(HOST_SRC) $(TOY_SRC) $(TOY_FW)) \
+                          build/nostore/core-q16.o build/nostore/core-float.o build/nostore/core-double.o
+	$(call link,$(CC),)
 
 # ---------------------------------------------------------------- test ----
 # The unit tests and the program under test, both with the sanitizers on;
@@ -166,7 +178,7 @@ build/test/stress_double: $(call obj,san-double,tests/stress/stress.c $(FW_SRC))
 	$(call link,$(CC),$(SAN)) -lm
 FREE_OBJ = $(call obj,free,$(FW_SRC))
 
-TEST_BINS = build/test/unit $(GOLDEN_BINS) build/test/smoke_float build/test/smoke_double \
+TEST_BINS = build/test/unit $(GOLDEN_BINS) build/nostore/ballspring build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
 	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
@@ -281,7 +293,7 @@ $(foreach p,$(FLOAT_PORTS),$(eval $(call IMAGE,$(p)-float,$(p),-DSCALAR=SCALAR_F
 # of RAM (0x21FF; the linker sees data addresses from 0x800000).
 AVR_DISPLAY = 128x64
 AVR_BAND = 1
-AVR_FLAGS = -mmcu=atmega2560 -std=gnu11 -DCORE_ROM=__flash -Wall -Wextra -Werror -Wdeclaration-after-statement \
+AVR_FLAGS = -mmcu=atmega2560 -std=gnu11 -DCORE_ROM=__flash -DRENDER_SPRITE_STORE=0 -Wall -Wextra -Werror -Wdeclaration-after-statement \
             -Os -g -ffunction-sections -fdata-sections -fstack-usage -MMD -MP -Ibuild/cross \
             -DDEMO_FRAMES=$(DEMO_FRAMES) -DDEMO_CRC_EVERY=$(DEMO_CRC_EVERY) -DBAND_LINES=$(AVR_BAND) \
             -DDISPLAY_W=$(firstword $(subst x, ,$(AVR_DISPLAY))) -DDISPLAY_H=$(lastword $(subst x, ,$(AVR_DISPLAY)))

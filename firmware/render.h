@@ -24,6 +24,12 @@ typedef struct { int16_t x, y, w, h; } render_area;
 /* The ground's edge is kept at most at this many knots across. */
 #define RENDER_KNOTS 130
 
+/* Whether the balls kept are drawn once into a store (2.4 KB of RAM) and
+ * copied, or worked out wherever they are drawn: the same picture, the
+ * store far cheaper to draw from. A port short of RAM sets it to 0. */
+#ifndef RENDER_SPRITE_STORE
+#define RENDER_SPRITE_STORE 1
+#endif
 /* Balls drawn once and kept, to be copied wherever a ball of the radius
  * and material is (see render.c): a small one of either material and a
  * big one, at most this many pixels a side, their pixels in one store. */
@@ -53,11 +59,13 @@ typedef struct {
     render_area area[RENDER_AREAS]; /* what the last draw flushed, in order */
     uint8_t nareas;
     uint32_t pixels;                /* pixels the last draw flushed */
+#if RENDER_SPRITE_STORE
     render_sprite sprite[RENDER_SPRITES]; /* the balls it keeps (whatever the frame) */
     /* each sprite row's first pixel drawn, first opaque, last opaque,
      * last drawn; each pixel's colour where opaque, else its cover */
     int8_t sprite_row[RENDER_SPRITE_ROWS][4];
     rgb565 sprite_px[RENDER_SPRITE_PX];
+#endif
 } render_memory;
 
 /* Sets m up, keeping nothing: its first call. */

@@ -12,6 +12,7 @@ run build/test/smoke_double
 run build/test/smoke_exact
 run tests/cli.sh build/test/ballspring build/lab/lab   # and lab bench's argument
 run tests/golden.sh build/test/ballspring   # tests/golden.txt
+run tests/golden.sh build/nostore/ballspring   # the same pictures without the balls' store
 # The firmware's freestanding objects, as make lists them (FREE_OBJ): a
 # glob would also take objects of sources since moved.
 # shellcheck disable=SC2086

@@ -203,6 +203,45 @@ static void draw_disc(const target *t, const shape *sh)
  * sprite_kept (whether a ball of radius r is drawn so) and sprite_at (the
  * centre of the pixel its centre falls in) are in draw.h. */
 
+/* What a kept ball of radius r (its disc d set up centred on pixel
+ * (half, half)) covers of its pixel (i, j), 0 to OPAQUE, and its colour
+ * there where it covers it all. */
+typedef struct {
+    disc d;
+    int half;
+    rgb565 outline;
+    int32_t t_edge, t_line, t_dark;
+} sprite_maker;
+
+static int sprite_begin(sprite_maker *k, int32_t r, int mat)
+{
+    static const disc none;
+    spt c;
+    k->d = none; /* what disc_setup leaves, for compilers that cannot tell */
+    k->half = (r + SUB_HALF - 1) / SUB;
+    c.x = c.y = k->half * SUB + SUB_HALF;
+    k->outline = outline_of(mat);
+    k->t_edge = ring_sq(r - SUB_HALF);
+    k->t_line = ring_sq(r - SUB);
+    k->t_dark = ring_sq(r - 2 * SUB);
+    k->d.mat = (uint8_t)mat;
+    return disc_setup(&k->d, c, r, mat, 0);
+}
+
+static inline Q16_INLINE int sprite_value(const sprite_maker *k, int i, int j, rgb565 *colour)
+{
+    const disc *d = &k->d;
+    int32_t dx = (i - k->half) * SUB, dy = (j - k->half) * SUB, d2 = dx * dx + dy * dy;
+    int32_t h2 = d2 + 2 * d->r3 * (dx + dy) + 2 * d->r3 * d->r3;
+    *colour = k->outline;
+    if (d2 >= d->t_out) return 0;
+    if (d2 > k->t_edge) return edge_cover(d, d2);
+    if (d2 <= k->t_dark) *colour = ball_shade(d, (uint32_t)d2, (uint32_t)h2);
+    else if (d2 <= k->t_line) dark_px(d, colour, d2, h2);
+    return OPAQUE;
+}
+
+#if RENDER_SPRITE_STORE
 /* The sprite a ball of radius r is drawn from, or 0: a small one of its
  * material, or the big one. */
 static render_sprite *sprite_for(render_memory *m, int32_t r, int mat)
@@ -213,32 +252,21 @@ static render_sprite *sprite_for(render_memory *m, int32_t r, int mat)
 
 static void sprite_build(render_memory *m, render_sprite *s, int32_t r, int mat)
 {
-    disc d;
-    int half = (r + SUB_HALF - 1) / SUB, i, j;
-    spt c = { half * SUB + SUB_HALF, half * SUB + SUB_HALF };
-    rgb565 outline = outline_of(mat);
-    int32_t t_edge = ring_sq(r - SUB_HALF), t_line = ring_sq(r - SUB), t_dark = ring_sq(r - 2 * SUB);
-    d.mat = (uint8_t)mat;
+    sprite_maker k;
+    int i, j;
     s->r = -1;
-    if (!disc_setup(&d, c, r, mat, 0)) return;
+    if (!sprite_begin(&k, r, mat)) return;
     s->r = r;
     s->mat = (uint8_t)mat;
-    s->half = (uint8_t)half;
-    for (j = 0; j <= 2 * half; j++) {
+    s->half = (uint8_t)k.half;
+    for (j = 0; j <= 2 * k.half; j++) {
         int8_t *row = m->sprite_row[s->row0 + j];
         rgb565 *px = &m->sprite_px[s->px0 + j * s->side];
-        int32_t dy = (j - half) * SUB;
-        row[0] = row[1] = (int8_t)(2 * half + 1);
+        row[0] = row[1] = (int8_t)(2 * k.half + 1);
         row[2] = row[3] = -1;
-        for (i = 0; i <= 2 * half; i++) {
-            int32_t dx = (i - half) * SUB, d2 = dx * dx + dy * dy;
-            int32_t h2 = d2 + 2 * d.r3 * (dx + dy) + 2 * d.r3 * d.r3;
-            int a = OPAQUE;
-            rgb565 colour = outline;
-            if (d2 >= d.t_out) a = 0;
-            else if (d2 > t_edge) a = edge_cover(&d, d2);
-            else if (d2 <= t_dark) colour = ball_shade(&d, (uint32_t)d2, (uint32_t)h2);
-            else if (d2 <= t_line) dark_px(&d, &colour, d2, h2);
+        for (i = 0; i <= 2 * k.half; i++) {
+            rgb565 colour;
+            int a = sprite_value(&k, i, j, &colour);
             px[i] = a == OPAQUE ? colour : (rgb565)a;
             if (a > 0 && row[0] > i) row[0] = (int8_t)i;
             if (a > 0) row[3] = (int8_t)i;
@@ -315,3 +343,39 @@ void draw_ball(const frame *f, const target *t, const shape *sh)
     if (s->r != sh->s.d.r || s->mat != sh->s.d.mat) sprite_build(f->kept, s, sh->s.d.r, sh->s.d.mat);
     draw_sprite(t, f->kept, s, &sh->s.d);
 }
+
+#else
+
+/* Without the store, a ball that would be kept is worked out where it is
+ * drawn, pixel by pixel as sprite_build would keep it, at the centre of
+ * the pixel its centre falls in: the same picture, for RAM's sake. */
+void draw_ball(const frame *f, const target *t, const shape *sh)
+{
+    sprite_maker k;
+    int x, y, i, j, j0, j1, i0, i1;
+    uint32_t so;
+    (void)f;
+    if (!sprite_kept(sh->s.d.r)) {
+        draw_disc(t, sh);
+        return;
+    }
+    if (!sprite_begin(&k, sh->s.d.r, sh->s.d.mat)) return;
+    x = px_of(sh->s.d.cx) - k.half;
+    y = px_of(sh->s.d.cy) - k.half;
+    j0 = maxi(0, t->y0 - y);
+    j1 = mini(2 * k.half, t->y1 - 1 - y);
+    i0 = maxi(0, t->x0 - x);
+    i1 = mini(2 * k.half, t->x1 - 1 - x);
+    so = spread(k.outline);
+    for (j = j0; j <= j1; j++) {
+        rgb565 *p = at(t, x + i0, y + j);
+        for (i = i0; i <= i1; i++, p++) {
+            rgb565 colour;
+            int a = sprite_value(&k, i, j, &colour);
+            if (a == OPAQUE) *p = colour;
+            else if (a > 0) blend_spread(p, so, a);
+        }
+    }
+}
+
+#endif

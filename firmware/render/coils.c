@@ -25,7 +25,7 @@ void coil_wire(frame *f)
 /* Across a piece (its minor axis) positions are in pixels * 2^16: the
  * wire's span across a column or a row, and each end pixel's cover. */
 #define PX_SHIFT 16
-#define PX_ONE (1 << PX_SHIFT)
+#define PX_ONE (INT32_C(1) << PX_SHIFT)
 
 /* Piece k's direction (1 .. 2 COILS): out from the axis, across it one
  * way and the other in turn, back to it. */

@@ -53,6 +53,7 @@ static void draw_clip(const frame *f, const target *t)
 
 void render_init(render_memory *m)
 {
+#if RENDER_SPRITE_STORE
     int i;
     for (i = 0; i < RENDER_SPRITES; i++) {
         render_sprite s = { -1, 0, 0, RENDER_SPRITE_SMALL, 0, 0 };
@@ -61,6 +62,7 @@ void render_init(render_memory *m)
         s.px0 = (uint16_t)(i * RENDER_SPRITE_SMALL * RENDER_SPRITE_SMALL);
         m->sprite[i] = s;
     }
+#endif
     render_forget(m);
 }
 
