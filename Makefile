@@ -181,8 +181,8 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit $(GOLDEN_BINS) build/nostore/ballspring build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
-	FREE_OBJ="$(FREE_OBJ)" FW_SRC="$(FW_SRC)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(AVR_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
+	FREE_OBJ="$(FREE_OBJ)" FW_SRC="$(FW_SRC)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS) avr
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
 # toy, the unit tests, the command line and the golden values.
@@ -307,9 +307,9 @@ build/cross/avr/%.o: %.c build/cross/avr/flags
 	avr-gcc $(AVR_FLAGS) -c -o $@ $<
 build/cross/avr/hal/programs/demo.o: build/cross/demo_script.h
 build/cross/avr/bench.elf: build/cross/avr/hal/programs/bench_game.o
-build/cross/avr/%.elf: build/cross/avr/hal/programs/%.o $(AVR_OBJ)
-	avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
-	    -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200 -o $@ $^
+build/cross/avr/%.elf: build/cross/avr/hal/programs/%.o $(AVR_OBJ) hal/avr/link.ld
+	avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map -T hal/avr/link.ld \
+	    -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200 -o $@ $(filter %.o,$^)
 
 CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/demo.elf)
 FLOAT_IMAGES = $(foreach p,$(FLOAT_PORTS),$(p)-float)
@@ -327,10 +327,10 @@ bench-target: $(BENCH_ELF)
 # The demo on every board against the host, bit for bit; then the budgets
 # and the no-float checks (the stack peaks come from the QEMU runs).
 # The float images run the same demo against the host's --scalar float.
-qemu-test: $(CROSS_ELF) $(FLOAT_DEMO_ELF) build/test/ballspring
-	tests/boards/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS) $(FLOAT_IMAGES)
-	tests/boards/cross_checks.sh $(CROSS_PORTS)
-	@tests/boards/sizes.sh $(CROSS_PORTS) $(FLOAT_IMAGES)
+qemu-test: $(CROSS_ELF) $(AVR_ELF) $(FLOAT_DEMO_ELF) build/test/ballspring
+	tests/boards/qemu_test.sh build/test/ballspring $(DEMO_FRAMES) $(DEMO_CRC_EVERY) $(CROSS_PORTS) avr $(FLOAT_IMAGES)
+	tests/boards/cross_checks.sh $(CROSS_PORTS) avr
+	@tests/boards/sizes.sh $(CROSS_PORTS) avr $(FLOAT_IMAGES)
 
 # ---------------------------------------------------------------- fuzz ----
 # libFuzzer harnesses (clang): the script parser, the command-line parser,

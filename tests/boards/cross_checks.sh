@@ -18,7 +18,7 @@ FPU_OP=$'\t''v(add|sub|mul|div|mov|ldr|str|ldm|stm|push|pop|cvt|cmp|sqrt|neg|abs
 floaty() { # elf -> the offending symbols or instructions, if any; fails
     # when a tool fails, so that an unreadable image never reads as clean
     local syms dis objdump_
-    case $1 in *riscv*) objdump_=riscv64-unknown-elf-objdump ;; *) objdump_=arm-none-eabi-objdump ;; esac
+    case $1 in *riscv*) objdump_=riscv64-unknown-elf-objdump ;; */avr/*) objdump_=avr-objdump ;; *) objdump_=arm-none-eabi-objdump ;; esac
     syms=$(nm "$1") && dis=$($objdump_ -d "$1") || return 1
     printf '%s\n' "$syms" | awk '{print $NF}' | grep -E "$SOFTFLOAT" | head -3
     printf '%s\n' "$dis" | grep -E "$FPU_OP" | head -3
@@ -63,6 +63,24 @@ case " $* " in *" cortex-m0 "*)
         [ "$flash" -le 65536 ] && ok "cortex-m0 flash $flash <= 65536" || bad "cortex-m0 flash $flash > 65536"
         [ $((ram + stack)) -le 16384 ] && ok "cortex-m0 RAM $ram + stack $stack <= 16384" ||
             bad "cortex-m0 RAM $ram + stack $stack > 16384"
+    fi
+esac
+# The Arduino Mega: 8 KB of RAM for everything, static data and the
+# measured stack peak together; 256 KB of flash.
+elf=build/cross/avr/demo.elf
+case " $* " in *" avr "*)
+    stack=$(cat build/cross/avr/stack 2>/dev/null)
+    if [ ! -f "$elf" ]; then
+        bad "avr: no image $elf for the budgets"
+    elif [ -z "$stack" ]; then
+        bad "avr: no stack peak in build/cross/avr/stack (tests/boards/qemu_test.sh measures it)"
+    else
+        read -r flash ram < <(size -A -d "$elf" | awk '
+            $1 == ".text" || $1 == ".code" { f += $2 } $1 == ".data" { f += $2; r += $2 }
+            $1 == ".bss" { r += $2 } END { print f + 0, r + 0 }')
+        [ "$flash" -le 262144 ] && ok "avr flash $flash <= 262144" || bad "avr flash $flash > 262144"
+        [ $((ram + stack)) -le 8192 ] && ok "avr RAM $ram + stack $stack <= 8192" ||
+            bad "avr RAM $ram + stack $stack > 8192"
     fi
 esac
 echo "$passed passed, $failed failed"

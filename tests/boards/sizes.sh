@@ -7,7 +7,7 @@ printf '%-16s %8s %8s %8s\n' core flash ram stack
 for port in "$@"; do
     elf=build/cross/$port/demo.elf
     read -r text data bss _ < <(size -A -d "$elf" | awk '
-        $1 == ".text" || $1 == ".rodata" || $1 == ".ARM.exidx" { t += $2 }
+        $1 == ".text" || $1 == ".code" || $1 == ".rodata" || $1 == ".ARM.exidx" { t += $2 }
         $1 == ".data" || $1 == ".sdata" { d += $2 }
         $1 == ".bss" || $1 == ".sbss" { b += $2 }
         END { print t + 0, d + 0, b + 0 }')
