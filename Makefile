@@ -7,7 +7,7 @@
 #                   smoke builds, the command line, the firmware's symbols,
 #                   the stress and fuzz runs in short, and the QEMU boards
 #                   against the host (qemu-test); "N passed, N failed" last
-#   make cross      the firmware for Cortex-M0, M3, M4F and RISC-V, with sizes
+#   make cross      the firmware for Cortex-M0, M3, M4F, RISC-V and the AVR, with sizes
 #   make qemu-test  the demo on the four emulated boards, bit for bit
 #   make bench-target  instructions per frame on every board (CSV, table)
 #   make bench      host time per physics frame in Q16.16, float and double
