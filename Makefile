@@ -101,6 +101,10 @@ $(eval $(call CONFIG,san-lab-float,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) $$(LAB_FL
 $(eval $(call CONFIG,san-lab-double,$$(CC),$$(OPT) $$(FLOATOPT) $$(SAN) $$(LAB_FLAGS) -DSCALAR=SCALAR_DOUBLE))
 # The firmware on its own, freestanding, for the symbol check.
 $(eval $(call CONFIG,free,$$(CC),-O2 -ffreestanding))
+# The same sources at -O3, whose deeper analysis warns of more: built (not
+# linked) by make test, so that OPT=-O3 keeps building.
+$(eval $(call CONFIG,o3,$$(CC),-O3 $$(FLOATOPT)))
+O3_OBJ = $(call obj,o3,$(FW_SRC) $(HOST_SRC) $(TOY_SRC) hal/core_api.c)
 $(eval $(call CONFIG,fuzz,$$(FUZZ_CC),$$(FUZZ_FLAGS)))
 # obj(config, sources): their objects in that configuration.
 obj = $(patsubst %.c,build/obj/$(1)/%.o,$(2))
@@ -181,7 +185,7 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit $(GOLDEN_BINS) build/nostore/ballspring build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(CROSS_ELF) $(AVR_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(O3_OBJ) $(CROSS_ELF) $(AVR_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
 	FREE_OBJ="$(FREE_OBJ)" FW_SRC="$(FW_SRC)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS) avr
 
 # The quick check for the edit-test loop, with gcc and make alone: the host

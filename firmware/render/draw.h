@@ -137,7 +137,6 @@ typedef struct {
     render_memory *kept;       /* its sprites, for the balls like them */
     int nshapes;
     shape shapes[SHAPES_MAX];
-    uint8_t body_shapes[POOL_BODIES + 1]; /* body b's shapes: from [b] up to [b + 1] */
 } frame;
 
 /* Whether shape s may touch the clip t. */

@@ -195,11 +195,7 @@ void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nli
     f->nshapes = 0;
     f->cover_r = -1;
     f->cut_hw = -1;
-    for (b = 0; b < w->nbodies; b++) {
-        f->body_shapes[b] = f->nshapes;
-        add_body(f, w, &w->body[b], m);
-    }
-    f->body_shapes[w->nbodies] = f->nshapes;
+    for (b = 0; b < w->nbodies; b++) add_body(f, w, &w->body[b], m);
     f->kept = m;
     overlay_layout(f, lines, nlines);
 }
