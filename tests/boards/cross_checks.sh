@@ -45,43 +45,33 @@ arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2
 [ -n "$(floaty "$tmp/m0.elf")" ] && ok "the check sees soft float on M0" || bad "the check missed soft float on M0"
 [ -n "$(floaty "$tmp/m4.elf")" ] && ok "the check sees FPU instructions on M4F" || bad "the check missed FPU instructions on M4F"
 
-# The micro:bit: 16 KB of RAM for everything (static data, the body pool, the
-# display band, the measured stack peak) and, here, 64 KB of flash.
-# Checked whenever the M0 is among the ports: a missing image or stack
-# measurement is a failure, not a skip.
-elf=build/cross/cortex-m0/demo.elf
-case " $* " in *" cortex-m0 "*)
-    stack=$(cat build/cross/cortex-m0/stack 2>/dev/null)
+# A board's budget: static RAM and the measured stack peak together within
+# its RAM, the image within its flash. Checked whenever the port is among
+# those named: a missing image or stack measurement is a failure, not a
+# skip.
+budget() { # port ram flash
+    local port=$1 elf=build/cross/$1/demo.elf stack flash ram
+    case " $ports " in *" $port "*) ;; *) return ;; esac
+    stack=$(cat "build/cross/$port/stack" 2>/dev/null)
     if [ ! -f "$elf" ]; then
-        bad "cortex-m0: no image $elf for the budgets"
+        bad "$port: no image $elf for the budgets"
     elif [ -z "$stack" ]; then
-        bad "cortex-m0: no stack peak in build/cross/cortex-m0/stack (tests/boards/qemu_test.sh measures it)"
+        bad "$port: no stack peak in build/cross/$port/stack (tests/boards/qemu_test.sh measures it)"
     else
         read -r flash ram < <(size -A -d "$elf" | awk '
-            $1 == ".text" || $1 == ".ARM.exidx" { f += $2 } $1 == ".data" { f += $2; r += $2 }
+            $1 == ".text" || $1 == ".code" || $1 == ".ARM.exidx" { f += $2 } $1 == ".data" { f += $2; r += $2 }
             $1 == ".bss" { r += $2 } END { print f + 0, r + 0 }')
-        [ "$flash" -le 65536 ] && ok "cortex-m0 flash $flash <= 65536" || bad "cortex-m0 flash $flash > 65536"
-        [ $((ram + stack)) -le 16384 ] && ok "cortex-m0 RAM $ram + stack $stack <= 16384" ||
-            bad "cortex-m0 RAM $ram + stack $stack > 16384"
+        [ "$flash" -le "$3" ] && ok "$port flash $flash <= $3" || bad "$port flash $flash > $3"
+        [ $((ram + stack)) -le "$2" ] && ok "$port RAM $ram + stack $stack <= $2" ||
+            bad "$port RAM $ram + stack $stack > $2"
     fi
-esac
-# The Arduino Mega: 8 KB of RAM for everything, static data and the
-# measured stack peak together; 256 KB of flash.
-elf=build/cross/avr/demo.elf
-case " $* " in *" avr "*)
-    stack=$(cat build/cross/avr/stack 2>/dev/null)
-    if [ ! -f "$elf" ]; then
-        bad "avr: no image $elf for the budgets"
-    elif [ -z "$stack" ]; then
-        bad "avr: no stack peak in build/cross/avr/stack (tests/boards/qemu_test.sh measures it)"
-    else
-        read -r flash ram < <(size -A -d "$elf" | awk '
-            $1 == ".text" || $1 == ".code" { f += $2 } $1 == ".data" { f += $2; r += $2 }
-            $1 == ".bss" { r += $2 } END { print f + 0, r + 0 }')
-        [ "$flash" -le 262144 ] && ok "avr flash $flash <= 262144" || bad "avr flash $flash > 262144"
-        [ $((ram + stack)) -le 8192 ] && ok "avr RAM $ram + stack $stack <= 8192" ||
-            bad "avr RAM $ram + stack $stack > 8192"
-    fi
-esac
+}
+ports="$*"
+# The micro:bit: its 16 KB of RAM with room to spare, 12 KB for everything
+# (static data, the body pool, the display's bands, the stack), and, here,
+# 64 KB of flash.
+budget cortex-m0 12288 65536
+# The Arduino Mega: 8 KB of RAM, 256 KB of flash.
+budget avr 8192 262144
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
