@@ -68,6 +68,7 @@ flags_for() {
     local common="-std=c11 -Ifirmware -Ihal -I$tmp"
     case $1 in
     hal/*/*riscv*|hal/*riscv*/*) echo "$common --target=riscv32-unknown-elf -march=rv32imac -ffreestanding" ;;
+    hal/avr/*) echo "$common --target=avr -mmcu=atmega2560 -isystem /usr/lib/avr/include -ffreestanding" ;;
     hal/*/*) echo "$common --target=arm-none-eabi -mcpu=cortex-m0 -mthumb -ffreestanding -DDEMO_FRAMES=1800 -DDEMO_CRC_EVERY=180" ;;
     *) echo "$common" ;;
     esac
