@@ -83,7 +83,7 @@ size_of() {
             need "$stack" && cat "$stack"
         fi ;;
     *) size -A -d "$elf" | awk -v what="$2" '
-        $1 == ".text" || $1 == ".rodata" || $1 == ".ARM.exidx" { t += $2 }
+        $1 == ".text" || $1 == ".code" || $1 == ".rodata" || $1 == ".ARM.exidx" { t += $2 }
         $1 == ".data" || $1 == ".sdata" { d += $2 }
         $1 == ".bss" || $1 == ".sbss" { b += $2 }
         END { print what == "flash" ? t + d : d + b }' ;;
@@ -142,7 +142,7 @@ block() {
     sizes)
         echo "| core | flash | RAM | stack peak |"
         echo "| --- | --- | --- | --- |"
-        for p in $PORTS stellaris; do
+        for p in $PORTS stellaris avr; do
             echo "| $p | $(value size "$p" flash) | $(value size "$p" ram) | $(value size "$p" stack) |"
         done ;;
     web-size)
