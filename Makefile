@@ -310,7 +310,12 @@ build/cross/avr/%.o: %.c build/cross/avr/flags
 	@mkdir -p $(@D)
 	avr-gcc $(AVR_FLAGS) -c -o $@ $<
 build/cross/avr/hal/programs/demo.o: build/cross/demo_script.h
-build/cross/avr/bench.elf: build/cross/avr/hal/programs/bench_game.o
+# The benchmark runs under simavr, whose Timer1 counts the processor's
+# cycles exactly (QEMU's AVR timer refuses -icount): its loader takes
+# .text and .data alone, so this image keeps avr-libc's own layout.
+build/cross/avr/bench.elf: build/cross/avr/hal/programs/bench.o build/cross/avr/hal/programs/bench_game.o $(AVR_OBJ)
+	avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
+	    -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200 -o $@ $(filter %.o,$^)
 build/cross/avr/%.elf: build/cross/avr/hal/programs/%.o $(AVR_OBJ) hal/avr/link.ld
 	avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map -T hal/avr/link.ld \
 	    -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200 -o $@ $(filter %.o,$^)
@@ -319,14 +324,14 @@ CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/demo.elf)
 FLOAT_IMAGES = $(foreach p,$(FLOAT_PORTS),$(p)-float)
 FLOAT_DEMO_ELF = $(foreach p,$(FLOAT_IMAGES),build/cross/$(p)/demo.elf)
 BENCH_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/bench.elf) \
-            $(foreach p,$(FLOAT_PORTS),build/cross/$(p)-float/bench.elf)
+            $(foreach p,$(FLOAT_PORTS),build/cross/$(p)-float/bench.elf) build/cross/avr/bench.elf
 cross: $(CROSS_ELF) $(AVR_ELF)
 	@tests/boards/sizes.sh $(CROSS_PORTS) avr
 
 # Instructions per physics frame and per drawn frame on every core, and for
 # the float build on M0 (soft float) and M4F (FPU): a table and a CSV.
 bench-target: $(BENCH_ELF)
-	tests/boards/bench_target.sh build/bench/target.csv $(CROSS_PORTS) $(foreach p,$(FLOAT_PORTS),$(p)-float)
+	tests/boards/bench_target.sh build/bench/target.csv $(CROSS_PORTS) $(foreach p,$(FLOAT_PORTS),$(p)-float) avr
 
 # The demo on every board against the host, bit for bit; then the budgets
 # and the no-float checks (the stack peaks come from the QEMU runs).

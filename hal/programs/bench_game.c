@@ -65,21 +65,20 @@ static void ops(void)
      * the springs' pass), and one stick pass, the step with one pass less
      * the step with none, over the stick count. */
     {
-        /* One copy of the world, taken afresh for each step: the M0's
-         * 16 KB hold the stack's peak above the benchmark's state only
-         * with room for no second. */
-        static sim_world w;
+        /* No copy of the world: the same state is made again for the
+         * second step, as the boards' RAM holds no second world. */
         const sim_body *body = &g.world.body[0];
         game_init(&g, 1, SCENE_ragdoll);
         for (i = 0; i < 120; i++) game_step(&g, 0);
-        w = g.world;
         t0 = board_ticks();
-        world_step(&w, 0);
+        world_step(&g.world, 0);
         total = since(t0);
         line("op", "step0", total, 1);
-        w = g.world;
+        /* the same state again, the game being deterministic */
+        game_init(&g, 1, SCENE_ragdoll);
+        for (i = 0; i < 120; i++) game_step(&g, 0);
         t0 = board_ticks();
-        world_step(&w, 1);
+        world_step(&g.world, 1);
         line("op", "stick", since(t0) - total, (uint32_t)(body->nlinks - body->nsprings));
     }
 }

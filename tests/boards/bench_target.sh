@@ -2,7 +2,8 @@
 # bench_target.sh: runs each benchmark image under QEMU with -icount (one
 # instruction, one nanosecond of virtual time), converts its timer ticks to
 # instructions with the calibration loop it ran, subtracts the cost of an
-# empty measurement, and prints a table; writes the CSV named first.
+# empty measurement, and prints a table; writes the CSV named first. The
+# AVR's image runs under simavr instead, and its figures are cycles.
 # Usage: tests/boards/bench_target.sh CSV IMAGE_DIR...   (IMAGE_DIR: cortex-m0-float ...)
 set -u
 # shellcheck source=tests/boards/qemu_for.sh
@@ -17,15 +18,24 @@ for dir in "$@"; do
     port=${dir%-float}
     scalar=q16
     [ "$port" != "$dir" ] && scalar=float
-    qemu_for "$port" > /dev/null || exit 1
-    if ! board_run "$port" "build/cross/$dir/bench.elf" "$tmp" -icount shift=0; then
+    # The AVR under simavr, whose Timer1 counts its cycles (QEMU's AVR
+    # timer refuses -icount): its figures are cycles, not instructions,
+    # what a 16 MHz part spends. simavr colours the USART's lines and ends
+    # each with a dot.
+    if [ "$port" = avr ]; then
+        timeout 600 simavr -m atmega2560 -f 16000000 "build/cross/$dir/bench.elf" 2>&1 |
+            sed 's/\x1b\[[0-9;]*m//g; s/\.$//' | grep -v '^Loaded\|^avr_gdb_init\|^signal caught' > "$tmp"
+        grep -q '^grabpeak ' "$tmp" || { echo "bench_target: avr failed under simavr:" >&2; cat "$tmp" >&2; rm -f "$csv.tmp"; exit 1; }
+    elif ! qemu_for "$port" > /dev/null; then
+        exit 1
+    elif ! board_run "$port" "build/cross/$dir/bench.elf" "$tmp" -icount shift=0; then
         echo "bench_target: $dir failed under QEMU:" >&2
         cat "$tmp" >&2
         rm -f "$csv.tmp"
         exit 1
     fi
     awk -v core="$port" -v scalar="$scalar" '
-        $1 == "calib" { per = $4 / $3 }             # instructions per tick
+        $1 == "calib" { per = core == "avr" ? 1 : $4 / $3 }   # instructions (the AVR: cycles) per tick
         $1 == "empty" { empty = $3 / $4 }           # ticks per empty measurement
         $1 == "step" || $1 == "peak" || $1 == "draw" || $1 == "changed" || $1 == "op" || $1 ~ /^grab/ {
             n = ($3 / $4 - empty) * per

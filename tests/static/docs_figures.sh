@@ -41,7 +41,7 @@ bad() { echo "FAIL $1"; failed=$((failed + 1)); }
 
 if [ "$measure" = 1 ]; then
     # shellcheck disable=SC2086  # the ports are words
-    tests/boards/bench_target.sh "$TARGET" $PORTS cortex-m0-float cortex-m4-float > /dev/null || exit 1
+    tests/boards/bench_target.sh "$TARGET" $PORTS cortex-m0-float cortex-m4-float avr > /dev/null || exit 1
     # shellcheck disable=SC2046  # the machine's command is words
     if ! timeout 300 $(qemu_for stellaris) -serial none -semihosting-config enable=on,target=native \
         -icount shift=0 -display none -monitor none -kernel build/cross/stellaris/bench.elf \
