@@ -313,12 +313,12 @@ build/cross/avr/hal/programs/demo.o: build/cross/demo_script.h
 # The benchmark runs under simavr, whose Timer1 counts the processor's
 # cycles exactly (QEMU's AVR timer refuses -icount): its loader takes
 # .text and .data alone, so this image keeps avr-libc's own layout.
+AVR_LINK = avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
+           -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200
 build/cross/avr/bench.elf: build/cross/avr/hal/programs/bench.o build/cross/avr/hal/programs/bench_game.o $(AVR_OBJ)
-	avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map \
-	    -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200 -o $@ $(filter %.o,$^)
+	$(AVR_LINK) -o $@ $(filter %.o,$^)
 build/cross/avr/%.elf: build/cross/avr/hal/programs/%.o $(AVR_OBJ) hal/avr/link.ld
-	avr-gcc -mmcu=atmega2560 -Wl,--gc-sections -Wl,-Map=$(basename $@).map -T hal/avr/link.ld \
-	    -Wl,--defsym=board_stack_bottom=__heap_start -Wl,--defsym=board_stack_top=0x802200 -o $@ $(filter %.o,$^)
+	$(AVR_LINK) -T hal/avr/link.ld -o $@ $(filter %.o,$^)
 
 CROSS_ELF = $(foreach p,$(CROSS_PORTS),build/cross/$(p)/demo.elf)
 FLOAT_IMAGES = $(foreach p,$(FLOAT_PORTS),$(p)-float)

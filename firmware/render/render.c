@@ -21,15 +21,27 @@ static int32_t to_px_len(const frame *f, scalar len)
 }
 
 /* The world fitted to a width x height display, its aspect kept, and
- * centred: pixels per unit and the world's top-left. */
-static void fit(frame *f, int width, int height)
+ * centred: pixels per unit (Q16.16) and the world's top-left (SUB). */
+typedef struct { int64_t s; int32_t ox, oy; } fitting;
+
+static fitting fit_of(int width, int height)
 {
     int64_t sx = ((int64_t)width << 16) / WORLD_W, sy = ((int64_t)height << 16) / WORLD_H;
+    fitting v;
+    v.s = sx < sy ? sx : sy;
+    v.ox = (int32_t)(((int64_t)width * SUB - ((WORLD_W * SUB * v.s) >> 16)) / 2);
+    v.oy = (int32_t)(((int64_t)height * SUB - ((WORLD_H * SUB * v.s) >> 16)) / 2);
+    return v;
+}
+
+static void fit(frame *f, int width, int height)
+{
+    fitting v = fit_of(width, height);
     f->width = width;
     f->height = height;
-    f->s = sx < sy ? sx : sy;
-    f->ox = (int32_t)(((int64_t)width * SUB - ((WORLD_W * SUB * f->s) >> 16)) / 2);
-    f->oy = (int32_t)(((int64_t)height * SUB - ((WORLD_H * SUB * f->s) >> 16)) / 2);
+    f->s = v.s;
+    f->ox = v.ox;
+    f->oy = v.oy;
 }
 
 /* Draws the frame's scene into the clip rectangle t. */
@@ -70,9 +82,8 @@ void render_forget(render_memory *m) { m->width = 0; }
 
 vec2 render_world_at(const display *d, int px, int py)
 {
-    frame f;
+    fitting f = fit_of(d->width, d->height);
     int64_t x, y;
-    fit(&f, d->width, d->height);
     /* to_screen backwards, from the pixel's centre: SUB on screen, then
      * Q16.16 units (2^16 / SUB = 2^12 per SUB of the world). */
     x = (((int64_t)px * SUB + SUB_HALF - f.ox) * ((int64_t)1 << 28)) / f.s;
