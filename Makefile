@@ -10,6 +10,8 @@
 #   make cross      the firmware for Cortex-M0, M3, M4F, RISC-V and the AVR, with sizes
 #   make qemu-test  the demo on the four emulated boards, bit for bit
 #   make bench-target  instructions per frame on every board (CSV, table)
+#   make profile-target  the M0's instructions by function in one scene
+#                   (SCENE=Wheel6, a label as the bench prints it)
 #   make bench      host time per physics frame in Q16.16, float and double
 #   make accuracy   the lab's accuracy runs and sweep (build/accuracy/)
 #   make charts     the lab's charts in docs/ from those CSVs
@@ -113,7 +115,7 @@ link = @mkdir -p $(@D) && $(1) $(2) -o $@ $(filter %.o,$^)
 
 # ---------------------------------------------------------------- host ----
 BIN = build/host/ballspring
-.PHONY: all test check golden cross qemu-test bench-target fuzz bench accuracy charts stability stress docs clean docs-figures
+.PHONY: all test check golden cross qemu-test bench-target profile-target fuzz bench accuracy charts stability stress docs clean docs-figures
 all: $(BIN)
 $(BIN): $(call obj,host,$(HOST_SRC) $(TOY_SRC) $(TOY_FW)) $(CORE_OBJ)
 	$(call link,$(CC),)
@@ -185,7 +187,8 @@ FREE_OBJ = $(call obj,free,$(FW_SRC))
 TEST_BINS = build/test/unit $(GOLDEN_BINS) build/nostore/ballspring build/test/smoke_float build/test/smoke_double \
             build/test/smoke_exact build/test/stress build/test/stress_float build/test/stress_double
 test:
-	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(O3_OBJ) $(CROSS_ELF) $(AVR_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS)
+	$(MAKE) --no-print-directory $(TEST_BINS) $(LAB) $(FUZZ_BINS) $(FREE_OBJ) $(O3_OBJ) $(CROSS_ELF) $(AVR_ELF) $(FLOAT_DEMO_ELF) $(WEB_TEST_DEPS) $(FIGURE_DEPS) \
+	    build/cross/cortex-m0-profile/bench.elf
 	FREE_OBJ="$(FREE_OBJ)" FW_SRC="$(FW_SRC)" tests/run.sh "$(DEMO_FRAMES)" "$(DEMO_CRC_EVERY)" "$(FLOAT_IMAGES)" $(CROSS_PORTS) avr
 
 # The quick check for the edit-test loop, with gcc and make alone: the host
@@ -241,6 +244,10 @@ XFLAGS = -std=c11 -Wall -Wextra -Werror -Wdeclaration-after-statement -Os -g -ff
 cortex-m0_CC = arm-none-eabi-gcc
 cortex-m0_ARCH = -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
 cortex-m0_SRC = hal/cortex-m/startup.c hal/cortex-m0/board.c
+# The micro:bit's nRF51822 feeds its SPI master a byte at a time from the
+# processor (no DMA to overlap with the drawing): its demo and bench draw
+# into one band of 4 rows, the bytes of the others' two bands of 2.
+cortex-m0_BANDS = -DBANDS=1 -DBAND_LINES=4
 cortex-m3_CC = arm-none-eabi-gcc
 cortex-m3_ARCH = -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 cortex-m3_SRC = hal/cortex-m/startup.c hal/cortex-m3/board.c
@@ -266,10 +273,10 @@ define IMAGE
 $(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) $$(BOARD_SRC) $$($(2)_SRC)))
 build/cross/$(1)/flags: FORCE
 	@mkdir -p $$(@D)
-	@echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3)' | cmp -s - $$@ || echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3)' > $$@
+	@echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_BANDS) $(3)' | cmp -s - $$@ || echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_BANDS) $(3)' > $$@
 build/cross/$(1)/%.o: %.c build/cross/$(1)/flags
 	@mkdir -p $$(@D)
-	$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $(3) -c -o $$@ $$<
+	$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_BANDS) $(3) -c -o $$@ $$<
 build/cross/$(1)/%.o: %.S build/cross/$(1)/flags
 	@mkdir -p $$(@D)
 	$$($(2)_CC) $$($(2)_ARCH) -c -o $$@ $$<
@@ -332,6 +339,16 @@ cross: $(CROSS_ELF) $(AVR_ELF)
 # the float build on M0 (soft float) and M4F (FPU): a table and a CSV.
 bench-target: $(BENCH_ELF)
 	tests/boards/bench_target.sh build/bench/target.csv $(CROSS_PORTS) $(foreach p,$(FLOAT_PORTS),$(p)-float) avr
+
+# Where the M0's instructions go in one scene's frames, by function
+# (tests/boards/profile_target.sh): make profile-target SCENE=RagDoll.
+# The benchmark's image built to run PROFILE_FRAMES frames of the scene.
+SCENE = Wheel6
+PROFILE_FRAMES = 10
+$(eval $(call IMAGE,cortex-m0-profile,cortex-m0,-DPROFILE_SCENE=$(SCENE) -DPROFILE_FRAMES=$(PROFILE_FRAMES)))
+build/cross/cortex-m0-profile/bench.elf: build/cross/cortex-m0-profile/hal/programs/profile.o
+profile-target: build/cross/cortex-m0-profile/bench.elf
+	tests/boards/profile_target.sh $< $(PROFILE_FRAMES) build/bench/profile-$(SCENE).csv
 
 # The demo on every board against the host, bit for bit; then the budgets
 # and the no-float checks (the stack peaks come from the QEMU runs).

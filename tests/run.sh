@@ -31,5 +31,6 @@ shift 3
 run tests/boards/qemu_test.sh build/test/ballspring "$frames" "$every" "$@" $float_images
 run tests/boards/cross_checks.sh "$@"
 run tests/static/docs_figures.sh --measure --check   # the documents' figures against the build (make docs-figures)
+run tests/boards/profile_target.sh --check build/cross/cortex-m0-profile/bench.elf 10 draw_coil draw_wood draw_ball world_solve   # make profile-target
 run tests/boards/board_test.sh build/cross/stellaris/toy.elf build/test/ballspring build/test/oled_ppm
 total

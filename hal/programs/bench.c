@@ -14,8 +14,12 @@
 #ifndef BAND_LINES
 #define BAND_LINES 2
 #endif
+/* Bands as the port's demo has them (demo.c). */
+#ifndef BANDS
+#define BANDS 2
+#endif
 
-static rgb565 bands[2][DISPLAY_W * BAND_LINES];
+static rgb565 bands[BANDS][DISPLAY_W * BAND_LINES];
 
 static void flush(int x, int y, int w, int h, const rgb565 *px)
 {
@@ -27,14 +31,18 @@ static void flush(int x, int y, int w, int h, const rgb565 *px)
 
 display hal_display(void)
 {
-    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, bands[0], bands[1], flush, 0 };
+    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, bands[0], BANDS > 1 ? bands[BANDS - 1] : 0, flush, 0 };
     return d;
 }
 
 int main(void)
 {
     display d = hal_display();
+#ifdef PROFILE_SCENE
+    profile_scene(&d);
+#else
     bench_game(&d);
+#endif
     board_exit(0);
     return 0;
 }

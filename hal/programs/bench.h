@@ -19,4 +19,9 @@ extern uint32_t bench_flushed;
 /* Ticks over `count` as instructions each, by bench_game's calibration. */
 uint32_t bench_instructions(uint64_t ticks, uint32_t count);
 
+/* Instead of bench_game, in an image built with PROFILE_SCENE: one scene's
+ * frames drawn on d between two marks, for tests/boards/profile_target.sh
+ * (profile.c). */
+void profile_scene(const display *d);
+
 #endif

@@ -16,13 +16,18 @@
 #define DISPLAY_W 320
 #define DISPLAY_H 240
 #endif
-/* Two bands of two rows each: one drawn while the other is sent. */
+/* Two bands of two rows each: one drawn while the other is sent. A port
+ * whose panel is fed by the processor (no DMA: nothing to overlap) names
+ * one band of the same bytes, BANDS 1 and twice the rows. */
 #ifndef BAND_LINES
 #define BAND_LINES 2
 #endif
+#ifndef BANDS
+#define BANDS 2
+#endif
 
 static game g;
-static rgb565 bands[2][DISPLAY_W * BAND_LINES];
+static rgb565 bands[BANDS][DISPLAY_W * BAND_LINES];
 static uint32_t frame_crc;
 /* A frame's sound, as a board would hand it to its PWM or DAC. */
 static int16_t samples[SOUND_FRAME];
@@ -66,7 +71,7 @@ static int band_busy(const rgb565 *px)
 
 display hal_display(void)
 {
-    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, bands[0], bands[1], flush, band_busy };
+    display d = { DISPLAY_W, DISPLAY_H, BAND_LINES, bands[0], BANDS > 1 ? bands[BANDS - 1] : 0, flush, band_busy };
     return d;
 }
 
