@@ -6,8 +6,9 @@
 #include "world.h"
 #include "io.h"
 
-/* A rectangle of display pixels. */
-typedef struct { int16_t x, y, w, h; } render_area;
+/* A rectangle of display pixels; word-aligned, so that a copy is two
+ * words (the M0 copies a struct of halfwords with a call to memcpy). */
+typedef struct { int16_t x, y, w, h; } __attribute__((aligned(4))) render_area;
 
 /* A frame's shapes at most: the largest scene's (pool.h); a world with
  * more draws the first so many. */
@@ -20,6 +21,13 @@ typedef struct { int16_t x, y, w, h; } render_area;
  * and the panel's window command), else cut so that none overlap. */
 #define RENDER_AREAS 16
 #define RENDER_AREA_COST 512
+
+/* An area is drawn this many rows at a time, each time only across the
+ * columns that the shapes that moved reach in those rows (and that many
+ * rows cut into as many bands as they need at that width). */
+#ifndef RENDER_SPAN_ROWS
+#define RENDER_SPAN_ROWS 16
+#endif
 
 /* The ground's edge is kept at most at this many knots across. */
 #define RENDER_KNOTS 130

@@ -245,24 +245,93 @@ static rgb565 *next_band(const display *d, const rgb565 *last)
     return b;
 }
 
-/* Draws area a of the frame into the bands, as many rows of its own width
- * at a time as a band holds, and flushes each; last: the band flushed
- * last, returned for the next area. */
-static rgb565 *draw_area(const frame *f, const display *d, render_area a, rgb565 *last)
+/* What changed this frame, for narrowing a band to it: a box for each
+ * shape that moved, where it was and is joined; none (n < 0) when
+ * everything is drawn (a whole frame, the overlay come or gone). */
+typedef struct {
+    const frame *f;
+    render_area *box;
+    int n;
+} changes;
+
+/* The boxes of the shapes that moved (was and is joined), written over
+ * the last frame's boxes in m (each is written again once the frame is
+ * drawn): from there on, the last frame's boxes are not needed. Returns
+ * how many. */
+static int changed_boxes(const frame *f, const display *d, const uint8_t *moved, render_memory *m)
+{
+    int i, k = 0, n = maxi(f->nshapes, m->nshapes);
+    for (i = 0; i < n; i++) {
+        const shape *sh = &f->shapes[i];
+        render_area *was = &m->box[i], is;
+        if (i < f->nshapes && i < m->nshapes && !moved[sh->pa] && !moved[sh->pb]) continue;
+        if (i >= f->nshapes) is = *was;
+        else is = shape_area(d, sh);
+        if (i < m->nshapes && was->w > 0 && was->h > 0 && is.w > 0 && is.h > 0) is = join(*was, is);
+        else if (i < m->nshapes && is.w <= 0) is = *was;
+        m->box[k++] = is;
+    }
+    return k;
+}
+
+/* The boxes of c that reach into area a, moved to the front: how many. */
+static int boxes_in(const changes *c, render_area a)
+{
+    int i, k = 0;
+    for (i = 0; i < c->n; i++) {
+        render_area b = c->box[i];
+        if (b.w > 0 && b.x < a.x + a.w && b.x + b.w > a.x && b.y < a.y + a.h && b.y + b.h > a.y) {
+            c->box[i] = c->box[k];
+            c->box[k++] = b;
+        }
+    }
+    return k;
+}
+
+/* The columns x0 .. x1 - 1 of area a that rows y0 .. y1 - 1 of it change
+ * in: where the n boxes from b reach into those rows; empty (x1 <= x0)
+ * where none does. */
+static void band_span(const render_area *b, int n, render_area a, int y0, int y1, int *x0, int *x1)
+{
+    const render_area *end = b + n;
+    int lo = a.x + a.w, hi = a.x;
+    for (; b != end; b++)
+        if (b->y < y1 && b->y + b->h > y0) {
+            lo = mini(lo, b->x);
+            hi = maxi(hi, b->x + b->w);
+        }
+    *x0 = maxi(lo, a.x);
+    *x1 = mini(hi, a.x + a.w);
+}
+
+/* Draws area a of the frame into the bands: RENDER_SPAN_ROWS rows at a
+ * time (from the area's top), narrowed to the columns that changed in
+ * those rows, as many of them a band as it holds at that width; flushes
+ * each band, adding the pixels flushed to *pixels. What is flushed is the
+ * same whatever the bands' size: only how it is cut into bands differs.
+ * last: the band flushed last, returned for the next area. */
+static rgb565 *draw_area(const changes *c, const display *d, render_area a, rgb565 *last, uint32_t *pixels)
 {
     target t;
-    int fit_rows = d->band_lines * d->width / a.w;
-    t.stride = a.w;
-    t.bx = a.x;
-    t.x0 = a.x;
-    t.x1 = a.x + a.w;
-    for (t.y0 = a.y; t.y0 < a.y + a.h; t.y0 += fit_rows) {
-        int rows = mini(fit_rows, a.y + a.h - t.y0);
-        t.buf = last = next_band(d, last);
-        t.by = t.y0;
-        t.y1 = t.y0 + rows;
-        draw_clip(f, &t);
-        d->flush(a.x, t.y0, a.w, rows, t.buf);
+    int band_px = d->band_lines * d->width, nb = c->n >= 0 ? boxes_in(c, a) : -1, gy, x0 = a.x, x1 = a.x + a.w;
+    for (gy = a.y; gy < a.y + a.h; gy += RENDER_SPAN_ROWS) {
+        int gy1 = mini(gy + RENDER_SPAN_ROWS, a.y + a.h), fit, rows;
+        if (nb >= 0) band_span(c->box, nb, a, gy, gy1, &x0, &x1);
+        if (x1 <= x0) continue;
+        fit = band_px / (x1 - x0);
+        t.x0 = x0;
+        t.x1 = x1;
+        t.stride = x1 - x0;
+        t.bx = x0;
+        for (t.y0 = gy; t.y0 < gy1; t.y0 += rows) {
+            rows = mini(fit, gy1 - t.y0);
+            t.y1 = t.y0 + rows;
+            t.buf = last = next_band(d, last);
+            t.by = t.y0;
+            draw_clip(c->f, &t);
+            d->flush(x0, t.y0, t.stride, rows, t.buf);
+            *pixels += (uint32_t)(t.stride * rows);
+        }
     }
     return last;
 }
@@ -300,9 +369,11 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
         add_moved(&f, d, moved, m);
         if (m->help != (nlines > 0)) add_area(m->area, &m->nareas, RENDER_AREAS, nlines > 0 ? overlay : m->overlay);
     }
-    for (i = 0; i < m->nareas; i++) {
-        band = draw_area(&f, d, m->area[i], band);
-        m->pixels += (uint32_t)pixels_of(m->area[i]);
+    {
+        /* the overlay come or gone: its area drawn whole, as a new frame is */
+        changes c = { &f, m->box, -1 };
+        if (!full && m->help == (nlines > 0)) c.n = changed_boxes(&f, d, moved, m);
+        for (i = 0; i < m->nareas; i++) band = draw_area(&c, d, m->area[i], band, &m->pixels);
     }
     /* What this frame showed, for the next. */
     m->width = (int16_t)d->width;

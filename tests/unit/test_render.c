@@ -5,6 +5,7 @@
 #include "../../firmware/game.h"
 #include "../../host/units.h"
 #include "../../firmware/render/draw.h"
+#include "../../firmware/crc32.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +18,7 @@
 static display disp;
 static rgb565 *shown, *band;
 static long flushed;
+static uint32_t sent;        /* what was flushed, row by row: where and the pixels */
 static struct { int x, y, w, h; const rgb565 *px; } sending[2];
 static int nsending;
 
@@ -31,6 +33,7 @@ static void show(int x, int y, int w, int h, const rgb565 *px)
         memcpy(shown + (size_t)(y + row) * (size_t)disp.width + (size_t)x, px + (size_t)row * (size_t)w,
                (size_t)w * sizeof *px);
     flushed += (long)w * h;
+    sent = crc32_add_area(sent, x, y, w, h, px);
 }
 
 static void send_first(void)
@@ -206,6 +209,35 @@ static void a_scene_at_rest_flushes_nothing(void)
     flushed = 0;
     draw(&g);
     CHECK(flushed > 0 && flushed < 160 * 120);
+    free(fb);
+    free(band);
+    band = NULL;
+}
+
+/* What is sent, rectangle by rectangle and row by row, is the same in
+ * bands of any height, one or two: only where the rows are cut into
+ * bands differs (so a board's CRCs are the host's). */
+static void what_is_sent_does_not_depend_on_the_bands(void)
+{
+    static const int lines[] = { 8, 1, 3, 16, -2, 120 };
+    static game g;
+    uint32_t first[400];
+    rgb565 *fb = malloc(160 * 120 * sizeof *fb);
+    int i, f, bad = 0;
+    CHECK(fb != NULL);
+    for (i = 0; fb && i < (int)(sizeof lines / sizeof lines[0]); i++) {
+        if (!open_display(fb, 160, 120, lines[i])) break;
+        game_init(&g, 3, SCENE_ragdoll);
+        for (f = 0; f < 400; f++) {
+            game_step(&g, buttons_at((uint32_t)f));
+            sent = crc32_begin();
+            draw(&g);
+            if (i == 0) first[f] = sent;
+            else if (sent != first[f] && bad++ < 3)
+                TEST_FAIL("frame %d sent other rows in bands of %d lines than in bands of 8", f, lines[i]);
+        }
+    }
+    CHECK_EQ(bad, 0);
     free(fb);
     free(band);
     band = NULL;
@@ -541,5 +573,5 @@ static void coils_are_the_same_in_bands_and_within_their_box(void)
 
 TEST_SUITE(render, TEST(springs_stay_apart_on_small_displays), TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
            TEST(draws_far_apart_still_match), TEST(a_scene_at_rest_flushes_nothing),
-           TEST(what_redraws_everything), TEST(kept_balls_show_no_cover),
+           TEST(what_redraws_everything), TEST(what_is_sent_does_not_depend_on_the_bands), TEST(kept_balls_show_no_cover),
            TEST(sticks_agree_with_their_geometry), TEST(coils_are_the_same_in_bands_and_within_their_box));
