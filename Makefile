@@ -247,7 +247,7 @@ cortex-m0_SRC = hal/cortex-m/startup.c hal/cortex-m0/board.c
 # The micro:bit's nRF51822 feeds its SPI master a byte at a time from the
 # processor (no DMA to overlap with the drawing): its demo and bench draw
 # into one band of 4 rows, the bytes of the others' two bands of 2.
-cortex-m0_BANDS = -DBANDS=1 -DBAND_LINES=4
+cortex-m0_DEFS = -DBANDS=1 -DBAND_LINES=4
 cortex-m3_CC = arm-none-eabi-gcc
 cortex-m3_ARCH = -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 cortex-m3_SRC = hal/cortex-m/startup.c hal/cortex-m3/board.c
@@ -273,10 +273,10 @@ define IMAGE
 $(1)_OBJ = $$(patsubst %,build/cross/$(1)/%.o,$$(basename $$(FW_SRC) $$(BOARD_SRC) $$($(2)_SRC)))
 build/cross/$(1)/flags: FORCE
 	@mkdir -p $$(@D)
-	@echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_BANDS) $(3)' | cmp -s - $$@ || echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_BANDS) $(3)' > $$@
+	@echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_DEFS) $(3)' | cmp -s - $$@ || echo '$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_DEFS) $(3)' > $$@
 build/cross/$(1)/%.o: %.c build/cross/$(1)/flags
 	@mkdir -p $$(@D)
-	$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_BANDS) $(3) -c -o $$@ $$<
+	$$($(2)_CC) $$(XFLAGS) $$($(2)_ARCH) $$($(2)_DEFS) $(3) -c -o $$@ $$<
 build/cross/$(1)/%.o: %.S build/cross/$(1)/flags
 	@mkdir -p $$(@D)
 	$$($(2)_CC) $$($(2)_ARCH) -c -o $$@ $$<
