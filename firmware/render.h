@@ -18,9 +18,10 @@ typedef struct { int16_t x, y, w, h; } __attribute__((aligned(4))) render_area;
  * joined into at most RENDER_AREAS areas, two of them wherever the join
  * adds at most RENDER_AREA_COST pixels (what an area of its own costs in
  * pixels' worth: every shape it touches set up again in each of its bands,
- * and the panel's window command), else cut so that none overlap. */
+ * and the panel's window command; of the pixels a join adds, the
+ * narrowing below leaves out many), else cut so that none overlap. */
 #define RENDER_AREAS 16
-#define RENDER_AREA_COST 512
+#define RENDER_AREA_COST 1024
 
 /* An area is drawn this many rows at a time, each time only across the
  * columns that the shapes that moved reach in those rows (and that many
