@@ -8,11 +8,13 @@
 const rgb565 wood_side[2][2] = { { STICK_WOOD(0, 0), STICK_WOOD(0, 1) }, { STICK_WOOD(1, 0), STICK_WOOD(1, 1) } };
 const uint32_t wood_edge[2] = { SPREAD(STICK_WOOD(0, 1)), SPREAD(STICK_WOOD(1, 1)) };
 
+/* A pixel's colour, across from the centre line; edgy: on the side line
+ * or the edge, where wood has its side's colour, not the stripes'. */
 static inline Q16_INLINE rgb565 bar_colour(const bar *b, int32_t across, int edgy)
 {
-    int32_t g = across + b->hw * UNIT;
     if (b->colour) return b->colour;
-    return wood_side[(((g > 0 ? g : 0) >> 8) * b->grain >> GRAIN_BIT) & 1][edgy];
+    if (edgy) return wood_side[side_of(across)][1];
+    return wood_side[stripe(across + b->hw * UNIT, b->grain)][0];
 }
 
 /* One pixel of a bar past one of its ends (along outside 0..len, inside
@@ -33,29 +35,31 @@ Q16_NOINLINE void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, int32_t 
 }
 
 /* A wooden bar's solid run of a row, p up to end, g growing by sy a
- * pixel: the darker side line where g < lo or g > hi (|across| > hw - 1
- * pixel), the stripes alone between. g runs one way, so in three parts,
- * each a loop of one test, where one loop worked out both for each pixel. */
+ * pixel: the darker side lines where g < lo or g > hi (|across| > hw - 1
+ * pixel; lo > hi: no stripes, the sides meet at g = lo), the stripes
+ * alone between. g runs one way, so in three parts, each a loop of one
+ * test, where one loop worked out both for each pixel. */
 static inline Q16_INLINE void wood_run(rgb565 *p, const rgb565 *end, int32_t g, int32_t sy, int32_t grain,
                                        int32_t lo, int32_t hi)
 {
     if (sy >= 0) {
-        for (; p != end && g < lo; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        for (; p != end && g < lo; p++, g += sy) *p = wood_side[0][1];
         /* the middle, the most, two pixels at a time while both are in it */
         for (; end - p >= 2 && g + sy <= hi; p += 2, g += 2 * sy) {
             p[0] = wood_side[stripe(g, grain)][0];
             p[1] = wood_side[stripe(g + sy, grain)][0];
         }
         for (; p != end && g <= hi; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
+        fill(p, (int)(end - p), wood_side[1][1]);
     } else {
-        for (; p != end && g > hi; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
+        for (; p != end && g > hi; p++, g += sy) *p = wood_side[1][1];
         for (; end - p >= 2 && g + sy >= lo; p += 2, g += 2 * sy) {
             p[0] = wood_side[stripe(g, grain)][0];
             p[1] = wood_side[stripe(g + sy, grain)][0];
         }
         for (; p != end && g >= lo; p++, g += sy) *p = wood_side[stripe(g, grain)][0];
+        fill(p, (int)(end - p), wood_side[0][1]);
     }
-    for (; p != end; p++, g += sy) *p = wood_side[stripe(g, grain)][1];
 }
 
 /* A bar's solid run of a row, p up to end, across at p growing by sy a
@@ -65,7 +69,7 @@ static inline Q16_INLINE void solid_run(const bar *b, rgb565 *p, rgb565 *end, in
     int32_t hw = b->hw, edge = hw >= SUB ? (hw - SUB) * UNIT : -1;
     if (b->colour) fill(p, (int)(end - p), b->colour);
     else if (edge >= 0) wood_run(p, end, across + hw * UNIT, sy, b->grain, hw * UNIT - edge, hw * UNIT + edge);
-    else wood_run(p, end, across + hw * UNIT, sy, b->grain, 1, 0); /* under two pixels wide: all side line */
+    else wood_run(p, end, across + hw * UNIT, sy, b->grain, hw * UNIT, hw * UNIT - 1); /* under two pixels wide: all side line */
 }
 
 /* A row of n pixels from p of a bar at least a pixel wide, all between
@@ -80,9 +84,9 @@ static inline Q16_INLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t ac
 {
     int dir = 1;
     rgb565 *stop, *q;
-    int32_t c = across, e, hwu = b->hw * UNIT, grain = b->grain;
-    /* the edge's colour spread, or 0 for the wood's, by its stripe */
-    uint32_t so = b->colour ? spread(b->colour) : 0;
+    int32_t c = across, e;
+    /* the edges' colours spread, wood's by its side (across < 0, > 0) */
+    uint32_t so_l = b->colour ? spread(b->colour) : wood_edge[0], so_r = b->colour ? so_l : wood_edge[1];
     if (sy < 0) {
         /* walked from the right */
         p += n - 1;
@@ -92,14 +96,13 @@ static inline Q16_INLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t ac
     }
     stop = p + n * dir;
     for (; p != stop && c <= -rout; p += dir) c += sy;
-    /* here c + hwu, the grain's g, may be just below 0 */
     for (; p != stop && c < -rin; p += dir, c += sy)
-        blend_spread(p, so ? so : wood_edge[stripe(c + hwu > 0 ? c + hwu : 0, grain)], (rout + c) >> COVER_SHIFT);
+        blend_spread(p, so_l, (rout + c) >> COVER_SHIFT);
     if (p == stop) return;
     if (c > rin) {
         /* stepped over the solid run: the row has none */
         for (; p != stop && c < rout; p += dir, c += sy)
-            blend_spread(p, so ? so : wood_edge[stripe(c + hwu, grain)], (rout - c) >> COVER_SHIFT);
+            blend_spread(p, so_r, (rout - c) >> COVER_SHIFT);
         return;
     }
     /* p is solid; the other edge from the far end back to the last solid pixel */
@@ -107,7 +110,7 @@ static inline Q16_INLINE void bar_row(const bar *b, rgb565 *p, int n, int32_t ac
     e = c + (int32_t)((q - p) * dir) * sy;
     for (; q != p && e >= rout; q -= dir) e -= sy;
     for (; q != p && e > rin; q -= dir, e -= sy)
-        blend_spread(q, so ? so : wood_edge[stripe(e + hwu, grain)], (rout - e) >> COVER_SHIFT);
+        blend_spread(q, so_r, (rout - e) >> COVER_SHIFT);
     if (dir > 0) solid_run(b, p, q + 1, c, sy);
     else solid_run(b, q, p + 1, e, -sy);
 }

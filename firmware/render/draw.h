@@ -75,8 +75,8 @@ typedef struct {
     int32_t cut;              /* along from a to where the part drawn begins (see add_bar) */
     int32_t lin;              /* tangent_lin(max(hw, SUB)): the round ends' edge */
     int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
-    int32_t wout, wside;      /* wood, steep: where |across| = rout and the side line's, as x from the centre line (SUB); wout < 0: none */
-    uint32_t per_sx;          /* and 2^24 / |SUB ux|, pixels per 2^8 along (0 for a bar straight up: a row is wholly in or out) */
+    int32_t wout;             /* wood, steep (drawn by draw_wood): where |across| = rout as x from the centre line (SUB); < 0: none */
+    uint32_t per_uy, per_sx;  /* and 2^24 / |uy|, and 2^24 / |SUB ux|, pixels per 2^8 along (0 for a bar straight up) */
     rgb565 colour;            /* 0: wood */
 } bar;
 
@@ -217,9 +217,7 @@ static inline Q16_INLINE void bar_style(bar *b, int32_t hw, rgb565 colour, const
 /* One pixel of a bar past an end, along and across from its start. */
 void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
 /* One pixel of a bar by its geometry alone, along and across at it: what
- * draw_bar's rows come to, a pixel at a time. (draw_wood's runs place the
- * side lines and the stripes by offsets from the centre line and step
- * the grain, and colour the edge by its side: near it, not the same.) */
+ * draw_bar's rows and draw_wood's come to, a pixel at a time. */
 void bar_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
 /* A bar into the clip, within its box bx0..bx1, by0..by1: any bar, and
  * draw_wood for a steep wooden one (wout >= 0). */
@@ -263,13 +261,20 @@ static inline Q16_INLINE int hidden(const bar *b, int32_t along)
     return along < 0 ? b->amin == 0 : b->amax == b->len;
 }
 
-/* The grain's stripe at g = across + hw (in along-across units): bit
- * GRAIN_BIT of (g >> 8) grain, six stripes across the bar. */
-#define GRAIN_BIT 20
+/* The grain's stripe at g = across + hw (in along-across units, g > 0
+ * where stripes are drawn): bit GRAIN_BIT of g grain, six stripes across
+ * the bar. The product taken modulo 2^32 is linear in g, so that a row
+ * steps it by a constant a pixel and lands where the rule does. */
+#define GRAIN_BIT 28
 static inline Q16_INLINE unsigned stripe(int32_t g, int32_t grain)
 {
-    return (uint32_t)((g >> 8) * grain) << (31 - GRAIN_BIT) >> 31;
+    return (uint32_t)g * (uint32_t)grain << (31 - GRAIN_BIT) >> 31;
 }
+
+/* A wooden bar's side lines and edge, where the stripes are not: the
+ * darker colour of its side, the first stripe's (across < 0) or the
+ * last's. */
+static inline Q16_INLINE unsigned side_of(int32_t across) { return across >= 0; }
 
 /* ---------------------------------------------------- coils.c: springs -- */
 

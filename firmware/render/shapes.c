@@ -99,7 +99,7 @@ static inline Q16_INLINE void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565
         br->halfw = wout + 4 + (sh->y1 - sh->y0) / 64;
         if (!colour && hw >= SUB) {
             br->wout = wout;
-            br->wside = (hw - SUB) * per >> 12;
+            br->per_uy = (uint32_t)per;
             br->per_sx = br->ux ? (UINT32_C(1) << 24) / (uint32_t)absi(SUB * br->ux) : 0;
         }
     }

@@ -371,9 +371,10 @@ static void springs_stay_apart_on_small_displays(void)
 }
 
 /* draw_bar, its rows between the ends and past them, the steep ones'
- * near the centre line, against the bar's geometry a pixel at a time
- * (bar_pixel): sticks of every direction, width and colour, ends hidden
- * or round, drawn into a whole clip and into a band. */
+ * near the centre line, and draw_wood, the steep wooden ones', against
+ * the bar's geometry a pixel at a time (bar_pixel): sticks of every
+ * direction, width and colour, ends hidden or round, drawn into a whole
+ * clip, into a band, and into a clip that cuts their columns. */
 #define STICK_W 80
 #define STICK_H 72
 static rgb565 stick_a[STICK_W * STICK_H], stick_b[STICK_W * STICK_H];
@@ -395,24 +396,29 @@ static void stick_by_pixel(const target *t, const bar *b, const shape *sh)
         }
 }
 
-/* 0 when draw_bar paints rows y0..y1 - 1 as the geometry does; else 1,
- * the first pixel that differs told. */
-static int stick_differs(const shape *sh, int y0, int y1, int n)
+/* 0 when draw_bar (wood: 0) or draw_wood (1) paints the clip x0..x1 - 1,
+ * y0..y1 - 1 as the geometry does; else 1, the first pixel that differs
+ * told. */
+static int stick_differs(const shape *sh, int wood, int x0, int x1, int y0, int y1, int n)
 {
-    target t = { 0, STICK_W, 0, 0, 0, 0, STICK_W, 0 };
+    target t = { 0, STICK_W, 0, 0, 0, 0, 0, 0 };
     int i;
+    t.x0 = x0;
+    t.x1 = x1;
     t.y0 = y0;
     t.y1 = y1;
     stick_paint(stick_a);
     stick_paint(stick_b);
     t.buf = stick_a;
-    draw_bar(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
+    if (wood) draw_wood(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
+    else draw_bar(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
     t.buf = stick_b;
     stick_by_pixel(&t, &sh->s.b, sh);
     for (i = 0; i < STICK_W * STICK_H; i++)
         if (stick_a[i] != stick_b[i]) {
-            TEST_FAIL("stick %d, rows %d..%d: pixel %d,%d is %04x, its geometry %04x", n, y0, y1 - 1, i % STICK_W,
-                      i / STICK_W, stick_a[i], stick_b[i]);
+            TEST_FAIL("stick %d by %s, clip %d..%d, %d..%d: pixel %d,%d is %04x, its geometry %04x", n,
+                      wood ? "draw_wood" : "draw_bar", x0, x1 - 1, y0, y1 - 1, i % STICK_W, i / STICK_W, stick_a[i],
+                      stick_b[i]);
             return 1;
         }
     return 0;
@@ -425,13 +431,27 @@ static uint32_t stick_next(void)
     return stick_seed >> 8;
 }
 
+/* Each way of drawing the stick: draw_bar, and draw_wood where it is a
+ * steep wooden one; whole, in a band of rows, and cut at both sides. */
+static int stick_ways_differ(const shape *sh, int n)
+{
+    int way, bad = 0;
+    for (way = 0; way <= (sh->s.b.wout >= 0) && !bad; way++) {
+        int row0 = 1 + (int)(stick_next() % 9), col0 = 1 + (int)(stick_next() % 30);
+        bad += stick_differs(sh, way, 0, STICK_W, 0, STICK_H, n);
+        if (!bad) bad += stick_differs(sh, way, 0, STICK_W, row0, row0 + 8, n);
+        if (!bad) bad += stick_differs(sh, way, col0, col0 + 1 + (int)(stick_next() % 40), 0, STICK_H, n);
+    }
+    return bad;
+}
+
 static void sticks_agree_with_their_geometry(void)
 {
-    int n, drawn = 0, steep_ones = 0, level = 0, wooden = 0, hidden_ends = 0, bad = 0;
+    int n, drawn = 0, steep_ones = 0, level = 0, wooden = 0, hidden_ends = 0, by_wood = 0, wide = 0, bad = 0;
     for (n = 0; n < 3000 && bad < 3; n++) {
         spt a, b;
         int32_t hw, cover2 = 0;
-        int hide_a, hide_b, row0;
+        int hide_a, hide_b;
         const shape *sh = &sticks.shapes[0];
         rgb565 colour;
         a.x = (int32_t)(stick_next() % (STICK_W * SUB));
@@ -440,7 +460,11 @@ static void sticks_agree_with_their_geometry(void)
         b.y = (int32_t)(stick_next() % (STICK_H * SUB));
         /* a quarter nearly level: draw_bar's rows over the whole box */
         if (stick_next() % 4 == 0) b.y = a.y + (b.x - a.x) / 20;
+        /* an eighth straight up, or nearly */
+        else if (stick_next() % 8 == 0) b.x = a.x + (int32_t)(stick_next() % 5) - 2;
         hw = SUB / 2 + (int32_t)(stick_next() % (8 * SUB));
+        /* and some wide ones */
+        if (stick_next() % 8 == 0) hw = 8 * SUB + (int32_t)(stick_next() % (16 * SUB));
         hide_a = stick_next() % 3 == 0;
         hide_b = stick_next() % 3 == 0;
         if (hide_a || hide_b) {
@@ -457,13 +481,14 @@ static void sticks_agree_with_their_geometry(void)
         level += sh->s.b.halfw < 0;
         wooden += !colour;
         hidden_ends += hide_a || hide_b;
-        row0 = 1 + (int)(stick_next() % 9);
-        bad += stick_differs(sh, 0, STICK_H, n);
-        bad += stick_differs(sh, row0, row0 + 8, n);
+        by_wood += sh->s.b.wout >= 0;
+        wide += hw >= 8 * SUB && sh->s.b.wout >= 0;
+        bad += stick_ways_differ(sh, n);
     }
-    CHECK_MSG(bad > 0 || (drawn > 2000 && steep_ones > 1000 && level > 500 && wooden > 1000 && hidden_ends > 500),
-              "%d sticks: %d steep, %d level, %d wooden, %d with a hidden end", drawn, steep_ones, level, wooden,
-              hidden_ends);
+    CHECK_MSG(bad > 0 || (drawn > 2000 && steep_ones > 1000 && level > 500 && wooden > 1000 && hidden_ends > 500 &&
+                          by_wood > 800 && wide > 80),
+              "%d sticks: %d steep, %d level, %d wooden, %d with a hidden end, %d by draw_wood (%d wide)", drawn,
+              steep_ones, level, wooden, hidden_ends, by_wood, wide);
 }
 
 /* draw_coil into bands of rows is the coil drawn whole, never touches a
