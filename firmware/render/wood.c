@@ -18,11 +18,16 @@ enum { T_EDGE, T_STRIPES, T_SIDE, T_PAST, THRESHOLDS };
  * along and across a pixel, the grain's step a pixel (its bit GRAIN_BIT
  * kept as the top bit), and the side lines' colours and the edges'
  * spread, first as c grows and last; the clip's last column from its
- * first, w. */
+ * first, w. For the rows between the ends that the clip does not cut:
+ * rout + c at T_EDGE's pixel less r (k_lo), rout - c at T_SIDE's less r
+ * (k_rs), rout + c where the stripes begin (l_in), the grain's product
+ * from rout + c (g0, g1), and how many pixels past T_SIDE's a row may
+ * reach (reach). */
 typedef struct {
     int32_t s, q, e, sign, rout, hwu, sx;
     int32_t k[THRESHOLDS], t[THRESHOLDS];
-    uint32_t len, grain, dg, per_sx, edge_f, edge_l;
+    int32_t k_lo, k_rs, l_in, reach;
+    uint32_t len, grain, dg, g0, g1, per_sx, edge_f, edge_l;
     rgb565 line_f, line_l;
     int w;
 } wood_walk;
@@ -78,6 +83,12 @@ static inline Q16_INLINE void wood_begin(wood_walk *k, const bar *b, const bar_c
     for (; k->e >= k->s; k->q++) k->e -= k->s;
     k->grain = (uint32_t)b->grain;
     k->dg = (uint32_t)(k->sign * k->s) * k->grain << (31 - GRAIN_BIT);
+    k->k_lo = k->rout + k->k[T_EDGE] * k->s;
+    k->k_rs = k->rout - k->k[T_SIDE] * k->s;
+    k->l_in = (SUB + SUB_HALF) * UNIT;
+    k->reach = k->k[T_PAST] - k->k[T_SIDE] + 1;
+    k->g0 = (uint32_t)(k->hwu - k->sign * k->rout) * k->grain << (31 - GRAIN_BIT);
+    k->g1 = (uint32_t)k->sign * k->grain << (31 - GRAIN_BIT);
     k->len = (uint32_t)b->len;
     k->per_sx = b->per_sx;
     k->edge_f = wood_edge[k->sign < 0];
@@ -145,14 +156,33 @@ static inline Q16_INLINE void wood_row(const wood_walk *k, rgb565 *row, const wo
     wood_line_run(row + p->rs, row + p->hi, k->rout - r - (p->rs - xc) * s, -s, k->line_l, k->edge_l);
 }
 
-/* Pixels x0 up to x1 of a row, all past the same end or past either
- * (along at x0, c from xc and r): what the round ends cover of them,
- * nothing where a ball hides the end. */
+/* A row all between the ends that the clip does not cut, from its first
+ * pixel p, cc = rout + c there, to its side line's, row + rs, cr = rout -
+ * c there: the edge and the side line up to where c reaches -edge (cc,
+ * l_in), the stripes, and the other side line and edge up to where c
+ * reaches rout. */
+static inline Q16_INLINE void wood_row_in(const wood_walk *k, rgb565 *p, rgb565 *rs, int32_t cc, int32_t cr)
+{
+    int32_t s = k->s;
+    for (; cc < k->l_in; p++, cc += s) {
+        int a = cc >> COVER_SHIFT;
+        if (a >= OPAQUE) *p = k->line_f;
+        else blend_spread(p, k->edge_f, a);
+    }
+    wood_stripes(p, rs, k->g0 + (uint32_t)cc * k->g1, k->dg);
+    for (p = rs; cr > 0; p++, cr -= s) {
+        int a = cr >> COVER_SHIFT;
+        if (a >= OPAQUE) *p = k->line_l;
+        else blend_spread(p, k->edge_l, a);
+    }
+}
+
+/* Pixels x0 up to x1 of a row, all past the ends (along at x0, c from xc
+ * and r): what the round ends cover of them. */
 static Q16_NOINLINE void wood_caps(const wood_walk *k, const bar *b, rgb565 *row, int x0, int x1, int32_t along0,
                                    int xc, int32_t r)
 {
     int32_t along = along0 + x0 * k->sx, across = k->sign * (r + (x0 - xc) * k->s), sy = k->sign * k->s;
-    if (hidden(b, along) && hidden(b, along + (x1 - 1 - x0) * k->sx)) return;
     for (; x0 < x1; x0++, along += k->sx, across += sy)
         if (along >= b->amin && along <= b->amax) bar_end_pixel(b, row + x0, along, across);
 }
@@ -184,8 +214,12 @@ static Q16_NOINLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb565 *
     if (lo >= hi) return;
     in_lo = lo + wood_outside(k, along0 + lo * k->sx, k->sx, hi - lo);
     in_hi = in_lo >= hi ? hi : hi - wood_outside(k, along0 + (hi - 1) * k->sx, -k->sx, hi - in_lo);
-    if (in_lo > lo) wood_caps(k, b, row, lo, in_lo, along0, xc, r);
-    if (in_hi < hi && in_hi > in_lo) wood_caps(k, b, row, in_hi, hi, along0, xc, r);
+    /* nothing past an end a ball hides: the pixels from lo to in_lo lie
+     * past one end, or (a bar shorter than a step) past either */
+    if (in_lo > lo && !(hidden(b, along0 + lo * k->sx) && hidden(b, along0 + (in_lo - 1) * k->sx)))
+        wood_caps(k, b, row, lo, in_lo, along0, xc, r);
+    if (in_hi < hi && in_hi > in_lo && !hidden(b, along0 + in_hi * k->sx))
+        wood_caps(k, b, row, in_hi, hi, along0, xc, r);
     if (in_lo >= in_hi) return;
     p.lo = in_lo;
     p.hi = in_hi;
@@ -209,16 +243,28 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
     xc = wood_centre(&k, b, &c, &r);
     /* (row moves on while a row follows: never past the buffer) */
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += sy, row += n >= 0 ? t->stride : 0) {
-        wood_parts p;
-        p.lo = wood_at(&k, T_EDGE, xc, r);
-        p.ls = wood_at(&k, T_STRIPES, xc, r);
-        p.rs = wood_at(&k, T_SIDE, xc, r);
-        p.hi = wood_at(&k, T_PAST, xc, r);
-        if (p.lo < 0 || p.hi > k.w + 1 || (uint32_t)(along0 + p.lo * k.sx) > k.len ||
-            (uint32_t)(along0 + (p.hi - 1) * k.sx) > k.len)
+        int lo = xc + k.k[T_EDGE], rs = xc + k.k[T_SIDE];
+        int32_t cc = k.k_lo + r, cr = k.k_rs - r;
+        if (r < k.t[T_EDGE]) {
+            lo++;
+            cc += k.s;
+        }
+        if (r < k.t[T_SIDE]) {
+            rs++;
+            cr -= k.s;
+        }
+        /* the row's last pixel lies within reach of rs */
+        if (lo >= 0 && rs + k.reach <= k.w + 1 && (uint32_t)(along0 + lo * k.sx) <= k.len &&
+            (uint32_t)(along0 + (rs + k.reach - 1) * k.sx) <= k.len) {
+            wood_row_in(&k, row + lo, row + rs, cc, cr);
+        } else {
+            wood_parts p;
+            p.lo = lo;
+            p.ls = wood_at(&k, T_STRIPES, xc, r);
+            p.rs = rs;
+            p.hi = wood_at(&k, T_PAST, xc, r);
             wood_row_cut(&k, b, row, p, along0, xc, r);
-        else
-            wood_row(&k, row, &p, xc, r);
+        }
         xc += k.q;
         r -= k.e;
         if (r < 0) {
