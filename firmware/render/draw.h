@@ -75,9 +75,11 @@ typedef struct {
     int32_t cut;              /* along from a to where the part drawn begins (see add_bar) */
     int32_t lin;              /* tangent_lin(max(hw, SUB)): the round ends' edge */
     int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
-    int32_t wout;             /* wood, steep (drawn by draw_wood): where |across| = rout as x from the centre line (SUB); < 0: none */
-    uint32_t per_uy, per_sx;  /* and 2^24 / |uy|, and 2^24 / |SUB ux|, pixels per 2^8 along (0 for a bar straight up) */
+    uint32_t per_sx;          /* 2^24 / |SUB ux|, pixels per 2^8 along (0 for a bar straight up), for draw_wood */
     rgb565 colour;            /* 0: wood */
+    int16_t wout;             /* >= 0: wood, steep, drawn by draw_wood (wood_prepare); < 0: not */
+    int16_t k_past, k_side;   /* and where its rows end and its far side line begins: see wood.c */
+    uint16_t t_past, t_side;
 } bar;
 
 /* A coil spring from a: 14 straight pieces between 15 joints, the joint k at
@@ -223,6 +225,8 @@ void bar_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
  * draw_wood for a steep wooden one (wout >= 0). */
 void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1);
 void draw_wood(const target *t, const bar *b, int bx0, int by0, int bx1, int by1);
+/* A steep wooden bar made one for draw_wood, per = 2^24 / |uy|. */
+void wood_prepare(bar *b, uint32_t per);
 
 /* The pixels a bar from a to b may touch: its ends' box, widened by the
  * half width, the antialiased half pixel and the unit vector's rounding. */

@@ -94,14 +94,10 @@ static inline Q16_INLINE void add_bar(frame *f, spt a, spt b, int32_t hw, rgb565
      * (under 2^17, for |uy| >= UNIT / 16 less the rounding), each a floor
      * less at most a SUB. */
     if (steep(sh, br->ux, br->uy)) {
-        int32_t per = (INT32_C(1) << 24) / absi(br->uy), wout = (hw + SUB_HALF) * per >> 12;
+        int32_t per = (INT32_C(1) << 24) / absi(br->uy);
         br->slope = br->ux * 1024 / br->uy;
-        br->halfw = wout + 4 + (sh->y1 - sh->y0) / 64;
-        if (!colour && hw >= SUB) {
-            br->wout = wout;
-            br->per_uy = (uint32_t)per;
-            br->per_sx = br->ux ? (UINT32_C(1) << 24) / (uint32_t)absi(SUB * br->ux) : 0;
-        }
+        br->halfw = ((hw + SUB_HALF) * per >> 12) + 4 + (sh->y1 - sh->y0) / 64;
+        if (!colour && hw >= SUB) wood_prepare(br, (uint32_t)per);
     }
     f->nshapes++;
 }

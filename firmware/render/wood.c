@@ -47,13 +47,25 @@ static const wood_pair wood_pairs[4] = { PAIR(0, 0), PAIR(1, 0), PAIR(0, 1), PAI
 
 /* T >= 0 as k s + t: k from 2^24 / |uy| = 2^28 / s (per), near enough
  * for a step or two to make it exact. */
-static inline Q16_INLINE void wood_split(wood_walk *k, int i, int32_t T, uint32_t per)
+static int32_t wood_split(int32_t T, int32_t s, uint32_t per, uint16_t *t_out)
 {
-    int32_t n = (int32_t)(((uint32_t)T >> 8) * (per >> 4) >> 16), t = T - n * k->s;
-    for (; t < 0; n--) t += k->s;
-    for (; t >= k->s; n++) t -= k->s;
-    k->k[i] = n;
-    k->t[i] = t;
+    int32_t n = (int32_t)(((uint32_t)T >> 8) * (per >> 4) >> 16), t = T - n * s;
+    for (; t < 0; n--) t += s;
+    for (; t >= s; n++) t -= s;
+    *t_out = (uint16_t)t;
+    return n;
+}
+
+/* The thresholds of the rows' ends (rout) and their far side lines (edge
+ * + 1), once a frame: under 4200 pixels away from the centre line for
+ * the widest bar drawn at the steepest slope, t under s <= 2^16. */
+void wood_prepare(bar *b, uint32_t per)
+{
+    int32_t s = SUB * absi(b->uy);
+    b->wout = 0;
+    b->per_sx = b->ux ? (UINT32_C(1) << 24) / (uint32_t)absi(SUB * b->ux) : 0;
+    b->k_past = (int16_t)wood_split((b->hw + SUB_HALF) * UNIT, s, per, &b->t_past);
+    b->k_side = (int16_t)wood_split((b->hw - SUB) * UNIT + 1, s, per, &b->t_side);
 }
 
 /* 1 - T from T's k and t. */
@@ -72,8 +84,10 @@ static inline Q16_INLINE void wood_begin(wood_walk *k, const bar *b, const bar_c
     k->sx = SUB * b->ux;
     k->rout = (hw + SUB_HALF) * UNIT;
     k->hwu = hw * UNIT;
-    wood_split(k, T_PAST, k->rout, b->per_uy);
-    wood_split(k, T_SIDE, (hw - SUB) * UNIT + 1, b->per_uy);
+    k->k[T_PAST] = b->k_past;
+    k->t[T_PAST] = b->t_past;
+    k->k[T_SIDE] = b->k_side;
+    k->t[T_SIDE] = b->t_side;
     wood_mirror(k, T_EDGE, T_PAST);
     wood_mirror(k, T_STRIPES, T_SIDE);
     /* d = sign SUB ux, and ux / uy is near slope / 1024 */

@@ -472,6 +472,9 @@ static void sticks_agree_with_their_geometry(void)
             cover2 = disc_cover2(r, rim_lin(r));
         }
         colour = stick_next() % 4 == 0 ? RGB(200, 40, 40) : 0;
+        /* whatever add_bar leaves unset shows: a frame's shapes live on
+         * the stack */
+        memset(&sticks, 0xa5, sizeof sticks);
         sticks.nshapes = 0;
         sticks.cut_hw = -1;
         frame_add_bar(&sticks, a, b, hw, colour, hide_a, hide_b, cover2);
