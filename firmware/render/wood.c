@@ -221,8 +221,8 @@ static inline Q16_INLINE int wood_outside(const wood_walk *k, int32_t along, int
 /* A row the clip cuts, or past an end (along0 at the clip's first
  * column): the parts cut to the clip and to the ends, the round ends'
  * pixels by wood_caps. */
-static Q16_NOINLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb565 *row, wood_parts p, int32_t along0,
-                                      int xc, int32_t r)
+static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb565 *row, wood_parts p,
+                                           int32_t along0, int xc, int32_t r)
 {
     int lo = maxi(p.lo, 0), hi = mini(p.hi, k->w + 1), in_lo, in_hi;
     if (lo >= hi) return;
