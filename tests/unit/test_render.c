@@ -386,11 +386,13 @@ static void stick_paint(rgb565 *p)
     for (i = 0; i < STICK_W * STICK_H; i++) p[i] = (rgb565)((uint32_t)i * 2654435761u >> 16);
 }
 
-static void stick_by_pixel(const target *t, const bar *b, const shape *sh)
+/* The geometry over the whole clip, not only the stick's box: a box that
+ * cuts off a pixel of the stick shows. */
+static void stick_by_pixel(const target *t, const bar *b)
 {
     int x, y;
-    for (y = maxi(sh->y0, t->y0); y <= mini(sh->y1, t->y1 - 1); y++)
-        for (x = maxi(sh->x0, t->x0); x <= mini(sh->x1, t->x1 - 1); x++) {
+    for (y = t->y0; y < t->y1; y++)
+        for (x = t->x0; x < t->x1; x++) {
             int32_t px = x * SUB + SUB_HALF - b->ax, py = y * SUB + SUB_HALF - b->ay;
             bar_pixel(b, at(t, x, y), px * b->ux + py * b->uy - b->cut, px * b->uy - py * b->ux);
         }
@@ -413,7 +415,7 @@ static int stick_differs(const shape *sh, int wood, int x0, int x1, int y0, int 
     if (wood) draw_wood(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
     else draw_bar(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
     t.buf = stick_b;
-    stick_by_pixel(&t, &sh->s.b, sh);
+    stick_by_pixel(&t, &sh->s.b);
     for (i = 0; i < STICK_W * STICK_H; i++)
         if (stick_a[i] != stick_b[i]) {
             TEST_FAIL("stick %d by %s, clip %d..%d, %d..%d: pixel %d,%d is %04x, its geometry %04x", n,
