@@ -171,19 +171,20 @@ static inline Q16_INLINE void wood_row(const wood_walk *k, rgb565 *row, const wo
 }
 
 /* A row all between the ends that the clip does not cut, from its first
- * pixel p, cc = rout + c there, to its side line's, row + rs, cr = rout -
- * c there: the edge and the side line up to where c reaches -edge (cc,
- * l_in), the stripes, and the other side line and edge up to where c
- * reaches rout. */
-static inline Q16_INLINE void wood_row_in(const wood_walk *k, rgb565 *p, rgb565 *rs, int32_t cc, int32_t cr)
+ * pixel p, cc = rout + c there, to its far side line's, rs, r the row's:
+ * the edge and the side line up to where c reaches -edge (cc, l_in), the
+ * stripes, and the other side line and edge up to where c reaches rout. */
+static inline Q16_INLINE void wood_row_in(const wood_walk *k, rgb565 *p, rgb565 *rs, int32_t cc, int32_t r)
 {
-    int32_t s = k->s;
+    int32_t s = k->s, cr;
     for (; cc < k->l_in; p++, cc += s) {
         int a = cc >> COVER_SHIFT;
         if (a >= OPAQUE) *p = k->line_f;
         else blend_spread(p, k->edge_f, a);
     }
     wood_stripes(p, rs, k->g0 + (uint32_t)cc * k->g1, k->dg);
+    /* (worked out here: one value fewer held over the stripes) */
+    cr = k->k_rs - r - (r < k->t[T_SIDE] ? s : 0);
     for (p = rs; cr > 0; p++, cr -= s) {
         int a = cr >> COVER_SHIFT;
         if (a >= OPAQUE) *p = k->line_l;
@@ -258,19 +259,16 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
     /* (row moves on while a row follows: never past the buffer) */
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += sy, row += n >= 0 ? t->stride : 0) {
         int lo = xc + k.k[T_EDGE], rs = xc + k.k[T_SIDE];
-        int32_t cc = k.k_lo + r, cr = k.k_rs - r;
+        int32_t cc = k.k_lo + r;
         if (r < k.t[T_EDGE]) {
             lo++;
             cc += k.s;
         }
-        if (r < k.t[T_SIDE]) {
-            rs++;
-            cr -= k.s;
-        }
+        rs += r < k.t[T_SIDE];
         /* the row's last pixel lies within reach of rs */
         if (lo >= 0 && rs + k.reach <= k.w + 1 && (uint32_t)(along0 + lo * k.sx) <= k.len &&
             (uint32_t)(along0 + (rs + k.reach - 1) * k.sx) <= k.len) {
-            wood_row_in(&k, row + lo, row + rs, cc, cr);
+            wood_row_in(&k, row + lo, row + rs, cc, r);
         } else {
             wood_parts p;
             p.lo = lo;
