@@ -322,6 +322,17 @@ static void draw_sprite(const target *t, const render_memory *m, const render_sp
     /* the sprite's pixel i of a row goes to p + i - c0, p the clip's first
      * pixel of the row (i >= c0) */
     rgb565 *p = at(t, t->x0, y + j0);
+    if (c0 <= 0 && c1 >= 2 * half) {
+        /* the clip's columns take the whole sprite: nothing to cut */
+        for (p -= c0, j = j0; j <= j1; j++, q += s->side, row++) {
+            int o1 = (*row)[2], i = maxi(o1 + 1, (*row)[1]);
+            sprite_edge(p + (*row)[0], q + (*row)[0], (*row)[1] - (*row)[0], so);
+            copy_px(p + (*row)[1], q + (*row)[1], o1 - (*row)[1] + 1);
+            sprite_edge(p + i, q + i, (*row)[3] - i + 1, so);
+            if (j < j1) p += t->stride;
+        }
+        return;
+    }
     for (j = j0; j <= j1; j++, q += s->side, row++) {
         int e0 = maxi((*row)[0], c0), o0 = clampi((*row)[1], e0, c1 + 1);
         int o1 = mini((*row)[2], c1), e1 = mini((*row)[3], c1), i;

@@ -437,8 +437,8 @@ static uint32_t stick_next(void)
  * steep wooden one; whole, in a band of rows, and cut at both sides. */
 static int stick_ways_differ(const shape *sh, int n)
 {
-    int way, bad = 0;
-    for (way = 0; way <= (sh->s.b.wout >= 0) && !bad; way++) {
+    int way, ways = sh->s.b.wout >= 0 ? 2 : 1, bad = 0;
+    for (way = 0; way < ways && !bad; way++) {
         int row0 = 1 + (int)(stick_next() % 9), col0 = 1 + (int)(stick_next() % 30);
         bad += stick_differs(sh, way, 0, STICK_W, 0, STICK_H, n);
         if (!bad) bad += stick_differs(sh, way, 0, STICK_W, row0, row0 + 8, n);
