@@ -99,7 +99,7 @@ static inline Q16_INLINE void wood_begin(wood_walk *k, const bar *b, const bar_c
     k->dg = (uint32_t)(k->sign * k->s) * k->grain << (31 - GRAIN_BIT);
     k->k_lo = k->rout + k->k[T_EDGE] * k->s;
     k->k_rs = k->rout - k->k[T_SIDE] * k->s;
-    k->l_in = (SUB + SUB_HALF) * UNIT;
+    k->l_in = (int32_t)(SUB + SUB_HALF) * UNIT;
     k->reach = k->k[T_PAST] - k->k[T_SIDE] + 1;
     k->g0 = (uint32_t)(k->hwu - k->sign * k->rout) * k->grain << (31 - GRAIN_BIT);
     k->g1 = (uint32_t)k->sign * k->grain << (31 - GRAIN_BIT);
