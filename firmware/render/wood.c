@@ -192,14 +192,14 @@ static inline Q16_INLINE void wood_row_in(const wood_walk *k, rgb565 *p, rgb565 
     }
 }
 
-/* Pixels x0 up to x1 of a row, all past the ends (along at x0, c from xc
- * and r): what the round ends cover of them. */
-static Q16_NOINLINE void wood_caps(const wood_walk *k, const bar *b, rgb565 *row, int x0, int x1, int32_t along0,
-                                   int xc, int32_t r)
+/* n pixels from p of a row, all past the ends, along and across at p:
+ * what the round ends cover of them. (No walk passed: what a call is
+ * given the compiler keeps in memory, and the walk stays in registers.) */
+static Q16_NOINLINE void wood_caps(const bar *b, rgb565 *p, int n, int32_t along, int32_t across)
 {
-    int32_t along = along0 + x0 * k->sx, across = k->sign * (r + (x0 - xc) * k->s), sy = k->sign * k->s;
-    for (; x0 < x1; x0++, along += k->sx, across += sy)
-        if (along >= b->amin && along <= b->amax) bar_end_pixel(b, row + x0, along, across);
+    int32_t sx = SUB * b->ux, sy = SUB * b->uy;
+    for (; n > 0; n--, p++, along += sx, across += sy)
+        if (along >= b->amin && along <= b->amax) bar_end_pixel(b, p, along, across);
 }
 
 /* How many of n pixels from one (along there, step a pixel) lie past the
@@ -232,9 +232,9 @@ static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb
     /* nothing past an end a ball hides: the pixels from lo to in_lo lie
      * past one end, or (a bar shorter than a step) past either */
     if (in_lo > lo && !(hidden(b, along0 + lo * k->sx) && hidden(b, along0 + (in_lo - 1) * k->sx)))
-        wood_caps(k, b, row, lo, in_lo, along0, xc, r);
+        wood_caps(b, row + lo, in_lo - lo, along0 + lo * k->sx, k->sign * (r + (lo - xc) * k->s));
     if (in_hi < hi && in_hi > in_lo && !hidden(b, along0 + in_hi * k->sx))
-        wood_caps(k, b, row, in_hi, hi, along0, xc, r);
+        wood_caps(b, row + in_hi, hi - in_hi, along0 + in_hi * k->sx, k->sign * (r + (in_hi - xc) * k->s));
     if (in_lo >= in_hi) return;
     p.lo = in_lo;
     p.hi = in_hi;
