@@ -20,13 +20,13 @@ enum { T_EDGE, T_STRIPES, T_SIDE, T_PAST, THRESHOLDS };
  * spread, first as c grows and last; the clip's last column from its
  * first, w. For the rows between the ends that the clip does not cut:
  * rout + c at T_EDGE's pixel less r (k_lo), rout - c at T_SIDE's less r
- * (k_rs), rout + c where the stripes begin (l_in), the grain's product
+ * (k_rs), the grain's product
  * from rout + c (g0, g1), and how many pixels past T_SIDE's a row may
  * reach (reach). */
 typedef struct {
     int32_t s, q, e, sign, rout, hwu, sx;
     int32_t k[THRESHOLDS], t[THRESHOLDS];
-    int32_t k_lo, k_rs, l_in, reach;
+    int32_t k_lo, k_rs, reach;
     uint32_t len, grain, dg, g0, g1, per_sx, edge_f, edge_l;
     rgb565 line_f, line_l;
     int w;
@@ -99,7 +99,6 @@ static inline Q16_INLINE void wood_begin(wood_walk *k, const bar *b, const bar_c
     k->dg = (uint32_t)(k->sign * k->s) * k->grain << (31 - GRAIN_BIT);
     k->k_lo = k->rout + k->k[T_EDGE] * k->s;
     k->k_rs = k->rout - k->k[T_SIDE] * k->s;
-    k->l_in = (int32_t)(SUB + SUB_HALF) * UNIT;
     k->reach = k->k[T_PAST] - k->k[T_SIDE] + 1;
     k->g0 = (uint32_t)(k->hwu - k->sign * k->rout) * k->grain << (31 - GRAIN_BIT);
     k->g1 = (uint32_t)k->sign * k->grain << (31 - GRAIN_BIT);
@@ -170,15 +169,21 @@ static inline Q16_INLINE void wood_row(const wood_walk *k, rgb565 *row, const wo
     wood_line_run(row + p->rs, row + p->hi, k->rout - r - (p->rs - xc) * s, -s, k->line_l, k->edge_l);
 }
 
+/* c reaches -edge, where the stripes begin, where rout + c reaches 1.5
+ * pixels: as a cover, 48 (OPAQUE a pixel). */
+#define STRIPES_COVER (int)(((int32_t)(SUB + SUB_HALF) * UNIT) >> COVER_SHIFT)
+
 /* A row all between the ends that the clip does not cut, from its first
  * pixel p, cc = rout + c there, to its far side line's, rs, r the row's:
- * the edge and the side line up to where c reaches -edge (cc, l_in), the
- * stripes, and the other side line and edge up to where c reaches rout. */
+ * the edge and the side line up to where c reaches -edge (STRIPES_COVER),
+ * the stripes, and the other side line and edge up to where c reaches
+ * rout. */
 static inline Q16_INLINE void wood_row_in(const wood_walk *k, rgb565 *p, rgb565 *rs, int32_t cc, int32_t r)
 {
     int32_t s = k->s, cr;
-    for (; cc < k->l_in; p++, cc += s) {
+    for (;; p++, cc += s) {
         int a = cc >> COVER_SHIFT;
+        if (a >= STRIPES_COVER) break;
         if (a >= OPAQUE) *p = k->line_f;
         else blend_spread(p, k->edge_f, a);
     }
