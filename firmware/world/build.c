@@ -15,13 +15,23 @@ void world_clear(sim_world *w, scalar scale)
     w->hand.kind = SIM_HAND;
     w->hand.accel = SIM_HAND_ACCEL;
     w->hand.passes = SIM_HAND_PASSES;
+    w->hand.yielding = 0;
     w->hand.motion = v2(0, 0);
 }
 
 void world_grab(sim_world *w, int point, vec2 at)
 {
-    /* The hand takes the ball as it moves. */
-    if (w->grabbed != point) w->hand.motion = v2_sub(w->pt[point].pos, w->pt[point].old);
+    /* The hand takes the motion of the ball's body, its centre's: the
+     * ball's own, in a body that turns or a ball that bounced off a wall,
+     * can be far from the rest's, which a hand of infinite mass would
+     * then stop in a frame. */
+    if (w->grabbed != point) {
+        int b;
+        w->hand.motion = v2_sub(w->pt[point].pos, w->pt[point].old);
+        for (b = 0; b < w->nbodies; b++)
+            if (point >= w->body[b].first_point && point < w->body[b].first_point + w->body[b].npoints)
+                w->hand.motion = world_centre_velocity(w, b);
+    }
     w->grabbed = (uint8_t)point;
     w->grab_at = at;
 }

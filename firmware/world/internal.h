@@ -40,8 +40,8 @@ static inline int body_grabbed(const sim_world *w, const sim_body *body)
     return w->grabbed >= body->first_point && w->grabbed < body->first_point + body->npoints;
 }
 
-/* Whether the passes hold one of the body's points still: a hand of
- * infinite mass holds it (a soft one leaves the passes alone). */
+/* Whether the passes hold one of the body's points: a hand of infinite
+ * mass holds it (a soft one leaves the passes alone). */
 static inline int body_held(const sim_world *w, const sim_body *body)
 {
     return w->hand.kind != HAND_SOFT && body_grabbed(w, body);
@@ -79,6 +79,14 @@ static inline Q16_INLINE int within_window(const sim_point *p)
            p->pos.y <= sc_sub_in(SC_INT(WORLD_H), r);
 }
 
+/* The walls a hand gives way to (sim_hand.yielding), as a mask, and those
+ * it gives way to this step (walls.c). */
+#define YIELD_LEFT 1u
+#define YIELD_RIGHT 2u
+#define YIELD_FLOOR 4u
+#define YIELD_TOP 8u
+unsigned held_walls(const sim_world *w, scalar near);
+
 /* Bounces p off every edge it crossed; the impact speed, 0 if none. */
 scalar collide_walls(sim_point *p, scalar slow);
 /* A link update near the edges: the window as a wall of infinite mass. */
@@ -90,6 +98,9 @@ void correct_at_edges(sim_point *p0, sim_point *p1);
 int link_exact(const sim_link *l, scalar r, scalar vx, scalar vy, scalar *cx, scalar *cy);
 /* A link with one end held: the other end takes the whole correction. */
 void link_update_held(sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy);
+/* The same while the hand gives way to walls (sim_hand.yielding): the
+ * held end may take its share, away from them. */
+void link_update_giving(sim_world *w, sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy);
 
 /* The correction c of link l between p0 and p1, with restitution r, that
  * p0 loses and p1 gains: the fast solve first where asked (link.h), the

@@ -40,6 +40,40 @@ Q16_NOINLINE void link_update_held(sim_point *p0, sim_point *p1, int p0_held, sc
     free->pos = clamp_to_window(free, v2(sc_add_in(free->pos.x, kx), sc_add_in(free->pos.y, ky)));
 }
 
+/* Where a hand that gives way to `walls` lets its ball go along one axis,
+ * v clamped: at `at`, where it put the ball, or from there away from the
+ * walls it gives way to, inside the window's [lo, hi]. */
+static scalar room_axis(scalar v, scalar at, unsigned walls, unsigned lo_wall, unsigned hi_wall, scalar lo, scalar hi)
+{
+    return sc_clamp(v, walls & hi_wall ? lo : at, walls & lo_wall ? hi : at);
+}
+
+static vec2 room(const sim_world *w, const sim_point *p, vec2 v)
+{
+    vec2 at = v2_add(p->old, w->hand.motion);
+    unsigned walls = w->hand.yielding;
+    scalar r = p->radius;
+    return v2(room_axis(v.x, at.x, walls, YIELD_LEFT, YIELD_RIGHT, r, sc_sub_in(SC_INT(WORLD_W), r)),
+              room_axis(v.y, at.y, walls, YIELD_FLOOR, YIELD_TOP, r, sc_sub_in(SC_INT(WORLD_H), r)));
+}
+
+/* A held link's update while the hand gives way (sim_hand.yielding): the
+ * plain update, p0 -= c and p1 += c, but the held end kept to its room
+ * (above), the free end taking what the held one could not move, and the
+ * held end, within its room, what the window did not let the free one. */
+Q16_NOINLINE void link_update_giving(sim_world *w, sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy)
+{
+    sim_point *held = p0_held ? p0 : p1, *free = p0_held ? p1 : p0;
+    vec2 dh = p0_held ? v2(sc_neg(cx), sc_neg(cy)) : v2(cx, cy), h, hc, f, fc;
+    h = v2_add(held->pos, dh);
+    hc = room(w, held, h);
+    /* the free end's share and what the held one did not move of its own */
+    f = v2_sub(v2_add(free->pos, v2_sub(hc, held->pos)), v2_add(dh, dh));
+    fc = clamp_to_window(free, f);
+    free->pos = fc;
+    held->pos = room(w, held, v2_sub(hc, v2_sub(f, fc)));
+}
+
 /* One Gauss-Seidel pass over links [l, end) (docs/toy.md):
  * c = r (1 - d/|v|), p0 -= c v / 2, p1 += c v / 2, with v = p0 - p1.
  * Fast, while the link is within about 12% of its length: with
@@ -61,7 +95,10 @@ static inline Q16_INLINE int run_pass(sim_world *w, const sim_link *l, const sim
         scalar cx, cy;
         if (!link_correction(l, p0, p1, fast, over ? over : l->restitution, &cx, &cy)) continue;
         moved = moved || moves_more(cx, cy, least, still);
-        if (grabbed >= 0 && (l->a == grabbed || l->b == grabbed)) link_update_held(p0, p1, l->a == grabbed, cx, cy);
+        if (grabbed >= 0 && (l->a == grabbed || l->b == grabbed)) {
+            if (w->hand.yielding) link_update_giving(w, p0, p1, l->a == grabbed, cx, cy);
+            else link_update_held(p0, p1, l->a == grabbed, cx, cy);
+        }
         else link_update(p0, p1, in, cx, cy);
     }
     return moved;

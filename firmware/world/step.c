@@ -117,7 +117,7 @@ static void collide(sim_world *w, const step_rates *r)
     int i, b;
     for (b = 0; b < w->nbodies; b++) {
         sim_body *body = &w->body[b];
-        if (r->rigid > 0 && body->kind == BODY_RAGDOLL && !body_grabbed(w, body)) {
+        if (r->rigid > 0 && body->kind == BODY_RAGDOLL && (!body_grabbed(w, body) || w->hand.yielding)) {
             collide_rigid(w, body, r);
             continue;
         }
@@ -140,11 +140,22 @@ static void settle(sim_point *p, scalar hold)
         p->pos.y = p->old.y;
 }
 
-/* One Verlet step of the world with its collisions and relaxation. */
+/* One Verlet step of the world with its collisions and relaxation. A hand
+ * of infinite mass that presses its body into a wall of infinite mass asks
+ * the passes for what no body can do: the sticks between them take the
+ * difference, crushed. So while another ball of the held body is within a
+ * step's largest motion of a wall and the hand is not resting on the
+ * pointer (walls.c held_walls), the hand gives way to that wall: in the
+ * passes the held ball moves away from it as any other ball would, never
+ * towards it nor along the other axis (passes.c link_update_giving); Woody
+ * meets the wall as a rigid body, as when free; and the motion the passes
+ * leave the ball, where slower than the hand's, is the hand's from then on,
+ * so that it presses again only by its bounded change of motion a step. */
 static void step(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     int i;
     move(w, r);
+    w->hand.yielding = (uint8_t)(w->grabbed != WORLD_NONE ? held_walls(w, r->vmax) : 0);
     collide(w, r);
 #if WORLD_LAB_METHODS
     if (r->methods) {
@@ -153,6 +164,12 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     } else
 #endif
         relax_bodies(w, s, r);
+    if (w->hand.yielding) {
+        /* per axis, the ball's motion held between none and the hand's */
+        vec2 m = w->hand.motion, a = v2_sub(w->pt[w->grabbed].pos, w->pt[w->grabbed].old);
+        w->hand.yielding = 0;
+        w->hand.motion = v2(sc_clamp(a.x, sc_min(m.x, 0), sc_max(m.x, 0)), sc_clamp(a.y, sc_min(m.y, 0), sc_max(m.y, 0)));
+    }
     for (i = 0; i < w->npoints; i++)
         if (i != w->grabbed) settle(&w->pt[i], r->settle);
 }

@@ -85,3 +85,31 @@ Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
 {
     if (!within_window(p0) || !within_window(p1)) correct_at_edges_now(p0, p1);
 }
+
+/* The walls (internal.h YIELD_*) that a hand of infinite mass gives way
+ * to this step (step.c): those that a ball of its body other than the held
+ * one is within `near` of, now or at the step's start, unless the hand
+ * rests on the pointer. */
+unsigned held_walls(const sim_world *w, scalar near)
+{
+    const sim_point *held = &w->pt[w->grabbed];
+    vec2 m = w->hand.motion, d = v2_sub(clamp_to_window(held, w->grab_at), held->pos);
+    unsigned walls = 0;
+    int b, i;
+    if (m.x == 0 && m.y == 0 && d.x == 0 && d.y == 0) return 0;
+    for (b = 0; b < w->nbodies; b++) {
+        const sim_body *body = &w->body[b];
+        if (!body_held(w, body)) continue;
+        for (i = body->first_point; i < body->first_point + body->npoints; i++) {
+            const sim_point *p = &w->pt[i];
+            scalar lo = sc_add_in(p->radius, near);
+            scalar x = sc_sub_in(SC_INT(WORLD_W), lo), y = sc_sub_in(SC_INT(WORLD_H), lo);
+            if (i == w->grabbed) continue;
+            if (p->pos.x < lo || p->old.x < lo) walls |= YIELD_LEFT;
+            if (p->pos.x > x || p->old.x > x) walls |= YIELD_RIGHT;
+            if (p->pos.y < lo || p->old.y < lo) walls |= YIELD_FLOOR;
+            if (p->pos.y > y || p->old.y > y) walls |= YIELD_TOP;
+        }
+    }
+    return walls;
+}

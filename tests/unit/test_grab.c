@@ -139,23 +139,57 @@ static void a_throw_keeps_the_pointers_motion(void)
     CHECK_MSG(vx > 0.9 * units(SIM_MAX_SPEED), "a throw at 300 units a frame moves %.3f a frame", vx);
 }
 
+/* The worst stick of the scene's stick body (all of Woody's sticks) off its
+ * length, relative. */
+static double worst_stick(void);
+
+/* Runs n frames with the pointer at (x, y), held; whether point i stayed
+ * inside the window in every one, and the worst stick in any (*worst). */
+static int held_inside(int i, double x, double y, int n, double *worst)
+{
+    int inside = 1;
+    game_point_world(&g, v2(from_units(x), from_units(y)), 1);
+    while (n-- > 0) {
+        const sim_point *p = pt(i);
+        game_step(&g, 0);
+        inside = inside && units(p->pos.x) >= units(p->radius) - 1e-4 && units(p->pos.y) >= units(p->radius) - 1e-4 &&
+                 units(p->pos.x) <= WORLD_W - units(p->radius) + 1e-4 && units(p->pos.y) <= WORLD_H - units(p->radius) + 1e-4;
+        *worst = fmax(*worst, worst_stick());
+    }
+    return inside;
+}
+
+/* A pointer off the window holds the ball at its edge: a chain's end goes
+ * into the corners. A wheel's rim ball cannot (its rim's corners are wider
+ * than the window's): pressed there, it stops where the wheel meets the
+ * walls, the wheel whole. */
 static void the_window_holds_a_grabbed_ball(void)
 {
     const sim_point *p;
+    double worst = 0;
+    game_init(&g, 1, SCENE_chain4);
+    run(120);
+    press_on(4);
+    CHECK_EQ(g.world.grabbed, 4);
+    p = pt(4);
+    drag_to(1000, 760, 30);
+    CHECK(held_inside(4, 1300, 900, 60, &worst)); /* off the window altogether */
+    CHECK_NEAR(units(p->pos.x), WORLD_W - units(p->radius), 1e-4);
+    CHECK_NEAR(units(p->pos.y), WORLD_H - units(p->radius), 1e-4);
+    CHECK(held_inside(4, -200, -100, 90, &worst));
+    CHECK_NEAR(units(p->pos.x), units(p->radius), 1e-4);
+    CHECK_NEAR(units(p->pos.y), units(p->radius), 1e-4);
+    CHECK_MSG(worst <= 0.05, "chain: sticks %.2f%% off", 100 * worst);
+
+    worst = 0;
     game_init(&g, 1, SCENE_wheel5);
     run(120);
     press_on(6);
     CHECK_EQ(g.world.grabbed, 6);
-    p = pt(6);
     drag_to(1000, 760, 30);
-    game_point_world(&g, v2(SC_INT(1300), SC_INT(900)), 1); /* off the window altogether */
-    run(60);
-    CHECK(units(p->pos.x) <= WORLD_W - units(p->radius) + 1e-4 && units(p->pos.y) <= WORLD_H - units(p->radius) + 1e-4);
-    CHECK_NEAR(units(p->pos.x), WORLD_W - units(p->radius), 1e-4);
-    game_point_world(&g, v2(SC_INT(-200), SC_INT(-100)), 1);
-    run(60);
-    CHECK_NEAR(units(p->pos.x), units(p->radius), 1e-4);
-    CHECK_NEAR(units(p->pos.y), units(p->radius), 1e-4);
+    CHECK(held_inside(6, 1300, 900, 60, &worst));
+    CHECK(held_inside(6, -200, -100, 90, &worst));
+    CHECK_MSG(worst <= 0.05, "wheel: sticks %.2f%% off", 100 * worst);
 }
 
 static void scale_and_scene_changes_drop_the_grab(void)
