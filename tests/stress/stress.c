@@ -29,7 +29,9 @@
  *           was down in that frame or the HAND_FRAMES before (those are the
  *           hand's to check)
  *   hand    in every frame with the pointer down, and the HAND_FRAMES
- *           after, every stick of every body within HAND_TOLERANCE; and
+ *           after, every stick of every body within HAND_TOLERANCE, at the
+ *           walls too (the worst with a ball of the held body at a wall
+ *           since the press is printed apart); and
  *           once settled (as for stick and bone) after the pointer has been
  *           down in the sequence, within HAND_SETTLED
  * Overflow, division by zero and stray memory accesses are the sanitizers'
@@ -81,6 +83,19 @@ static const struct {
     { 1914, 2000, "settled bone over 0.5% with 7 passes (q16)", 1 },
     { 4382, 2000, "settled bone over 0.5% with 7 passes (q16)", 1 },
     { 4952, 2000, "settled bone over 0.5% with 9 passes (float)", 1 },
+    /* hand, Woody at scale 16/25: snatched by the head from a body moving
+     * another way, the hand took the ball's own motion and stopped the rest
+     * in a frame (his neck 5.04%, every build; 7.9%, double); the hand now
+     * takes the body's. */
+    { 2303, 2000, "neck 5.04% in a hand (all builds)", 1 },
+    { 1564, 2000, "bone 7.9% in a hand (double)", 1 },
+    /* hand, at a wall: the hand pressed the body into a wall that held its
+     * other balls (Wheel6's top ball pushed down into the wheel on the
+     * floor, 9.7%; Woody 15%, and 31% in the second after the release);
+     * the hand now gives way to the walls. */
+    { 3, 2000, "wheel crushed on the floor by a hand, 9.7% (q16)", 1 },
+    { 36, 2000, "Woody crushed at a wall by a hand, 15% (q16)", 1 },
+    { 75, 2000, "Woody crushed at a wall by a hand, 31% after the release (q16)", 1 },
     /* UBSan, Q16.16, RagDoll at scale level 1: signed overflow in
      * link_fast (link.h), q16_shift_round(e, 12) * r = 32768 * 65536
      * for a stick (r = 1) about 22.5% long, where e rounds to 1/2 but
@@ -320,9 +335,9 @@ static int cur_regime, cur_hand;                    /* the frame's regime; the p
 static int had_hand;                                /* the pointer has been down in this sequence */
 static int hand_walled;                             /* a ball at a wall since the pointer went down */
 static long long hand_frames[2];                    /* the hand's frames: free of walls, walled */
-static double worst_hand[3];                        /* largest stick strain in the hand's frames;
-                                                     * settled after a hand; in the hand's frames
-                                                     * with a ball at a wall */
+static double worst_hand[3];                        /* largest stick strain in the hand's frames
+                                                     * free of walls; settled after a hand; in the
+                                                     * hand's frames with a ball at a wall */
 static double worst_bone_regime[REGIMES + 1][2];    /* largest bone strain at any frame by regime
                                                      * (REGIMES: the start), without and with the hand */
 
@@ -454,14 +469,13 @@ static void check_frame(int quiet)
             if (bone && !cur_hand && storm_regime(cur_regime) && !(strain <= STORM_TOLERANCE))
                 violation(K_STORM, "link %d (points %d-%d) length %.6f, rest %.6f, strain %.5f > %.2f in a storm "
                           "(%s)", i, l->a, l->b, len, units(l->rest), strain, STORM_TOLERANCE, regime_name[cur_regime]);
-            if (cur_hand && hand_walled) {
-                if (strain > worst_hand[2]) worst_hand[2] = strain;
-            } else if (cur_hand) {
-                if (strain > worst_hand[0]) worst_hand[0] = strain;
+            if (cur_hand) {
+                if (strain > worst_hand[hand_walled ? 2 : 0]) worst_hand[hand_walled ? 2 : 0] = strain;
                 if (!(strain <= HAND_TOLERANCE))
                     violation(K_HAND, "link %d (points %d-%d) length %.6f, rest %.6f, strain %.5f > %.2f in the "
-                              "hand's frames (%s)%s", i, l->a, l->b, len, units(l->rest), strain, HAND_TOLERANCE,
-                              g.world.grabbed == WORLD_NONE ? "let go" : "held", "");
+                              "hand's frames (%s%s)", i, l->a, l->b, len, units(l->rest), strain, HAND_TOLERANCE,
+                              g.world.grabbed == WORLD_NONE ? "let go" : "held",
+                              hand_walled ? ", a ball of the held body at a wall since the press" : "");
             }
             if (quiet < SETTLE_FRAMES) continue;
             if (had_hand) {
@@ -620,9 +634,9 @@ int main(int argc, char **argv)
     for (i = 0; i <= REGIMES; i++)
         printf(" %s %.4f / %.4f%s", i < REGIMES ? regime_name[i] : "start", worst_bone_regime[i][0], worst_bone_regime[i][1],
                i < REGIMES ? "," : "");
-    printf("\n  sticks in the hand's frames, worst %.4f in %lld (in %lld more with a held body's ball at a wall "
-           "since the press, not held to a limit: %.4f); settled after a hand, worst %.5f", worst_hand[0],
-           hand_frames[0], hand_frames[1], worst_hand[2], worst_hand[1]);
+    printf("\n  sticks in the hand's frames, worst %.4f in %lld free of walls, %.4f in %lld with a held body's ball "
+           "at a wall since the press; settled after a hand, worst %.5f", worst_hand[0], hand_frames[0],
+           worst_hand[2], hand_frames[1], worst_hand[1]);
     printf("\n  ragdoll torso twisted: %lld frames (%lld settled)", twisted_frames[0], twisted_frames[1]);
     printf("\n  violations:");
     for (i = 0; i < KINDS; i++) {
