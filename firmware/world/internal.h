@@ -79,13 +79,15 @@ static inline Q16_INLINE int within_window(const sim_point *p)
            p->pos.y <= sc_sub_in(SC_INT(WORLD_H), r);
 }
 
-/* The walls a hand gives way to (sim_hand.yielding), as a mask, and those
- * it gives way to this step (walls.c). */
+/* The walls a hand gives way to (sim_hand.yielding), as a mask; those a
+ * ball of the held body is near this step, and of those, the ones the
+ * hand gives way to (walls.c). */
 #define YIELD_LEFT 1u
 #define YIELD_RIGHT 2u
 #define YIELD_FLOOR 4u
 #define YIELD_TOP 8u
 unsigned held_walls(const sim_world *w, scalar near);
+unsigned pressed_walls(const sim_world *w, unsigned walls);
 
 /* Bounces p off every edge it crossed; the impact speed, 0 if none. */
 scalar collide_walls(sim_point *p, scalar slow);
@@ -99,8 +101,12 @@ int link_exact(const sim_link *l, scalar r, scalar vx, scalar vy, scalar *cx, sc
 /* A link with one end held: the other end takes the whole correction. */
 void link_update_held(sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy);
 /* The same while the hand gives way to walls (sim_hand.yielding): the
- * held end may take its share, away from them. */
-void link_update_giving(sim_world *w, sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy);
+ * held end may take what its share has beyond 2^-HAND_HOLD_SHIFT of the
+ * link's length, `rest`, away from them. */
+void link_update_giving(sim_world *w, sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy, scalar rest);
+#ifndef HAND_HOLD_SHIFT
+#define HAND_HOLD_SHIFT 7
+#endif
 
 /* The correction c of link l between p0 and p1, with restitution r, that
  * p0 loses and p1 gains: the fast solve first where asked (link.h), the

@@ -57,15 +57,30 @@ static vec2 room(const sim_world *w, const sim_point *p, vec2 v)
               room_axis(v.y, at.y, walls, YIELD_FLOOR, YIELD_TOP, r, sc_sub_in(SC_INT(WORLD_H), r)));
 }
 
+/* What of v lies beyond [-k, k]. */
+static scalar beyond(scalar v, scalar k)
+{
+    return v > k ? sc_sub(v, k) : v < sc_neg(k) ? sc_add(v, k) : 0;
+}
+
 /* A held link's update while the hand gives way (sim_hand.yielding): the
  * plain update, p0 -= c and p1 += c, but the held end kept to its room
  * (above), the free end taking what the held one could not move, and the
- * held end, within its room, what the window did not let the free one. */
-Q16_NOINLINE void link_update_giving(sim_world *w, sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy)
+ * held end, within its room, what the window did not let the free one.
+ * Of its share the held end takes only what lies beyond 1/128 of the
+ * link's length on each axis: the small pulls and pushes by which a body
+ * hangs or stands under the hand, which the hand holds, not the walls'
+ * (his weight would take the ball off a still pointer); what a crush asks
+ * past them, it gives way to. */
+Q16_NOINLINE void link_update_giving(sim_world *w, sim_point *p0, sim_point *p1, int p0_held, scalar cx, scalar cy,
+                                     scalar rest)
 {
     sim_point *held = p0_held ? p0 : p1, *free = p0_held ? p1 : p0;
     vec2 dh = p0_held ? v2(sc_neg(cx), sc_neg(cy)) : v2(cx, cy), h, hc, f, fc;
-    h = v2_add(held->pos, dh);
+    scalar k = rest;
+    int i;
+    for (i = 0; i < HAND_HOLD_SHIFT; i++) k = sc_half(k);
+    h = v2_add(held->pos, v2(beyond(dh.x, k), beyond(dh.y, k)));
     hc = room(w, held, h);
     /* the free end's share and what the held one did not move of its own */
     f = v2_sub(v2_add(free->pos, v2_sub(hc, held->pos)), v2_add(dh, dh));
@@ -96,7 +111,7 @@ static inline Q16_INLINE int run_pass(sim_world *w, const sim_link *l, const sim
         if (!link_correction(l, p0, p1, fast, over ? over : l->restitution, &cx, &cy)) continue;
         moved = moved || moves_more(cx, cy, least, still);
         if (grabbed >= 0 && (l->a == grabbed || l->b == grabbed)) {
-            if (w->hand.yielding) link_update_giving(w, p0, p1, l->a == grabbed, cx, cy);
+            if (w->hand.yielding) link_update_giving(w, p0, p1, l->a == grabbed, cx, cy, l->rest);
             else link_update_held(p0, p1, l->a == grabbed, cx, cy);
         }
         else link_update(p0, p1, in, cx, cy);

@@ -110,14 +110,14 @@ static void move(sim_world *w, const step_rates *r)
 }
 
 /* Every ball off the edges it crossed (walls.c), Woody's as a rigid
- * body's too (rigid.c) unless a pointer holds him; the bodies' fastest
- * impacts add to body->hit. */
-static void collide(sim_world *w, const step_rates *r)
+ * body's too (rigid.c) unless a pointer holds him away from the walls
+ * (`near`, held_walls); the bodies' fastest impacts add to body->hit. */
+static void collide(sim_world *w, const step_rates *r, unsigned near)
 {
     int i, b;
     for (b = 0; b < w->nbodies; b++) {
         sim_body *body = &w->body[b];
-        if (r->rigid > 0 && body->kind == BODY_RAGDOLL && (!body_grabbed(w, body) || w->hand.yielding)) {
+        if (r->rigid > 0 && body->kind == BODY_RAGDOLL && (!body_grabbed(w, body) || near)) {
             collide_rigid(w, body, r);
             continue;
         }
@@ -145,18 +145,30 @@ static void settle(sim_point *p, scalar hold)
  * the passes for what no body can do: the sticks between them take the
  * difference, crushed. So while another ball of the held body is within a
  * step's largest motion of a wall and the hand is not resting on the
- * pointer (walls.c held_walls), the hand gives way to that wall: in the
- * passes the held ball moves away from it as any other ball would, never
- * towards it nor along the other axis (passes.c link_update_giving); Woody
- * meets the wall as a rigid body, as when free; and the motion the passes
- * leave the ball, where slower than the hand's, is the hand's from then on,
- * so that it presses again only by its bounded change of motion a step. */
+ * pointer (walls.c held_walls), Woody meets the wall as a rigid body, as
+ * when free, and the hand gives way to that wall (Woody's, only where it
+ * presses him into it: pressed_walls): in the passes the held ball moves
+ * away from it by what its links ask past a small hold, never towards it
+ * nor along the other axis (passes.c link_update_giving); and the motion
+ * the passes leave the ball, where slower than the hand's, is the hand's
+ * from then on, so that it presses again only by its bounded change of
+ * motion a step. */
 static void step(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     int i;
+    unsigned near;
     move(w, r);
-    w->hand.yielding = (uint8_t)(w->grabbed != WORLD_NONE ? held_walls(w, r->vmax) : 0);
-    collide(w, r);
+    near = w->grabbed != WORLD_NONE ? held_walls(w, r->vmax) : 0;
+    w->hand.yielding = (uint8_t)(near ? pressed_walls(w, near) : 0);
+    collide(w, r, near);
+    if (near) {
+        /* Woody's impact moves the held ball only across the walls the
+         * hand gives way to */
+        sim_point *p = &w->pt[w->grabbed];
+        vec2 at = v2_add(p->old, w->hand.motion);
+        if (!(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT))) p->pos.x = at.x;
+        if (!(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP))) p->pos.y = at.y;
+    }
 #if WORLD_LAB_METHODS
     if (r->methods) {
         inner_box in = inner_of(w);
@@ -164,7 +176,7 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     } else
 #endif
         relax_bodies(w, s, r);
-    if (w->hand.yielding) {
+    if (near) {
         /* per axis, the ball's motion held between none and the hand's */
         vec2 m = w->hand.motion, a = v2_sub(w->pt[w->grabbed].pos, w->pt[w->grabbed].old);
         w->hand.yielding = 0;

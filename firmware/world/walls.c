@@ -113,3 +113,21 @@ unsigned held_walls(const sim_world *w, scalar near)
     }
     return walls;
 }
+
+/* Of `walls` (held_walls), those the hand gives way to this step. Woody
+ * folds, and hangs along a wall he does not press: the hand gives way only
+ * to the walls it moves towards, or that keep it from a pointer beyond
+ * them (Woody held by a hand under a corner, his feet swinging up at the
+ * ceiling, would otherwise pull it off the pointer with his weight). A
+ * chain or a wheel swings its stiffer body into a wall beside a hand that
+ * moves along it: the hand gives way to every wall near. */
+unsigned pressed_walls(const sim_world *w, unsigned walls)
+{
+    const sim_point *held = &w->pt[w->grabbed];
+    vec2 m = w->hand.motion, to = clamp_to_window(held, w->grab_at), at = w->grab_at;
+    int b;
+    for (b = 0; b < w->nbodies; b++)
+        if (body_grabbed(w, &w->body[b]) && w->body[b].kind != BODY_RAGDOLL) return walls;
+    return walls & ((m.x < 0 || at.x < to.x ? YIELD_LEFT : 0u) | (m.x > 0 || at.x > to.x ? YIELD_RIGHT : 0u) |
+                    (m.y < 0 || at.y < to.y ? YIELD_FLOOR : 0u) | (m.y > 0 || at.y > to.y ? YIELD_TOP : 0u));
+}

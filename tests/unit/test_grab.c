@@ -331,6 +331,38 @@ static double worst_stick(void)
     return worst;
 }
 
+/* Near a wall the hand gives way only to what the wall pushes, not to what
+ * hangs from it: Woody held by a hand under the top left corner, his body
+ * swinging along the left wall and his feet up at the ceiling, with the
+ * pointer then 150 units higher, still there: the hand is on it within
+ * half a second and stays (it used to give way to his weight and stop
+ * short, 29 units off at scale 1), at every scale. */
+static void the_held_ball_reaches_a_still_pointer_near_a_corner(void)
+{
+    int level, k, f;
+    for (level = 0; level < SCALE_LEVELS; level++) {
+        double worst = 0;
+        int reached = -1;
+        game_init(&g, 1, SCENE_ragdoll);
+        for (k = 0; k < level; k++) game_step(&g, BTN_SCALE_DOWN);
+        run(120);
+        press_on(RD_LHAND);
+        CHECK_EQ(g.world.grabbed, RD_LHAND);
+        drag_to(120, 550, 60);
+        run(120);
+        game_point_world(&g, v2(SC_INT(120), SC_INT(700)), 1);
+        for (f = 1; f <= 90; f++) {
+            double d;
+            game_step(&g, 0);
+            d = hypot(units(pt(RD_LHAND)->pos.x) - 120, units(pt(RD_LHAND)->pos.y) - 700);
+            if (reached < 0 && d <= 1e-3) reached = f;
+            if (reached >= 0) worst = fmax(worst, d);
+        }
+        CHECK_MSG(reached >= 0 && reached <= 30, "scale level %d: on the pointer after %d frames", level, reached);
+        CHECK_MSG(worst <= 1e-3, "scale level %d: %.4f units off the pointer once there", level, worst);
+    }
+}
+
 /* Bones hold in a hand: Woody yanked across the window and back by his
  * head, a hand and a foot, and whirled round faster than the speed cap by
  * the head; a chain's and a wheel's ball the same: in every frame held and
@@ -380,4 +412,5 @@ TEST_SUITE(grab, TEST(a_press_grabs_the_nearest_ball_within_reach), TEST(a_chain
            TEST(scale_and_scene_changes_drop_the_grab), TEST(the_hash_covers_the_pointer),
            TEST(woody_lifted_by_the_head_and_dropped_gets_up),
            TEST(the_held_ball_reaches_a_still_pointer_within_half_a_second),
+           TEST(the_held_ball_reaches_a_still_pointer_near_a_corner),
            TEST(sticks_hold_while_dragged_at_any_speed));
