@@ -4,20 +4,7 @@
 #include "bench.h"
 #include "../board.h"
 #include "../hal.h"
-
-/* The display: 320 x 240 on the 32-bit boards; a port with less RAM
- * names a smaller one. */
-#ifndef DISPLAY_W
-#define DISPLAY_W 320
-#define DISPLAY_H 240
-#endif
-#ifndef BAND_LINES
-#define BAND_LINES 2
-#endif
-/* Bands as the port's demo has them (demo.c). */
-#ifndef BANDS
-#define BANDS 2
-#endif
+#include "display_size.h"
 
 static rgb565 bands[BANDS][DISPLAY_W * BAND_LINES];
 

@@ -4,26 +4,12 @@
 #include "../board.h"
 #include "../../firmware/crc32.h"
 #include "../hal.h"
+#include "display_size.h"
 #include "demo_script.h"   /* generated from tests/demo.script: demo[] */
 #include "../../firmware/game.h"
 
 #ifndef DEMO_CRC_EVERY
 #define DEMO_CRC_EVERY 180
-#endif
-/* The display: 320 x 240 on the 32-bit boards; a port with less RAM
- * names a smaller one (and the host is given the same). */
-#ifndef DISPLAY_W
-#define DISPLAY_W 320
-#define DISPLAY_H 240
-#endif
-/* Two bands of two rows each: one drawn while the other is sent. A port
- * whose panel is fed by the processor (no DMA: nothing to overlap) names
- * one band of the same bytes, BANDS 1 and twice the rows. */
-#ifndef BAND_LINES
-#define BAND_LINES 2
-#endif
-#ifndef BANDS
-#define BANDS 2
 #endif
 
 static game g;
