@@ -216,12 +216,15 @@ static void add_to_run(render_memory *m, render_area *run, render_area box)
 }
 
 /* Where each shape that moved (one of its points did, or it is new or
- * gone) was and is now. A shape none of whose points moved is the same
- * shape as the last frame's at its index, and so are its pixels, unless
- * one that moved covers them. */
-static void add_moved(const frame *f, const display *d, const uint8_t *moved, render_memory *m)
+ * gone) was and is now, added to the areas. A shape none of whose points
+ * moved is the same shape as the last frame's at its index, and so are
+ * its pixels, unless one that moved covers them. Each such shape's two
+ * boxes, joined, are written over the last frame's boxes from the first
+ * on (none of which is read again: all are written anew once the frame
+ * is drawn), for narrowing the bands (band_span). Returns how many. */
+static int add_moved(const frame *f, const display *d, const uint8_t *moved, render_memory *m)
 {
-    int i, n = maxi(f->nshapes, m->nshapes);
+    int i, k = 0, n = maxi(f->nshapes, m->nshapes);
     render_area run = { 0, 0, 0, 0 };
     for (i = 0; i < n; i++) {
         const shape *sh = &f->shapes[i];
@@ -231,8 +234,10 @@ static void add_moved(const frame *f, const display *d, const uint8_t *moved, re
         was = i < m->nshapes ? m->box[i] : is;
         add_to_run(m, &run, was);
         add_to_run(m, &run, is);
+        m->box[k++] = was.w <= 0 || was.h <= 0 ? is : is.w <= 0 || is.h <= 0 ? was : join(was, is);
     }
     add_area(m->area, &m->nareas, RENDER_AREAS, run);
+    return k;
 }
 
 /* The band to draw into next, the other one of two, once no transfer
@@ -253,26 +258,6 @@ typedef struct {
     render_area *box;
     int n;
 } changes;
-
-/* The boxes of the shapes that moved (was and is joined), written over
- * the last frame's boxes in m (each is written again once the frame is
- * drawn): from there on, the last frame's boxes are not needed. Returns
- * how many. */
-static int changed_boxes(const frame *f, const display *d, const uint8_t *moved, render_memory *m)
-{
-    int i, k = 0, n = maxi(f->nshapes, m->nshapes);
-    for (i = 0; i < n; i++) {
-        const shape *sh = &f->shapes[i];
-        render_area *was = &m->box[i], is;
-        if (i < f->nshapes && i < m->nshapes && !moved[sh->pa] && !moved[sh->pb]) continue;
-        if (i >= f->nshapes) is = *was;
-        else is = shape_area(d, sh);
-        if (i < m->nshapes && was->w > 0 && was->h > 0 && is.w > 0 && is.h > 0) is = join(*was, is);
-        else if (i < m->nshapes && is.w <= 0) is = *was;
-        m->box[k++] = is;
-    }
-    return k;
-}
 
 /* The boxes of c that reach into area a, moved to the front: how many. */
 static int boxes_in(const changes *c, render_area a)
@@ -340,6 +325,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
 {
     frame f;
     render_area overlay;
+    changes c;
     uint8_t moved[POOL_POINTS];
     rgb565 *band = 0;
     int i, any = 0;
@@ -362,19 +348,21 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     if (!full && !any && m->help == (nlines > 0)) return;
     frame_begin(&f, w, lines, nlines, m, full);
     overlay = nlines > 0 ? clip_area(d, f.bx0, f.by0, f.bx0 + f.bw, f.by0 + f.bh) : clip_area(d, 0, 0, 0, 0);
+    c.f = &f;
+    c.box = m->box;
+    c.n = -1;
     if (full) {
         add_area(m->area, &m->nareas, RENDER_AREAS, clip_area(d, 0, 0, d->width, d->height));
     } else {
-        /* The overlay too where it came or went. */
-        add_moved(&f, d, moved, m);
-        if (m->help != (nlines > 0)) add_area(m->area, &m->nareas, RENDER_AREAS, nlines > 0 ? overlay : m->overlay);
+        c.n = add_moved(&f, d, moved, m);
+        /* The overlay too where it came or went, its area drawn whole, as
+         * a new frame is. */
+        if (m->help != (nlines > 0)) {
+            add_area(m->area, &m->nareas, RENDER_AREAS, nlines > 0 ? overlay : m->overlay);
+            c.n = -1;
+        }
     }
-    {
-        /* the overlay come or gone: its area drawn whole, as a new frame is */
-        changes c = { &f, m->box, -1 };
-        if (!full && m->help == (nlines > 0)) c.n = changed_boxes(&f, d, moved, m);
-        for (i = 0; i < m->nareas; i++) band = draw_area(&c, d, m->area[i], band, &m->pixels);
-    }
+    for (i = 0; i < m->nareas; i++) band = draw_area(&c, d, m->area[i], band, &m->pixels);
     /* What this frame showed, for the next. */
     m->width = (int16_t)d->width;
     m->height = (int16_t)d->height;
