@@ -46,6 +46,8 @@ typedef struct {
     scalar accel;         /* units per frame per frame per axis at scale 1 */
     uint8_t passes;       /* the held body's stick passes at most; 0: the
                            * solver's iterations */
+    uint8_t strained;     /* a stick of the held ball strained after the
+                           * last step: the hand then speeds up no more */
     uint8_t yielding;     /* the walls the hand gives way to in this step's
                            * passes, 0 for none (world/step.c) */
     vec2 motion;          /* a hand of infinite mass: its motion in the last

@@ -16,6 +16,7 @@ void world_clear(sim_world *w, scalar scale)
     w->hand.accel = SIM_HAND_ACCEL;
     w->hand.passes = SIM_HAND_PASSES;
     w->hand.yielding = 0;
+    w->hand.strained = 0;
     w->hand.motion = v2(0, 0);
 }
 

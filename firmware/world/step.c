@@ -77,7 +77,14 @@ static vec2 hand_to(const sim_world *w, const sim_point *p, vec2 u, const step_r
     vec2 to = clamp_to_window(p, w->grab_at), d = v2_sub(to, p->old);
     scalar vmax = r->vmax, least = sc_neg(vmax);
     if (w->hand.kind == HAND_RIGID) d = v2(sc_clamp(d.x, least, vmax), sc_clamp(d.y, least, vmax));
-    else d = v2(hand_axis(u.x, d.x, r->hand, vmax), hand_axis(u.y, d.y, r->hand, vmax));
+    else {
+        /* while the held ball's sticks are strained (hand_strained), no
+         * faster than the hand already moves, or a quarter of the cap */
+        scalar slow = sc_half(sc_half(vmax));
+        scalar cx = w->hand.strained ? sc_min(vmax, sc_max(sc_max(u.x, sc_neg(u.x)), slow)) : vmax;
+        scalar cy = w->hand.strained ? sc_min(vmax, sc_max(sc_max(u.y, sc_neg(u.y)), slow)) : vmax;
+        d = v2(hand_axis(u.x, d.x, r->hand, cx), hand_axis(u.y, d.y, r->hand, cy));
+    }
     return clamp_to_window(p, v2_add(p->old, d));
 }
 
@@ -140,11 +147,37 @@ static void settle(sim_point *p, scalar hold)
         p->pos.y = p->old.y;
 }
 
+/* Whether a stick of the held ball is stretched or squeezed, after a
+ * step, by more than its whole correction (restitution 1, which is about
+ * the strain times the stick) puts within 2^-HAND_STRAIN_SHIFT of its
+ * length on either axis: with 7, a strain of 0.8% to 1.1%. */
+#ifndef HAND_STRAIN_SHIFT
+#define HAND_STRAIN_SHIFT 7
+#endif
+static int hand_strained(const sim_world *w)
+{
+    int b;
+    for (b = 0; b < w->nbodies; b++) {
+        const sim_body *body = &w->body[b];
+        const sim_link *l = &w->ln[body->first_link + body->nsprings], *end = &w->ln[body->first_link + body->nlinks];
+        if (!body_held(w, body)) continue;
+        for (; l < end; l++) {
+            scalar cx, cy, k = l->rest;
+            int i;
+            if (l->a != w->grabbed && l->b != w->grabbed) continue;
+            if (!link_correction(l, &w->pt[l->a], &w->pt[l->b], 1, SC_INT(1), &cx, &cy)) continue;
+            for (i = 0; i < HAND_STRAIN_SHIFT; i++) k = sc_half(k);
+            if (!sc_between(cx, sc_neg(k), k) || !sc_between(cy, sc_neg(k), k)) return 1;
+        }
+    }
+    return 0;
+}
+
 /* One Verlet step of the world with its collisions and relaxation. A hand
  * of infinite mass that presses its body into a wall of infinite mass asks
  * the passes for what no body can do: the sticks between them take the
- * difference, crushed. So while another ball of the held body is within a
- * step's largest motion of a wall and the hand is not resting on the
+ * difference, crushed. So while a ball of the held body (the held one
+ * too) is within a step's largest motion of a wall and the hand is not resting on the
  * pointer (walls.c held_walls), Woody meets the wall as a rigid body, as
  * when free, and the hand gives way to that wall (Woody's, only where it
  * presses him into it: pressed_walls): in the passes the held ball moves
@@ -163,11 +196,21 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     collide(w, r, near);
     if (near) {
         /* Woody's impact moves the held ball only across the walls the
-         * hand gives way to */
+         * hand gives way to: along the others the hand takes all of him
+         * back by what the impact moved that ball, where he is and so how
+         * he moves (the hand takes up the blow along them); moving that
+         * ball back alone would tear him by as much */
         sim_point *p = &w->pt[w->grabbed];
-        vec2 at = v2_add(p->old, w->hand.motion);
-        if (!(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT))) p->pos.x = at.x;
-        if (!(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP))) p->pos.y = at.y;
+        vec2 at = v2_add(p->old, w->hand.motion), dv = v2(0, 0);
+        int b;
+        if (!(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT))) dv.x = sc_sub(at.x, p->pos.x);
+        if (!(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP))) dv.y = sc_sub(at.y, p->pos.y);
+        for (b = 0; b < w->nbodies; b++) {
+            const sim_body *body = &w->body[b];
+            if (body->kind != BODY_RAGDOLL || !body_held(w, body)) continue;
+            for (i = body->first_point; i < body->first_point + body->npoints; i++)
+                w->pt[i].pos = clamp_to_window(&w->pt[i], v2_add(w->pt[i].pos, dv));
+        }
     }
 #if WORLD_LAB_METHODS
     if (r->methods) {
@@ -184,6 +227,7 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     }
     for (i = 0; i < w->npoints; i++)
         if (i != w->grabbed) settle(&w->pt[i], r->settle);
+    w->hand.strained = (uint8_t)(w->grabbed != WORLD_NONE && hand_strained(w));
 }
 
 void world_solve(sim_world *w, const sim_solver *s)

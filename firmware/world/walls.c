@@ -87,9 +87,10 @@ Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
 }
 
 /* The walls (internal.h YIELD_*) that a hand of infinite mass gives way
- * to this step (step.c): those that a ball of its body other than the held
- * one is within `near` of, now or at the step's start, unless the hand
- * rests on the pointer. */
+ * to this step (step.c): those that a ball of its body is within `near`
+ * of, now or at the step's start, the held one too (a body flung against
+ * the ball where a wall stops it is crushed between them as much), unless
+ * the hand rests on the pointer. */
 unsigned held_walls(const sim_world *w, scalar near)
 {
     const sim_point *held = &w->pt[w->grabbed];
@@ -104,7 +105,6 @@ unsigned held_walls(const sim_world *w, scalar near)
             const sim_point *p = &w->pt[i];
             scalar lo = sc_add_in(p->radius, near);
             scalar x = sc_sub_in(SC_INT(WORLD_W), lo), y = sc_sub_in(SC_INT(WORLD_H), lo);
-            if (i == w->grabbed) continue;
             if (p->pos.x < lo || p->old.x < lo) walls |= YIELD_LEFT;
             if (p->pos.x > x || p->old.x > x) walls |= YIELD_RIGHT;
             if (p->pos.y < lo || p->old.y < lo) walls |= YIELD_FLOOR;

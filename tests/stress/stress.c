@@ -96,6 +96,17 @@ static const struct {
     { 3, 2000, "wheel crushed on the floor by a hand, 9.7% (q16)", 1 },
     { 36, 2000, "Woody crushed at a wall by a hand, 15% (q16)", 1 },
     { 75, 2000, "Woody crushed at a wall by a hand, 31% after the release (q16)", 1 },
+    /* hand, Woody: grabbed by the head as it met the ceiling, his body
+     * flying on into it, the neck squeezed 13% (all builds); held by a knee
+     * under the ceiling, spun by impulses into it, a thigh 42% long, the
+     * held ball put back alone after his rigid impact (q16); dragged by the
+     * head at the speed cap, still speeding up, the neck 6.7% long
+     * (double). The held ball now counts at a wall, the hand takes all of
+     * him back after the impact, and it speeds up no more while the held
+     * ball's sticks are strained. */
+    { 2234, 2000, "neck 13% short, grabbed at the ceiling (all builds)", 1 },
+    { 14483, 2000, "thigh 42% long, held by a knee under the ceiling (q16)", 1 },
+    { 2002, 2000, "neck 6.7% long, dragged at the speed cap (double)", 1 },
     /* UBSan, Q16.16, RagDoll at scale level 1: signed overflow in
      * link_fast (link.h), q16_shift_round(e, 12) * r = 32768 * 65536
      * for a stick (r = 1) about 22.5% long, where e rounds to 1/2 but
