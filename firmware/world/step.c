@@ -196,10 +196,12 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     collide(w, r, near);
     if (near) {
         /* Woody's impact moves the held ball only across the walls the
-         * hand gives way to: along the others the hand takes all of him
-         * back by what the impact moved that ball, where he is and so how
-         * he moves (the hand takes up the blow along them); moving that
-         * ball back alone would tear him by as much */
+         * hand gives way to. Along the others the hand takes all of him
+         * back by what the impact moved that ball, as far as the window
+         * lets all of him go, where he is and so how he moves (the hand
+         * takes up the blow); then that ball the rest of the way. Moving
+         * it back alone tore him by as much; all of him pushed into a
+         * wall, by what the wall kept of it. */
         sim_point *p = &w->pt[w->grabbed];
         vec2 at = v2_add(p->old, w->hand.motion), dv = v2(0, 0);
         int b;
@@ -207,10 +209,17 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
         if (!(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP))) dv.y = sc_sub(at.y, p->pos.y);
         for (b = 0; b < w->nbodies; b++) {
             const sim_body *body = &w->body[b];
+            int end = body->first_point + body->npoints;
             if (body->kind != BODY_RAGDOLL || !body_held(w, body)) continue;
-            for (i = body->first_point; i < body->first_point + body->npoints; i++)
-                w->pt[i].pos = clamp_to_window(&w->pt[i], v2_add(w->pt[i].pos, dv));
+            for (i = body->first_point; i < end; i++) {
+                const sim_point *q = &w->pt[i];
+                dv.x = sc_clamp(dv.x, sc_sub(q->radius, q->pos.x), sc_sub(sc_sub(SC_INT(WORLD_W), q->radius), q->pos.x));
+                dv.y = sc_clamp(dv.y, sc_sub(q->radius, q->pos.y), sc_sub(sc_sub(SC_INT(WORLD_H), q->radius), q->pos.y));
+            }
+            for (i = body->first_point; i < end; i++) w->pt[i].pos = v2_add(w->pt[i].pos, dv);
         }
+        if (!(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT))) p->pos.x = at.x;
+        if (!(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP))) p->pos.y = at.y;
     }
 #if WORLD_LAB_METHODS
     if (r->methods) {
