@@ -177,15 +177,17 @@ static int hand_strained(const sim_world *w)
  * of infinite mass that presses its body into a wall of infinite mass asks
  * the passes for what no body can do: the sticks between them take the
  * difference, crushed. So while a ball of the held body (the held one
- * too) is within a step's largest motion of a wall and the hand is not resting on the
- * pointer (walls.c held_walls), Woody meets the wall as a rigid body, as
- * when free, and the hand gives way to that wall (Woody's, only where it
- * presses him into it: pressed_walls): in the passes the held ball moves
- * away from it by what its links ask past a small hold, never towards it
- * nor along the other axis (passes.c link_update_giving); and the motion
- * the passes leave the ball, where slower than the hand's, is the hand's
- * from then on, so that it presses again only by its bounded change of
- * motion a step. */
+ * too) is within a step's largest motion of a wall and the hand is not
+ * resting on the pointer (walls.c held_walls), Woody meets the wall as a
+ * rigid body, as when free, and the hand gives way to that wall (Woody's,
+ * only where it presses him into it: pressed_walls): in the passes the
+ * held ball moves away from it by what its links ask past a small hold,
+ * never towards it nor along the other axis (passes.c
+ * link_update_giving); and the motion the passes leave the ball, where
+ * slower than the hand's, is the hand's from then on, so that it presses
+ * again only by its bounded change of motion a step. After the step, the
+ * strain of the held ball's sticks (hand_strained) decides whether the
+ * hand may speed up in the next (hand_to). */
 static void step(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     int i;
