@@ -86,14 +86,6 @@ static int nearest_ball(const sim_world *w, vec2 at)
     return best;
 }
 
-/* The body point i belongs to. */
-static int body_of(const sim_world *w, int i)
-{
-    int b = 0;
-    while (b + 1 < w->nbodies && i >= w->body[b + 1].first_point) b++;
-    return b;
-}
-
 /* A press grabs, a release lets go (a relaunch has let go already); while
  * held, the ball is where the pointer is. Woody waits in a hand, and after
  * it starts over as after a knock. */
@@ -107,7 +99,7 @@ static void grab(game *g)
         if (i != (int)WORLD_NONE) world_grab(w, i, g->pointer_at);
     }
     if (w->grabbed == WORLD_NONE) return;
-    if (w->body[body_of(w, w->grabbed)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
+    if (w->body[world_body_of(w, w->grabbed)].kind == BODY_RAGDOLL) ragdoll_ai_reset(&g->ai);
     if (g->pointer_down) world_grab(w, w->grabbed, g->pointer_at);
     else world_release(w);
 }

@@ -166,6 +166,9 @@ void world_apply_springs(sim_world *w, const sim_settings *s);
 void world_grab(sim_world *w, int point, vec2 at);
 void world_release(sim_world *w);
 
+/* The body point `point` belongs to (the bodies' points run in order). */
+int world_body_of(const sim_world *w, int point);
+
 /* A point's velocity in units per frame: Verlet's pos - old. */
 vec2 world_velocity(const sim_world *w, int point);
 

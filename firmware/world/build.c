@@ -26,15 +26,16 @@ void world_grab(sim_world *w, int point, vec2 at)
      * ball's own, in a body that turns or a ball that bounced off a wall,
      * can be far from the rest's, which a hand of infinite mass would
      * then stop in a frame. */
-    if (w->grabbed != point) {
-        int b;
-        w->hand.motion = v2_sub(w->pt[point].pos, w->pt[point].old);
-        for (b = 0; b < w->nbodies; b++)
-            if (point >= w->body[b].first_point && point < w->body[b].first_point + w->body[b].npoints)
-                w->hand.motion = world_centre_velocity(w, b);
-    }
+    if (w->grabbed != point) w->hand.motion = world_centre_velocity(w, world_body_of(w, point));
     w->grabbed = (uint8_t)point;
     w->grab_at = at;
+}
+
+int world_body_of(const sim_world *w, int point)
+{
+    int b = 0;
+    while (b + 1 < w->nbodies && point >= w->body[b + 1].first_point) b++;
+    return b;
 }
 
 void world_release(sim_world *w) { w->grabbed = WORLD_NONE; }

@@ -47,6 +47,19 @@ static inline int body_held(const sim_world *w, const sim_body *body)
     return w->hand.kind != HAND_SOFT && body_grabbed(w, body);
 }
 
+/* The body a hand of infinite mass holds, or none (0). */
+static inline const sim_body *held_body(const sim_world *w)
+{
+    return w->grabbed == WORLD_NONE || w->hand.kind == HAND_SOFT ? 0 : &w->body[world_body_of(w, w->grabbed)];
+}
+
+/* v / 2^n, by halves (a shift only in Q16.16). */
+static inline Q16_INLINE scalar sc_halves(scalar v, int n)
+{
+    for (; n > 0; n--) v = sc_half(v);
+    return v;
+}
+
 /* ---- the window (walls.c) */
 
 /* The window shrunk by the largest ball in it: a point in it is inside the

@@ -77,9 +77,7 @@ Q16_NOINLINE void link_update_giving(sim_world *w, sim_point *p0, sim_point *p1,
 {
     sim_point *held = p0_held ? p0 : p1, *free = p0_held ? p1 : p0;
     vec2 dh = p0_held ? v2(sc_neg(cx), sc_neg(cy)) : v2(cx, cy), h, hc, f, fc;
-    scalar k = rest;
-    int i;
-    for (i = 0; i < HAND_HOLD_SHIFT; i++) k = sc_half(k);
+    scalar k = sc_halves(rest, HAND_HOLD_SHIFT);
     h = v2_add(held->pos, v2(beyond(dh.x, k), beyond(dh.y, k)));
     hc = room(w, held, h);
     /* the free end's share and what the held one did not move of its own */

@@ -156,19 +156,15 @@ static void settle(sim_point *p, scalar hold)
 #endif
 static int hand_strained(const sim_world *w)
 {
-    int b;
-    for (b = 0; b < w->nbodies; b++) {
-        const sim_body *body = &w->body[b];
-        const sim_link *l = &w->ln[body->first_link + body->nsprings], *end = &w->ln[body->first_link + body->nlinks];
-        if (!body_held(w, body)) continue;
-        for (; l < end; l++) {
-            scalar cx, cy, k = l->rest;
-            int i;
-            if (l->a != w->grabbed && l->b != w->grabbed) continue;
-            if (!link_correction(l, &w->pt[l->a], &w->pt[l->b], 1, SC_INT(1), &cx, &cy)) continue;
-            for (i = 0; i < HAND_STRAIN_SHIFT; i++) k = sc_half(k);
-            if (!sc_between(cx, sc_neg(k), k) || !sc_between(cy, sc_neg(k), k)) return 1;
-        }
+    const sim_body *body = held_body(w);
+    const sim_link *l, *end;
+    if (!body) return 0;
+    for (l = &w->ln[body->first_link + body->nsprings], end = &w->ln[body->first_link + body->nlinks]; l < end; l++) {
+        scalar cx, cy, k;
+        if (l->a != w->grabbed && l->b != w->grabbed) continue;
+        if (!link_correction(l, &w->pt[l->a], &w->pt[l->b], 1, SC_INT(1), &cx, &cy)) continue;
+        k = sc_halves(l->rest, HAND_STRAIN_SHIFT);
+        if (!sc_between(cx, sc_neg(k), k) || !sc_between(cy, sc_neg(k), k)) return 1;
     }
     return 0;
 }
@@ -205,14 +201,13 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
          * it back alone tore him by as much; all of him pushed into a
          * wall, by what the wall kept of it. */
         sim_point *p = &w->pt[w->grabbed];
+        const sim_body *body = held_body(w);
         vec2 at = v2_add(p->old, w->hand.motion), dv = v2(0, 0);
-        int b;
-        if (!(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT))) dv.x = sc_sub(at.x, p->pos.x);
-        if (!(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP))) dv.y = sc_sub(at.y, p->pos.y);
-        for (b = 0; b < w->nbodies; b++) {
-            const sim_body *body = &w->body[b];
+        int hold_x = !(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT)), hold_y = !(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP));
+        if (hold_x) dv.x = sc_sub(at.x, p->pos.x);
+        if (hold_y) dv.y = sc_sub(at.y, p->pos.y);
+        if (body->kind == BODY_RAGDOLL) {
             int end = body->first_point + body->npoints;
-            if (body->kind != BODY_RAGDOLL || !body_held(w, body)) continue;
             for (i = body->first_point; i < end; i++) {
                 const sim_point *q = &w->pt[i];
                 dv.x = sc_clamp(dv.x, sc_sub(q->radius, q->pos.x), sc_sub(sc_sub(SC_INT(WORLD_W), q->radius), q->pos.x));
@@ -220,8 +215,8 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
             }
             for (i = body->first_point; i < end; i++) w->pt[i].pos = v2_add(w->pt[i].pos, dv);
         }
-        if (!(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT))) p->pos.x = at.x;
-        if (!(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP))) p->pos.y = at.y;
+        if (hold_x) p->pos.x = at.x;
+        if (hold_y) p->pos.y = at.y;
     }
 #if WORLD_LAB_METHODS
     if (r->methods) {

@@ -94,22 +94,19 @@ Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
 unsigned held_walls(const sim_world *w, scalar near)
 {
     const sim_point *held = &w->pt[w->grabbed];
+    const sim_body *body = held_body(w);
     vec2 m = w->hand.motion, d = v2_sub(clamp_to_window(held, w->grab_at), held->pos);
     unsigned walls = 0;
-    int b, i;
-    if (m.x == 0 && m.y == 0 && d.x == 0 && d.y == 0) return 0;
-    for (b = 0; b < w->nbodies; b++) {
-        const sim_body *body = &w->body[b];
-        if (!body_held(w, body)) continue;
-        for (i = body->first_point; i < body->first_point + body->npoints; i++) {
-            const sim_point *p = &w->pt[i];
-            scalar lo = sc_add_in(p->radius, near);
-            scalar x = sc_sub_in(SC_INT(WORLD_W), lo), y = sc_sub_in(SC_INT(WORLD_H), lo);
-            if (p->pos.x < lo || p->old.x < lo) walls |= YIELD_LEFT;
-            if (p->pos.x > x || p->old.x > x) walls |= YIELD_RIGHT;
-            if (p->pos.y < lo || p->old.y < lo) walls |= YIELD_FLOOR;
-            if (p->pos.y > y || p->old.y > y) walls |= YIELD_TOP;
-        }
+    int i;
+    if (!body || (m.x == 0 && m.y == 0 && d.x == 0 && d.y == 0)) return 0;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++) {
+        const sim_point *p = &w->pt[i];
+        scalar lo = sc_add_in(p->radius, near);
+        scalar x = sc_sub_in(SC_INT(WORLD_W), lo), y = sc_sub_in(SC_INT(WORLD_H), lo);
+        if (p->pos.x < lo || p->old.x < lo) walls |= YIELD_LEFT;
+        if (p->pos.x > x || p->old.x > x) walls |= YIELD_RIGHT;
+        if (p->pos.y < lo || p->old.y < lo) walls |= YIELD_FLOOR;
+        if (p->pos.y > y || p->old.y > y) walls |= YIELD_TOP;
     }
     return walls;
 }
@@ -125,9 +122,7 @@ unsigned pressed_walls(const sim_world *w, unsigned walls)
 {
     const sim_point *held = &w->pt[w->grabbed];
     vec2 m = w->hand.motion, to = clamp_to_window(held, w->grab_at), at = w->grab_at;
-    int b;
-    for (b = 0; b < w->nbodies; b++)
-        if (body_grabbed(w, &w->body[b]) && w->body[b].kind != BODY_RAGDOLL) return walls;
+    if (held_body(w)->kind != BODY_RAGDOLL) return walls;
     return walls & ((m.x < 0 || at.x < to.x ? YIELD_LEFT : 0u) | (m.x > 0 || at.x > to.x ? YIELD_RIGHT : 0u) |
                     (m.y < 0 || at.y < to.y ? YIELD_FLOOR : 0u) | (m.y > 0 || at.y > to.y ? YIELD_TOP : 0u));
 }
