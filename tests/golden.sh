@@ -4,7 +4,9 @@
 # The file holds values written by an earlier build (make golden), never by
 # the run that checks them: the demo's frame CRCs, final hash and sound CRC;
 # each scene's hash after 1,800 frames with impulses in Q16.16, float and
-# double; each scene at rest on the Stellaris board's 128 x 64 panel in its
+# double; three bodies in a hand (Woody, a wheel, a chain: grabbed, dragged
+# fast into a corner and across, let go) in the same three; each scene at
+# rest on the Stellaris board's 128 x 64 panel in its
 # 16 greys; and each scene as a 320 x 240 PNG. Every value that differs is
 # named with both values. Other tests say the values are right (the boards
 # against the host, a whole redraw against a changed one, the physics
@@ -25,6 +27,12 @@ scenes="chain2 chain3 chain4 wheel4 wheel5 wheel6 ragdoll"
 demo_frames=1800 demo_every=180
 # A scene's run: three impulses, the last one 600 frames before the end.
 impulses="60:impulse,600:impulse,1200:impulse"
+# The hand: a ball grabbed where it is at frame 150 (Woody's head, a
+# wheel's and a chain's top ball), dragged at once across the window, into
+# a corner and back, and let go; 900 frames.
+hand_ragdoll="150:drag 509.06715 467.92638,151:drag 900 700,175:drag 985 745,230:drag 100 400,260:drag 600 120,300:release,600:impulse"
+hand_wheel6="150:drag 309.51871 220.07193,151:drag 309 700,200:drag 30 30,240:drag 990 400,280:release"
+hand_chain4="150:drag 541.60114 128.12152,151:drag 1000 700,200:drag 20 20,240:drag 500 760,280:release"
 # At rest: the bodies have landed and Woody has got up.
 rest=900
 # The picture: just after the bodies land, springs squashed.
@@ -43,6 +51,13 @@ measure() {
         for p in q16 float double; do
             "$q16" --scalar "$p" --headless --frames 1800 --scene "$s" --script "$impulses" --hash --quiet |
                 awk -v n="$s.$p.hash" '{ print n, $2 }'
+        done
+    done
+    for s in ragdoll wheel6 chain4; do
+        script=hand_$s
+        for p in q16 float double; do
+            "$q16" --scalar "$p" --headless --frames 900 --scene "$s" --script "${!script}" --hash --quiet |
+                awk -v n="$s.hand.$p.hash" '{ print n, $2 }'
         done
     done
     for s in $scenes; do
