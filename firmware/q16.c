@@ -25,7 +25,29 @@ uint32_t q16_isqrt64(uint64_t n)
     /* The same in 64 bits; what fits 32 bits takes the 32-bit steps,
      * which a 32-bit core does in a fraction of the time. */
     uint64_t root = 0, bit = (uint64_t)1 << 62;
-    if (!(n >> 32)) return q16_isqrt32((uint32_t)n);
+    uint32_t hi = (uint32_t)(n >> 32);
+    if (!hi) return q16_isqrt32((uint32_t)n);
+    if (hi < UINT32_C(1) << 24) {
+        /* Below 2^56, the root a digit at a time with its remainder,
+         * n's bits two by two from the top: with r the root so far and e
+         * = n's top bits - r^2, the next digit is 1 where 4e + the two
+         * bits >= 4r + 1. Here r < 2^28 and e <= 2r, so all of it fits 32
+         * bits (the 64-bit steps below cost a small core four times as
+         * much). */
+        uint32_t r = 0, e = 0, word = hi;
+        int i;
+        for (i = 0; i < 32; i++) {
+            if (i == 16) word = (uint32_t)n;
+            e = (e << 2) | (word >> 30);
+            word <<= 2;
+            r <<= 1;
+            if (e >= 2 * r + 1) {
+                e -= 2 * r + 1;
+                r++;
+            }
+        }
+        return r;
+    }
     while (bit > n) bit >>= 2;
     while (bit) {
         if (n >= root + bit) {

@@ -470,6 +470,10 @@ static void isqrt64_is_exact_floor(void)
     static const uint64_t fixed[] = { 0, 1, 2, 3, 4, 5, 8, 9, 10, 15, 16, 17, 99, 100, 101,
                                       (uint64_t)1 << 62, ((uint64_t)1 << 62) - 1,
                                       ((uint64_t)1 << 62) + 1, (uint64_t)1 << 63,
+                                      /* either side of the 32-bit digit loop's reach, 2^56 */
+                                      ((uint64_t)1 << 32), ((uint64_t)1 << 56) - 1, (uint64_t)1 << 56,
+                                      ((uint64_t)1 << 56) + 1, 0xFFFFFFE0000001u /* (2^28 - 1)^2 */,
+                                      0xFFFFFFE0000000u, 0xFFFFFFE0000002u,
                                       0xFFFFFFFE00000001u /* (2^32 - 1)^2 */,
                                       0xFFFFFFFE00000000u, 0xFFFFFFFE00000002u,
                                       UINT64_MAX - 1, UINT64_MAX };
