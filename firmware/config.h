@@ -147,7 +147,7 @@
  * it, and the held body takes at most SIM_HAND_PASSES passes over its
  * sticks (a body hanging from a hand never converges early: each pass costs
  * the M0 its budget). 5/4 and 8 keep every stick within 5% in the lab's
- * hand runs (lab hand: 2.5%, the rigid hand of before 40%) and the held
+ * hand runs (lab hand: 2.1%, the rigid hand of before 40%) and the held
  * frame within the M0's budget; the other hands' figures are there too
  * (docs/speed-and-accuracy.md, "Grab and throw"). */
 #ifndef SIM_HAND

@@ -27,6 +27,7 @@ typedef struct {
     scalar slow;      /* impacts slower than this do not bounce, scaled */
     scalar still;     /* the relaxation's early stop, units per step */
     scalar still_ragdoll; /* the same for Woody */
+    scalar torn_hint; /* the held body's last pass moving an end more: it may be torn */
     scalar settle;    /* motion per step held still */
     scalar rigid;     /* rigid_impact's threshold, units per step; 0: none */
     scalar hand;      /* the hand's largest change of motion, units per step per step, scaled */
@@ -167,8 +168,11 @@ int pass_free(sim_world *w, const sim_link *l, const sim_link *end, int fast, co
  * the whole correction, which still converges for over below 2). */
 int pass_grabbed(sim_world *w, const sim_link *l, const sim_link *end, int fast, const inner_box *in, scalar still,
                  int grabbed, scalar over);
-/* Every body's passes, the plain ones the firmware's solver takes. */
-void relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r);
+/* Every body's passes, the plain ones the firmware's solver takes (only
+ * `only`'s, if not 0); whether the held body's last moved an end by more
+ * than r->torn_hint (a pass that moves none by more than the body's
+ * `still` ends them). */
+int relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *only);
 
 /* The over-relaxation of pass `it` of a body's sticks, 0 for none: none
  * with springs relaxed in every pass with the sticks, and none in a chain's

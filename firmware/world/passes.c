@@ -130,28 +130,36 @@ Q16_NOINLINE int pass_grabbed(sim_world *w, const sim_link *l, const sim_link *e
     return run_pass(w, l, end, fast, in, still, grabbed, over);
 }
 
+/* A body's springs once, then up to s->iterations passes over its sticks
+ * (the held body's up to w->hand.passes, if fewer), until one moves no end
+ * by more than the body's `still`; the held body's last pass against
+ * r->torn_hint instead, for what it returns. */
+static inline Q16_INLINE int relax_body(sim_world *w, const sim_solver *s, const step_rates *r, const inner_box *in,
+                                        const sim_body *body)
+{
+    int fast = s->solve == LINK_FAST, it;
+    const sim_link *sticks = relax_springs(w, s, body, in, fast), *end = &w->ln[body->first_link + body->nlinks];
+    int held = body_held(w, body), passes = s->iterations;
+    scalar still = body->kind == BODY_RAGDOLL ? r->still_ragdoll : r->still;
+    if (held && w->hand.passes > 0 && w->hand.passes < passes) passes = w->hand.passes;
+    for (it = 0; it < passes; it++) {
+        /* the rigid hand's passes as they were, plain */
+        scalar over = held && w->hand.kind == HAND_RIGID ? 0 : over_of(s, body, it);
+        w->solves = (uint16_t)(w->solves + (end - sticks));
+        if (!(held ? pass_grabbed(w, sticks, end, fast, in, it == passes - 1 ? r->torn_hint : still, w->grabbed, over)
+                   : pass_free(w, sticks, end, fast, in, still, over)))
+            return 0;
+    }
+    return held;
+}
+
 /* Bodies share no links, so relaxing them one after another is the same
- * Gauss-Seidel sweep as interleaving their passes. Each body's springs
- * once, then up to s->iterations passes over its sticks (the held body's
- * up to w->hand.passes, if fewer), until one moves no end by more than the
- * body's `still`. */
-void relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r)
+ * Gauss-Seidel sweep as interleaving their passes. */
+int relax_bodies(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *only)
 {
     inner_box in = inner_of(w);
-    int fast = s->solve == LINK_FAST, b, it;
-    for (b = 0; b < w->nbodies; b++) {
-        const sim_body *body = &w->body[b];
-        const sim_link *sticks = relax_springs(w, s, body, &in, fast), *end = &w->ln[body->first_link + body->nlinks];
-        int held = body_held(w, body), passes = s->iterations;
-        scalar still = body->kind == BODY_RAGDOLL ? r->still_ragdoll : r->still;
-        if (held && w->hand.passes > 0 && w->hand.passes < passes) passes = w->hand.passes;
-        for (it = 0; it < passes; it++) {
-            /* the rigid hand's passes as they were, plain */
-            scalar over = held && w->hand.kind == HAND_RIGID ? 0 : over_of(s, body, it);
-            w->solves = (uint16_t)(w->solves + (end - sticks));
-            if (!(held ? pass_grabbed(w, sticks, end, fast, &in, still, w->grabbed, over)
-                       : pass_free(w, sticks, end, fast, &in, still, over)))
-                break;
-        }
-    }
+    int b, moved = 0;
+    for (b = 0; b < w->nbodies; b++)
+        if (!only || only == &w->body[b]) moved |= relax_body(w, s, r, &in, &w->body[b]);
+    return moved;
 }

@@ -9,6 +9,13 @@ _Static_assert(SIM_SWEEP == SWEEP_FORWARD && SIM_WALLS == WALLS_EACH_LINK && SIM
                "the lab's methods are built in only with WORLD_LAB_METHODS (the lab's builds)");
 #endif
 
+/* The held body's passes may have left it torn (held_strain) only where
+ * their last moved an end by more than this (units, at every scale;
+ * relax). */
+#ifndef HAND_TORN_HINT
+#define HAND_TORN_HINT SC_RATIO(1, 4)
+#endif
+
 /* The solver's per-frame values for steps of 1/n frame: gravity acts n^2
  * times less per step, speeds and thresholds are n times less, and the
  * damping per step is 1 - (1 - d) / n (to first order in 1 - d, d^(1/n)).
@@ -22,6 +29,7 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
     r.damping = s->damping;
     r.still = s->still;
     r.still_ragdoll = s->still_ragdoll;
+    r.torn_hint = HAND_TORN_HINT;
     r.settle = s->settle;
     r.rigid = sc_mul(s->rigid, w->scale);
     r.hand = sc_mul(w->hand.accel, w->scale);
@@ -39,6 +47,7 @@ static step_rates rates_of(const sim_world *w, const sim_solver *s, int n)
         r.slow = sc_div(r.slow, ns);
         r.still = sc_div(r.still, ns);
         r.still_ragdoll = sc_div(r.still_ragdoll, ns);
+        r.torn_hint = sc_div(r.torn_hint, ns);
         r.settle = sc_div(r.settle, ns);
         r.rigid = sc_div(r.rigid, ns);
         r.hand = sc_div(r.hand, sc_mul(ns, ns));
@@ -78,7 +87,7 @@ static vec2 hand_to(const sim_world *w, const sim_point *p, vec2 u, const step_r
     scalar vmax = r->vmax, least = sc_neg(vmax);
     if (w->hand.kind == HAND_RIGID) d = v2(sc_clamp(d.x, least, vmax), sc_clamp(d.y, least, vmax));
     else {
-        /* while the held ball's sticks are strained (hand_strained), no
+        /* while the held ball's sticks are strained (held_strain), no
          * faster than the hand already moves, or a quarter of the cap */
         scalar slow = sc_half(sc_half(vmax));
         scalar cx = w->hand.strained ? sc_min(vmax, sc_max(sc_max(u.x, sc_neg(u.x)), slow)) : vmax;
@@ -147,26 +156,82 @@ static void settle(sim_point *p, scalar hold)
         p->pos.y = p->old.y;
 }
 
-/* Whether a stick of the held ball is stretched or squeezed, after a
- * step, by more than its whole correction (restitution 1, which is about
- * the strain times the stick) puts within 2^-HAND_STRAIN_SHIFT of its
- * length on either axis: with 7, a strain of 0.8% to 1.1%. */
+/* How far the held body's sticks are off their lengths after the passes,
+ * as bits: HELD_STRAINED, a stick of the held ball off by more than about
+ * 0.8% (its square off by more than 2^-HAND_STRAIN_SHIFT of the rest's),
+ * which keeps the hand from speeding up in the next step (hand_to); and
+ * HELD_TORN, any of its sticks off by more than about 3%
+ * (2^-HAND_TORN_SHIFT), which lets the hand go for this one (relax). In
+ * 1/32 units and 32-bit integers (a Q16.16 product would cost the M0 a
+ * 64-bit multiply): the passes leave every ball inside the window, across
+ * which a squared length is below 2^31. */
 #ifndef HAND_STRAIN_SHIFT
-#define HAND_STRAIN_SHIFT 7
+#define HAND_STRAIN_SHIFT 6
 #endif
-static int hand_strained(const sim_world *w)
+#ifndef HAND_TORN_SHIFT
+#define HAND_TORN_SHIFT 4
+#endif
+#define HELD_STRAINED 1u
+#define HELD_TORN 2u
+static int32_t in_32nds(scalar v) { return (int32_t)((uint32_t)sc_to_q16(v) >> 11); }
+/* Whether stick l is off its length by more than 2^-shift of its square. */
+static int stick_off(const sim_point *pt, const sim_link *l, int shift)
 {
-    const sim_body *body = held_body(w);
-    const sim_link *l, *end;
-    if (!body) return 0;
-    for (l = &w->ln[body->first_link + body->nsprings], end = &w->ln[body->first_link + body->nlinks]; l < end; l++) {
-        scalar cx, cy, k;
-        if (l->a != w->grabbed && l->b != w->grabbed) continue;
-        if (!link_correction(l, &w->pt[l->a], &w->pt[l->b], 1, SC_INT(1), &cx, &cy)) continue;
-        k = sc_halves(l->rest, HAND_STRAIN_SHIFT);
-        if (!sc_between(cx, sc_neg(k), k) || !sc_between(cy, sc_neg(k), k)) return 1;
+    int32_t dx = in_32nds(pt[l->a].pos.x) - in_32nds(pt[l->b].pos.x);
+    int32_t dy = in_32nds(pt[l->a].pos.y) - in_32nds(pt[l->b].pos.y);
+    int32_t rest = in_32nds(l->rest), square = rest * rest, off = dx * dx + dy * dy - square;
+    square >>= shift;
+    return off > square || off < -square;
+}
+/* all: every stick for HELD_TORN; else only the held ball's, for both. */
+static Q16_NOINLINE unsigned held_strain(const sim_world *w, const sim_body *body, int all)
+{
+    const sim_link *l = &w->ln[body->first_link + body->nsprings], *end = &w->ln[body->first_link + body->nlinks], *k;
+    unsigned hand = w->grabbed;
+    if (all)
+        for (k = l; k < end; k++)
+            if (stick_off(w->pt, k, HAND_TORN_SHIFT)) return HELD_STRAINED | HELD_TORN;
+    for (; l < end; l++) {
+        if (l->a != hand && l->b != hand) continue;
+        if (stick_off(w->pt, l, HAND_TORN_SHIFT)) return HELD_STRAINED | HELD_TORN;
+        if (stick_off(w->pt, l, HAND_STRAIN_SHIFT)) return HELD_STRAINED;
     }
     return 0;
+}
+
+/* The passes, and the hand's give as a last resort. A hand of infinite
+ * mass can ask the passes for what no body can do, and what it asks
+ * changes from frame to frame: Woody held by a hand, his head stopped at
+ * a wall and his body swinging on into it; held by a knee, his muscles
+ * (the springs, which pass all their pull to the free end of a held one)
+ * throwing his hips. Where the passes leave a stick of the held body torn
+ * (held_strain), the hand lets go for the step (give_way): every other
+ * ball of the body goes back to where the step found it, the step's
+ * motion of them lost (a blow his joints take up), and the passes run
+ * again as for a free body, the held ball where the hand put it; the hand
+ * takes it on from where they leave it. The whole check runs only where
+ * the passes' last still moved an end by more than HAND_TORN_HINT: a pass
+ * corrects a stick by all it is off, so below that every stick was within
+ * a few quarter units (make stress finds the same with the check in every
+ * frame); else only the held ball's sticks, for HELD_STRAINED. Returns
+ * held_strain's finding. */
+static Q16_NOINLINE void give_way(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *body)
+{
+    int i, grabbed = w->grabbed;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++)
+        if (i != grabbed) w->pt[i].pos = w->pt[i].old;
+    w->grabbed = WORLD_NONE;
+    relax_bodies(w, s, r, body);
+    w->grabbed = (uint8_t)grabbed;
+}
+static unsigned relax(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *body)
+{
+    int moved = relax_bodies(w, s, r, 0);
+    unsigned found;
+    if (!body || w->hand.kind == HAND_RIGID) return 0; /* the hand of before, as it was */
+    found = held_strain(w, body, moved);
+    if (found & HELD_TORN) give_way(w, s, r, body);
+    return found;
 }
 
 /* One Verlet step of the world with its collisions and relaxation. A hand
@@ -181,13 +246,15 @@ static int hand_strained(const sim_world *w)
  * never towards it nor along the other axis (passes.c
  * link_update_giving); and the motion the passes leave the ball, where
  * slower than the hand's, is the hand's from then on, so that it presses
- * again only by its bounded change of motion a step. After the step, the
- * strain of the held ball's sticks (hand_strained) decides whether the
- * hand may speed up in the next (hand_to). */
+ * again only by its bounded change of motion a step. After the passes,
+ * the strain of the held body's sticks (held_strain) decides whether the
+ * hand lets go for this step (relax) and may speed up in the next
+ * (hand_to). */
 static void step(sim_world *w, const sim_solver *s, const step_rates *r)
 {
     int i;
-    unsigned near;
+    unsigned near, strain = 0;
+    const sim_body *held = held_body(w);
     move(w, r);
     near = w->grabbed != WORLD_NONE ? held_walls(w, r->vmax) : 0;
     w->hand.yielding = (uint8_t)(near ? pressed_walls(w, near) : 0);
@@ -222,10 +289,11 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     if (r->methods) {
         inner_box in = inner_of(w);
         lab_relax(w, s, r, &in);
+        if (held) strain = held_strain(w, held, 0) & HELD_STRAINED; /* the speed rule, not the give */
     } else
 #endif
-        relax_bodies(w, s, r);
-    if (near) {
+        strain = relax(w, s, r, held);
+    if (near || (strain & HELD_TORN)) {
         /* per axis, the ball's motion held between none and the hand's */
         vec2 m = w->hand.motion, a = v2_sub(w->pt[w->grabbed].pos, w->pt[w->grabbed].old);
         w->hand.yielding = 0;
@@ -233,7 +301,7 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     }
     for (i = 0; i < w->npoints; i++)
         if (i != w->grabbed) settle(&w->pt[i], r->settle);
-    w->hand.strained = (uint8_t)(w->grabbed != WORLD_NONE && hand_strained(w));
+    w->hand.strained = (uint8_t)(strain != 0);
 }
 
 void world_solve(sim_world *w, const sim_solver *s)

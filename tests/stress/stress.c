@@ -107,6 +107,21 @@ static const struct {
     { 2234, 2000, "neck 13% short, grabbed at the ceiling (all builds)", 1 },
     { 14483, 2000, "thigh 42% long, held by a knee under the ceiling (q16)", 1 },
     { 2002, 2000, "neck 6.7% long, dragged at the speed cap (double)", 1 },
+    /* hand, Woody, where the passes could not keep him whole, each the
+     * worst of its build in make stress or its 20,000 sequences: held by a
+     * hand, flung on into the top right corner, the neck 7.2% short
+     * (double); a shin 5.2% short at a wall (float); swung by a hand, his
+     * head into the left wall, his body on after it, the neck 6 to 9%
+     * short (all builds); held by a knee, his muscles (the springs pass
+     * all their pull to a held one's free end) throwing his hips, a thigh
+     * 38% long (double), and so 33% (q16) and 43% (float). The hand now
+     * lets him go for a step when the passes leave a stick torn past 3%. */
+    { 394, 2000, "neck 7.2% short, flung into a corner by a hand (double)", 1 },
+    { 4901, 2000, "shin 5.2% short at a wall (float)", 1 },
+    { 6764, 2000, "neck 6-9% short, head swung into a wall (all builds)", 1 },
+    { 14251, 2000, "thigh 38% long, hips thrown by his muscles (double)", 1 },
+    { 17296, 2000, "thigh 33% long, held along a wall (q16)", 1 },
+    { 14021, 2000, "thigh 43% long, held along a wall (float)", 1 },
     /* UBSan, Q16.16, RagDoll at scale level 1: signed overflow in
      * link_fast (link.h), q16_shift_round(e, 12) * r = 32768 * 65536
      * for a stick (r = 1) about 22.5% long, where e rounds to 1/2 but
