@@ -257,7 +257,7 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     const sim_body *held = held_body(w);
     move(w, r);
     near = w->grabbed != WORLD_NONE ? held_walls(w, r->vmax) : 0;
-    w->hand.yielding = (uint8_t)(near ? pressed_walls(w, near) : 0);
+    w->hand.yielding = (uint8_t)(near ? pressed_walls(w, near, r->vmax) : 0);
     collide(w, r, near);
     if (near) {
         /* Woody's impact moves the held ball only across the walls the
