@@ -116,8 +116,8 @@ unsigned held_walls(const sim_world *w, scalar near)
  * to the walls it moves towards, or that keep it from a pointer beyond
  * them (Woody held by a hand under a corner, his feet swinging up at the
  * ceiling, would otherwise pull it off the pointer with his weight), and
- * only where a ball within `near` of that wall lies ahead of the held one,
- * more across the wall from it than along (or is the held one): held by
+ * only where a ball within `near` of that wall lies more across it from
+ * the held one than along it (or is the held one): held by
  * a hand in a top corner, his head lying along the ceiling, he would
  * otherwise pull the hand down off the pointer, 14 to 106 units, in
  * frame after frame. A chain or a wheel swings its stiffer body into a
@@ -129,7 +129,7 @@ unsigned pressed_walls(const sim_world *w, unsigned walls, scalar near)
     const sim_point *held = &w->pt[w->grabbed];
     const sim_body *body = held_body(w);
     vec2 m = w->hand.motion, to = clamp_to_window(held, w->grab_at), at = w->grab_at;
-    unsigned ahead = 0;
+    unsigned facing = 0;
     int i;
     if (body->kind != BODY_RAGDOLL) return walls;
     walls &= ((m.x < 0 || at.x < to.x ? YIELD_LEFT : 0u) | (m.x > 0 || at.x > to.x ? YIELD_RIGHT : 0u) |
@@ -141,10 +141,10 @@ unsigned pressed_walls(const sim_world *w, unsigned walls, scalar near)
         scalar x = sc_sub_in(SC_INT(WORLD_W), lo), y = sc_sub_in(SC_INT(WORLD_H), lo);
         scalar ax = mag(sc_sub(p->pos.x, held->pos.x)), ay = mag(sc_sub(p->pos.y, held->pos.y));
         int across_x = i == w->grabbed || ay <= ax, across_y = i == w->grabbed || ax <= ay;
-        if (across_x && (p->pos.x < lo || p->old.x < lo)) ahead |= YIELD_LEFT;
-        if (across_x && (p->pos.x > x || p->old.x > x)) ahead |= YIELD_RIGHT;
-        if (across_y && (p->pos.y < lo || p->old.y < lo)) ahead |= YIELD_FLOOR;
-        if (across_y && (p->pos.y > y || p->old.y > y)) ahead |= YIELD_TOP;
+        if (across_x && (p->pos.x < lo || p->old.x < lo)) facing |= YIELD_LEFT;
+        if (across_x && (p->pos.x > x || p->old.x > x)) facing |= YIELD_RIGHT;
+        if (across_y && (p->pos.y < lo || p->old.y < lo)) facing |= YIELD_FLOOR;
+        if (across_y && (p->pos.y > y || p->old.y > y)) facing |= YIELD_TOP;
     }
-    return walls & ahead;
+    return walls & facing;
 }
