@@ -100,8 +100,8 @@ static inline Q16_INLINE int within_window(const sim_point *p)
 #define YIELD_RIGHT 2u
 #define YIELD_FLOOR 4u
 #define YIELD_TOP 8u
-unsigned held_walls(const sim_world *w, scalar near);
-unsigned pressed_walls(const sim_world *w, unsigned walls, scalar near);
+unsigned held_walls(const sim_world *w, const sim_body *body, scalar near);
+unsigned pressed_walls(const sim_world *w, const sim_body *body, unsigned walls, scalar near);
 
 /* Bounces p off every edge it crossed; the impact speed, 0 if none. */
 scalar collide_walls(sim_point *p, scalar slow);

@@ -174,14 +174,15 @@ static void settle(sim_point *p, scalar hold)
 #define HELD_STRAINED 1u
 #define HELD_TORN 2u
 static int32_t in_32nds(scalar v) { return (int32_t)((uint32_t)sc_to_q16(v) >> 11); }
-/* Whether stick l is off its length by more than 2^-shift of its square. */
-static int stick_off(const sim_point *pt, const sim_link *l, int shift)
+/* Stick l off its length: HELD_STRAINED past 2^-HAND_STRAIN_SHIFT of
+ * its square, and HELD_TORN too past 2^-HAND_TORN_SHIFT. */
+static unsigned stick_strain(const sim_point *pt, const sim_link *l)
 {
     int32_t dx = in_32nds(pt[l->a].pos.x) - in_32nds(pt[l->b].pos.x);
     int32_t dy = in_32nds(pt[l->a].pos.y) - in_32nds(pt[l->b].pos.y);
     int32_t rest = in_32nds(l->rest), square = rest * rest, off = dx * dx + dy * dy - square;
-    square >>= shift;
-    return off > square || off < -square;
+    if (off < 0) off = -off;
+    return off > square >> HAND_TORN_SHIFT ? HELD_STRAINED | HELD_TORN : off > square >> HAND_STRAIN_SHIFT ? HELD_STRAINED : 0;
 }
 /* all: every stick for HELD_TORN; else only the held ball's, for both. */
 static Q16_NOINLINE unsigned held_strain(const sim_world *w, const sim_body *body, int all)
@@ -190,13 +191,26 @@ static Q16_NOINLINE unsigned held_strain(const sim_world *w, const sim_body *bod
     unsigned hand = w->grabbed;
     if (all)
         for (k = l; k < end; k++)
-            if (stick_off(w->pt, k, HAND_TORN_SHIFT)) return HELD_STRAINED | HELD_TORN;
+            if (stick_strain(w->pt, k) & HELD_TORN) return HELD_STRAINED | HELD_TORN;
     for (; l < end; l++) {
+        unsigned found;
         if (l->a != hand && l->b != hand) continue;
-        if (stick_off(w->pt, l, HAND_TORN_SHIFT)) return HELD_STRAINED | HELD_TORN;
-        if (stick_off(w->pt, l, HAND_STRAIN_SHIFT)) return HELD_STRAINED;
+        found = stick_strain(w->pt, l);
+        if (found) return found;
     }
     return 0;
+}
+
+/* The hand let go of `body` for this step: every other ball of it back
+ * where the step found it, and its passes again as a free body's. */
+static Q16_NOINLINE void give_way(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *body)
+{
+    int i, grabbed = w->grabbed;
+    for (i = body->first_point; i < body->first_point + body->npoints; i++)
+        if (i != grabbed) w->pt[i].pos = w->pt[i].old;
+    w->grabbed = WORLD_NONE;
+    relax_bodies(w, s, r, body);
+    w->grabbed = (uint8_t)grabbed;
 }
 
 /* The passes, and the hand's give as a last resort. A hand of infinite
@@ -215,15 +229,6 @@ static Q16_NOINLINE unsigned held_strain(const sim_world *w, const sim_body *bod
  * a few quarter units (make stress finds the same with the check in every
  * frame); else only the held ball's sticks, for HELD_STRAINED. Returns
  * held_strain's finding. */
-static Q16_NOINLINE void give_way(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *body)
-{
-    int i, grabbed = w->grabbed;
-    for (i = body->first_point; i < body->first_point + body->npoints; i++)
-        if (i != grabbed) w->pt[i].pos = w->pt[i].old;
-    w->grabbed = WORLD_NONE;
-    relax_bodies(w, s, r, body);
-    w->grabbed = (uint8_t)grabbed;
-}
 static unsigned relax(sim_world *w, const sim_solver *s, const step_rates *r, const sim_body *body)
 {
     int moved = relax_bodies(w, s, r, 0);
@@ -256,8 +261,8 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
     unsigned near, strain = 0;
     const sim_body *held = held_body(w);
     move(w, r);
-    near = w->grabbed != WORLD_NONE ? held_walls(w, r->vmax) : 0;
-    w->hand.yielding = (uint8_t)(near ? pressed_walls(w, near, r->vmax) : 0);
+    near = held ? held_walls(w, held, r->vmax) : 0;
+    w->hand.yielding = (uint8_t)(near ? pressed_walls(w, held, near, r->vmax) : 0);
     collide(w, r, near);
     if (near) {
         /* Woody's impact moves the held ball only across the walls the
@@ -268,19 +273,18 @@ static void step(sim_world *w, const sim_solver *s, const step_rates *r)
          * it back alone tore him by as much; all of him pushed into a
          * wall, by what the wall kept of it. */
         sim_point *p = &w->pt[w->grabbed];
-        const sim_body *body = held_body(w);
         vec2 at = v2_add(p->old, w->hand.motion), dv = v2(0, 0);
         int hold_x = !(w->hand.yielding & (YIELD_LEFT | YIELD_RIGHT)), hold_y = !(w->hand.yielding & (YIELD_FLOOR | YIELD_TOP));
         if (hold_x) dv.x = sc_sub(at.x, p->pos.x);
         if (hold_y) dv.y = sc_sub(at.y, p->pos.y);
-        if (body->kind == BODY_RAGDOLL) {
-            int end = body->first_point + body->npoints;
-            for (i = body->first_point; i < end; i++) {
+        if (held->kind == BODY_RAGDOLL) {
+            int end = held->first_point + held->npoints;
+            for (i = held->first_point; i < end; i++) {
                 const sim_point *q = &w->pt[i];
                 dv.x = sc_clamp(dv.x, sc_sub(q->radius, q->pos.x), sc_sub(sc_sub(SC_INT(WORLD_W), q->radius), q->pos.x));
                 dv.y = sc_clamp(dv.y, sc_sub(q->radius, q->pos.y), sc_sub(sc_sub(SC_INT(WORLD_H), q->radius), q->pos.y));
             }
-            for (i = body->first_point; i < end; i++) w->pt[i].pos = v2_add(w->pt[i].pos, dv);
+            for (i = held->first_point; i < end; i++) w->pt[i].pos = v2_add(w->pt[i].pos, dv);
         }
         if (hold_x) p->pos.x = at.x;
         if (hold_y) p->pos.y = at.y;

@@ -91,14 +91,13 @@ Q16_NOINLINE void correct_at_edges(sim_point *p0, sim_point *p1)
  * of, now or at the step's start, the held one too (a body flung against
  * the ball where a wall stops it is crushed between them as much), unless
  * the hand rests on the pointer. */
-unsigned held_walls(const sim_world *w, scalar near)
+unsigned held_walls(const sim_world *w, const sim_body *body, scalar near)
 {
     const sim_point *held = &w->pt[w->grabbed];
-    const sim_body *body = held_body(w);
     vec2 m = w->hand.motion, d = v2_sub(clamp_to_window(held, w->grab_at), held->pos);
     unsigned walls = 0;
     int i;
-    if (!body || (m.x == 0 && m.y == 0 && d.x == 0 && d.y == 0)) return 0;
+    if (m.x == 0 && m.y == 0 && d.x == 0 && d.y == 0) return 0;
     for (i = body->first_point; i < body->first_point + body->npoints; i++) {
         const sim_point *p = &w->pt[i];
         scalar lo = sc_add_in(p->radius, near);
@@ -124,10 +123,9 @@ unsigned held_walls(const sim_world *w, scalar near)
  * wall beside a hand that moves along it: the hand gives way to every
  * wall near. */
 static scalar mag(scalar v) { return v < 0 ? sc_neg(v) : v; }
-unsigned pressed_walls(const sim_world *w, unsigned walls, scalar near)
+unsigned pressed_walls(const sim_world *w, const sim_body *body, unsigned walls, scalar near)
 {
     const sim_point *held = &w->pt[w->grabbed];
-    const sim_body *body = held_body(w);
     vec2 m = w->hand.motion, to = clamp_to_window(held, w->grab_at), at = w->grab_at;
     unsigned facing = 0;
     int i;
