@@ -44,13 +44,14 @@ static void fit(frame *f, int width, int height)
     f->oy = v.oy;
 }
 
-/* Draws the frame's scene into the clip rectangle t. */
-static void draw_clip(const frame *f, const target *t)
+/* Draws the frame's scene into the clip rectangle t: the background and
+ * its first n shapes (none where the clip holds none). */
+static void draw_clip(const frame *f, const target *t, int n)
 {
     int i;
     if (t->x0 >= t->x1 || t->y0 >= t->y1) return;
     draw_background(f, t);
-    for (i = 0; i < f->nshapes; i++) {
+    for (i = 0; i < n; i++) {
         const shape *sh = &f->shapes[i];
         if (!clip_box(t, sh)) continue;
         if (sh->kind == SHAPE_DISC) draw_ball(f, t, sh);
@@ -194,6 +195,34 @@ static void add_area(render_area *list, uint8_t *n, int cap, render_area a)
     }
 }
 
+/* Area a less the areas in the list, added to it in pieces (a whole
+ * frame: the shapes' areas first, then the rest of the display around
+ * them, so that a narrow area's bands hold more of its rows and its
+ * shapes are set up again less often); where the pieces would be too
+ * many, the list is a alone. Returns the index of the first piece. */
+static int add_around(render_memory *m, render_area a)
+{
+    render_area pend[PENDING], all = a;
+    int np = 0, n = m->nareas;
+    pend[np++] = a;
+    while (np > 0) {
+        int i, over = 0;
+        a = pend[--np];
+        if (a.w <= 0 || a.h <= 0) continue;
+        for (i = 0; i < n && !over; i++) join_cost(a, m->area[i], &over);
+        if (!over && m->nareas < RENDER_AREAS) {
+            m->area[m->nareas++] = a;
+        } else if (over && np + 4 <= PENDING) {
+            np = cut_out(pend, np, a, m->area[i - 1]);
+        } else {
+            m->area[0] = all;
+            m->nareas = 1;
+            return 1;
+        }
+    }
+    return n;
+}
+
 /* The pixels shape sh may touch (its box is inclusive). */
 static render_area shape_area(const display *d, const shape *sh)
 {
@@ -257,6 +286,7 @@ typedef struct {
     const frame *f;
     render_area *box;
     int n;
+    int bare; /* the areas from this one on hold no shape */
 } changes;
 
 /* The boxes of c that reach into area a, moved to the front: how many. */
@@ -294,11 +324,13 @@ static void band_span(const render_area *b, int n, render_area a, int y0, int y1
  * those rows, as many of them a band as it holds at that width; flushes
  * each band, adding the pixels flushed to *pixels. What is flushed is the
  * same whatever the bands' size: only how it is cut into bands differs.
- * last: the band flushed last, returned for the next area. */
-static rgb565 *draw_area(const changes *c, const display *d, render_area a, rgb565 *last, uint32_t *pixels)
+ * bare: the area holds no shape (a whole frame's rest around them), so
+ * none is tried. last: the band flushed last, returned for the next area. */
+static rgb565 *draw_area(const changes *c, const display *d, render_area a, int bare, rgb565 *last, uint32_t *pixels)
 {
     target t;
     int band_px = d->band_lines * d->width, nb = c->n >= 0 ? boxes_in(c, a) : -1, gy, x0 = a.x, x1 = a.x + a.w;
+    int n = bare ? 0 : c->f->nshapes;
     for (gy = a.y; gy < a.y + a.h; gy += RENDER_SPAN_ROWS) {
         int gy1 = mini(gy + RENDER_SPAN_ROWS, a.y + a.h), fit, rows;
         if (nb >= 0) band_span(c->box, nb, a, gy, gy1, &x0, &x1);
@@ -313,7 +345,7 @@ static rgb565 *draw_area(const changes *c, const display *d, render_area a, rgb5
             t.y1 = t.y0 + rows;
             t.buf = last = next_band(d, last);
             t.by = t.y0;
-            draw_clip(c->f, &t);
+            draw_clip(c->f, &t, n);
             d->flush(x0, t.y0, t.stride, rows, t.buf);
             *pixels += (uint32_t)(t.stride * rows);
         }
@@ -351,8 +383,12 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     c.f = &f;
     c.box = m->box;
     c.n = -1;
+    c.bare = RENDER_AREAS;
     if (full) {
-        add_area(m->area, &m->nareas, RENDER_AREAS, clip_area(d, 0, 0, d->width, d->height));
+        render_area run = { 0, 0, 0, 0 };
+        for (i = 0; i < f.nshapes; i++) add_to_run(m, &run, shape_area(d, &f.shapes[i]));
+        add_area(m->area, &m->nareas, RENDER_AREAS, run);
+        c.bare = add_around(m, clip_area(d, 0, 0, d->width, d->height));
     } else {
         c.n = add_moved(&f, d, moved, m);
         /* The overlay too where it came or went, its area drawn whole, as
@@ -362,7 +398,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
             c.n = -1;
         }
     }
-    for (i = 0; i < m->nareas; i++) band = draw_area(&c, d, m->area[i], band, &m->pixels);
+    for (i = 0; i < m->nareas; i++) band = draw_area(&c, d, m->area[i], i >= c.bare, band, &m->pixels);
     /* What this frame showed, for the next. */
     m->width = (int16_t)d->width;
     m->height = (int16_t)d->height;

@@ -19,6 +19,7 @@ static display disp;
 static rgb565 *shown, *band;
 static long flushed;
 static uint32_t sent;        /* what was flushed, row by row: where and the pixels */
+static unsigned char *times; /* where not NULL: how often each pixel was flushed */
 static struct { int x, y, w, h; const rgb565 *px; } sending[2];
 static int nsending;
 
@@ -34,6 +35,10 @@ static void show(int x, int y, int w, int h, const rgb565 *px)
                (size_t)w * sizeof *px);
     flushed += (long)w * h;
     sent = crc32_add_area(sent, x, y, w, h, px);
+    for (row = 0; times && row < h; row++) {
+        unsigned char *t = times + (size_t)(y + row) * (size_t)disp.width + (size_t)x, *end = t + w;
+        for (; t != end; t++) *t = (unsigned char)(*t < 255 ? *t + 1 : 255);
+    }
 }
 
 static void send_first(void)
@@ -239,6 +244,48 @@ static void what_is_sent_does_not_depend_on_the_bands(void)
     }
     CHECK_EQ(bad, 0);
     free(fb);
+    free(band);
+    band = NULL;
+}
+
+/* A whole frame is sent as the shapes' areas and the display's rest
+ * around them (render_frame): every pixel of the display once, none twice
+ * and none left out, for every scene at rest and moving, at the boards'
+ * sizes and an odd one, and with the help shown. */
+static void a_whole_frame_sends_each_pixel_once(void)
+{
+    static const int size[][2] = { { 320, 240 }, { 128, 64 }, { 61, 47 } };
+    static game g;
+    int i, s, k;
+    for (i = 0; i < 3; i++) {
+        int w = size[i][0], h = size[i][1];
+        size_t n = (size_t)w * (size_t)h, p;
+        rgb565 *fb = calloc(n, sizeof *fb);
+        times = calloc(n, 1);
+        CHECK(fb != NULL && times != NULL);
+        if (!fb || !times || !open_display(fb, w, h, 4)) {
+            free(fb);
+            free(times);
+            times = NULL;
+            continue;
+        }
+        for (s = 0; s < SCENE_COUNT; s++) {
+            game_init(&g, 1, (scene_id)s);
+            for (k = 0; k < 3; k++) {
+                int f, bad = 0;
+                for (f = 0; f < 40 * k; f++) game_step(&g, f == 1 ? BTN_IMPULSE : k == 2 && f == 70 ? BTN_HELP : 0);
+                memset(times, 0, n);
+                game_redraw(&g);
+                draw(&g);
+                for (p = 0; p < n; p++) bad += times[p] != 1;
+                CHECK_MSG(bad == 0, "%s at %dx%d, after %d frames: %d pixels sent other than once",
+                          scene_label((scene_id)s), w, h, 40 * k, bad);
+            }
+        }
+        free(fb);
+        free(times);
+        times = NULL;
+    }
     free(band);
     band = NULL;
 }
@@ -603,5 +650,5 @@ static void coils_are_the_same_in_bands_and_within_their_box(void)
 
 TEST_SUITE(render, TEST(springs_stay_apart_on_small_displays), TEST(every_frame_drawn_as_changes_is_the_whole_frame), TEST(a_large_display_too),
            TEST(draws_far_apart_still_match), TEST(a_scene_at_rest_flushes_nothing),
-           TEST(what_redraws_everything), TEST(what_is_sent_does_not_depend_on_the_bands), TEST(kept_balls_show_no_cover),
+           TEST(what_redraws_everything), TEST(a_whole_frame_sends_each_pixel_once), TEST(what_is_sent_does_not_depend_on_the_bands), TEST(kept_balls_show_no_cover),
            TEST(sticks_agree_with_their_geometry), TEST(coils_are_the_same_in_bands_and_within_their_box));
