@@ -33,10 +33,16 @@ static inline void hills_row(const frame *f, const target *t, int y)
         c = mini(ya, yb) >= bottom ? 0 : maxi(ya, yb) <= top ? 1 : 2;
         if (c != kind && kind >= 0) fill(row + (run - t->x0), x - run, kind ? grass : sky);
         if (c == 2) {
-            for (; x < end; x++) {
-                int32_t e = ya + asr((yb - ya) * (x * SUB + SUB_HALF - (k << f->shift)), (unsigned)f->shift);
-                row[x - t->x0] = e >= bottom ? sky : e <= top ? grass : mix(sky, grass, (bottom - e) * COVER_PER_SUB);
-            }
+            /* the edge at a column's centre, e = ya + floor(n / 2^shift),
+             * n stepping by a column's share of yb - ya: below the row
+             * (sky) where n >= below, above it (grass) where n < above */
+            unsigned sh = (unsigned)f->shift;
+            int32_t n = (yb - ya) * (x * SUB + SUB_HALF - (k << sh)), dn = (yb - ya) * SUB;
+            int32_t below = (bottom - ya) * (INT32_C(1) << sh), above = (top - ya + 1) * (INT32_C(1) << sh);
+            rgb565 *p = row + (x - t->x0), *pe = row + (end - t->x0);
+            for (; p != pe; p++, n += dn)
+                *p = n >= below ? sky : n < above ? grass : mix(sky, grass, (bottom - ya - asr(n, sh)) * COVER_PER_SUB);
+            x = end;
             kind = -1;
         } else if (c != kind) {
             run = x;
