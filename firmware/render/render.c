@@ -200,7 +200,7 @@ static void add_area(render_area *list, uint8_t *n, int cap, render_area a)
  * them, so that a narrow area's bands hold more of its rows and its
  * shapes are set up again less often); where the pieces would be too
  * many, the list is a alone. Returns the index of the first piece. */
-static int add_around(render_memory *m, render_area a)
+static Q16_NOINLINE int add_around(render_memory *m, render_area a)
 {
     render_area pend[PENDING], all = a;
     int np = 0, n = m->nareas;
