@@ -600,6 +600,9 @@
         };
         // For a test: the CRC-32 of the whole frame the canvas should show.
         window.toyWholeCrc = () => hex(core.whole_crc(canvas.width, canvas.height));
+        // and the rectangles it flushed, in order ([x, y, w, h] each)
+        window.toyWholeRects = () => Array.from({ length: core.whole_rects() },
+            (_, i) => [0, 1, 2, 3].map((k) => core.whole_rect(i, k)));
         function draw() {
             const t0 = performance.now();
             // Only what changed since the last draw reaches the canvas; the

@@ -28,6 +28,13 @@ static int16_t samples[SOUND_FRAME];
 static uint32_t sound_crc;
 static int to_canvas;   /* 1: each rectangle goes to the canvas; 0: it is folded into the CRC */
 
+/* The rectangles whole_crc's frame flushed, in order (the first WEB_RECTS
+ * of them; nrects counts them all): a test folds the canvas read back in
+ * the same order to hold it against that CRC. */
+#define WEB_RECTS 4096
+static int16_t rects[WEB_RECTS][4];
+static int nrects, keep_rects;
+
 /* The page puts the RGBA rectangle w x h at (x, y) of the canvas (hal.js). */
 IMPORT(rect) void js_rect(int x, int y, int w, int h);
 
@@ -39,6 +46,12 @@ static void flush(int x, int y, int w, int h, const rgb565 *px)
 {
     int i, n = w * h;
     frame_crc = crc32_add_area(frame_crc, x, y, w, h, px);
+    if (keep_rects && nrects++ < WEB_RECTS) {
+        rects[nrects - 1][0] = (int16_t)x;
+        rects[nrects - 1][1] = (int16_t)y;
+        rects[nrects - 1][2] = (int16_t)w;
+        rects[nrects - 1][3] = (int16_t)h;
+    }
     if (!to_canvas) return;
     for (i = 0; i < n; i++) {
         uint32_t p = band[i], r = p >> 11, gr = (p >> 5) & 63u, b = p & 31u;
@@ -179,9 +192,18 @@ EXPORT(draw) uint32_t web_draw(int w, int h, int canvas)
  * test to hold against the canvas; the canvas is not touched. */
 EXPORT(whole_crc) uint32_t web_whole_crc(int w, int h)
 {
+    uint32_t crc;
     core->redraw();
-    return web_draw(w, h, 0);
+    nrects = 0;
+    keep_rects = 1;
+    crc = web_draw(w, h, 0);
+    keep_rects = 0;
+    return crc;
 }
+/* How many rectangles that frame flushed (more than WEB_RECTS: not all
+ * kept), and rectangle i's x, y, w or h (k 0 to 3). */
+EXPORT(whole_rects) int web_whole_rects(void) { return nrects; }
+EXPORT(whole_rect) int web_whole_rect(int i, int k) { return i >= 0 && i < WEB_RECTS && k >= 0 && k < 4 ? rects[i][k] : 0; }
 
 /* For a test of the pointer: the ball held (255: none), and where ball i
  * is, world units in Q16.16 (truncated). */

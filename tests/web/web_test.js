@@ -156,28 +156,31 @@ class Page {
     }
 }
 
-// In the page: the canvas read back, its RGBA narrowed to RGB565 and
-// folded with the CRC-32 the core uses (firmware/crc32.c) as a whole frame
-// flushes it (row by row, each its place and then its pixels), beside
-// the CRC of the core drawing the whole frame now, and its colours.
+// In the page: the CRC of the core drawing the whole frame now, and the
+// canvas read back, its RGBA narrowed to RGB565 and folded with the
+// CRC-32 the core uses (firmware/crc32.c) as that frame was flushed (its
+// rectangles in order, each row by row, its place and then its pixels),
+// and its colours. A frame of more rectangles than the page keeps folds
+// none, and so fails.
 const CANVAS_PROBE = `(() => {
     const c = document.getElementById('screen');
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const core = window.toyWholeCrc(), rects = window.toyWholeRects();
     const colours = new Set();
     let crc = 0xffffffff;
     const add = (b) => { crc ^= b; for (let k = 0; k < 8; k++) crc = (crc >>> 1) ^ (0xedb88320 & -(crc & 1)); };
     const word = (v) => { add(v & 255); add(v >> 8 & 255); };
-    for (let y = 0; y < c.height; y++) {
-        word(0); word(y); word(c.width);
-        for (let i = y * c.width * 4; i < (y + 1) * c.width * 4; i += 4) {
-            const p = ((d[i] >> 3) << 11) | ((d[i + 1] >> 2) << 5) | (d[i + 2] >> 3);
-            if (colours.size < 1000) colours.add(p);
-            word(p);
+    for (let i = 0; i < c.width * c.height * 4; i += 4)
+        if (colours.size < 1000) colours.add(((d[i] >> 3) << 11) | ((d[i + 1] >> 2) << 5) | (d[i + 2] >> 3));
+    for (const [x, y0, w, h] of rects.length <= 4096 ? rects : [])
+        for (let y = y0; y < y0 + h; y++) {
+            word(x); word(y); word(w);
+            for (let i = (y * c.width + x) * 4; i < (y * c.width + x + w) * 4; i += 4)
+                word(((d[i] >> 3) << 11) | ((d[i + 1] >> 2) << 5) | (d[i + 2] >> 3));
         }
-    }
     return { width: c.width, height: c.height, css: [innerWidth, innerHeight], dpr: devicePixelRatio,
-             pad: document.getElementById('pad').getBoundingClientRect().height,
-             colours: colours.size, crc: ((~crc) >>> 0).toString(16).padStart(8, '0'), core: window.toyWholeCrc(),
+             pad: document.getElementById('pad').getBoundingClientRect().height, rects: rects.length,
+             colours: colours.size, crc: ((~crc) >>> 0).toString(16).padStart(8, '0'), core,
              status: document.getElementById('status').textContent };
 })()`;
 
