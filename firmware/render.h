@@ -19,7 +19,9 @@ typedef struct { int16_t x, y, w, h; } __attribute__((aligned(4))) render_area;
  * adds at most RENDER_AREA_COST pixels (what an area of its own costs in
  * pixels' worth: every shape it touches set up again in each of its bands,
  * and the panel's window command; of the pixels a join adds, the
- * narrowing below leaves out many), else cut so that none overlap. */
+ * narrowing below leaves out many), else cut so that none overlap. A
+ * whole frame is the shapes' boxes joined the same way, then the rest of
+ * the display cut around them into areas that hold no shape. */
 #define RENDER_AREAS 16
 #define RENDER_AREA_COST 1024
 

@@ -42,7 +42,6 @@ static inline void hills_row(const frame *f, const target *t, int y)
             rgb565 *p = row + (x - t->x0), *pe = row + (end - t->x0);
             for (; p != pe; p++, n += dn)
                 *p = n >= below ? sky : n < above ? grass : mix(sky, grass, (bottom - ya - asr(n, sh)) * COVER_PER_SUB);
-            x = end;
             kind = -1;
         } else if (c != kind) {
             run = x;
