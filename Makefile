@@ -115,7 +115,7 @@ link = @mkdir -p $(@D) && $(1) $(2) -o $@ $(filter %.o,$^)
 
 # ---------------------------------------------------------------- host ----
 BIN = build/host/ballspring
-.PHONY: all test check golden cross qemu-test bench-target profile-target fuzz bench accuracy charts stability stress docs clean docs-figures
+.PHONY: all test check golden cross qemu-test bench-target profile-target fuzz bench accuracy charts stability stress docs docs-before-after clean docs-figures
 all: $(BIN)
 $(BIN): $(call obj,host,$(HOST_SRC) $(TOY_SRC) $(TOY_FW)) $(CORE_OBJ)
 	$(call link,$(CC),)
@@ -222,6 +222,30 @@ docs: $(BIN)
 	@$(BIN) --headless --frames 700 --scene chain4 --script "1:drag 488 318,2:drag 700 690" \
 	    --screenshot-at 700 --out build/docs
 	@mv build/docs/frame-000700.png docs/held.png && echo docs/held.png
+
+# The picture before the drawing's work for the micro:bit (BEFORE: the
+# commit before the springs became a wire) and now, side by side in
+# docs/microcontrollers.md: Woody and Wheel6 at their DOC_SHOTS frames, at
+# 320 x 240, 640 x 480 and on the Stellaris board's 128 x 64 panel. The old
+# tree is taken from git (git archive) and built in build/before.
+BEFORE = f557643
+BEFORE_SHOTS = ragdoll:200 wheel6:64
+docs-before-after: $(BIN)
+	rm -rf build/before && mkdir -p build/before/shots docs/before-after
+	git archive $(BEFORE) | tar -x -C build/before
+	$(MAKE) --no-print-directory -C build/before build/host/ballspring
+	@set -e; for shot in $(BEFORE_SHOTS); do \
+	    scene=$${shot%%:*}; frame=$${shot##*:}; \
+	    for size in 320x240 640x480 board; do \
+	        look="--size $$size"; [ $$size = board ] && look="--size 128x64 --gray4 --keys gamepad"; \
+	        for bin in before:build/before/build/host/ballspring after:$(BIN); do \
+	            $${bin#*:} --headless --frames $$frame --scene $$scene $$look --screenshot-at $$frame \
+	                --out build/before/shots --quiet; \
+	            mv build/before/shots/frame-$$(printf %06d $$frame).png docs/before-after/$$scene-$$size-$${bin%%:*}.png; \
+	            echo docs/before-after/$$scene-$$size-$${bin%%:*}.png; \
+	        done; \
+	    done; \
+	done
 
 clean:
 	rm -rf build
