@@ -286,7 +286,6 @@ typedef struct {
     const frame *f;
     render_area *box;
     int n;
-    int bare; /* the areas from this one on hold no shape */
 } changes;
 
 /* The boxes of c that reach into area a, moved to the front: how many. */
@@ -360,7 +359,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     changes c;
     uint8_t moved[POOL_POINTS];
     rgb565 *band = 0;
-    int i, any = 0;
+    int i, any = 0, bare = RENDER_AREAS; /* the areas from this one on hold no shape */
     int full = m->width != d->width || m->height != d->height || m->npoints != w->npoints ||
                m->nbodies != w->nbodies;
     fit(&f, d->width, d->height);
@@ -383,12 +382,11 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
     c.f = &f;
     c.box = m->box;
     c.n = -1;
-    c.bare = RENDER_AREAS;
     if (full) {
         render_area run = { 0, 0, 0, 0 };
         for (i = 0; i < f.nshapes; i++) add_to_run(m, &run, shape_area(d, &f.shapes[i]));
         add_area(m->area, &m->nareas, RENDER_AREAS, run);
-        c.bare = add_around(m, clip_area(d, 0, 0, d->width, d->height));
+        bare = add_around(m, clip_area(d, 0, 0, d->width, d->height));
     } else {
         c.n = add_moved(&f, d, moved, m);
         /* The overlay too where it came or went, its area drawn whole, as
@@ -398,7 +396,7 @@ void render_frame(const sim_world *w, const display *d, const char *const *lines
             c.n = -1;
         }
     }
-    for (i = 0; i < m->nareas; i++) band = draw_area(&c, d, m->area[i], i >= c.bare, band, &m->pixels);
+    for (i = 0; i < m->nareas; i++) band = draw_area(&c, d, m->area[i], i >= bare, band, &m->pixels);
     /* What this frame showed, for the next. */
     m->width = (int16_t)d->width;
     m->height = (int16_t)d->height;
