@@ -201,6 +201,20 @@ EOF
                 printf "| %s | %s | %s | %s | %.1f | %.0f | %.1f ms | %.1f ms | %.1f ms, %.1f ms | %.1f ms, %.1f ms |\n", \
                     s, fa, k, fp, 16e6 / (a + b), 133e6 / (a + b), spi8, spi32, one8, two8, one32, two32 }'
         done ;;
+    m4-budget)
+        # Per scene on the M4 (the mean frame, drawn as changes, and a
+        # whole frame) at 64 MHz and an instruction a cycle.
+        echo "| scene | physics and drawing, M4 | frames/s at 64 MHz | whole frame, M4 | whole frames/s at 64 MHz |"
+        echo "| --- | --- | --- | --- | --- |"
+        for s in Chain2 Chain3 Chain4 Wheel4 Wheel5 Wheel6 RagDoll; do
+            if ! a=$(target cortex-m4 q16 $s physics) || ! b=$(target cortex-m4 q16 $s render-changed) ||
+                ! w=$(target cortex-m4 q16 $s render); then
+                echo "| $s | |"
+                continue
+            fi
+            awk -v s="$s" -v a="$a" -v b="$b" -v w="$w" 'BEGIN {
+                printf "| %s | %.0f k | %.0f | %.0f k | %.0f |\n", s, (a + b) / 1e3, 64e6 / (a + b), w / 1e3, 64e6 / w }'
+        done ;;
     board-costs)
         echo "| | physics step | drawn frame (render, greys, SPI) | SPI bytes per frame |"
         echo "| --- | --- | --- | --- |"
