@@ -7,7 +7,9 @@
 # double; three bodies in a hand (Woody, a wheel, a chain: grabbed, dragged
 # fast into a corner and across, let go) in the same three; each scene at
 # rest on the Stellaris board's 128 x 64 panel in its
-# 16 greys; and each scene as a 320 x 240 PNG. Every value that differs is
+# 16 greys; each scene's frames drawn as changes on a 240 x 180 panel,
+# where the balls no longer hide the sticks' round ends (a CRC of their
+# CRCs); and each scene as a 320 x 240 PNG. Every value that differs is
 # named with both values. Other tests say the values are right (the boards
 # against the host, a whole redraw against a changed one, the physics
 # tests); these say a change changed nothing, or what it changed.
@@ -43,7 +45,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 # measure: every value, one "name value" a line, in a fixed order.
 measure() {
-    local s p frame
+    local s p frame crcs
     "$q16" --headless --frames $demo_frames --script-file tests/demo.script --size 320x240 \
         --crc-at "1$(seq -s '' -f ",%g" $demo_every $demo_every $demo_frames)" --hash --sound-crc --quiet |
         awk '$1 == "crc" { print "demo.crc." $2, $3; next } { print "demo." $1, $2 }'
@@ -65,6 +67,9 @@ measure() {
             --screenshot-at $rest --out "$tmp/$s/board" --quiet
         frame=$(printf %06d $rest)
         echo "$s.board.png $(cksum < "$tmp/$s/board/frame-$frame.png" | awk '{ printf "%08x", $1 }')"
+        crcs=$("$q16" --headless --frames $rest --scene "$s" --size 240x180 --script "60:impulse,600:impulse" \
+            --crc-at "$(seq -s , 0 30 $rest)" --quiet) || return 1
+        echo "$s.240x180.crc $(echo "$crcs" | cksum | awk '{ printf "%08x", $1 }')"
         "$q16" --headless --frames $shot --scene "$s" --size 320x240 \
             --screenshot-at $shot --out "$tmp/$s/shot" --quiet
         frame=$(printf %06d $shot)
