@@ -31,6 +31,7 @@ board_run() { # port elf out [extra...]
     local port=$1 elf=$2 out=$3 pid status waited=0
     shift 3
     if [ "$port" = avr ]; then
+        : > "$out" # there before the wait below reads it
         # shellcheck disable=SC2046
         $(qemu_for avr) "$@" -display none -monitor none -serial stdio -bios "$elf" > "$out" 2>&1 &
         pid=$!
