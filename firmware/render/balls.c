@@ -355,7 +355,27 @@ void draw_ball(const frame *f, const target *t, const shape *sh)
     draw_sprite(t, f->kept, s, &sh->s.d);
 }
 
+void ball_cover_of(const frame *f, int point, ball_cover *c)
+{
+    const render_memory *m = f->kept;
+    int32_t r = m->sr[point];
+    const render_sprite *s = sprite_for(f->kept, r, MAT_WOOD);
+    c->side = 0;
+    if (!s || s->r != r || s->mat != MAT_WOOD) return;
+    c->row = &m->sprite_row[s->row0];
+    c->x = px_of(m->sx[point]) - s->half;
+    c->y = px_of(m->sy[point]) - s->half;
+    c->side = 2 * s->half + 1;
+}
+
 #else
+
+void ball_cover_of(const frame *f, int point, ball_cover *c)
+{
+    (void)f;
+    (void)point;
+    c->side = 0;
+}
 
 /* Without the store, a ball that would be kept is worked out where it is
  * drawn, pixel by pixel as sprite_build would keep it, at the centre of

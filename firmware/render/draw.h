@@ -77,7 +77,9 @@ typedef struct {
     int32_t grain;            /* 6 * 2^16 / (2 hw + 1): six stripes across */
     uint32_t per_sx;          /* 2^24 / |SUB ux|, pixels per 2^8 along (0 for a bar straight up), for draw_wood */
     rgb565 colour;            /* 0: wood */
-    int16_t wout;             /* >= 0: wood, steep, drawn by draw_wood (wood_prepare); < 0: not */
+    int16_t wout;             /* >= 0: wood, steep, drawn by draw_wood (wood_prepare), and 1
+                               * where an end not hidden lies under a ball drawn from a
+                               * sprite (bar_ends_of); < 0: not */
     int16_t k_past, k_side;   /* and where its rows end and its far side line begins: see wood.c */
     uint16_t t_past, t_side;
 } bar;
@@ -137,6 +139,7 @@ typedef struct {
      * under their balls (add_bar) for a half width and cover2 */
     int32_t cover_r, cover2, cut_hw, cut_cover2, cut;
     render_memory *kept;       /* its sprites, for the balls like them */
+    int short_of_room;         /* a body's shapes did not all fit: its balls may be missing */
     int nshapes;
     shape shapes[SHAPES_MAX];
 } frame;
@@ -192,6 +195,33 @@ static inline Q16_INLINE spt sprite_at(spt c)
     return p;
 }
 
+/* Where a ball drawn from a sprite paints opaquely: the sprite's top-left
+ * pixel and side, and its rows' opaque runs (render_memory's sprite_row);
+ * side 0 where that is not known. A stick's end that its ball does not
+ * hide (a small ball: its rim's outline lies inside the end's reach) need
+ * not draw what lies under the ball's opaque pixels, for the ball is drawn
+ * after it, over them, from a sprite that depends on its radius alone. */
+typedef struct {
+    const int8_t (*row)[4];
+    int x, y, side;
+} ball_cover;
+typedef struct { ball_cover a, b; } bar_ends;
+
+/* The cover of the ball of a world's point, drawn from the sprite already
+ * made for its radius (a wooden ball; none without the store). */
+void ball_cover_of(const frame *f, int point, ball_cover *c);
+
+/* The columns x0 .. x1 - 1 of row y that the ball paints opaquely (none:
+ * x0 = x1). */
+static inline Q16_INLINE void cover_row(const ball_cover *c, int y, int *x0, int *x1)
+{
+    int j = y - c->y;
+    *x0 = *x1 = 0;
+    if (j < 0 || j >= c->side || c->row[j][1] > c->row[j][2]) return;
+    *x0 = c->x + c->row[j][1];
+    *x1 = c->x + c->row[j][2] + 1;
+}
+
 /* ------------------------------------------- bars.c, wood.c: the sticks -- */
 
 /* The wooden sticks' colours by stripe and side line, and the side lines'
@@ -221,10 +251,15 @@ void bar_end_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
 /* One pixel of a bar by its geometry alone, along and across at it: what
  * draw_bar's rows and draw_wood's come to, a pixel at a time. */
 void bar_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
-/* A bar into the clip, within its box bx0..bx1, by0..by1: any bar, and
- * draw_wood for a steep wooden one (wout >= 0). */
+/* A bar into the clip, within its box bx0..bx1, by0..by1: any bar; and
+ * a steep wooden one (wout >= 0) of the frame's shapes, within the
+ * shape's box, leaving out what lies past its ends under their balls'
+ * opaque pixels (bar_ends_of). */
 void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1);
-void draw_wood(const target *t, const bar *b, int bx0, int by0, int bx1, int by1);
+void draw_wood(const frame *f, const target *t, const shape *sh);
+/* Where the balls at a stick's ends paint opaquely, for the ends they do
+ * not hide; 0 where neither is known (render.c). */
+const bar_ends *bar_ends_of(const frame *f, const shape *sh, bar_ends *e);
 /* A steep wooden bar made one for draw_wood, per = 2^24 / |uy|. */
 void wood_prepare(bar *b, uint32_t per);
 

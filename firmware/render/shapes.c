@@ -144,7 +144,10 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
         spt pa = s[l->a - b->first_point], pb = s[l->b - b->first_point];
         int32_t rr = r[l->a - b->first_point];
         int at = f->nshapes;
-        if (at >= SHAPES_MAX) return; /* a world larger than the scenes' */
+        if (at >= SHAPES_MAX) {
+            f->short_of_room = 1; /* a world larger than the scenes' */
+            return;
+        }
         if (b->kind == BODY_SPRINGS)
             frame_add_coil(f, &s[l->a - b->first_point], &s[l->b - b->first_point], rr * 2 / 3, f->coil_hw);
         else if (l->kind == LINK_STICK) {
@@ -156,6 +159,11 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
             int32_t cover2 = hide_a ? cover2_of(f, r[ia], lin[ia]) : 0;
             if (hide_b) cover2 = hide_a ? mini(cover2, cover2_of(f, r[ib], lin[ib])) : cover2_of(f, r[ib], lin[ib]);
             add_bar(f, pa, pb, rr * 3 / 4, 0, hide_a, hide_b, cover2);
+            /* an end its ball does not hide, under a ball drawn from a
+             * sprite, leaves out what that paints over (bar_ends_of) */
+            if (RENDER_SPRITE_STORE && f->nshapes > at && f->shapes[at].s.b.wout == 0 &&
+                ((!hide_a && sprite_kept(r[ia])) || (!hide_b && sprite_kept(r[ib]))))
+                f->shapes[at].s.b.wout = 1;
         } else {
             continue; /* the ragdoll's stance springs are muscles: not drawn */
         }
@@ -163,7 +171,10 @@ static Q16_NOINLINE void add_body(frame *f, const sim_world *w, const sim_body *
     }
     for (i = 0; i < b->npoints; i++) {
         int at = f->nshapes;
-        if (at >= SHAPES_MAX) return;
+        if (at >= SHAPES_MAX) {
+            f->short_of_room = 1;
+            return;
+        }
         add_disc(f, s[i], r[i], b->kind == BODY_SPRINGS ? MAT_STEEL : MAT_WOOD);
         place(f, at, b->first_point + i, b->first_point + i);
     }
@@ -191,6 +202,7 @@ void frame_begin(frame *f, const sim_world *w, const char *const *lines, int nli
     f->nshapes = 0;
     f->cover_r = -1;
     f->cut_hw = -1;
+    f->short_of_room = 0;
     for (b = 0; b < w->nbodies; b++) add_body(f, w, &w->body[b], m);
     f->kept = m;
     overlay_layout(f, lines, nlines);

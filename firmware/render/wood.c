@@ -207,6 +207,37 @@ static Q16_NOINLINE void wood_caps(const bar *b, rgb565 *p, int n, int32_t along
         if (along >= b->amin && along <= b->amax) bar_end_pixel(b, p, along, across);
 }
 
+/* The same from display pixel x of row y, but for the pixels that the
+ * ball of the end they lie past paints opaquely (e's; where they lie past
+ * either end, a bar shorter than a pixel's step, all are drawn): those
+ * before the ball's, and those after. */
+static Q16_NOINLINE void wood_caps_under(const bar *b, const bar_ends *e, rgb565 *p, int n, int32_t along,
+                                         int32_t across, int x, int y)
+{
+    int c0, c1, i = 0, j = 0;
+    if ((along < 0) == (along + (n - 1) * SUB * b->ux < 0)) {
+        cover_row(along < 0 ? &e->a : &e->b, y, &c0, &c1);
+        i = clampi(c0 - x, 0, n);
+        j = clampi(c1 - x, i, n);
+    }
+    if (j > i) {
+        wood_caps(b, p, i, along, across);
+        p += j;
+        n -= j;
+        along += j * SUB * b->ux;
+        across += j * SUB * b->uy;
+    }
+    wood_caps(b, p, n, along, across);
+}
+
+/* wood_caps or, where the bar has balls to leave out, wood_caps_under. */
+static inline Q16_INLINE void caps(const bar *b, const bar_ends *e, rgb565 *p, int n, int32_t along,
+                                   int32_t across, int x, int y)
+{
+    if (e) wood_caps_under(b, e, p, n, along, across, x, y);
+    else wood_caps(b, p, n, along, across);
+}
+
 /* How many of n pixels from one (along there, step a pixel) lie past the
  * ends before one between them: most of the way by the reciprocal of the
  * step, never more, the rest one by one. */
@@ -225,10 +256,10 @@ static inline Q16_INLINE int wood_outside(const wood_walk *k, int32_t along, int
 }
 
 /* A row the clip cuts, or past an end (along0 at the clip's first
- * column): the parts cut to the clip and to the ends, the round ends'
- * pixels by wood_caps. */
-static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb565 *row, wood_parts p,
-                                           int32_t along0, int xc, int32_t r)
+ * column, display column x0, row y): the parts cut to the clip and to the
+ * ends, the round ends' pixels by wood_caps. */
+static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, const bar_ends *e, rgb565 *row,
+                                           wood_parts p, int32_t along0, int xc, int32_t r, int x0, int y)
 {
     int lo = maxi(p.lo, 0), hi = mini(p.hi, k->w + 1), in_lo, in_hi;
     if (lo >= hi) return;
@@ -237,9 +268,10 @@ static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb
     /* nothing past an end a ball hides: the pixels from lo to in_lo lie
      * past one end, or (a bar shorter than a step) past either */
     if (in_lo > lo && !(hidden(b, along0 + lo * k->sx) && hidden(b, along0 + (in_lo - 1) * k->sx)))
-        wood_caps(b, row + lo, in_lo - lo, along0 + lo * k->sx, k->sign * (r + (lo - xc) * k->s));
+        caps(b, e, row + lo, in_lo - lo, along0 + lo * k->sx, k->sign * (r + (lo - xc) * k->s), x0 + lo, y);
     if (in_hi < hi && in_hi > in_lo && !hidden(b, along0 + in_hi * k->sx))
-        wood_caps(b, row + in_hi, hi - in_hi, along0 + in_hi * k->sx, k->sign * (r + (in_hi - xc) * k->s));
+        caps(b, e, row + in_hi, hi - in_hi, along0 + in_hi * k->sx, k->sign * (r + (in_hi - xc) * k->s),
+                  x0 + in_hi, y);
     if (in_lo >= in_hi) return;
     p.lo = in_lo;
     p.hi = in_hi;
@@ -248,19 +280,24 @@ static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, rgb
     wood_row(k, row, &p, xc, r);
 }
 
-/* A steep wooden bar (wout >= 0) at least a pixel wide: in each row its
- * parts, the edge with the side line inside it, the stripes, the side
- * line and the edge, from the thresholds; the rows the clip or an end
- * cuts by wood_row_cut. */
-Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int bx1, int by1)
+/* A steep wooden bar (wout >= 0) at least a pixel wide, the frame's shape
+ * sh: in each row its parts, the edge with the side line inside it, the
+ * stripes, the side line and the edge, from the thresholds; the rows the
+ * clip or an end cuts by wood_row_cut, less what lies under the balls at
+ * its ends (e, where it has them: wout 1). */
+Q16_NOINLINE void draw_wood(const frame *f, const target *t, const shape *sh)
 {
-    bar_clip c = bar_start(t, b, bx0, by0, bx1, by1);
+    const bar *b = &sh->s.b;
+    bar_ends ends;
+    const bar_ends *e;
+    bar_clip c = bar_start(t, b, sh->x0, sh->y0, sh->x1, sh->y1);
     wood_walk k;
     int32_t along0 = c.along0, sy = SUB * b->uy, r;
     int n, xc;
     rgb565 *row = at(t, c.x0, c.y0);
     wood_begin(&k, b, &c);
     xc = wood_centre(&k, b, &c, &r);
+    e = b->wout ? bar_ends_of(f, sh, &ends) : 0;
     /* (row moves on while a row follows: never past the buffer) */
     for (n = c.y1 - c.y0; n >= 0; n--, along0 += sy, row += n >= 0 ? t->stride : 0) {
         int lo = xc + k.k[T_EDGE], rs = xc + k.k[T_SIDE];
@@ -280,7 +317,7 @@ Q16_NOINLINE void draw_wood(const target *t, const bar *b, int bx0, int by0, int
             p.ls = wood_at(&k, T_STRIPES, xc, r);
             p.rs = rs;
             p.hi = wood_at(&k, T_PAST, xc, r);
-            wood_row_cut(&k, b, row, p, along0, xc, r);
+            wood_row_cut(&k, b, e, row, p, along0, xc, r, c.x0, c.y1 - n);
         }
         xc += k.q;
         r -= k.e;

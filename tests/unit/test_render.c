@@ -491,7 +491,7 @@ static int stick_differs(const shape *sh, int wood, int x0, int x1, int y0, int 
     stick_paint(stick_a);
     stick_paint(stick_b);
     t.buf = stick_a;
-    if (wood) draw_wood(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
+    if (wood) draw_wood(&sticks, &t, sh);
     else draw_bar(&t, &sh->s.b, sh->x0, sh->y0, sh->x1, sh->y1);
     t.buf = stick_b;
     stick_by_pixel(&t, &sh->s.b);
