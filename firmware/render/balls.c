@@ -355,7 +355,9 @@ void draw_ball(const frame *f, const target *t, const shape *sh)
     draw_sprite(t, f->kept, s, &sh->s.d);
 }
 
-void ball_cover_of(const frame *f, int point, ball_cover *c)
+/* Where the wooden ball of a world's point paints opaquely, from the
+ * sprite already made for its radius (side 0: none made). */
+static void ball_cover_of(const frame *f, int point, ball_cover *c)
 {
     const render_memory *m = f->kept;
     int32_t r = m->sr[point];
@@ -368,13 +370,27 @@ void ball_cover_of(const frame *f, int point, ball_cover *c)
     c->side = 2 * s->half + 1;
 }
 
+/* A body's balls, wooden where it has sticks, are its shapes after its
+ * sticks, unless the frame ran short of room. */
+Q16_NOINLINE const bar_ends *bar_ends_of(const frame *f, const shape *sh, bar_ends *e)
+{
+    const bar *b = &sh->s.b;
+    e->a.side = e->b.side = 0;
+    if (f->short_of_room) return 0;
+    if (b->amin < 0) ball_cover_of(f, sh->pa, &e->a);
+    if (b->amax > b->len) ball_cover_of(f, sh->pb, &e->b);
+    return e->a.side || e->b.side ? e : 0;
+}
+
 #else
 
-void ball_cover_of(const frame *f, int point, ball_cover *c)
+/* (add_body marks no stick without the store) */
+const bar_ends *bar_ends_of(const frame *f, const shape *sh, bar_ends *e)
 {
     (void)f;
-    (void)point;
-    c->side = 0;
+    (void)sh;
+    (void)e;
+    return 0;
 }
 
 /* Without the store, a ball that would be kept is worked out where it is

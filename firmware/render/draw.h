@@ -207,9 +207,11 @@ typedef struct {
 } ball_cover;
 typedef struct { ball_cover a, b; } bar_ends;
 
-/* The cover of the ball of a world's point, drawn from the sprite already
- * made for its radius (a wooden ball; none without the store). */
-void ball_cover_of(const frame *f, int point, ball_cover *c);
+/* Where the balls at a stick's ends paint opaquely, for the ends they do
+ * not hide; 0 where neither is known. Only a stick that add_body marked
+ * (wout 1: an end not hidden lies under a ball drawn from a sprite)
+ * comes here: most sticks' balls hide both ends. */
+const bar_ends *bar_ends_of(const frame *f, const shape *sh, bar_ends *e);
 
 /* The columns x0 .. x1 - 1 of row y that the ball paints opaquely (none:
  * x0 = x1). */
@@ -257,9 +259,6 @@ void bar_pixel(const bar *b, rgb565 *p, int32_t along, int32_t across);
  * opaque pixels (bar_ends_of). */
 void draw_bar(const target *t, const bar *b, int bx0, int by0, int bx1, int by1);
 void draw_wood(const frame *f, const target *t, const shape *sh);
-/* Where the balls at a stick's ends paint opaquely, for the ends they do
- * not hide; 0 where neither is known (render.c). */
-const bar_ends *bar_ends_of(const frame *f, const shape *sh, bar_ends *e);
 /* A steep wooden bar made one for draw_wood, per = 2^24 / |uy|. */
 void wood_prepare(bar *b, uint32_t per);
 

@@ -44,22 +44,6 @@ static void fit(frame *f, int width, int height)
     f->oy = v.oy;
 }
 
-/* Where the balls at a stick's ends paint opaquely, for the ends they do
- * not hide (a body's balls, wooden where it has sticks, are its shapes
- * after its sticks, unless the frame ran short of room); 0 where neither
- * is known. Most sticks' balls hide both ends: only a stick that add_body
- * marked (wout 1: an end not hidden lies under a ball drawn from a
- * sprite) comes here. */
-Q16_NOINLINE const bar_ends *bar_ends_of(const frame *f, const shape *sh, bar_ends *e)
-{
-    const bar *b = &sh->s.b;
-    e->a.side = e->b.side = 0;
-    if (f->short_of_room) return 0;
-    if (b->amin < 0) ball_cover_of(f, sh->pa, &e->a);
-    if (b->amax > b->len) ball_cover_of(f, sh->pb, &e->b);
-    return e->a.side || e->b.side ? e : 0;
-}
-
 /* Draws the frame's scene into the clip rectangle t: the background and
  * its first n shapes (none where the clip holds none). */
 static void draw_clip(const frame *f, const target *t, int n)
