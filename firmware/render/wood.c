@@ -257,7 +257,7 @@ static inline Q16_INLINE int wood_outside(const wood_walk *k, int32_t along, int
 
 /* A row the clip cuts, or past an end (along0 at the clip's first
  * column, display column x0, row y): the parts cut to the clip and to the
- * ends, the round ends' pixels by wood_caps. */
+ * ends, the round ends' pixels by caps. */
 static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, const bar_ends *e, rgb565 *row,
                                            wood_parts p, int32_t along0, int xc, int32_t r, int x0, int y)
 {
@@ -270,8 +270,8 @@ static inline Q16_INLINE void wood_row_cut(const wood_walk *k, const bar *b, con
     if (in_lo > lo && !(hidden(b, along0 + lo * k->sx) && hidden(b, along0 + (in_lo - 1) * k->sx)))
         caps(b, e, row + lo, in_lo - lo, along0 + lo * k->sx, k->sign * (r + (lo - xc) * k->s), x0 + lo, y);
     if (in_hi < hi && in_hi > in_lo && !hidden(b, along0 + in_hi * k->sx))
-        caps(b, e, row + in_hi, hi - in_hi, along0 + in_hi * k->sx, k->sign * (r + (in_hi - xc) * k->s),
-                  x0 + in_hi, y);
+        caps(b, e, row + in_hi, hi - in_hi, along0 + in_hi * k->sx, k->sign * (r + (in_hi - xc) * k->s), x0 + in_hi,
+             y);
     if (in_lo >= in_hi) return;
     p.lo = in_lo;
     p.hi = in_hi;
